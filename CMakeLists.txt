@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(coulomb VERSION 0.1.0 LANGUAGES CXX)
+
+# The robot build is the agent stack alone: no MuJoCo, no LibTorch, no CLI libraries.
+option(COULOMB_ROBOT_BUILD "Build only agent/ (the deployable robot stack) and its tests" OFF)
+option(COULOMB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(COULOMB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(COULOMB_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(COULOMB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+
+# One CMake target per layer: coulomb_agent_<layer>, each with its public headers under
+# <folder>/include/coulomb/<layer>/.
+function(coulomb_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} STATIC ${L_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+endfunction()
+
+add_subdirectory(agent)
+if(NOT COULOMB_ROBOT_BUILD)
+  add_subdirectory(experiments)
+endif()
+
+if(COULOMB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

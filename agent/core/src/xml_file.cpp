@@ -1,0 +1,120 @@
+#include "coulomb/core/xml_file.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace coulomb {
+namespace {
+
+[[noreturn]] void throw_parse_error(const std::string& name, const tinyxml2::XMLDocument& doc,
+                                    tinyxml2::XMLError err) {
+  {
+    const int line = doc.ErrorLineNum();
+    std::string what = doc.ErrorStr() ? doc.ErrorStr() : "XML error";
+    // tinyxml2 prefixes its own "Error=... ErrorID=... Line=N"; keep only the description.
+    if (auto pos = what.find("ErrorStr="); pos != std::string::npos) what = what.substr(pos + 9);
+    if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
+      what = "cannot open file";
+    throw ConfigError(name, line, "malformed XML: " + what);
+  }
+}
+
+}  // namespace
+
+XmlFile XmlFile::load(const std::string& path) {
+  auto doc = std::make_unique<tinyxml2::XMLDocument>();
+  const auto err = doc->LoadFile(path.c_str());
+  if (err != tinyxml2::XML_SUCCESS) throw_parse_error(path, *doc, err);
+  return XmlFile(path, std::move(doc));
+}
+
+XmlFile XmlFile::parse(const std::string& text, const std::string& name) {
+  auto doc = std::make_unique<tinyxml2::XMLDocument>();
+  const auto err = doc->Parse(text.c_str(), text.size());
+  if (err != tinyxml2::XML_SUCCESS) throw_parse_error(name, *doc, err);
+  return XmlFile(name, std::move(doc));
+}
+
+void XmlFile::fail(const tinyxml2::XMLElement& at, const std::string& message) const {
+  throw ConfigError(name_, at.GetLineNum(), message);
+}
+
+const tinyxml2::XMLElement& XmlFile::root(const char* tag, int max_version) const {
+  const tinyxml2::XMLElement* r = doc_->RootElement();
+  if (r == nullptr) throw ConfigError(name_, 1, std::string("empty document, expected <") + tag + ">");
+  if (std::strcmp(r->Name(), tag) != 0)
+    fail(*r, std::string("root element is <") + r->Name() + ">, expected <" + tag + ">");
+  if (r->Attribute("format") == nullptr) fail(*r, std::string("<") + tag + "> has no format=\"N\" version");
+  const int version = integer(*r, "format");
+  if (version < 1 || version > max_version)
+    fail(*r, "format version " + std::to_string(version) + " is not supported (this build reads 1.." +
+                 std::to_string(max_version) + ")");
+  return *r;
+}
+
+std::string XmlFile::attr(const tinyxml2::XMLElement& e, const char* name) const {
+  const char* v = e.Attribute(name);
+  if (v == nullptr) fail(e, std::string("<") + e.Name() + "> is missing attribute '" + name + "'");
+  return v;
+}
+
+std::optional<std::string> XmlFile::optional_attr(const tinyxml2::XMLElement& e, const char* name) const {
+  const char* v = e.Attribute(name);
+  if (v == nullptr) return std::nullopt;
+  return std::string(v);
+}
+
+double XmlFile::parse_number(const tinyxml2::XMLElement& e, const char* what, const std::string& text) const {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  while (end != nullptr && *end == ' ') ++end;
+  if (end == begin || *end != '\0' || errno == ERANGE)
+    fail(e, std::string("'") + what + "' is not a number: \"" + text + "\"");
+  if (!std::isfinite(v)) fail(e, std::string("'") + what + "' must be finite, got \"" + text + "\"");
+  return v;
+}
+
+double XmlFile::number(const tinyxml2::XMLElement& e, const char* name) const {
+  return parse_number(e, name, attr(e, name));
+}
+
+std::optional<double> XmlFile::optional_number(const tinyxml2::XMLElement& e, const char* name) const {
+  if (e.Attribute(name) == nullptr) return std::nullopt;
+  return number(e, name);
+}
+
+int XmlFile::integer(const tinyxml2::XMLElement& e, const char* name) const {
+  const std::string text = attr(e, name);
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || errno == ERANGE || v < -1000000000L || v > 1000000000L)
+    fail(e, std::string("'") + name + "' is not an integer: \"" + text + "\"");
+  return static_cast<int>(v);
+}
+
+bool XmlFile::boolean(const tinyxml2::XMLElement& e, const char* name) const {
+  const std::string text = attr(e, name);
+  if (text == "true" || text == "on" || text == "1") return true;
+  if (text == "false" || text == "off" || text == "0") return false;
+  fail(e, std::string("'") + name + "' must be true/false, got \"" + text + "\"");
+}
+
+std::optional<bool> XmlFile::optional_boolean(const tinyxml2::XMLElement& e, const char* name) const {
+  if (e.Attribute(name) == nullptr) return std::nullopt;
+  return boolean(e, name);
+}
+
+void XmlFile::only_attrs(const tinyxml2::XMLElement& e, const std::vector<const char*>& allowed) const {
+  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
+    bool known = false;
+    for (const char* name : allowed) known = known || std::strcmp(a->Name(), name) == 0;
+    if (!known) fail(e, std::string("<") + e.Name() + "> has unknown attribute '" + a->Name() + "'");
+  }
+}
+
+}  // namespace coulomb

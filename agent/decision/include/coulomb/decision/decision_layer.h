@@ -1,0 +1,39 @@
+#pragma once
+// The Decision layer (thesis §2.3, §5.3): the high level walks the tree (Strategic -> Local
+// -> Atomic) and picks the charges for the World Model's fields; the low level applies ψ and
+// produces the motion command.
+#include <memory>
+
+#include "coulomb/decision/low_level.h"
+#include "coulomb/decision/psi.h"
+#include "coulomb/decision/tree.h"
+#include "coulomb/params/theta.h"
+#include "coulomb/protocol/fault_report.h"
+#include "coulomb/world/fields.h"
+
+namespace coulomb {
+
+class DecisionLayer {
+ public:
+  DecisionLayer(std::shared_ptr<const DecisionTree> tree, const Theta& theta, const LowLevelModel& model);
+
+  const TreeDecision& high(const ArplWorld& world, FaultReports& faults);
+  // q0 and q_i of the chosen local decision; k_j of the strategy times the coach's bravity.
+  ChargeSet charges(const TreeDecision& decision, const BravityCoeffData& bravity) const;
+  const MotionCommand& low(const TreeDecision& decision, const FieldSet& fields, const ArplWorld& world);
+
+  const PsiResult& psi() const { return psi_; }
+  const DecisionTree& tree() const { return *tree_; }
+  void set_tree(std::shared_ptr<const DecisionTree> tree) { tree_ = std::move(tree); }
+  void restart();
+
+ private:
+  std::shared_ptr<const DecisionTree> tree_;
+  const Theta& theta_;
+  LowLevelModel model_;
+  TreeDecision decision_;
+  PsiResult psi_;
+  MotionCommand motion_;
+};
+
+}  // namespace coulomb

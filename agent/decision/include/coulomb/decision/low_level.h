@@ -1,0 +1,21 @@
+#pragma once
+// The low-level decision (thesis §2.3): the atomic decision, ψ's vector and the world become
+// one motion command — velocity along F_T with speed from |F_T|, a heading to face, the
+// kicker and the ball handler.
+#include "coulomb/decision/psi.h"
+#include "coulomb/protocol/motion_command.h"
+
+namespace coulomb {
+
+struct LowLevelModel {
+  double max_speed{2.5};      // m/s
+  double dribble_speed{1.5};  // m/s while the ball is mine
+  double max_omega{6.0};      // rad/s
+  double heading_gain{5.0};   // rad/s per rad of heading error
+};
+
+// speed = max_speed * tanh(|F_T| / speed_saturation), capped at dribble_speed with the ball.
+MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const ArplWorld& world, const Theta& theta,
+                          const LowLevelModel& model);
+
+}  // namespace coulomb

@@ -1,0 +1,28 @@
+#pragma once
+// ψ (eq. 2.3): F_T = ψ(F_move, F_kick), a parameterised selection whose parameters live in θ.
+//   - atomic decisions that never kick (Move, MoveNHandleOn, Rotate) take F_move; Stop takes 0;
+//   - MoveNKick / Kick need the ball in my possession, else F_move;
+//   - MoveNKick kicks only if |F_kick| >= kick_ratio * |F_move| (Kick skips this test);
+//   - the cone of cone_half_angle either side of F_kick must hold no opponent or obstacle
+//     nearer than cone_clearance;
+//   - then F_T = F_kick; the kicker fires once the robot faces it within aim_tolerance, with
+//     power |F_kick| / kick_full, capped at 1.
+#include "coulomb/params/theta.h"
+#include "coulomb/protocol/arpl_world.h"
+#include "coulomb/protocol/motion_command.h"
+#include "coulomb/world/fields.h"
+
+namespace coulomb {
+
+struct PsiResult {
+  VectorType chosen{VectorType::Move};
+  PsiReason reason{PsiReason::Stopped};
+  Vec2 decision_vector{0.0, 0.0};
+  bool kick{false};
+  double kick_power{0.0};
+  int blocking_slot{-1};  // the object that closed the cone, for explanations
+};
+
+PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta);
+
+}  // namespace coulomb

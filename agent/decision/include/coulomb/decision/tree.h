@@ -1,0 +1,98 @@
+#pragma once
+// The XML decision tree (thesis §5.6), traversed root to leaf every cycle:
+//   <strategic>            chooses the Strategic decision (or takes the coach's)
+//   <strategy name="X">    for strategy X, chooses the Local decision
+//   <local name="Y">       for local decision Y, chooses the Atomic decision
+// Inside each block, children are tried in order: an <if test="..."> whose test holds is
+// entered; the first leaf reached decides. Format in configs/README.md.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coulomb/core/bounded_vector.h"
+#include "coulomb/decision/condition.h"
+#include "coulomb/params/theta.h"
+#include "coulomb/protocol/arpl_world.h"
+#include "coulomb/protocol/motion_command.h"
+
+namespace coulomb {
+
+constexpr int kTreeFormatVersion = 1;
+
+enum class TreeNodeType : std::uint8_t { If, Strategy, CoachStrategy, Local, Atomic };
+
+// A virtual point set by a <local> leaf: `offset` metres from `anchor` toward `toward`
+// (e.g. the keeper's spot 1 m in front of its own goal on the line to the ball).
+struct VirtualPointSpec {
+  bool active{false};
+  ObjectRef anchor;
+  ObjectRef toward;
+  double offset{0.0};
+};
+
+struct TreeNode {
+  TreeNodeType type{TreeNodeType::If};
+  int condition{-1};  // index into conditions, for If
+  std::vector<int> children;
+  int target{-1};     // strategy, local or atomic index of a leaf
+  VirtualPointSpec virtual_point;
+  int line{0};
+};
+
+using TreePath = BoundedVector<std::int16_t, 48>;
+
+struct TreeDecision {
+  int strategy{0};
+  int local{0};
+  AtomicDecision atomic{AtomicDecision::Stop};
+  std::optional<Polar> virtual_point;
+  bool coach_strategy_invalid{false};  // the coach named a strategy this team does not have
+  TreePath path;                       // every node entered, root to leaves
+};
+
+class DecisionTree {
+ public:
+  const std::string& name() const { return name_; }
+  const std::string& source() const { return source_; }
+  void decide(const ArplWorld& world, TreeDecision& out) const;
+
+  const std::vector<TreeNode>& nodes() const { return nodes_; }
+  const std::vector<Condition>& conditions() const { return conditions_; }
+  const std::vector<int>& strategic_block() const { return strategic_; }
+  const std::vector<std::vector<int>>& strategy_blocks() const { return strategy_blocks_; }
+  const std::vector<std::vector<int>>& local_blocks() const { return local_blocks_; }  // empty if unused
+  const std::vector<std::string>& strategy_names() const { return strategy_names_; }
+  const std::vector<std::string>& local_names() const { return local_names_; }
+  std::string label(int node) const;  // "if ball <= Near", "local GotoBall", ...
+
+  std::size_t strategic_decision_count() const;
+  std::size_t local_decision_count() const;
+  std::size_t atomic_decision_count() const;
+
+ private:
+  int run_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const;
+  friend class TreeBuilder;
+
+  std::string name_, source_;
+  std::vector<TreeNode> nodes_;
+  std::vector<Condition> conditions_;
+  std::vector<int> strategic_;
+  std::vector<std::vector<int>> strategy_blocks_;  // by θ strategy index
+  std::vector<std::vector<int>> local_blocks_;     // by θ local index
+  std::vector<std::string> strategy_names_, local_names_;
+};
+
+// Loads and validates against θ's strategies and locals (every name must exist, every
+// strategy needs a block, every block must end in a leaf). Throws ConfigError (file:line).
+std::shared_ptr<const DecisionTree> load_tree(const std::string& path, const Theta& theta);
+std::shared_ptr<const DecisionTree> parse_tree(const std::string& text, const std::string& name, const Theta& theta);
+
+// Graphviz DOT: one cluster per block, conditions as diamonds, leaves as boxes.
+std::string tree_to_dot(const DecisionTree& tree);
+
+// The virtual point a <local> leaf asks for, in the agent frame; nullopt when the anchor is
+// unknown this cycle.
+std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const ArplWorld& world);
+
+}  // namespace coulomb

@@ -1,0 +1,47 @@
+#include "coulomb/decision/low_level.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace coulomb {
+
+MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const ArplWorld& world, const Theta& theta,
+                          const LowLevelModel& model) {
+  MotionCommand m;
+  m.stamp = world.stamp;
+  m.atomic = atomic;
+  m.chosen = psi.chosen;
+  m.reason = psi.reason;
+  m.decision_vector = psi.decision_vector;
+  if (atomic == AtomicDecision::Stop) {
+    m.emergency = true;
+    return m;
+  }
+  const double magnitude = psi.decision_vector.norm();
+  double speed = model.max_speed * std::tanh(magnitude / theta.psi(PsiParam::SpeedSaturation));
+  if (world.owner == BallOwner::Me) speed = std::min(speed, model.dribble_speed);
+  const ArplObject& ball = world.object(ObjectKind::Ball);
+
+  // What to face: the kick direction when aiming, else the ball (so it enters the mouth),
+  // else the direction of travel.
+  double heading = 0.0;
+  if (psi.chosen == VectorType::Kick) heading = vec_angle_deg(psi.decision_vector);
+  else if (ball.known()) heading = ball.angle;
+  else if (magnitude > 0.0) heading = vec_angle_deg(psi.decision_vector);
+
+  if (atomic == AtomicDecision::Rotate) {
+    speed = 0.0;
+    if (magnitude > 0.0) heading = vec_angle_deg(psi.decision_vector);
+  }
+  m.speed = speed;
+  m.velocity = magnitude > 0.0 ? Vec2(psi.decision_vector / magnitude * speed) : Vec2(0.0, 0.0);
+  m.omega = std::clamp(model.heading_gain * deg_to_rad(normalize_deg(heading)), -model.max_omega, model.max_omega);
+  m.handler_on = atomic == AtomicDecision::MoveNHandleOn || atomic == AtomicDecision::MoveNKick ||
+                 (atomic == AtomicDecision::Kick && !psi.kick);
+  m.kick = psi.kick && world.status.kicker_ready;
+  m.kick_power = m.kick ? psi.kick_power : 0.0;
+  if (m.kick) m.handler_on = false;  // release the ball into the kick
+  return m;
+}
+
+}  // namespace coulomb

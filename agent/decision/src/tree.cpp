@@ -1,0 +1,307 @@
+#include "coulomb/decision/tree.h"
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "coulomb/core/xml_file.h"
+#include "coulomb/protocol/names.h"
+
+namespace coulomb {
+
+using tinyxml2::XMLElement;
+
+class TreeBuilder {
+ public:
+  TreeBuilder(const XmlFile& file, const Theta& theta) : f_(file), theta_(theta) {}
+
+  std::shared_ptr<const DecisionTree> build() {
+    auto tree = std::make_shared<DecisionTree>();
+    t_ = tree.get();
+    const XMLElement& root = f_.root("coulomb-tree", kTreeFormatVersion);
+    f_.only_attrs(root, {"format", "name"});
+    t_->name_ = f_.attr(root, "name");
+    t_->source_ = f_.name();
+    t_->strategy_names_ = theta_.strategies();
+    t_->local_names_ = theta_.locals();
+    t_->strategy_blocks_.resize(theta_.strategies().size());
+    t_->local_blocks_.resize(theta_.locals().size());
+    std::vector<bool> strategy_defined(theta_.strategies().size()), local_defined(theta_.locals().size());
+    const XMLElement* strategic = nullptr;
+
+    for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+      const std::string tag = e->Name();
+      if (tag == "strategic") {
+        if (strategic != nullptr) f_.fail(*e, "<strategic> given twice");
+        strategic = e;
+        f_.only_attrs(*e, {});
+        t_->strategic_ = block(*e, Section::Strategic);
+      } else if (tag == "strategy" || tag == "local") {
+        f_.only_attrs(*e, {"name"});
+        const std::string name = f_.attr(*e, "name");
+        const bool is_strategy = tag == "strategy";
+        const int index = is_strategy ? theta_.strategy_index(name) : theta_.local_index(name);
+        if (index < 0)
+          f_.fail(*e, "unknown " + tag + " '" + name + "': the team file defines " +
+                          join(is_strategy ? theta_.strategies() : theta_.locals()));
+        auto& defined = is_strategy ? strategy_defined : local_defined;
+        if (defined[static_cast<std::size_t>(index)]) f_.fail(*e, tag + " '" + name + "' defined twice");
+        defined[static_cast<std::size_t>(index)] = true;
+        auto& blocks = is_strategy ? t_->strategy_blocks_ : t_->local_blocks_;
+        blocks[static_cast<std::size_t>(index)] = block(*e, is_strategy ? Section::Strategy : Section::Local);
+      } else {
+        f_.fail(*e, "unknown element <" + tag + "> in decision tree (strategic, strategy, local)");
+      }
+    }
+    if (strategic == nullptr) f_.fail(root, "decision tree has no <strategic> block");
+    for (std::size_t s = 0; s < strategy_defined.size(); ++s)
+      if (!strategy_defined[s])
+        f_.fail(root, "decision tree has no <strategy name=\"" + theta_.strategies()[s] +
+                          "\"> block (the coach may choose any strategy of the team file)");
+    for (const auto& [local, line] : used_locals_)
+      if (!local_defined[static_cast<std::size_t>(local)])
+        throw ConfigError(f_.name(), line, "local decision '" + theta_.locals()[static_cast<std::size_t>(local)] +
+                                               "' is chosen here but has no <local name=\"...\"> block");
+    return tree;
+  }
+
+ private:
+  enum class Section { Strategic, Strategy, Local };
+
+  static std::string join(const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  }
+
+  ObjectRef object_attr(const XMLElement& e, const char* name) {
+    const std::string text = f_.attr(e, name);
+    ObjectRef ref;
+    if (!parse_object_ref(text, ref)) f_.fail(e, std::string("'") + name + "' names no object: '" + text + "'");
+    return ref;
+  }
+
+  int add(TreeNode node) {
+    t_->nodes_.push_back(std::move(node));
+    return static_cast<int>(t_->nodes_.size()) - 1;
+  }
+
+  int leaf(const XMLElement& e, Section section) {
+    const std::string tag = e.Name();
+    TreeNode n;
+    n.line = e.GetLineNum();
+    if (section == Section::Strategic) {
+      if (tag != "strategy") f_.fail(e, "<strategic> decides with <strategy name=\"...\"/> or <strategy from=\"coach\"/>, not <" + tag + ">");
+      f_.only_attrs(e, {"name", "from"});
+      if (const auto from = f_.optional_attr(e, "from")) {
+        if (*from != "coach") f_.fail(e, "strategy from=\"" + *from + "\": only from=\"coach\" is known");
+        if (e.Attribute("name") != nullptr) f_.fail(e, "<strategy> takes either name or from, not both");
+        n.type = TreeNodeType::CoachStrategy;
+      } else {
+        const std::string name = f_.attr(e, "name");
+        n.target = theta_.strategy_index(name);
+        if (n.target < 0) f_.fail(e, "unknown strategy '" + name + "': the team file defines " + join(theta_.strategies()));
+        n.type = TreeNodeType::Strategy;
+      }
+    } else if (section == Section::Strategy) {
+      if (tag != "local") f_.fail(e, "a <strategy> block decides with <local name=\"...\"/>, not <" + tag + ">");
+      f_.only_attrs(e, {"name", "anchor", "toward", "offset"});
+      const std::string name = f_.attr(e, "name");
+      n.target = theta_.local_index(name);
+      if (n.target < 0) f_.fail(e, "unknown local decision '" + name + "': the team file defines " + join(theta_.locals()));
+      n.type = TreeNodeType::Local;
+      used_locals_.emplace_back(n.target, n.line);
+      if (e.Attribute("anchor") != nullptr || e.Attribute("toward") != nullptr || e.Attribute("offset") != nullptr) {
+        n.virtual_point.active = true;
+        n.virtual_point.anchor = object_attr(e, "anchor");
+        n.virtual_point.toward = object_attr(e, "toward");
+        n.virtual_point.offset = f_.number(e, "offset");
+      }
+    } else {
+      if (tag != "atomic") f_.fail(e, "a <local> block decides with <atomic name=\"...\"/>, not <" + tag + ">");
+      f_.only_attrs(e, {"name"});
+      const std::string name = f_.attr(e, "name");
+      const auto atomic = from_string<AtomicDecision>(name);
+      if (!atomic) {
+        std::vector<std::string> known;
+        for (int a = 0; a < kAtomicDecisionCount; ++a) known.push_back(to_string(static_cast<AtomicDecision>(a)));
+        f_.fail(e, "unknown atomic decision '" + name + "' (known: " + join(known) + ")");
+      }
+      n.type = TreeNodeType::Atomic;
+      n.target = static_cast<int>(*atomic);
+    }
+    return add(std::move(n));
+  }
+
+  // A block of children; a top-level block must always decide, so it must end in a leaf.
+  std::vector<int> block(const XMLElement& parent, Section section, bool top_level = true) {
+    std::vector<int> children;
+    const XMLElement* terminal = nullptr;
+    for (const XMLElement* c = parent.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+      if (terminal != nullptr)
+        f_.fail(*c, "unreachable: the leaf on line " + std::to_string(terminal->GetLineNum()) + " always decides first");
+      if (std::strcmp(c->Name(), "if") == 0) {
+        f_.only_attrs(*c, {"test"});
+        const std::string test = f_.attr(*c, "test");
+        TreeNode n;
+        n.type = TreeNodeType::If;
+        n.line = c->GetLineNum();
+        try {
+          t_->conditions_.push_back(Condition::compile(test));
+        } catch (const ConditionError& err) {
+          f_.fail(*c, "test \"" + test + "\": " + err.what());
+        }
+        n.condition = static_cast<int>(t_->conditions_.size()) - 1;
+        const int id = add(std::move(n));
+        std::vector<int> inner = block(*c, section, false);
+        if (inner.empty()) f_.fail(*c, "<if> has nothing inside it");
+        t_->nodes_[static_cast<std::size_t>(id)].children = std::move(inner);
+        children.push_back(id);
+      } else {
+        children.push_back(leaf(*c, section));
+        terminal = c;
+      }
+    }
+    if (top_level && terminal == nullptr)
+      f_.fail(parent, std::string("<") + parent.Name() + "> block must end in a decision that applies when no test holds");
+    return children;
+  }
+
+  const XmlFile& f_;
+  const Theta& theta_;
+  DecisionTree* t_{nullptr};
+  std::vector<std::pair<int, int>> used_locals_;  // (local, line)
+};
+
+std::shared_ptr<const DecisionTree> load_tree(const std::string& path, const Theta& theta) {
+  const XmlFile f = XmlFile::load(path);
+  return TreeBuilder(f, theta).build();
+}
+
+std::shared_ptr<const DecisionTree> parse_tree(const std::string& text, const std::string& name, const Theta& theta) {
+  const XmlFile f = XmlFile::parse(text, name);
+  return TreeBuilder(f, theta).build();
+}
+
+int DecisionTree::run_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const {
+  for (const int id : block) {
+    const TreeNode& n = nodes_[static_cast<std::size_t>(id)];
+    if (n.type != TreeNodeType::If) {
+      path.push_back(static_cast<std::int16_t>(id));
+      return id;
+    }
+    if (!conditions_[static_cast<std::size_t>(n.condition)].evaluate(world)) continue;
+    const std::size_t depth = path.size();
+    path.push_back(static_cast<std::int16_t>(id));
+    const int leaf = run_block(n.children, world, path);
+    if (leaf >= 0) return leaf;
+    path.truncate(depth);  // the branch fell through: it was not taken
+  }
+  return -1;
+}
+
+void DecisionTree::decide(const ArplWorld& world, TreeDecision& out) const {
+  out.path.clear();
+  out.coach_strategy_invalid = false;
+  out.virtual_point.reset();
+  const TreeNode& s = nodes_[static_cast<std::size_t>(run_block(strategic_, world, out.path))];
+  if (s.type == TreeNodeType::CoachStrategy) {
+    out.strategy = world.coach_strategy;
+    if (out.strategy >= static_cast<int>(strategy_blocks_.size())) {
+      out.coach_strategy_invalid = true;
+      out.strategy = 0;
+    }
+  } else {
+    out.strategy = s.target;
+  }
+  const TreeNode& l = nodes_[static_cast<std::size_t>(run_block(strategy_blocks_[static_cast<std::size_t>(out.strategy)], world, out.path))];
+  out.local = l.target;
+  if (l.virtual_point.active) out.virtual_point = place_virtual_point(l.virtual_point, world);
+  const TreeNode& a = nodes_[static_cast<std::size_t>(run_block(local_blocks_[static_cast<std::size_t>(out.local)], world, out.path))];
+  out.atomic = static_cast<AtomicDecision>(a.target);
+}
+
+std::string DecisionTree::label(int id) const {
+  const TreeNode& n = nodes_.at(static_cast<std::size_t>(id));
+  switch (n.type) {
+    case TreeNodeType::If: return "if " + conditions_[static_cast<std::size_t>(n.condition)].text();
+    case TreeNodeType::Strategy: return "strategy " + strategy_names_[static_cast<std::size_t>(n.target)];
+    case TreeNodeType::CoachStrategy: return "strategy from coach";
+    case TreeNodeType::Local: return "local " + local_names_[static_cast<std::size_t>(n.target)];
+    case TreeNodeType::Atomic: return std::string("atomic ") + to_string(static_cast<AtomicDecision>(n.target));
+  }
+  return "?";
+}
+
+std::size_t DecisionTree::strategic_decision_count() const { return strategy_names_.size(); }
+std::size_t DecisionTree::local_decision_count() const {
+  std::size_t n = 0;
+  for (const auto& b : local_blocks_) n += b.empty() ? 0 : 1;
+  return n;
+}
+std::size_t DecisionTree::atomic_decision_count() const {
+  std::set<int> used;
+  for (const auto& n : nodes_)
+    if (n.type == TreeNodeType::Atomic) used.insert(n.target);
+  return used.size();
+}
+
+std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const ArplWorld& world) {
+  const ArplObject& anchor = resolve(spec.anchor, world);
+  if (!anchor.known()) return std::nullopt;
+  const Vec2 a = polar_to_vec(anchor.distance, anchor.angle);
+  const ArplObject& toward = resolve(spec.toward, world);
+  Vec2 direction = toward.known() ? Vec2(polar_to_vec(toward.distance, toward.angle) - a) : Vec2(-a);
+  if (direction.norm() < 1e-9) direction = -a;
+  if (direction.norm() < 1e-9) return Polar{0.0, 0.0};
+  const Vec2 p = a + spec.offset * direction.normalized();
+  return Polar{p.norm(), vec_angle_deg(p)};
+}
+
+std::string tree_to_dot(const DecisionTree& tree) {
+  std::ostringstream out;
+  auto esc = [](std::string s) {
+    std::string r;
+    for (char c : s) {
+      if (c == '"' || c == '\\') r += '\\';
+      r += c;
+    }
+    return r;
+  };
+  out << "digraph \"" << esc(tree.name()) << "\" {\n  rankdir=LR;\n  node [fontname=\"Helvetica\"];\n";
+  std::vector<std::pair<std::string, const std::vector<int>*>> sections;
+  sections.emplace_back("strategic", &tree.strategic_block());
+  for (std::size_t s = 0; s < tree.strategy_blocks().size(); ++s)
+    sections.emplace_back("strategy " + tree.strategy_names()[s], &tree.strategy_blocks()[s]);
+  for (std::size_t l = 0; l < tree.local_blocks().size(); ++l)
+    if (!tree.local_blocks()[l].empty()) sections.emplace_back("local " + tree.local_names()[l], &tree.local_blocks()[l]);
+  std::function<void(const std::string&, const std::vector<int>&)> edges = [&](const std::string& from,
+                                                                                 const std::vector<int>& block) {
+    int order = 1;
+    for (int id : block) {
+      out << "  " << from << " -> n" << id << " [label=\"" << order++ << "\"];\n";
+      if (!tree.nodes()[static_cast<std::size_t>(id)].children.empty())
+        edges("n" + std::to_string(id), tree.nodes()[static_cast<std::size_t>(id)].children);
+    }
+  };
+  for (std::size_t i = 0; i < sections.size(); ++i) {
+    out << "  s" << i << " [shape=ellipse, style=filled, fillcolor=\"#dde8f5\", label=\"" << esc(sections[i].first) << "\"];\n";
+    edges("s" + std::to_string(i), *sections[i].second);
+  }
+  for (std::size_t id = 0; id < tree.nodes().size(); ++id) {
+    const TreeNode& n = tree.nodes()[id];
+    const bool is_if = n.type == TreeNodeType::If;
+    out << "  n" << id << " [shape=" << (is_if ? "diamond" : "box") << ", label=\"" << esc(tree.label(static_cast<int>(id)))
+        << "\"];\n";
+    // A leaf hands over to the block it chose.
+    for (std::size_t i = 0; i < sections.size(); ++i)
+      if (!is_if && n.type != TreeNodeType::Atomic && sections[i].first == tree.label(static_cast<int>(id)))
+        out << "  n" << id << " -> s" << i << " [style=dashed];\n";
+  }
+  out << "}\n";
+  return out.str();
+}
+
+}  // namespace coulomb

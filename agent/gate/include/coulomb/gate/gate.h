@@ -1,0 +1,51 @@
+#pragma once
+// The Gate layer (thesis §2.1, §5.1): the only layer that touches the world. Input channels
+// (vision, encoders, refbox, intranet, ...) fill the raw percepts; output channels (motor
+// drivers, kicker, intranet) execute commands. Swapping a device means swapping one channel.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coulomb/core/stamp.h"
+#include "coulomb/protocol/motion_command.h"
+#include "coulomb/protocol/raw_percepts.h"
+
+namespace coulomb {
+
+class InputChannel {
+ public:
+  virtual ~InputChannel() = default;
+  virtual std::string name() const = 0;
+  // (Re)connects the device; the supervisor calls it again when it restarts the gate.
+  virtual void open() {}
+  // Adds what arrived since the last call; throws when the device has failed.
+  virtual void read(Stamp now, RawPercepts& into) = 0;
+};
+
+class OutputChannel {
+ public:
+  virtual ~OutputChannel() = default;
+  virtual std::string name() const = 0;
+  virtual void open() {}
+  virtual void write(const ActuatorCommand& command) = 0;
+};
+
+class Gate {
+ public:
+  void add_input(std::unique_ptr<InputChannel> channel);
+  void add_output(std::unique_ptr<OutputChannel> channel);
+
+  void open();
+  // Clears `into`, stamps it and lets every input channel fill it.
+  void read(Stamp now, RawPercepts& into);
+  void write(const ActuatorCommand& command);
+  void restart() { open(); }
+
+  std::vector<std::string> channel_names() const;
+
+ private:
+  std::vector<std::unique_ptr<InputChannel>> inputs_;
+  std::vector<std::unique_ptr<OutputChannel>> outputs_;
+};
+
+}  // namespace coulomb

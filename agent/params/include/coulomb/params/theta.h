@@ -1,0 +1,114 @@
+#pragma once
+// θ (DESIGN §4): the one typed, named, bounded parameter vector that learning tunes — charges
+// per (local decision, vector type, object kind), the agent charge q0, risk coefficients k_j
+// per (strategy, vector type), ψ's parameters and the ARPL class bounds. Learners see a flat
+// vector of named, bounded entries; the agent reads it through typed accessors.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "coulomb/protocol/motion_command.h"
+#include "coulomb/protocol/object_kind.h"
+
+namespace coulomb {
+
+struct Bounds {
+  double lower{0.0};
+  double upper{0.0};
+  bool contains(double v) const { return v >= lower && v <= upper; }
+};
+
+enum class ParamFamily : std::uint8_t { Charge, AgentCharge, Risk, Psi, Arpl };
+
+struct ParameterInfo {
+  std::string name;  // "charge.GotoBall.move.Ball", "risk.Attack.kick", "psi.kick_ratio", ...
+  ParamFamily family{ParamFamily::Charge};
+  Bounds bounds;
+  bool learnable{true};
+};
+
+enum class PsiParam : std::uint8_t {
+  KickRatio,         // tau: kick when |F_kick| >= tau * |F_move|
+  ConeHalfAngle,     // degrees either side of the kick direction that must be free
+  ConeClearance,     // metres: an obstacle nearer than this inside the cone blocks the kick
+  KickFull,          // |F_kick| that gives full kick power
+  SpeedSaturation,   // |F_T| at which speed reaches 76 % of the maximum (tanh(1))
+  AimTolerance,      // degrees of heading error at which the kicker fires
+  Count
+};
+constexpr int kPsiParamCount = static_cast<int>(PsiParam::Count);
+const char* to_string(PsiParam p);
+
+enum class ArplParam : std::uint8_t { Tangent, Farthest, Count };
+constexpr int kArplParamCount = static_cast<int>(ArplParam::Count);
+
+struct ThetaBounds {
+  Bounds charge{-50.0, 50.0};
+  Bounds agent_charge{0.05, 10.0};
+  Bounds risk{0.0, 10.0};
+  std::array<Bounds, kPsiParamCount> psi{{{0.1, 10.0}, {1.0, 45.0}, {0.2, 6.0}, {0.1, 50.0}, {0.05, 50.0}, {0.5, 45.0}}};
+  std::array<Bounds, kArplParamCount> arpl{{{0.05, 1.0}, {2.0, 60.0}}};
+};
+
+class Theta {
+ public:
+  // The structure (locals, strategies, bounds) is fixed at construction; values start at 0
+  // for charges, 1 for q0 and k, and the lower bound for ψ and ARPL until set.
+  Theta(std::vector<std::string> locals, std::vector<std::string> strategies, ThetaBounds bounds = {});
+
+  const std::vector<std::string>& locals() const { return locals_; }
+  const std::vector<std::string>& strategies() const { return strategies_; }
+  int local_index(std::string_view name) const;     // -1 when unknown
+  int strategy_index(std::string_view name) const;  // -1 when unknown
+  const ThetaBounds& bounds() const { return bounds_; }
+
+  // Typed access: the per-cycle path.
+  double charge(int local, VectorType type, ObjectKind kind) const { return values_[charge_at(local, type, kind)]; }
+  double agent_charge() const { return values_[agent_charge_]; }
+  double risk(int strategy, VectorType type) const {
+    return values_[risk_base_ + static_cast<std::size_t>(strategy) * kVectorTypeCount + static_cast<std::size_t>(type)];
+  }
+  double psi(PsiParam p) const { return values_[psi_base_ + static_cast<std::size_t>(p)]; }
+  double arpl(ArplParam p) const { return values_[arpl_base_ + static_cast<std::size_t>(p)]; }
+
+  void set_charge(int local, VectorType type, ObjectKind kind, double v) { set(charge_at(local, type, kind), v); }
+  void set_agent_charge(double v) { set(agent_charge_, v); }
+  void set_risk(int strategy, VectorType type, double v) {
+    set(risk_base_ + static_cast<std::size_t>(strategy) * kVectorTypeCount + static_cast<std::size_t>(type), v);
+  }
+  void set_psi(PsiParam p, double v) { set(psi_base_ + static_cast<std::size_t>(p), v); }
+  void set_arpl(ArplParam p, double v) { set(arpl_base_ + static_cast<std::size_t>(p), v); }
+
+  // Flat view: what learners use.
+  std::size_t size() const { return values_.size(); }
+  double value(std::size_t i) const { return values_.at(i); }
+  const std::vector<double>& values() const { return values_; }
+  const ParameterInfo& info(std::size_t i) const { return infos_.at(i); }
+  int index_of(std::string_view name) const;  // -1 when unknown
+  // Throws std::out_of_range naming the parameter when v is outside its bounds or not finite.
+  void set(std::size_t i, double v);
+  void set_values(const std::vector<double>& values);
+  void set_learnable(std::size_t i, bool learnable) { infos_.at(i).learnable = learnable; }
+
+  bool operator==(const Theta& other) const {
+    return locals_ == other.locals_ && strategies_ == other.strategies_ && values_ == other.values_;
+  }
+
+ private:
+  std::size_t charge_at(int local, VectorType type, ObjectKind kind) const {
+    return (static_cast<std::size_t>(local) * kVectorTypeCount + static_cast<std::size_t>(type)) * kObjectKindCount +
+           static_cast<std::size_t>(kind);
+  }
+
+  std::vector<std::string> locals_;
+  std::vector<std::string> strategies_;
+  ThetaBounds bounds_;
+  std::vector<double> values_;
+  std::vector<ParameterInfo> infos_;
+  std::size_t agent_charge_{0}, risk_base_{0}, psi_base_{0}, arpl_base_{0};
+};
+
+}  // namespace coulomb

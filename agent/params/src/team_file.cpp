@@ -1,0 +1,212 @@
+#include "coulomb/params/team_file.h"
+
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "coulomb/core/atomic_write.h"
+#include "coulomb/core/xml_file.h"
+#include "coulomb/protocol/names.h"
+
+namespace coulomb {
+namespace {
+
+using tinyxml2::XMLElement;
+
+Bounds parse_bounds(const XmlFile& f, const XMLElement& e, const char* name, Bounds fallback) {
+  const auto text = f.optional_attr(e, name);
+  if (!text) return fallback;
+  std::istringstream in(*text);
+  std::string lo, hi, extra;
+  if (!(in >> lo >> hi) || (in >> extra))
+    f.fail(e, std::string("'") + name + "' must be two numbers \"lower upper\", got \"" + *text + "\"");
+  const Bounds b{f.parse_number(e, name, lo), f.parse_number(e, name, hi)};
+  if (!(b.lower <= b.upper)) f.fail(e, std::string("'") + name + "' has lower bound above upper bound");
+  return b;
+}
+
+void set_checked(const XmlFile& f, const XMLElement& e, Theta& theta, const std::string& param, double v) {
+  const int i = theta.index_of(param);
+  if (i < 0) f.fail(e, "unknown parameter " + param);
+  const Bounds b = theta.info(static_cast<std::size_t>(i)).bounds;
+  if (!b.contains(v)) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg, "%s = %g is outside its bounds [%g, %g]", param.c_str(), v, b.lower, b.upper);
+    f.fail(e, msg);
+  }
+  theta.set(static_cast<std::size_t>(i), v);
+}
+
+std::string directory_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+TeamFile parse(const XmlFile& f, const std::string& base_dir) {
+  const XMLElement& root = f.root("coulomb-team", kTeamFormatVersion);
+  f.only_attrs(root, {"format", "name", "color"});
+  TeamFile team;
+  team.name = f.attr(root, "name");
+  const std::string color = f.attr(root, "color");
+  const auto parsed_color = from_string<TeamColor>(color);
+  if (!parsed_color) f.fail(root, "unknown team color '" + color + "' (Magenta or Cyan)");
+  team.color = *parsed_color;
+
+  // First pass: structure (which locals and strategies exist, bounds); second: values.
+  std::vector<std::string> locals, strategies;
+  ThetaBounds bounds;
+  const XMLElement* tree = nullptr;
+  const XMLElement* agent = nullptr;
+  const XMLElement* arpl = nullptr;
+  const XMLElement* psi = nullptr;
+  for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    auto once = [&](const XMLElement*& slot) {
+      if (slot != nullptr) f.fail(*e, "<" + tag + "> given twice");
+      slot = e;
+    };
+    if (tag == "tree") once(tree);
+    else if (tag == "agent") once(agent);
+    else if (tag == "arpl") once(arpl);
+    else if (tag == "psi") once(psi);
+    else if (tag == "bounds") {
+      f.only_attrs(*e, {"charge", "agent_charge", "risk"});
+      bounds.charge = parse_bounds(f, *e, "charge", bounds.charge);
+      bounds.agent_charge = parse_bounds(f, *e, "agent_charge", bounds.agent_charge);
+      bounds.risk = parse_bounds(f, *e, "risk", bounds.risk);
+    } else if (tag == "strategy" || tag == "local") {
+      auto& names = tag == "strategy" ? strategies : locals;
+      const std::string name = f.attr(*e, "name");
+      for (const auto& n : names)
+        if (n == name) f.fail(*e, tag + " '" + name + "' defined twice");
+      names.push_back(name);
+    } else {
+      f.fail(*e, "unknown element <" + tag + "> in team file");
+    }
+  }
+  if (tree == nullptr) f.fail(root, "team file has no <tree file=\"...\"/>");
+  if (agent == nullptr) f.fail(root, "team file has no <agent charge=\"...\"/>");
+  if (arpl == nullptr) f.fail(root, "team file has no <arpl tangent=\"...\" farthest=\"...\"/>");
+  if (psi == nullptr) f.fail(root, "team file has no <psi .../>");
+  if (strategies.empty()) f.fail(root, "team file defines no <strategy>");
+  if (locals.empty()) f.fail(root, "team file defines no <local>");
+
+  f.only_attrs(*tree, {"file"});
+  const std::string tree_file = f.attr(*tree, "file");
+  team.tree_path = !tree_file.empty() && tree_file[0] == '/' ? tree_file : base_dir + "/" + tree_file;
+
+  team.theta = Theta(locals, strategies, bounds);
+  Theta& theta = team.theta;
+  f.only_attrs(*agent, {"charge"});
+  set_checked(f, *agent, theta, "agent_charge", f.number(*agent, "charge"));
+  f.only_attrs(*arpl, {"tangent", "farthest", "learnable"});
+  set_checked(f, *arpl, theta, "arpl.tangent", f.number(*arpl, "tangent"));
+  set_checked(f, *arpl, theta, "arpl.farthest", f.number(*arpl, "farthest"));
+  if (theta.arpl(ArplParam::Farthest) <= 2.0 * theta.arpl(ArplParam::Tangent))
+    f.fail(*arpl, "arpl farthest point must lie well beyond the tangent point");
+  if (f.optional_boolean(*arpl, "learnable").value_or(false)) {
+    theta.set_learnable(static_cast<std::size_t>(theta.index_of("arpl.tangent")), true);
+    theta.set_learnable(static_cast<std::size_t>(theta.index_of("arpl.farthest")), true);
+  }
+  {
+    std::vector<const char*> allowed;
+    for (int p = 0; p < kPsiParamCount; ++p) allowed.push_back(to_string(static_cast<PsiParam>(p)));
+    f.only_attrs(*psi, allowed);
+    for (const char* name : allowed) set_checked(f, *psi, theta, std::string("psi.") + name, f.number(*psi, name));
+  }
+
+  std::vector<const char*> vector_names;
+  for (int v = 0; v < kVectorTypeCount; ++v) vector_names.push_back(to_string(static_cast<VectorType>(v)));
+  for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    if (tag == "strategy") {
+      std::vector<const char*> allowed{"name"};
+      allowed.insert(allowed.end(), vector_names.begin(), vector_names.end());
+      f.only_attrs(*e, allowed);
+      const std::string name = f.attr(*e, "name");
+      for (const char* v : vector_names) set_checked(f, *e, theta, "risk." + name + "." + v, f.number(*e, v));
+    } else if (tag == "local") {
+      f.only_attrs(*e, {"name"});
+      const std::string name = f.attr(*e, "name");
+      for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+        const auto type = from_string<VectorType>(c->Name());
+        if (!type) f.fail(*c, std::string("unknown vector type <") + c->Name() + "> in local '" + name + "' (move, kick)");
+        for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a != nullptr; a = a->Next()) {
+          const auto kind = from_string<ObjectKind>(a->Name());
+          if (!kind) f.fail(*c, std::string("unknown object kind '") + a->Name() + "' in local '" + name + "'");
+          const double q = f.parse_number(*c, a->Name(), a->Value());
+          set_checked(f, *c, theta, "charge." + name + "." + c->Name() + "." + a->Name(), q);
+        }
+      }
+    }
+  }
+  return team;
+}
+
+std::string number_text(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  // Prefer the shortest text that reads back to the same double.
+  for (int precision = 1; precision < 17; ++precision) {
+    char shorter[40];
+    std::snprintf(shorter, sizeof shorter, "%.*g", precision, v);
+    if (std::strtod(shorter, nullptr) == v) return shorter;
+  }
+  return buf;
+}
+
+}  // namespace
+
+TeamFile load_team_file(const std::string& path) { return parse(XmlFile::load(path), directory_of(path)); }
+
+TeamFile parse_team_file(const std::string& text, const std::string& name, const std::string& base_dir) {
+  return parse(XmlFile::parse(text, name), base_dir);
+}
+
+std::string team_file_to_xml(const TeamFile& team, const std::string& tree_reference) {
+  const Theta& t = team.theta;
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n";
+  out << "<coulomb-team format=\"" << kTeamFormatVersion << "\" name=\"" << team.name << "\" color=\""
+      << to_string(team.color) << "\">\n";
+  out << "  <tree file=\"" << tree_reference << "\"/>\n";
+  const ThetaBounds& b = t.bounds();
+  out << "  <bounds charge=\"" << number_text(b.charge.lower) << " " << number_text(b.charge.upper)
+      << "\" agent_charge=\"" << number_text(b.agent_charge.lower) << " " << number_text(b.agent_charge.upper)
+      << "\" risk=\"" << number_text(b.risk.lower) << " " << number_text(b.risk.upper) << "\"/>\n";
+  out << "  <agent charge=\"" << number_text(t.agent_charge()) << "\"/>\n";
+  const bool arpl_learnable = t.info(static_cast<std::size_t>(t.index_of("arpl.tangent"))).learnable;
+  out << "  <arpl tangent=\"" << number_text(t.arpl(ArplParam::Tangent)) << "\" farthest=\""
+      << number_text(t.arpl(ArplParam::Farthest)) << "\"" << (arpl_learnable ? " learnable=\"true\"" : "") << "/>\n";
+  out << "  <psi";
+  for (int p = 0; p < kPsiParamCount; ++p)
+    out << " " << to_string(static_cast<PsiParam>(p)) << "=\"" << number_text(t.psi(static_cast<PsiParam>(p))) << "\"";
+  out << "/>\n";
+  for (std::size_t s = 0; s < t.strategies().size(); ++s) {
+    out << "  <strategy name=\"" << t.strategies()[s] << "\"";
+    for (int v = 0; v < kVectorTypeCount; ++v)
+      out << " " << to_string(static_cast<VectorType>(v)) << "=\""
+          << number_text(t.risk(static_cast<int>(s), static_cast<VectorType>(v))) << "\"";
+    out << "/>\n";
+  }
+  for (std::size_t l = 0; l < t.locals().size(); ++l) {
+    out << "  <local name=\"" << t.locals()[l] << "\">\n";
+    for (int v = 0; v < kVectorTypeCount; ++v) {
+      out << "    <" << to_string(static_cast<VectorType>(v));
+      for (int k = 0; k < kObjectKindCount; ++k) {
+        const double q = t.charge(static_cast<int>(l), static_cast<VectorType>(v), static_cast<ObjectKind>(k));
+        if (q != 0.0) out << " " << to_string(static_cast<ObjectKind>(k)) << "=\"" << number_text(q) << "\"";
+      }
+      out << "/>\n";
+    }
+    out << "  </local>\n";
+  }
+  out << "</coulomb-team>\n";
+  return out.str();
+}
+
+void write_team_file(const std::string& path, const TeamFile& team, const std::string& tree_reference) {
+  write_file_atomically(path, team_file_to_xml(team, tree_reference));
+}
+
+}  // namespace coulomb

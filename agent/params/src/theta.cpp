@@ -1,0 +1,76 @@
+#include "coulomb/params/theta.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "coulomb/protocol/names.h"
+
+namespace coulomb {
+
+const char* to_string(PsiParam p) {
+  static constexpr std::array<const char*, kPsiParamCount> names{
+      "kick_ratio", "cone_half_angle", "cone_clearance", "kick_full", "speed_saturation", "aim_tolerance"};
+  const auto i = static_cast<std::size_t>(p);
+  return i < names.size() ? names[i] : "?";
+}
+
+Theta::Theta(std::vector<std::string> locals, std::vector<std::string> strategies, ThetaBounds bounds)
+    : locals_(std::move(locals)), strategies_(std::move(strategies)), bounds_(bounds) {
+  auto add = [this](std::string name, ParamFamily family, Bounds b, double initial, bool learnable) {
+    infos_.push_back({std::move(name), family, b, learnable});
+    values_.push_back(initial);
+  };
+  for (const auto& local : locals_)
+    for (int v = 0; v < kVectorTypeCount; ++v)
+      for (int k = 0; k < kObjectKindCount; ++k)
+        add("charge." + local + "." + to_string(static_cast<VectorType>(v)) + "." + to_string(static_cast<ObjectKind>(k)),
+            ParamFamily::Charge, bounds_.charge, 0.0, true);
+  agent_charge_ = values_.size();
+  add("agent_charge", ParamFamily::AgentCharge, bounds_.agent_charge, 1.0, true);
+  risk_base_ = values_.size();
+  for (const auto& strategy : strategies_)
+    for (int v = 0; v < kVectorTypeCount; ++v)
+      add("risk." + strategy + "." + to_string(static_cast<VectorType>(v)), ParamFamily::Risk, bounds_.risk, 1.0, true);
+  psi_base_ = values_.size();
+  for (int p = 0; p < kPsiParamCount; ++p)
+    add(std::string("psi.") + to_string(static_cast<PsiParam>(p)), ParamFamily::Psi, bounds_.psi[p], bounds_.psi[p].lower,
+        true);
+  arpl_base_ = values_.size();
+  add("arpl.tangent", ParamFamily::Arpl, bounds_.arpl[0], bounds_.arpl[0].lower, false);
+  add("arpl.farthest", ParamFamily::Arpl, bounds_.arpl[1], bounds_.arpl[1].upper, false);
+}
+
+int Theta::local_index(std::string_view name) const {
+  for (std::size_t i = 0; i < locals_.size(); ++i)
+    if (locals_[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Theta::strategy_index(std::string_view name) const {
+  for (std::size_t i = 0; i < strategies_.size(); ++i)
+    if (strategies_[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Theta::index_of(std::string_view name) const {
+  for (std::size_t i = 0; i < infos_.size(); ++i)
+    if (infos_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void Theta::set(std::size_t i, double v) {
+  const ParameterInfo& p = infos_.at(i);
+  if (!std::isfinite(v) || !p.bounds.contains(v))
+    throw std::out_of_range(p.name + " = " + std::to_string(v) + " is outside its bounds [" +
+                            std::to_string(p.bounds.lower) + ", " + std::to_string(p.bounds.upper) + "]");
+  values_[i] = v;
+}
+
+void Theta::set_values(const std::vector<double>& values) {
+  if (values.size() != values_.size())
+    throw std::invalid_argument("theta has " + std::to_string(values_.size()) + " parameters, got " +
+                                std::to_string(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i) set(i, values[i]);
+}
+
+}  // namespace coulomb

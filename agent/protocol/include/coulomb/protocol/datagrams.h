@@ -1,0 +1,77 @@
+#pragma once
+// Team-intranet datagrams between players and coach (program 5.6). The Transfer layer's
+// intranet codec turns them into bytes and back.
+#include <cstdint>
+#include <variant>
+
+#include "coulomb/protocol/object_kind.h"
+#include "coulomb/protocol/referee.h"
+
+namespace coulomb {
+
+enum class AgentType : std::uint8_t { Coach, Player, Goalie };
+enum class PlayerDataType : std::uint8_t { World, BallOwning, GUI, Report, BugReport, DecisionVector, VisionColors };
+enum class CoachDataType : std::uint8_t {
+  World,
+  BravityCoeff,
+  VirtualPoint,
+  Strategy,
+  Command,
+  RefereeCommand,
+  VisionCalibrationData,
+  HalfTimeColor,
+  ManualControlCommand
+};
+enum class BallOwner : std::uint8_t { Me, Teammate, Opponent, Invisible, Free };
+
+// Player -> team.
+struct PlayerWorldData {
+  bool ball_seen{false};
+  Polar ball{};  // relative to the sender
+};
+struct BallOwningData {
+  bool owning{false};
+};
+struct DecisionVectorData {
+  std::uint16_t local{0};
+  Polar decision_vector{};  // F_T as (magnitude, angle)
+};
+struct ReportData {
+  std::uint16_t faults{0};
+  std::uint16_t restarts{0};
+};
+using PlayerPayload = std::variant<PlayerWorldData, BallOwningData, DecisionVectorData, ReportData>;
+
+struct PlayerDatagram {
+  std::uint8_t player_number{0};
+  PlayerPayload payload{PlayerWorldData{}};
+};
+
+// Coach -> players. target_player 0 addresses every player.
+struct CoachWorldData {
+  bool ball_seen{false};
+  Polar ball{};  // relative to the target player
+  BallOwner owner{BallOwner::Invisible};
+};
+struct BravityCoeffData {
+  double move{1.0};
+  double kick{1.0};
+};
+struct VirtualPointData {
+  bool active{false};
+  Polar point{};  // relative to the target player
+};
+struct StrategyData {
+  std::uint8_t strategy{0};  // index into the team file's strategy list
+};
+struct RefereeCommandData {
+  RefereeCommand command{RefereeCommand::Stop};
+};
+using CoachPayload = std::variant<CoachWorldData, BravityCoeffData, VirtualPointData, StrategyData, RefereeCommandData>;
+
+struct CoachDatagram {
+  std::uint8_t target_player{0};
+  CoachPayload payload{StrategyData{}};
+};
+
+}  // namespace coulomb

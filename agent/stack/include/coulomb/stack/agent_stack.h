@@ -1,0 +1,98 @@
+#pragma once
+// One robot's agent: the five layers wired into the control cycle of DESIGN §2, every call
+// under the supervisor. The same stack runs on a robot (real gate) and in simulation
+// (simulated gate), stepped by an explicit game clock.
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "coulomb/decision/decision_layer.h"
+#include "coulomb/decision/tree_reloader.h"
+#include "coulomb/gate/gate.h"
+#include "coulomb/params/team_file.h"
+#include "coulomb/predict/predict_layer.h"
+#include "coulomb/supervisor/checkpoint.h"
+#include "coulomb/supervisor/event_log.h"
+#include "coulomb/supervisor/supervisor.h"
+#include "coulomb/transfer/transfer_layer.h"
+#include "coulomb/world/world_model_layer.h"
+
+namespace coulomb {
+
+struct AgentConfig {
+  TransferConfig transfer;  // colour and player number are taken from the team and here
+  PredictConfig predict;
+  WorldModelConfig world;
+  LowLevelModel low_level;
+  SupervisorConfig supervisor;
+  Role role{Role::Player};
+  std::uint8_t player_number{1};
+  int tree_poll_cycles{30};     // check the tree file for changes once a second at 30 Hz
+  std::string checkpoint_path;  // empty: checkpoints stay in memory
+};
+
+// Everything one cycle produced: what `coulomb explain` prints and replay logs record.
+struct CycleTrace {
+  std::int64_t cycle{0};
+  Stamp stamp{};
+  ArplWorld world;
+  TreeDecision decision;
+  ChargeSet charges;
+  FieldSet fields;
+  PsiResult psi;
+  MotionCommand motion;
+  WheelSpeeds wheel_targets{};
+  ActuatorCommand actuators;
+  FaultReports faults;
+  std::array<bool, kLayerCount> layer_ok{};
+};
+
+class AgentStack {
+ public:
+  // Loads the team's tree (ConfigError if it does not load) and opens the gate.
+  AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr<Gate> gate);
+
+  const CycleTrace& cycle(Stamp now);
+  const CycleTrace& trace() const { return trace_; }
+
+  const TeamFile& team() const { return team_; }
+  Theta& theta() { return team_.theta; }  // learners adjust θ between or during cycles
+  const DecisionTree& tree() const { return decision_.tree(); }
+  const Supervisor& supervisor() const { return supervisor_; }
+  const EventLog& events() const { return events_; }
+  const ArplScale& arpl() const { return world_model_.scale(); }
+  const TransferLayer& transfer() const { return transfer_; }
+
+  // The next `count` calls into `layer` throw: fault injection for tests and experiments.
+  void inject_exception(LayerId layer, int count) { injected_[static_cast<std::size_t>(layer)] += count; }
+
+ private:
+  void maybe_throw(LayerId layer);
+  void poll_tree();
+  AgentCheckpoint make_checkpoint() const;
+  void restore_layer(LayerId layer);
+  void restart_stack();
+
+  AgentConfig config_;
+  TeamFile team_;
+  std::unique_ptr<Gate> gate_;
+  EventLog events_;
+  Supervisor supervisor_;
+  CheckpointStore checkpoints_;
+  TreeReloader reloader_;
+  TransferLayer transfer_;
+  PredictLayer predict_;
+  WorldModelLayer world_model_;
+  DecisionLayer decision_;
+
+  RawPercepts percepts_;
+  Observation fallback_observation_;
+  CycleTrace trace_;
+  std::array<int, kLayerCount> injected_{};
+  Stamp last_stamp_{};
+  Stamp last_checkpoint_{};
+  std::int64_t cycles_{0};
+};
+
+}  // namespace coulomb

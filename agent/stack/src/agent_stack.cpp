@@ -1,0 +1,221 @@
+#include "coulomb/stack/agent_stack.h"
+
+#include <stdexcept>
+
+#include "coulomb/protocol/names.h"
+
+namespace coulomb {
+namespace {
+
+TransferConfig transfer_config(const AgentConfig& c, const TeamFile& team) {
+  TransferConfig t = c.transfer;
+  t.color = team.color;
+  t.player_number = c.player_number;
+  return t;
+}
+
+std::shared_ptr<const DecisionTree> initial_tree(TreeReloader& reloader, const Theta& theta) {
+  return reloader.load_initial(theta);
+}
+
+}  // namespace
+
+AgentStack::AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr<Gate> gate)
+    : config_(config),
+      team_(std::move(team)),
+      gate_(std::move(gate)),
+      supervisor_(config.supervisor, events_),
+      checkpoints_(config.checkpoint_path),
+      reloader_(team_.tree_path, config.tree_poll_cycles),
+      transfer_(transfer_config(config, team_)),
+      predict_(config.predict),
+      world_model_(config.world, ArplScale(team_.theta.arpl(ArplParam::Tangent), team_.theta.arpl(ArplParam::Farthest)),
+                   config.role, 0),
+      decision_(initial_tree(reloader_, team_.theta), team_.theta, config.low_level) {
+  if (!gate_) throw std::invalid_argument("AgentStack needs a gate");
+  gate_->open();
+  supervisor_.add_layer(LayerId::Gate, [this] { gate_->restart(); });
+  // Predict's tracks are keyed by Transfer's slot assignment: they restart together.
+  supervisor_.add_layer(LayerId::Transfer, [this] { restore_layer(LayerId::Transfer); }, {LayerId::Predict});
+  supervisor_.add_layer(LayerId::Predict, [this] { restore_layer(LayerId::Predict); });
+  supervisor_.add_layer(LayerId::WorldModel, [this] { restore_layer(LayerId::WorldModel); });
+  supervisor_.add_layer(LayerId::Decision, [this] { restore_layer(LayerId::Decision); });
+  supervisor_.set_stack_restart([this] { restart_stack(); });
+}
+
+void AgentStack::maybe_throw(LayerId layer) {
+  int& pending = injected_[static_cast<std::size_t>(layer)];
+  if (pending > 0) {
+    --pending;
+    throw std::runtime_error(std::string("injected fault in ") + to_string(layer));
+  }
+}
+
+void AgentStack::poll_tree() {
+  switch (reloader_.poll(team_.theta)) {
+    case TreeReloader::Outcome::Unchanged: return;
+    case TreeReloader::Outcome::Reloaded:
+      decision_.set_tree(reloader_.tree());
+      events_.record({cycles_, trace_.stamp, EventKind::TreeReloaded, LayerId::Decision, Channel::None,
+                      FaultKind::Exception, -1, 0.0, reloader_.path()});
+      return;
+    case TreeReloader::Outcome::Rejected:
+      events_.record({cycles_, trace_.stamp, EventKind::TreeRejected, LayerId::Decision, Channel::None,
+                      FaultKind::Exception, -1, 0.0, reloader_.last_error()});
+      return;
+  }
+}
+
+const CycleTrace& AgentStack::cycle(Stamp now) {
+  const double dt = cycles_ == 0 ? config_.predict.cycle_period : (now - last_stamp_).seconds();
+  last_stamp_ = now;
+  CycleTrace& t = trace_;
+  t.cycle = cycles_;
+  t.stamp = now;
+  t.faults.clear();
+  t.layer_ok.fill(false);
+  supervisor_.begin_cycle(cycles_, now);
+  poll_tree();  // at the cycle boundary: never mid-decision
+
+  bool& gate_ok = t.layer_ok[static_cast<int>(LayerId::Gate)];
+  gate_ok = supervisor_.run(LayerId::Gate, [&] {
+    maybe_throw(LayerId::Gate);
+    gate_->read(now, percepts_);
+  });
+  if (!gate_ok) {
+    percepts_ = RawPercepts{};
+    percepts_.stamp = now;
+  } else if (percepts_.vision_fresh) {
+    supervisor_.beat(LayerId::Gate);  // a camera that sends no frames is a dead gate
+  }
+
+  const Observation* observation = &fallback_observation_;
+  if ((t.layer_ok[static_cast<int>(LayerId::Transfer)] = supervisor_.run(LayerId::Transfer, [&] {
+         maybe_throw(LayerId::Transfer);
+         observation = &transfer_.parse(percepts_, t.faults);
+       }))) {
+    supervisor_.beat(LayerId::Transfer);
+  } else {
+    fallback_observation_ = Observation{};
+    fallback_observation_.stamp = now;
+    fallback_observation_.game = transfer_.game();
+  }
+
+  const Prediction* prediction = &predict_.prediction();
+  if ((t.layer_ok[static_cast<int>(LayerId::Predict)] = supervisor_.run(LayerId::Predict, [&] {
+         maybe_throw(LayerId::Predict);
+         prediction = &predict_.update(*observation, t.faults);
+       })))
+    supervisor_.beat(LayerId::Predict);
+
+  bool world_ok = supervisor_.run(LayerId::WorldModel, [&] {
+    maybe_throw(LayerId::WorldModel);
+    t.world = world_model_.update(*observation, *prediction);
+  });
+  if (!world_ok) t.world.stamp = now;  // keep the last world: better than none
+
+  bool decision_ok = supervisor_.run(LayerId::Decision, [&] {
+    maybe_throw(LayerId::Decision);
+    t.decision = decision_.high(t.world, t.faults);
+    world_model_.set_virtual_point(t.world, t.decision.virtual_point);
+    t.charges = decision_.charges(t.decision, world_model_.coach().bravity);
+  });
+  world_ok = world_ok && supervisor_.run(LayerId::WorldModel, [&] { world_model_.fields(t.world, t.charges, t.fields); });
+  t.layer_ok[static_cast<int>(LayerId::WorldModel)] = world_ok;
+  if (world_ok) supervisor_.beat(LayerId::WorldModel);
+  if (!world_ok) {
+    for (Field& f : t.fields) {
+      f.vector.setZero();
+      f.terms.clear();
+    }
+  }
+  decision_ok = decision_ok && supervisor_.run(LayerId::Decision, [&] {
+                  t.motion = decision_.low(t.decision, t.fields, t.world);
+                  t.psi = decision_.psi();
+                });
+  t.layer_ok[static_cast<int>(LayerId::Decision)] = decision_ok;
+  if (decision_ok) {
+    supervisor_.beat(LayerId::Decision);
+  } else {
+    t.motion = MotionCommand{};  // safe fallback: stop with the emergency profile
+    t.motion.stamp = now;
+    t.motion.emergency = true;
+    t.decision.atomic = AtomicDecision::Stop;
+  }
+
+  const bool encode_ok = supervisor_.run(LayerId::Transfer, [&] {
+    t.actuators = transfer_.encode(t.motion, dt, t.faults);
+    t.wheel_targets = transfer_.last_wheel_targets();
+  });
+  if (!encode_ok) t.actuators = ActuatorCommand{};
+  t.layer_ok[static_cast<int>(LayerId::Transfer)] = t.layer_ok[static_cast<int>(LayerId::Transfer)] && encode_ok;
+  t.layer_ok[static_cast<int>(LayerId::Gate)] =
+      supervisor_.run(LayerId::Gate, [&] { gate_->write(t.actuators); }) && gate_ok;
+
+  supervisor_.report(t.faults);
+  supervisor_.end_cycle();
+  if (cycles_ == 0 || (now - last_checkpoint_).seconds() >= config_.supervisor.checkpoint_interval) {
+    checkpoints_.save(make_checkpoint());
+    last_checkpoint_ = now;
+    events_.record({cycles_, now, EventKind::CheckpointSaved, LayerId::Gate, Channel::None, FaultKind::Exception, -1,
+                    0.0, checkpoints_.path()});
+  }
+  ++cycles_;
+  return t;
+}
+
+AgentCheckpoint AgentStack::make_checkpoint() const {
+  AgentCheckpoint c;
+  c.cycle = cycles_;
+  c.stamp = trace_.stamp;
+  c.game = transfer_.game();
+  const CoachMemory& coach = world_model_.coach();
+  c.coach_strategy = coach.strategy;
+  c.bravity = coach.bravity;
+  c.virtual_point = coach.virtual_point;
+  const ArplObject& ball = trace_.world.object(ObjectKind::Ball);
+  c.ball_known = ball.known();
+  c.ball = {ball.distance, ball.angle};
+  c.strategy = trace_.decision.strategy;
+  c.local = trace_.decision.local;
+  c.atomic = trace_.decision.atomic;
+  return c;
+}
+
+void AgentStack::restore_layer(LayerId layer) {
+  const std::optional<AgentCheckpoint> saved = checkpoints_.load();
+  switch (layer) {
+    case LayerId::Transfer:
+      transfer_.restart();
+      if (saved) transfer_.restore_game(saved->game);
+      break;
+    case LayerId::Predict:
+      predict_.restart();
+      if (saved && saved->ball_known) predict_.restore_ball(saved->ball, trace_.stamp);
+      break;
+    case LayerId::WorldModel:
+      world_model_.restart();
+      if (saved) {
+        CoachMemory memory;
+        memory.strategy = saved->coach_strategy;
+        memory.bravity = saved->bravity;
+        memory.virtual_point = saved->virtual_point;
+        world_model_.restore(memory);
+      }
+      break;
+    case LayerId::Decision: decision_.restart(); break;
+    case LayerId::Gate:
+    case LayerId::Count: break;
+  }
+}
+
+void AgentStack::restart_stack() {
+  gate_->restart();
+  for (LayerId layer : {LayerId::Transfer, LayerId::Predict, LayerId::WorldModel, LayerId::Decision}) restore_layer(layer);
+  std::string error;
+  const bool restored = checkpoints_.load(&error).has_value();
+  events_.record({cycles_, trace_.stamp, EventKind::CheckpointRestored, LayerId::Gate, Channel::None,
+                  FaultKind::Exception, -1, 0.0, restored ? "whole stack restarted from checkpoint" : error});
+}
+
+}  // namespace coulomb

@@ -1,0 +1,86 @@
+#include "coulomb/supervisor/supervisor.h"
+
+#include "coulomb/protocol/names.h"
+
+namespace coulomb {
+
+Supervisor::Supervisor(const SupervisorConfig& config, EventLog& log) : config_(config), log_(log) {}
+
+void Supervisor::add_layer(LayerId layer, Action restart, std::vector<LayerId> dependants) {
+  restart_[static_cast<std::size_t>(layer)] = std::move(restart);
+  dependants_[static_cast<std::size_t>(layer)] = std::move(dependants);
+}
+
+void Supervisor::begin_cycle(std::int64_t cycle, Stamp now) {
+  cycle_ = cycle;
+  now_ = now;
+  if (!started_) {
+    last_beat_.fill(now);  // every layer gets one timeout of grace at start
+    started_ = true;
+  }
+}
+
+LayerId Supervisor::layer_behind(Channel channel) {
+  // Commands are produced by the Decision layer; everything else comes in through the Gate.
+  return channel == Channel::Motors || channel == Channel::Kicker ? LayerId::Decision : LayerId::Gate;
+}
+
+void Supervisor::report(const FaultReports& faults) {
+  for (const FaultReport& f : faults) {
+    log_.record({cycle_, f.stamp, EventKind::Fault, f.reporter, f.channel, f.kind, f.slot, f.value, ""});
+    if (f.channel == Channel::None) continue;
+    auto& recent = recent_faults_[static_cast<std::size_t>(f.channel)];
+    recent.push_back(now_);
+    while (!recent.empty() && (now_ - recent.front()).seconds() > config_.fault_window) recent.pop_front();
+    if (static_cast<int>(recent.size()) > config_.fault_limit) {
+      recent.clear();
+      restart(layer_behind(f.channel), std::string("too many faults on channel ") + to_string(f.channel));
+    }
+  }
+}
+
+void Supervisor::end_cycle() {
+  for (int i = 0; i < kLayerCount; ++i) {
+    const double timeout = config_.heartbeat_timeout[static_cast<std::size_t>(i)];
+    if (timeout <= 0.0 || (now_ - last_beat_[static_cast<std::size_t>(i)]).seconds() <= timeout) continue;
+    const auto layer = static_cast<LayerId>(i);
+    log_.record({cycle_, now_, EventKind::MissedHeartbeat, layer, Channel::None, FaultKind::MissedHeartbeat, -1,
+                 (now_ - last_beat_[static_cast<std::size_t>(i)]).seconds(), "no heartbeat"});
+    restart(layer, "missed heartbeat");
+  }
+}
+
+void Supervisor::on_exception(LayerId layer, const std::string& what) {
+  log_.record({cycle_, now_, EventKind::Exception, layer, Channel::None, FaultKind::Exception, -1, 0.0, what});
+  restart(layer, "exception: " + what);
+}
+
+void Supervisor::restart(LayerId layer, const std::string& why) {
+  const auto i = static_cast<std::size_t>(layer);
+  ++restarts_[i];
+  log_.record({cycle_, now_, EventKind::Restart, layer, Channel::None, FaultKind::Exception, -1, 0.0, why});
+  if (restart_[i]) restart_[i]();
+  last_beat_[i] = now_;
+  for (LayerId d : dependants_[i]) {
+    const auto j = static_cast<std::size_t>(d);
+    log_.record({cycle_, now_, EventKind::Restart, d, Channel::None, FaultKind::Exception, -1, 0.0,
+                 std::string("depends on ") + to_string(layer)});
+    if (restart_[j]) restart_[j]();
+    last_beat_[j] = now_;
+  }
+  recent_restarts_.push_back(now_);
+  while (!recent_restarts_.empty() && (now_ - recent_restarts_.front()).seconds() > config_.restart_window)
+    recent_restarts_.pop_front();
+  if (static_cast<int>(recent_restarts_.size()) > config_.max_restarts)
+    escalate(std::to_string(recent_restarts_.size()) + " restarts within " + std::to_string(config_.restart_window) + " s");
+}
+
+void Supervisor::escalate(const std::string& why) {
+  ++escalations_;
+  recent_restarts_.clear();
+  log_.record({cycle_, now_, EventKind::Escalation, LayerId::Gate, Channel::None, FaultKind::Exception, -1, 0.0, why});
+  if (restart_stack_) restart_stack_();
+  last_beat_.fill(now_);
+}
+
+}  // namespace coulomb

@@ -1,0 +1,265 @@
+#include "coulomb/transfer/intranet.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "coulomb/protocol/version.h"
+
+namespace coulomb {
+namespace {
+
+constexpr std::uint8_t kMagic = 'C';
+constexpr std::size_t kHeader = 5;
+
+std::uint16_t fletcher16(const std::uint8_t* data, std::size_t n) {
+  std::uint32_t a = 0, b = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    a = (a + data[i]) % 255;
+    b = (b + a) % 255;
+  }
+  return static_cast<std::uint16_t>((b << 8) | a);
+}
+
+class Writer {
+ public:
+  explicit Writer(RawDatagram& d) : d_(d) {}
+  void u8(std::uint8_t v) { d_.bytes[d_.size++] = v; }
+  void u16(std::uint16_t v) {
+    u8(static_cast<std::uint8_t>(v & 0xff));
+    u8(static_cast<std::uint8_t>(v >> 8));
+  }
+  void f64(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>((bits >> (8 * i)) & 0xff));
+  }
+  void polar(const Polar& p) {
+    f64(p.distance);
+    f64(p.angle);
+  }
+  void finish() { u16(fletcher16(d_.bytes.data(), d_.size)); }
+
+ private:
+  RawDatagram& d_;
+};
+
+class Reader {
+ public:
+  Reader(const RawDatagram& d, std::size_t end) : d_(d), end_(end) {}
+  bool ok() const { return ok_; }
+  bool at_end() const { return pos_ == end_; }
+  std::uint8_t u8() {
+    if (pos_ >= end_) {
+      ok_ = false;
+      return 0;
+    }
+    return d_.bytes[pos_++];
+  }
+  std::uint16_t u16() {
+    const std::uint16_t lo = u8();
+    return static_cast<std::uint16_t>(lo | (u8() << 8));
+  }
+  double f64() {
+    std::uint64_t bits = 0;
+    for (int i = 0; i < 8; ++i) bits |= static_cast<std::uint64_t>(u8()) << (8 * i);
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v)) ok_ = false;
+    return v;
+  }
+  Polar polar() {
+    const double d = f64();
+    const double a = f64();
+    return {d, a};
+  }
+  bool boolean() {
+    const std::uint8_t v = u8();
+    if (v > 1) ok_ = false;
+    return v == 1;
+  }
+
+ private:
+  const RawDatagram& d_;
+  std::size_t end_;
+  std::size_t pos_{kHeader};
+  bool ok_{true};
+};
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+void header(Writer& w, AgentType sender, std::uint8_t type, std::uint8_t player) {
+  w.u8(kMagic);
+  w.u8(static_cast<std::uint8_t>(kProtocolVersion));
+  w.u8(static_cast<std::uint8_t>(sender));
+  w.u8(type);
+  w.u8(player);
+}
+
+}  // namespace
+
+RawDatagram encode_datagram(const PlayerDatagram& d, AgentType sender) {
+  RawDatagram raw;
+  Writer w(raw);
+  std::visit(Overloaded{
+                 [&](const PlayerWorldData& p) {
+                   header(w, sender, static_cast<std::uint8_t>(PlayerDataType::World), d.player_number);
+                   w.u8(p.ball_seen ? 1 : 0);
+                   w.polar(p.ball);
+                 },
+                 [&](const BallOwningData& p) {
+                   header(w, sender, static_cast<std::uint8_t>(PlayerDataType::BallOwning), d.player_number);
+                   w.u8(p.owning ? 1 : 0);
+                 },
+                 [&](const DecisionVectorData& p) {
+                   header(w, sender, static_cast<std::uint8_t>(PlayerDataType::DecisionVector), d.player_number);
+                   w.u16(p.local);
+                   w.polar(p.decision_vector);
+                 },
+                 [&](const ReportData& p) {
+                   header(w, sender, static_cast<std::uint8_t>(PlayerDataType::Report), d.player_number);
+                   w.u16(p.faults);
+                   w.u16(p.restarts);
+                 },
+             },
+             d.payload);
+  w.finish();
+  return raw;
+}
+
+RawDatagram encode_datagram(const CoachDatagram& d) {
+  RawDatagram raw;
+  Writer w(raw);
+  const auto head = [&](CoachDataType t) { header(w, AgentType::Coach, static_cast<std::uint8_t>(t), d.target_player); };
+  std::visit(Overloaded{
+                 [&](const CoachWorldData& p) {
+                   head(CoachDataType::World);
+                   w.u8(p.ball_seen ? 1 : 0);
+                   w.polar(p.ball);
+                   w.u8(static_cast<std::uint8_t>(p.owner));
+                 },
+                 [&](const BravityCoeffData& p) {
+                   head(CoachDataType::BravityCoeff);
+                   w.f64(p.move);
+                   w.f64(p.kick);
+                 },
+                 [&](const VirtualPointData& p) {
+                   head(CoachDataType::VirtualPoint);
+                   w.u8(p.active ? 1 : 0);
+                   w.polar(p.point);
+                 },
+                 [&](const StrategyData& p) {
+                   head(CoachDataType::Strategy);
+                   w.u8(p.strategy);
+                 },
+                 [&](const RefereeCommandData& p) {
+                   head(CoachDataType::RefereeCommand);
+                   w.u8(static_cast<std::uint8_t>(p.command));
+                 },
+             },
+             d.payload);
+  w.finish();
+  return raw;
+}
+
+std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const char** error) {
+  auto refuse = [&](const char* why) -> std::optional<DecodedDatagram> {
+    if (error != nullptr) *error = why;
+    return std::nullopt;
+  };
+  if (raw.size < kHeader + 2 || raw.size > raw.bytes.size()) return refuse("datagram length out of range");
+  if (raw.bytes[0] != kMagic) return refuse("bad magic byte");
+  if (raw.bytes[1] != kProtocolVersion) return refuse("unsupported protocol version");
+  const std::size_t body_end = raw.size - 2u;
+  const std::uint16_t sum = static_cast<std::uint16_t>(raw.bytes[body_end] | (raw.bytes[body_end + 1] << 8));
+  if (sum != fletcher16(raw.bytes.data(), body_end)) return refuse("checksum mismatch");
+  if (raw.bytes[2] > static_cast<std::uint8_t>(AgentType::Goalie)) return refuse("unknown sender type");
+  const auto sender = static_cast<AgentType>(raw.bytes[2]);
+  const std::uint8_t type = raw.bytes[3];
+  const std::uint8_t player = raw.bytes[4];
+  Reader r(raw, body_end);
+  DecodedDatagram out{sender, PlayerDatagram{}};
+  if (sender == AgentType::Coach) {
+    CoachDatagram d;
+    d.target_player = player;
+    switch (static_cast<CoachDataType>(type)) {
+      case CoachDataType::World: {
+        CoachWorldData p;
+        p.ball_seen = r.boolean();
+        p.ball = r.polar();
+        const std::uint8_t owner = r.u8();
+        if (owner > static_cast<std::uint8_t>(BallOwner::Free)) return refuse("unknown ball owner");
+        p.owner = static_cast<BallOwner>(owner);
+        d.payload = p;
+        break;
+      }
+      case CoachDataType::BravityCoeff: {
+        BravityCoeffData p;
+        p.move = r.f64();
+        p.kick = r.f64();
+        d.payload = p;
+        break;
+      }
+      case CoachDataType::VirtualPoint: {
+        VirtualPointData p;
+        p.active = r.boolean();
+        p.point = r.polar();
+        d.payload = p;
+        break;
+      }
+      case CoachDataType::Strategy:
+        d.payload = StrategyData{r.u8()};
+        break;
+      case CoachDataType::RefereeCommand: {
+        const std::uint8_t c = r.u8();
+        if (c >= static_cast<std::uint8_t>(RefereeCommand::Count)) return refuse("unknown referee command");
+        d.payload = RefereeCommandData{static_cast<RefereeCommand>(c)};
+        break;
+      }
+      default:
+        return refuse("unsupported coach data type");
+    }
+    out.value = d;
+  } else {
+    PlayerDatagram d;
+    d.player_number = player;
+    switch (static_cast<PlayerDataType>(type)) {
+      case PlayerDataType::World: {
+        PlayerWorldData p;
+        p.ball_seen = r.boolean();
+        p.ball = r.polar();
+        d.payload = p;
+        break;
+      }
+      case PlayerDataType::BallOwning:
+        d.payload = BallOwningData{r.boolean()};
+        break;
+      case PlayerDataType::DecisionVector: {
+        DecisionVectorData p;
+        p.local = r.u16();
+        p.decision_vector = r.polar();
+        d.payload = p;
+        break;
+      }
+      case PlayerDataType::Report: {
+        ReportData p;
+        p.faults = r.u16();
+        p.restarts = r.u16();
+        d.payload = p;
+        break;
+      }
+      default:
+        return refuse("unsupported player data type");
+    }
+    out.value = d;
+  }
+  if (!r.ok()) return refuse("truncated payload or non-finite number");
+  if (!r.at_end()) return refuse("trailing bytes after payload");
+  return out;
+}
+
+}  // namespace coulomb

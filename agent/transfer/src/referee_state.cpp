@@ -1,0 +1,79 @@
+#include "coulomb/transfer/referee_state.h"
+
+namespace coulomb {
+
+void RefereeState::set_piece(SetPiece piece, TeamColor team) {
+  state_.play = PlayState::Stopped;
+  state_.set_piece = piece;
+  state_.side = team == ours_ ? SetPieceSide::Ours : SetPieceSide::Theirs;
+}
+
+void RefereeState::apply(RefereeCommand c) {
+  using R = RefereeCommand;
+  using C = TeamColor;
+  state_.last_command = c;
+  switch (c) {
+    case R::Stop:
+      state_.play = PlayState::Stopped;
+      state_.set_piece = SetPiece::None;
+      state_.side = SetPieceSide::None;
+      break;
+    case R::Start:
+      // The restart is taken now: from here on the ball is simply in play.
+      if (state_.play != PlayState::Ended) state_.play = PlayState::Running;
+      state_.set_piece = SetPiece::None;
+      state_.side = SetPieceSide::None;
+      break;
+    case R::Halt: state_.play = PlayState::Halted; break;
+    case R::FirstHalf: state_.half = Half::First; break;
+    case R::HalfTime:
+      state_.half = Half::HalfTime;
+      state_.play = PlayState::Stopped;
+      break;
+    case R::SecondHalf: state_.half = Half::Second; break;
+    case R::EndGame:
+      state_.half = Half::Over;
+      state_.play = PlayState::Ended;
+      break;
+    case R::Cancel:
+      state_.set_piece = SetPiece::None;
+      state_.side = SetPieceSide::None;
+      break;
+    case R::GoalMagenta: ++(ours_ == C::Magenta ? state_.goals_for : state_.goals_against); break;
+    case R::GoalCyan: ++(ours_ == C::Cyan ? state_.goals_for : state_.goals_against); break;
+    case R::SubGoalMagenta: {
+      int& g = ours_ == C::Magenta ? state_.goals_for : state_.goals_against;
+      if (g > 0) --g;
+      break;
+    }
+    case R::SubGoalCyan: {
+      int& g = ours_ == C::Cyan ? state_.goals_for : state_.goals_against;
+      if (g > 0) --g;
+      break;
+    }
+    case R::KickOffMagenta: set_piece(SetPiece::KickOff, C::Magenta); break;
+    case R::KickOffCyan: set_piece(SetPiece::KickOff, C::Cyan); break;
+    case R::FreeKickMagenta: set_piece(SetPiece::FreeKick, C::Magenta); break;
+    case R::FreeKickCyan: set_piece(SetPiece::FreeKick, C::Cyan); break;
+    case R::GoalKickMagenta: set_piece(SetPiece::GoalKick, C::Magenta); break;
+    case R::GoalKickCyan: set_piece(SetPiece::GoalKick, C::Cyan); break;
+    case R::ThrowinMagenta: set_piece(SetPiece::ThrowIn, C::Magenta); break;
+    case R::ThrowinCyan: set_piece(SetPiece::ThrowIn, C::Cyan); break;
+    case R::CornerMagenta: set_piece(SetPiece::Corner, C::Magenta); break;
+    case R::CornerCyan: set_piece(SetPiece::Corner, C::Cyan); break;
+    case R::PenaltyMagenta: set_piece(SetPiece::Penalty, C::Magenta); break;
+    case R::PenaltyCyan: set_piece(SetPiece::Penalty, C::Cyan); break;
+    case R::DroppedBall:
+      state_.play = PlayState::Stopped;
+      state_.set_piece = SetPiece::DroppedBall;
+      state_.side = SetPieceSide::None;
+      break;
+    case R::Ready:
+    case R::Restart:
+    case R::Dummy:
+    case R::Count:
+      break;
+  }
+}
+
+}  // namespace coulomb

@@ -1,0 +1,56 @@
+#pragma once
+// The World Model layer (thesis §2.4, §5.4): builds the ARPL world from Transfer's
+// observation and Predict's tracks, remembers what the coach said, and generates the field
+// vectors once the Decision layer has chosen the charges.
+#include <optional>
+
+#include "coulomb/protocol/arpl_world.h"
+#include "coulomb/protocol/observation.h"
+#include "coulomb/protocol/prediction.h"
+#include "coulomb/world/arpl.h"
+#include "coulomb/world/ball_owner.h"
+#include "coulomb/world/fields.h"
+
+namespace coulomb {
+
+struct WorldModelConfig {
+  BallOwnerModel owner;
+  FieldModel field;
+  double coach_world_lifetime{0.5};  // s a coach ball report stands in for our own vision
+};
+
+// What the world model remembers from the intranet; also what a checkpoint restores.
+struct CoachMemory {
+  std::uint8_t strategy{0};
+  BravityCoeffData bravity{};
+  VirtualPointData virtual_point{};
+  std::optional<CoachWorldData> world;
+  Stamp world_stamp{};
+};
+
+class WorldModelLayer {
+ public:
+  WorldModelLayer(const WorldModelConfig& config, ArplScale scale, Role role, std::uint8_t default_strategy);
+
+  const ArplWorld& update(const Observation& observation, const Prediction& prediction);
+  // Sets (or clears) the tree-chosen virtual point before fields are generated.
+  void set_virtual_point(ArplWorld& world, const std::optional<Polar>& point) const;
+  void fields(const ArplWorld& world, const ChargeSet& charges, FieldSet& out) const;
+
+  const ArplScale& scale() const { return scale_; }
+  const CoachMemory& coach() const { return coach_; }
+  void restore(const CoachMemory& memory) { coach_ = memory; }
+  void restart();
+
+ private:
+  void fill(ArplObject& o, Polar now, Polar ahead, bool visible, ObjectSource source) const;
+
+  WorldModelConfig config_;
+  ArplScale scale_;
+  Role role_;
+  std::uint8_t default_strategy_;
+  CoachMemory coach_;
+  ArplWorld world_;
+};
+
+}  // namespace coulomb

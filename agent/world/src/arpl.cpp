@@ -1,0 +1,34 @@
+#include "coulomb/world/arpl.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace coulomb {
+
+ArplScale::ArplScale(double tangent, double farthest) : tangent_(tangent), farthest_(farthest) {
+  if (!(tangent > 0.0) || !(farthest > tangent))
+    throw std::invalid_argument("ARPL needs 0 < tangent < farthest");
+  ratio_ = std::pow(farthest / tangent, 1.0 / 8.0);
+  for (int k = 0; k < kFuzzyClassCount - 1; ++k) upper_[k] = tangent * std::pow(ratio_, k + 1);
+  upper_[kFuzzyClassCount - 1] = std::numeric_limits<double>::infinity();
+}
+
+FuzzyDistance ArplScale::to_fuzzy(double distance) const {
+  int k = 0;
+  while (k < kFuzzyClassCount - 1 && !(distance < upper_[k])) ++k;
+  return static_cast<FuzzyDistance>(k);
+}
+
+double ArplScale::to_real(FuzzyDistance c) const {
+  return tangent_ * std::pow(ratio_, static_cast<int>(c) + 0.5);
+}
+
+double ArplScale::lower_bound(FuzzyDistance c) const {
+  const int k = static_cast<int>(c);
+  return k == 0 ? 0.0 : upper_[k - 1];
+}
+
+double ArplScale::upper_bound(FuzzyDistance c) const { return upper_[static_cast<int>(c)]; }
+
+}  // namespace coulomb

@@ -1,0 +1,30 @@
+#include "coulomb/world/fields.h"
+
+#include <algorithm>
+
+namespace coulomb {
+
+void compute_fields(const ArplWorld& world, const ChargeSet& charges, const FieldModel& model,
+                    const ArplScale& scale, FieldSet& out) {
+  for (int j = 0; j < kVectorTypeCount; ++j) {
+    Field& field = out[j];
+    field.vector.setZero();
+    field.terms.clear();
+    field.risk = charges.risk[j];
+    const auto& q = charges.object[j];
+    for (int slot = 0; slot < kSlotCount; ++slot) {
+      const ArplObject& o = world.objects[slot];
+      if (!o.known()) continue;
+      const double qi = q[static_cast<int>(kind_of_slot(slot))];
+      if (qi == 0.0) continue;
+      const double measured = model.distance == FieldDistance::Fuzzy ? scale.to_real(o.fuzzy) : o.distance;
+      const double r = std::max(measured, model.min_distance);
+      const double magnitude = charges.agent * qi / (r * r);
+      const Vec2 force = -field.risk * magnitude * polar_to_vec(1.0, o.angle);
+      field.vector += force;
+      field.terms.push_back({static_cast<std::int16_t>(slot), qi, r, o.angle, force});
+    }
+  }
+}
+
+}  // namespace coulomb

@@ -1,0 +1,75 @@
+<?xml version="1.0"?>
+<!-- The shipped baseline team: θ (charges, risk coefficients, ψ, ARPL bounds) and its tree.
+     Charges follow Coulomb: q0*q < 0 pulls the agent toward an object, > 0 pushes it away.
+     An object kind not listed under a vector type has charge 0 there. -->
+<coulomb-team format="1" name="baseline" color="Magenta">
+  <tree file="../trees/baseline.xml"/>
+  <bounds charge="-50 50" agent_charge="0.05 10" risk="0 10"/>
+  <agent charge="1"/>
+  <arpl tangent="0.26" farthest="20"/>
+  <psi kick_ratio="1.0" cone_half_angle="10" cone_clearance="1.5" kick_full="4" speed_saturation="1.5" aim_tolerance="6"/>
+
+  <strategy name="Attack" move="1" kick="1"/>
+  <strategy name="Defend" move="1.2" kick="0.8"/>
+  <strategy name="CounterAttack" move="1.3" kick="1.2"/>
+  <strategy name="OwnSetPiece" move="1" kick="1"/>
+  <strategy name="TheirSetPiece" move="1" kick="0.5"/>
+  <strategy name="Stopped" move="1" kick="0"/>
+
+  <local name="GotoBall">
+    <move Ball="-8" Teammate="0.6" Opponent="0.6" Obstacle="0.6" LeftLine="0.3" RightLine="0.3" OwnGoalLine="0.3" OppGoalLine="0.3"/>
+    <kick OppGoal="-6" Opponent="1"/>
+  </local>
+  <local name="LocalAttack">
+    <move OppGoal="-3" Teammate="0.4" Opponent="0.8" LeftLine="0.3" RightLine="0.3"/>
+    <kick OppGoal="-6" Opponent="0.6"/>
+  </local>
+  <local name="GotoGoal">
+    <move OppGoal="-6" Teammate="0.5" Opponent="1" LeftLine="0.4" RightLine="0.4"/>
+    <kick OppGoal="-6" Opponent="1"/>
+  </local>
+  <local name="Shoot">
+    <move OppGoal="-4" Opponent="1"/>
+    <kick OppGoal="-20" Opponent="1.5"/>
+  </local>
+  <local name="Pass">
+    <move OppGoal="-2" Opponent="1"/>
+    <kick Teammate="-8" Opponent="1.5"/>
+  </local>
+  <local name="Dribble">
+    <move OppGoal="-6" Teammate="0.4" Opponent="1.2" LeftLine="0.4" RightLine="0.4"/>
+    <kick OppGoal="-8" Opponent="1"/>
+  </local>
+  <local name="Intercept">
+    <move Ball="-8" Opponent="0.3" LeftLine="0.3" RightLine="0.3"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="MarkOpponent">
+    <move Opponent="-2" OwnGoal="-1" Teammate="1"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="BlockShot">
+    <move VirtualPoint="-10" Teammate="0.5" Opponent="0.4"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="KeepGoal">
+    <move VirtualPoint="-12" Ball="-1" OwnGoalLine="0.2"/>
+    <kick OppGoal="-6" Opponent="1"/>
+  </local>
+  <local name="Support">
+    <move OppGoal="-2" Ball="-1.5" Teammate="2" Opponent="1" LeftLine="0.4" RightLine="0.4"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="ReturnHome">
+    <move VirtualPoint="-8" Teammate="1" Opponent="0.6" LeftLine="0.3" RightLine="0.3"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="KeepDistance">
+    <move VirtualPoint="-8" Ball="4" Teammate="0.5"/>
+    <kick/>
+  </local>
+  <local name="Wait">
+    <move Ball="-1"/>
+    <kick/>
+  </local>
+</coulomb-team>
