@@ -1,1 +1,21 @@
+coulomb_test(agent_core_tests SOURCES core/xml_file_test.cpp core/atomic_write_test.cpp LIBS coulomb_agent_core)
+coulomb_test(agent_params_tests SOURCES params/theta_test.cpp params/team_file_test.cpp LIBS coulomb_agent_params)
+coulomb_test(agent_gate_tests SOURCES gate/gate_test.cpp LIBS coulomb_agent_gate)
+coulomb_test(agent_transfer_tests
+  SOURCES transfer/omni_wheel_test.cpp transfer/intranet_test.cpp transfer/referee_state_test.cpp
+          transfer/transfer_layer_test.cpp
+  LIBS coulomb_agent_transfer)
+coulomb_test(agent_predict_tests SOURCES predict/predict_layer_test.cpp LIBS coulomb_agent_predict)
+coulomb_test(agent_world_tests SOURCES world/arpl_test.cpp world/fields_test.cpp world/ball_owner_test.cpp
+  LIBS coulomb_agent_world coulomb_agent_params)
+coulomb_test(agent_decision_tests
+  SOURCES decision/condition_test.cpp decision/tree_test.cpp decision/tree_reloader_test.cpp decision/psi_test.cpp
+          decision/low_level_test.cpp
+  LIBS coulomb_agent_decision)
+coulomb_test(agent_supervisor_tests SOURCES supervisor/supervisor_test.cpp supervisor/checkpoint_test.cpp
+  LIBS coulomb_agent_supervisor)
+coulomb_test(agent_stack_tests SOURCES stack/agent_stack_test.cpp stack/snapshot_test.cpp LIBS coulomb_agent_stack)
 
+# The robot build must not pull in the simulator or the learning libraries.
+add_test(NAME robot_build_links_no_mujoco_or_libtorch
+  COMMAND sh -c "ldd $<TARGET_FILE:agent_stack_tests> | grep -Ei 'mujoco|torch|c10|pagmo' && exit 1 || exit 0")

@@ -1,5 +1,6 @@
 #include "coulomb/core/xml_file.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -10,15 +11,17 @@ namespace {
 
 [[noreturn]] void throw_parse_error(const std::string& name, const tinyxml2::XMLDocument& doc,
                                     tinyxml2::XMLError err) {
-  {
-    const int line = doc.ErrorLineNum();
-    std::string what = doc.ErrorStr() ? doc.ErrorStr() : "XML error";
-    // tinyxml2 prefixes its own "Error=... ErrorID=... Line=N"; keep only the description.
-    if (auto pos = what.find("ErrorStr="); pos != std::string::npos) what = what.substr(pos + 9);
-    if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
-      what = "cannot open file";
-    throw ConfigError(name, line, "malformed XML: " + what);
-  }
+  if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED ||
+      err == tinyxml2::XML_ERROR_FILE_READ_ERROR)
+    throw ConfigError(name, 0, "malformed XML: cannot open file");
+  // "XML_ERROR_MISMATCHED_ELEMENT" -> "mismatched element", plus tinyxml2's detail.
+  std::string what = tinyxml2::XMLDocument::ErrorIDToName(err);
+  if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
+  for (char& c : what) c = c == '_' ? ' ' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string full = doc.ErrorStr() != nullptr ? doc.ErrorStr() : "";
+  if (const auto colon = full.find(": ", full.find("Line number=")); colon != std::string::npos && full.find("Line number=") != std::string::npos)
+    what += " (" + full.substr(colon + 2) + ")";
+  throw ConfigError(name, doc.ErrorLineNum(), "malformed XML: " + what);
 }
 
 }  // namespace

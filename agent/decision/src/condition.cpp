@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 
 #include "coulomb/protocol/names.h"
 
@@ -190,6 +191,7 @@ class ConditionParser {
   Family parse_operand(Condition::Operand& o) {
     using G = Condition::Global;
     using F = Condition::Field;
+    skip_space();
     const std::size_t start = pos_;
     const std::string w = word();
     const struct {
@@ -232,6 +234,7 @@ class ConditionParser {
   }
   int parse_enum_value(Condition::Global g) {
     using G = Condition::Global;
+    skip_space();
     const std::size_t start = pos_;
     const std::string w = word();
     std::optional<int> v;
@@ -266,9 +269,12 @@ class ConditionParser {
       n.op = Op::Flag;
       return add(n);
     }
+    skip_space();
+    const std::size_t op_pos = pos_;
     if (!parse_cmp(n.cmp)) fail("expected a comparison (<, <=, ==, !=, >=, >)");
     switch (family) {
       case Family::Fuzzy: {
+        skip_space();
         const std::size_t start = pos_;
         const std::string w = word();
         const auto c = from_string<FuzzyDistance>(w);
@@ -296,7 +302,10 @@ class ConditionParser {
         break;
       }
       case Family::Enum: {
-        if (n.cmp != Condition::Cmp::Eq && n.cmp != Condition::Cmp::Ne) fail("names compare only with == or !=");
+        if (n.cmp != Condition::Cmp::Eq && n.cmp != Condition::Cmp::Ne) {
+          pos_ = op_pos;
+          fail("names compare only with == or !=");
+        }
         n.op = Op::Enum;
         n.value = parse_enum_value(n.lhs.global);
         break;

@@ -37,7 +37,7 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
   m.velocity = magnitude > 0.0 ? Vec2(psi.decision_vector / magnitude * speed) : Vec2(0.0, 0.0);
   m.omega = std::clamp(model.heading_gain * deg_to_rad(normalize_deg(heading)), -model.max_omega, model.max_omega);
   m.handler_on = atomic == AtomicDecision::MoveNHandleOn || atomic == AtomicDecision::MoveNKick ||
-                 (atomic == AtomicDecision::Kick && !psi.kick);
+                 atomic == AtomicDecision::Kick;
   m.kick = psi.kick && world.status.kicker_ready;
   m.kick_power = m.kick ? psi.kick_power : 0.0;
   if (m.kick) m.handler_on = false;  // release the ball into the kick

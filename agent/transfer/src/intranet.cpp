@@ -11,13 +11,15 @@ namespace {
 constexpr std::uint8_t kMagic = 'C';
 constexpr std::size_t kHeader = 5;
 
-std::uint16_t fletcher16(const std::uint8_t* data, std::size_t n) {
-  std::uint32_t a = 0, b = 0;
+// CRC-16/CCITT-FALSE. (Fletcher-16 was tried first: it cannot tell 0x00 from 0xff.)
+std::uint16_t crc16(const std::uint8_t* data, std::size_t n) {
+  std::uint16_t crc = 0xffff;
   for (std::size_t i = 0; i < n; ++i) {
-    a = (a + data[i]) % 255;
-    b = (b + a) % 255;
+    crc = static_cast<std::uint16_t>(crc ^ (data[i] << 8));
+    for (int bit = 0; bit < 8; ++bit)
+      crc = static_cast<std::uint16_t>((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
   }
-  return static_cast<std::uint16_t>((b << 8) | a);
+  return crc;
 }
 
 class Writer {
@@ -37,7 +39,7 @@ class Writer {
     f64(p.distance);
     f64(p.angle);
   }
-  void finish() { u16(fletcher16(d_.bytes.data(), d_.size)); }
+  void finish() { u16(crc16(d_.bytes.data(), d_.size)); }
 
  private:
   RawDatagram& d_;
@@ -176,7 +178,7 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
   if (raw.bytes[1] != kProtocolVersion) return refuse("unsupported protocol version");
   const std::size_t body_end = raw.size - 2u;
   const std::uint16_t sum = static_cast<std::uint16_t>(raw.bytes[body_end] | (raw.bytes[body_end + 1] << 8));
-  if (sum != fletcher16(raw.bytes.data(), body_end)) return refuse("checksum mismatch");
+  if (sum != crc16(raw.bytes.data(), body_end)) return refuse("checksum mismatch");
   if (raw.bytes[2] > static_cast<std::uint8_t>(AgentType::Goalie)) return refuse("unknown sender type");
   const auto sender = static_cast<AgentType>(raw.bytes[2]);
   const std::uint8_t type = raw.bytes[3];

@@ -1,7 +1,7 @@
 #pragma once
 // The team-intranet wire format (program 5.6's PlayerDatagram / CoachDatagram):
 //   [0] 'C'  [1] protocol version  [2] sender AgentType  [3] data type  [4] player number
-//   [5..n-3] payload, little-endian (u8, u16, f64)    [n-2..n-1] Fletcher-16 of bytes 0..n-3
+//   [5..n-3] payload, little-endian (u8, u16, f64)    [n-2..n-1] CRC-16/CCITT of bytes 0..n-3
 // decode() checks magic, version, length, checksum, enum ranges and that every number is
 // finite: a corrupt datagram is refused, never half-used.
 #include <optional>

@@ -1,0 +1,55 @@
+#include "coulomb/core/xml_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace coulomb {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(XmlFile, MalformedXmlNamesFileAndLine) {
+  EXPECT_THAT(error_of([] { XmlFile::parse("<a format=\"1\">\n<b>\n</a>", "x.xml"); }), HasSubstr("x.xml:2: malformed XML: mismatched element"));
+  EXPECT_THAT(error_of([] { XmlFile::load("/nonexistent/file.xml"); }),
+              HasSubstr("/nonexistent/file.xml:0: malformed XML: cannot open file"));
+}
+
+TEST(XmlFile, RootMustCarryASupportedFormatVersion) {
+  const XmlFile ok = XmlFile::parse("<team format=\"1\"/>", "t.xml");
+  EXPECT_STREQ(ok.root("team", 1).Name(), "team");
+  EXPECT_THAT(error_of([] { XmlFile::parse("<team/>", "t.xml").root("team", 1); }), HasSubstr("has no format"));
+  EXPECT_THAT(error_of([] { XmlFile::parse("<team format=\"2\"/>", "t.xml").root("team", 1); }),
+              HasSubstr("format version 2 is not supported"));
+  EXPECT_THAT(error_of([] { XmlFile::parse("<tree format=\"1\"/>", "t.xml").root("team", 1); }),
+              HasSubstr("root element is <tree>, expected <team>"));
+}
+
+TEST(XmlFile, NumbersMustBeFiniteNumbers) {
+  const XmlFile f = XmlFile::parse("<r format=\"1\">\n<e a=\"1.5\" b=\"x\" c=\"nan\" d=\"inf\" e=\"2 3\"/></r>", "n.xml");
+  const auto& e = *f.root("r", 1).FirstChildElement();
+  EXPECT_EQ(f.number(e, "a"), 1.5);
+  EXPECT_THAT(error_of([&] { f.number(e, "b"); }), HasSubstr("n.xml:2: 'b' is not a number"));
+  EXPECT_THAT(error_of([&] { f.number(e, "c"); }), HasSubstr("'c' must be finite"));
+  EXPECT_THAT(error_of([&] { f.number(e, "d"); }), HasSubstr("'d' must be finite"));
+  EXPECT_THAT(error_of([&] { f.number(e, "e"); }), HasSubstr("'e' is not a number"));
+  EXPECT_THAT(error_of([&] { f.number(e, "z"); }), HasSubstr("<e> is missing attribute 'z'"));
+  EXPECT_FALSE(f.optional_number(e, "z").has_value());
+}
+
+TEST(XmlFile, UnknownAttributesAreRejected) {
+  const XmlFile f = XmlFile::parse("<r format=\"1\" nmae=\"x\"/>", "u.xml");
+  EXPECT_THAT(error_of([&] { f.only_attrs(f.root("r", 1), {"format", "name"}); }),
+              HasSubstr("u.xml:1: <r> has unknown attribute 'nmae'"));
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -1,0 +1,87 @@
+#include "coulomb/decision/psi.h"
+
+#include <gtest/gtest.h>
+
+#include "test_world.h"
+
+namespace coulomb {
+namespace {
+
+FieldSet fields(Vec2 move, Vec2 kick) {
+  FieldSet f;
+  f[static_cast<int>(VectorType::Move)].vector = move;
+  f[static_cast<int>(VectorType::Kick)].vector = kick;
+  return f;
+}
+
+ArplWorld holding_ball() {
+  ArplWorld w;
+  w.owner = BallOwner::Me;
+  return w;
+}
+
+TEST(Psi, AtomicDecisionsThatNeverKickTakeTheMoveVector) {
+  const Theta theta = test::small_theta();
+  for (AtomicDecision a : {AtomicDecision::Move, AtomicDecision::MoveNHandleOn, AtomicDecision::Rotate}) {
+    const PsiResult r = select_vector(a, fields({1, 0}, {0, 9}), holding_ball(), theta);
+    EXPECT_EQ(r.chosen, VectorType::Move);
+    EXPECT_EQ(r.reason, PsiReason::AtomicMovesOnly);
+    EXPECT_EQ(r.decision_vector, Vec2(1, 0));
+    EXPECT_FALSE(r.kick);
+  }
+}
+
+TEST(Psi, StopChoosesNothing) {
+  const PsiResult r = select_vector(AtomicDecision::Stop, fields({1, 0}, {5, 0}), holding_ball(), test::small_theta());
+  EXPECT_EQ(r.reason, PsiReason::Stopped);
+  EXPECT_EQ(r.decision_vector.norm(), 0.0);
+}
+
+TEST(Psi, NoKickWithoutTheBall) {
+  ArplWorld w;
+  w.owner = BallOwner::Free;
+  const PsiResult r = select_vector(AtomicDecision::MoveNKick, fields({1, 0}, {5, 0}), w, test::small_theta());
+  EXPECT_EQ(r.reason, PsiReason::BallNotHeld);
+  EXPECT_EQ(r.chosen, VectorType::Move);
+}
+
+TEST(Psi, MoveNKickKicksOnlyWhenTheKickVectorDominatesByTau) {
+  Theta theta = test::small_theta();
+  theta.set_psi(PsiParam::KickRatio, 2.0);
+  EXPECT_EQ(select_vector(AtomicDecision::MoveNKick, fields({1, 0}, {1.9, 0}), holding_ball(), theta).reason,
+            PsiReason::MoveDominates);
+  const PsiResult r = select_vector(AtomicDecision::MoveNKick, fields({1, 0}, {2.1, 0}), holding_ball(), theta);
+  EXPECT_EQ(r.chosen, VectorType::Kick);
+  EXPECT_TRUE(r.kick);
+  EXPECT_NEAR(r.kick_power, 2.1 / 4.0, 1e-12);
+  // Kick ignores tau.
+  EXPECT_EQ(select_vector(AtomicDecision::Kick, fields({1, 0}, {1.9, 0}), holding_ball(), theta).chosen, VectorType::Kick);
+}
+
+TEST(Psi, AnOpponentInsideTheConeAndNearerThanTheClearanceBlocksTheKick) {
+  const Theta theta = test::small_theta();  // cone ±10°, clearance 1.5 m
+  ArplWorld w = holding_ball();
+  test::place(w, ObjectKind::Opponent, 2, 1.0, 25.0);  // 5° off the kick direction of 20°
+  const FieldSet f = fields({0.1, 0}, {std::cos(deg_to_rad(20.0)) * 3, std::sin(deg_to_rad(20.0)) * 3});
+  PsiResult r = select_vector(AtomicDecision::MoveNKick, f, w, theta);
+  EXPECT_EQ(r.reason, PsiReason::ConeBlocked);
+  EXPECT_EQ(r.blocking_slot, slot_of(ObjectKind::Opponent, 2));
+  test::place(w, ObjectKind::Opponent, 2, 2.0, 25.0);  // beyond the clearance
+  EXPECT_NE(select_vector(AtomicDecision::MoveNKick, f, w, theta).reason, PsiReason::ConeBlocked);
+  test::place(w, ObjectKind::Opponent, 2, 1.0, 35.0);  // outside the cone
+  EXPECT_NE(select_vector(AtomicDecision::MoveNKick, f, w, theta).reason, PsiReason::ConeBlocked);
+}
+
+TEST(Psi, TheKickerFiresOnlyWhenAimedWithinTolerance) {
+  const Theta theta = test::small_theta();  // aim tolerance 6°
+  const PsiResult aiming = select_vector(AtomicDecision::Kick, fields({0, 0}, {3, 1}), holding_ball(), theta);  // 18°
+  EXPECT_EQ(aiming.reason, PsiReason::Aiming);
+  EXPECT_FALSE(aiming.kick);
+  const PsiResult fire = select_vector(AtomicDecision::Kick, fields({0, 0}, {3, 0.2}), holding_ball(), theta);  // 3.8°
+  EXPECT_EQ(fire.reason, PsiReason::KickChosen);
+  EXPECT_TRUE(fire.kick);
+  EXPECT_NEAR(fire.kick_power, std::hypot(3.0, 0.2) / 4.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -1,0 +1,164 @@
+#include "coulomb/decision/tree.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "coulomb/core/errors.h"
+#include "coulomb/params/team_file.h"
+#include "test_world.h"
+
+namespace coulomb {
+namespace {
+
+using ::testing::HasSubstr;
+
+const char* kTree = R"(<coulomb-tree format="1" name="small">
+  <strategic>
+    <if test="play == Stopped"><strategy name="Defend"/></if>
+    <strategy from="coach"/>
+  </strategic>
+  <strategy name="Attack">
+    <if test="owner == Me">
+      <if test="opp_goal <= Middle"><local name="Shoot"/></if>
+    </if>
+    <local name="GotoBall"/>
+  </strategy>
+  <strategy name="Defend">
+    <local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0"/>
+  </strategy>
+  <local name="GotoBall">
+    <if test="ball <= Close"><atomic name="MoveNHandleOn"/></if>
+    <atomic name="Move"/>
+  </local>
+  <local name="Shoot"><atomic name="Kick"/></local>
+</coulomb-tree>
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_tree(text, "t.xml", test::small_theta());
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::vector<std::string> labels(const DecisionTree& tree, const TreeDecision& d) {
+  std::vector<std::string> out;
+  for (auto id : d.path) out.push_back(tree.label(id));
+  return out;
+}
+
+TEST(DecisionTree, TraversesStrategicThenLocalThenAtomic) {
+  const Theta theta = test::small_theta();
+  const auto tree = parse_tree(kTree, "t.xml", theta);
+  ArplWorld w;
+  w.game.play = PlayState::Running;
+  w.owner = BallOwner::Me;
+  w.coach_strategy = 0;  // Attack
+  test::place(w, ObjectKind::OppGoal, 0, 3.0, 0.0);
+  test::place(w, ObjectKind::Ball, 0, 0.3, 0.0);
+  TreeDecision d;
+  tree->decide(w, d);
+  EXPECT_EQ(d.strategy, theta.strategy_index("Attack"));
+  EXPECT_EQ(d.local, theta.local_index("Shoot"));
+  EXPECT_EQ(d.atomic, AtomicDecision::Kick);
+  EXPECT_THAT(labels(*tree, d), ::testing::ElementsAre("strategy from coach", "if owner == Me", "if opp_goal <= Middle",
+                                                       "local Shoot", "atomic Kick"));
+}
+
+TEST(DecisionTree, AnIfWhoseBodyFallsThroughIsNotOnThePath) {
+  const auto tree = parse_tree(kTree, "t.xml", test::small_theta());
+  ArplWorld w;
+  w.game.play = PlayState::Running;
+  w.owner = BallOwner::Me;
+  test::place(w, ObjectKind::OppGoal, 0, 9.0, 0.0);  // too far to shoot
+  test::place(w, ObjectKind::Ball, 0, 1.0, 0.0);
+  TreeDecision d;
+  tree->decide(w, d);
+  EXPECT_THAT(labels(*tree, d), ::testing::ElementsAre("strategy from coach", "local GotoBall", "atomic Move"));
+}
+
+TEST(DecisionTree, RefereeStateOverridesTheCoachAndLeavesSetAVirtualPoint) {
+  const Theta theta = test::small_theta();
+  const auto tree = parse_tree(kTree, "t.xml", theta);
+  ArplWorld w;
+  w.game.play = PlayState::Stopped;
+  test::place(w, ObjectKind::OwnGoal, 0, 4.0, 180.0);
+  test::place(w, ObjectKind::Ball, 0, 2.0, 0.0);
+  TreeDecision d;
+  tree->decide(w, d);
+  EXPECT_EQ(d.strategy, theta.strategy_index("Defend"));
+  ASSERT_TRUE(d.virtual_point.has_value());
+  // 1 m from the own goal (4 m behind) toward the ball (2 m ahead): 3 m behind the agent.
+  EXPECT_NEAR(d.virtual_point->distance, 3.0, 1e-9);
+  EXPECT_NEAR(std::abs(d.virtual_point->angle), 180.0, 1e-9);
+}
+
+TEST(DecisionTree, AnUnknownCoachStrategyIsFlagged) {
+  const auto tree = parse_tree(kTree, "t.xml", test::small_theta());
+  ArplWorld w;
+  w.game.play = PlayState::Running;
+  w.coach_strategy = 9;
+  TreeDecision d;
+  tree->decide(w, d);
+  EXPECT_TRUE(d.coach_strategy_invalid);
+  EXPECT_EQ(d.strategy, 0);
+}
+
+TEST(DecisionTree, ErrorsNameFileAndLine) {
+  EXPECT_THAT(error_of("<coulomb-tree format=\"1\" name=\"x\">\n  <strategic>\n  </strategic"),
+              HasSubstr("t.xml:3: malformed XML"));
+  EXPECT_THAT(error_of("<coulomb-tree name=\"x\"/>"), HasSubstr("t.xml:1: <coulomb-tree> has no format"));
+  EXPECT_THAT(error_of("<coulomb-tree format=\"9\" name=\"x\"/>"), HasSubstr("format version 9 is not supported"));
+
+  std::string unknown_local = kTree;
+  unknown_local.replace(unknown_local.find("<local name=\"Shoot\"/>"), 21, "<local name=\"Dance\"/>");
+  EXPECT_THAT(error_of(unknown_local), HasSubstr("t.xml:8: unknown local decision 'Dance'"));
+
+  std::string unknown_atomic = kTree;
+  unknown_atomic.replace(unknown_atomic.find("\"Kick\""), 6, "\"Jump\"");
+  EXPECT_THAT(error_of(unknown_atomic), HasSubstr("t.xml:19: unknown atomic decision 'Jump'"));
+
+  std::string bad_test = kTree;
+  bad_test.replace(bad_test.find("ball <= Close"), 13, "ball <== Close");
+  EXPECT_THAT(error_of(bad_test), HasSubstr("t.xml:16: test \"ball <== Close\""));
+
+  std::string missing_attr = kTree;
+  missing_attr.replace(missing_attr.find("<atomic name=\"Move\"/>"), 21, "<atomic/>");
+  EXPECT_THAT(error_of(missing_attr), HasSubstr("t.xml:17: <atomic> is missing attribute 'name'"));
+
+  std::string unreachable = kTree;
+  unreachable.replace(unreachable.find("<atomic name=\"Move\"/>"), 21, "<atomic name=\"Move\"/><atomic name=\"Stop\"/>");
+  EXPECT_THAT(error_of(unreachable), HasSubstr("t.xml:17: unreachable"));
+
+  std::string no_default = kTree;
+  no_default.replace(no_default.find("    <atomic name=\"Move\"/>\n"), 26, "");
+  EXPECT_THAT(error_of(no_default), HasSubstr("t.xml:15: <local> block must end in a decision"));
+
+  std::string missing_strategy = kTree;
+  missing_strategy.replace(missing_strategy.find("<strategy name=\"Defend\">"), 24, "<strategy name=\"Attack\">");
+  EXPECT_THAT(error_of(missing_strategy), HasSubstr("defined twice"));
+}
+
+TEST(DecisionTree, ExportsAGraphvizGraph) {
+  const auto tree = parse_tree(kTree, "t.xml", test::small_theta());
+  const std::string dot = tree_to_dot(*tree);
+  EXPECT_THAT(dot, HasSubstr("digraph \"small\""));
+  EXPECT_THAT(dot, HasSubstr("label=\"if opp_goal <= Middle\""));
+  EXPECT_THAT(dot, HasSubstr("label=\"local GotoBall\""));
+  EXPECT_THAT(dot, HasSubstr("style=dashed"));  // a leaf hands over to the block it chose
+}
+
+TEST(DecisionTree, TheShippedBaselineHasTheThesisDecisionCounts) {
+  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  const auto tree = load_tree(team.tree_path, team.theta);
+  EXPECT_GE(tree->strategic_decision_count(), 6u);
+  EXPECT_GE(tree->local_decision_count(), 12u);
+  EXPECT_GE(tree->atomic_decision_count(), 5u);
+  for (const char* name : {"GotoBall", "LocalAttack", "GotoGoal"}) EXPECT_GE(team.theta.local_index(name), 0) << name;
+  for (const char* name : {"Attack", "Defend"}) EXPECT_GE(team.theta.strategy_index(name), 0) << name;
+}
+
+}  // namespace
+}  // namespace coulomb

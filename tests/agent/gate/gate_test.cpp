@@ -1,0 +1,57 @@
+#include "coulomb/gate/gate.h"
+
+#include <gtest/gtest.h>
+
+#include "coulomb/gate/gate_registry.h"
+#include "coulomb/gate/scripted_gate.h"
+
+namespace coulomb {
+namespace {
+
+TEST(ScriptedGate, PlaysBackFramesInOrderAndRecordsCommands) {
+  ScriptedGate g = make_scripted_gate();
+  RawPercepts a;
+  a.vision_fresh = true;
+  a.vision.push_back({VisionId::Ball, 1.0, 0.0});
+  g.input->push(a);
+  RawPercepts out;
+  g.gate->read(Stamp::from_seconds(1.0), out);
+  EXPECT_TRUE(out.vision_fresh);
+  EXPECT_EQ(out.vision.size(), 1u);
+  EXPECT_EQ(out.stamp, Stamp::from_seconds(1.0));
+  g.gate->read(Stamp::from_seconds(2.0), out);  // nothing left: no fresh frame
+  EXPECT_FALSE(out.vision_fresh);
+  EXPECT_TRUE(out.vision.empty());
+  ActuatorCommand c;
+  c.kick = true;
+  g.gate->write(c);
+  ASSERT_EQ(g.output->written().size(), 1u);
+  EXPECT_TRUE(g.output->written()[0].kick);
+}
+
+TEST(ScriptedGate, AFailingDeviceThrowsAndReopensOnRestart) {
+  ScriptedGate g = make_scripted_gate();
+  g.gate->open();
+  g.input->fail_next_reads(1);
+  RawPercepts out;
+  EXPECT_THROW(g.gate->read(Stamp{}, out), std::runtime_error);
+  g.gate->restart();
+  EXPECT_EQ(g.input->opens(), 2);
+  EXPECT_NO_THROW(g.gate->read(Stamp{}, out));
+}
+
+TEST(GateRegistry, CreatesGatesByNameAndRejectsUnknownNames) {
+  const GateRegistry registry = GateRegistry::with_builtin_gates();
+  EXPECT_TRUE(registry.contains("scripted"));
+  const auto gate = registry.create("scripted");
+  EXPECT_EQ(gate->channel_names(), (std::vector<std::string>{"in:scripted", "out:recording"}));
+  try {
+    registry.create("can-bus");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown gate 'can-bus' (known: scripted)");
+  }
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -1,0 +1,90 @@
+#include "coulomb/params/team_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "coulomb/core/errors.h"
+
+namespace coulomb {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kBaseline = std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml";
+
+const char* kTeam = R"(<coulomb-team format="1" name="t" color="Cyan">
+  <tree file="tree.xml"/>
+  <agent charge="1"/>
+  <arpl tangent="0.26" farthest="20"/>
+  <psi kick_ratio="1" cone_half_angle="10" cone_clearance="1.5" kick_full="4" speed_saturation="1.5" aim_tolerance="6"/>
+  <strategy name="Attack" move="1" kick="1"/>
+  <local name="GotoBall">
+    <move Ball="-8" Opponent="0.5"/>
+    <kick OppGoal="-6"/>
+  </local>
+</coulomb-team>
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_team_file(text, "team.xml", "/cfg");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+TEST(TeamFile, ReadsThetaAndResolvesTheTreeAgainstItsFolder) {
+  const TeamFile t = parse_team_file(kTeam, "team.xml", "/cfg");
+  EXPECT_EQ(t.name, "t");
+  EXPECT_EQ(t.color, TeamColor::Cyan);
+  EXPECT_EQ(t.tree_path, "/cfg/tree.xml");
+  EXPECT_EQ(t.theta.charge(0, VectorType::Move, ObjectKind::Ball), -8.0);
+  EXPECT_EQ(t.theta.charge(0, VectorType::Move, ObjectKind::Teammate), 0.0);
+  EXPECT_EQ(t.theta.charge(0, VectorType::Kick, ObjectKind::OppGoal), -6.0);
+  EXPECT_EQ(t.theta.psi(PsiParam::AimTolerance), 6.0);
+}
+
+TEST(TeamFile, WriteThenReadGivesTheSameTheta) {
+  TeamFile t = load_team_file(kBaseline);
+  t.theta.set_charge(3, VectorType::Kick, ObjectKind::Opponent, 0.1 + 0.2);
+  const TeamFile back = parse_team_file(team_file_to_xml(t, "../trees/baseline.xml"), "back.xml", "/x");
+  EXPECT_TRUE(back.theta == t.theta);
+  EXPECT_EQ(back.name, t.name);
+}
+
+TEST(TeamFile, WritesAtomically) {
+  const auto dir = std::filesystem::temp_directory_path() / ("coulomb-team-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "out.xml").string();
+  const TeamFile t = load_team_file(kBaseline);
+  write_team_file(path, t, "tree.xml");
+  EXPECT_TRUE(load_team_file(path).theta == t.theta);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TeamFile, BadInputNamesFileAndLine) {
+  EXPECT_THAT(error_of(with(kTeam, "Ball=\"-8\"", "Ball=\"-80\"")),
+              HasSubstr("team.xml:8: charge.GotoBall.move.Ball = -80 is outside its bounds [-50, 50]"));
+  EXPECT_THAT(error_of(with(kTeam, "Opponent=\"0.5\"", "Opponant=\"0.5\"")),
+              HasSubstr("team.xml:8: unknown object kind 'Opponant'"));
+  EXPECT_THAT(error_of(with(kTeam, "<kick OppGoal", "<shove OppGoal")), HasSubstr("team.xml:9: unknown vector type <shove>"));
+  EXPECT_THAT(error_of(with(kTeam, " aim_tolerance=\"6\"", "")), HasSubstr("team.xml:5: <psi> is missing attribute 'aim_tolerance'"));
+  EXPECT_THAT(error_of(with(kTeam, "color=\"Cyan\"", "color=\"Red\"")), HasSubstr("team.xml:1: unknown team color 'Red'"));
+  EXPECT_THAT(error_of(with(kTeam, "kick_ratio=\"1\"", "kick_ratio=\"NaN\"")), HasSubstr("team.xml:5: 'kick_ratio' must be finite"));
+  EXPECT_THAT(error_of(with(kTeam, "<agent charge=\"1\"/>", "<agent charge=\"1\"/><coach/>")), HasSubstr("team.xml:3: unknown element <coach>"));
+  EXPECT_THAT(error_of(with(kTeam, "  <tree file=\"tree.xml\"/>\n", "")), HasSubstr("team file has no <tree"));
+  EXPECT_THAT(error_of(with(kTeam, "farthest=\"20\"", "farthest=\"0.3\"")), HasSubstr("outside its bounds"));
+  EXPECT_THAT(error_of("<coulomb-team format=\"1\" name=\"t\" color=\"Cyan\">"), HasSubstr("team.xml:1: malformed XML"));
+}
+
+}  // namespace
+}  // namespace coulomb

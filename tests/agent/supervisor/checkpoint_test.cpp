@@ -1,0 +1,73 @@
+#include "coulomb/supervisor/checkpoint.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace coulomb {
+namespace {
+
+AgentCheckpoint sample() {
+  AgentCheckpoint c;
+  c.cycle = 1234;
+  c.stamp = Stamp::from_seconds(41.1);
+  c.game.play = PlayState::Running;
+  c.game.half = Half::Second;
+  c.game.goals_for = 2;
+  c.game.goals_against = 3;
+  c.game.last_command = RefereeCommand::Start;
+  c.coach_strategy = 4;
+  c.bravity = {1.25, 0.1 + 0.2};  // not exactly representable: must survive the round trip
+  c.virtual_point = {true, {2.5, -100.0}};
+  c.ball_known = true;
+  c.ball = {3.3, 12.5};
+  c.strategy = 2;
+  c.local = 7;
+  c.atomic = AtomicDecision::MoveNKick;
+  return c;
+}
+
+TEST(Checkpoint, EncodesAndDecodesExactly) {
+  const auto back = decode_checkpoint(encode_checkpoint(sample()));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(*back, sample());
+  EXPECT_EQ(back->bravity.kick, 0.1 + 0.2);
+}
+
+TEST(Checkpoint, RefusesATamperedOrTruncatedFile) {
+  const std::string text = encode_checkpoint(sample());
+  std::string why;
+  std::string tampered = text;
+  tampered[text.find("1234")] = '9';
+  EXPECT_FALSE(decode_checkpoint(tampered, &why).has_value());
+  EXPECT_EQ(why, "checksum mismatch");
+  EXPECT_FALSE(decode_checkpoint(text.substr(0, text.size() / 2), &why).has_value());
+  EXPECT_FALSE(decode_checkpoint("", &why).has_value());
+}
+
+TEST(CheckpointStore, WritesCrashSafelyAndReloadsFromDisk) {
+  const auto dir = std::filesystem::temp_directory_path() / ("coulomb-ckpt-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "agent.ckpt").string();
+  {
+    CheckpointStore store(path);
+    store.save(sample());
+  }
+  // Only the final file is left: no temp file beside it.
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+  const CheckpointStore fresh(path);  // a new process: nothing in memory
+  const auto loaded = fresh.load();
+  ASSERT_TRUE(loaded.has_value());
+  EXPECT_EQ(*loaded, sample());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace coulomb

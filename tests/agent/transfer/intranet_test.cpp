@@ -1,0 +1,67 @@
+#include "coulomb/transfer/intranet.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace coulomb {
+namespace {
+
+TEST(Intranet, PlayerDatagramsRoundTrip) {
+  PlayerDatagram d{3, DecisionVectorData{7, {1.25, -33.5}}};
+  const auto decoded = decode_datagram(encode_datagram(d));
+  ASSERT_TRUE(decoded.has_value());
+  EXPECT_EQ(decoded->sender, AgentType::Player);
+  const auto& p = std::get<PlayerDatagram>(decoded->value);
+  EXPECT_EQ(p.player_number, 3);
+  const auto& v = std::get<DecisionVectorData>(p.payload);
+  EXPECT_EQ(v.local, 7);
+  EXPECT_EQ(v.decision_vector.distance, 1.25);
+  EXPECT_EQ(v.decision_vector.angle, -33.5);
+}
+
+TEST(Intranet, CoachDatagramsRoundTrip) {
+  CoachDatagram d{0, CoachWorldData{true, {4.5, 170.0}, BallOwner::Opponent}};
+  const auto decoded = decode_datagram(encode_datagram(d));
+  ASSERT_TRUE(decoded.has_value());
+  EXPECT_EQ(decoded->sender, AgentType::Coach);
+  const auto& w = std::get<CoachWorldData>(std::get<CoachDatagram>(decoded->value).payload);
+  EXPECT_TRUE(w.ball_seen);
+  EXPECT_EQ(w.ball.distance, 4.5);
+  EXPECT_EQ(w.owner, BallOwner::Opponent);
+}
+
+TEST(Intranet, EveryFlippedByteIsRefused) {
+  const RawDatagram good = encode_datagram(CoachDatagram{2, BravityCoeffData{1.5, 0.5}});
+  for (std::size_t i = 0; i < good.size; ++i) {
+    RawDatagram bad = good;
+    bad.bytes[i] ^= 0x5a;
+    const char* why = nullptr;
+    EXPECT_FALSE(decode_datagram(bad, &why).has_value()) << "byte " << i;
+    EXPECT_NE(why, nullptr);
+  }
+}
+
+TEST(Intranet, TruncatedAndOverlongDatagramsAreRefused) {
+  RawDatagram d = encode_datagram(PlayerDatagram{1, BallOwningData{true}});
+  RawDatagram shorter = d;
+  shorter.size = 3;
+  EXPECT_FALSE(decode_datagram(shorter).has_value());
+  RawDatagram longer = d;
+  longer.size = static_cast<std::uint16_t>(d.size + 4);
+  EXPECT_FALSE(decode_datagram(longer).has_value());
+  RawDatagram huge = d;
+  huge.size = 60000;
+  EXPECT_FALSE(decode_datagram(huge).has_value());
+}
+
+TEST(Intranet, NonFiniteNumbersAreRefusedEvenWithAValidChecksum) {
+  const RawDatagram d =
+      encode_datagram(CoachDatagram{1, VirtualPointData{true, {std::numeric_limits<double>::quiet_NaN(), 0.0}}});
+  const char* why = nullptr;
+  EXPECT_FALSE(decode_datagram(d, &why).has_value());
+  EXPECT_STREQ(why, "truncated payload or non-finite number");
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -1,0 +1,44 @@
+#include "coulomb/world/ball_owner.h"
+
+#include <gtest/gtest.h>
+
+#include "test_world.h"
+
+namespace coulomb {
+namespace {
+
+TEST(BallOwner, HandlerSensorMeansMe) {
+  ArplWorld w;
+  w.status.ball_in_handler = true;
+  EXPECT_EQ(decide_ball_owner(w, false, nullptr, {}), BallOwner::Me);
+}
+
+TEST(BallOwner, BallInTheMouthMeansMe) {
+  ArplWorld w;
+  test::place(w, ObjectKind::Ball, 0, 0.3, 5.0);
+  EXPECT_EQ(decide_ball_owner(w, false, nullptr, {}), BallOwner::Me);
+  test::place(w, ObjectKind::Ball, 0, 0.3, 60.0);  // beside me, not in the mouth
+  EXPECT_EQ(decide_ball_owner(w, false, nullptr, {}), BallOwner::Free);
+}
+
+TEST(BallOwner, NearestRobotToTheBallOwnsIt) {
+  ArplWorld w;
+  test::place(w, ObjectKind::Ball, 0, 3.0, 0.0);
+  test::place(w, ObjectKind::Opponent, 1, 3.3, 0.0);
+  EXPECT_EQ(decide_ball_owner(w, false, nullptr, {}), BallOwner::Opponent);
+  test::place(w, ObjectKind::Teammate, 0, 3.0, 4.0);  // 0.21 m from the ball: nearer
+  EXPECT_EQ(decide_ball_owner(w, false, nullptr, {}), BallOwner::Teammate);
+}
+
+TEST(BallOwner, IntranetAndCoachReportsCountWhenVisionCannotTell) {
+  ArplWorld w;
+  EXPECT_EQ(decide_ball_owner(w, false, nullptr, {}), BallOwner::Invisible);
+  EXPECT_EQ(decide_ball_owner(w, true, nullptr, {}), BallOwner::Teammate);
+  CoachWorldData coach;
+  coach.ball_seen = true;
+  coach.owner = BallOwner::Opponent;
+  EXPECT_EQ(decide_ball_owner(w, false, &coach, {}), BallOwner::Opponent);
+}
+
+}  // namespace
+}  // namespace coulomb
