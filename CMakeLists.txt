@@ -6,6 +6,7 @@ option(COULOMB_ROBOT_BUILD "Build only agent/ (the deployable robot stack) and i
 option(COULOMB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(COULOMB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COULOMB_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(COULOMB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +17,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(COULOMB_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(COULOMB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -23,6 +28,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
+find_package(Threads REQUIRED)
 
 # One CMake target per layer: coulomb_agent_<layer>, each with its public headers under
 # <folder>/include/coulomb/<layer>/.
@@ -49,4 +55,7 @@ endif()
 if(COULOMB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(COULOMB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

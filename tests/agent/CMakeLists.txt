@@ -14,7 +14,8 @@ coulomb_test(agent_decision_tests
   LIBS coulomb_agent_decision)
 coulomb_test(agent_supervisor_tests SOURCES supervisor/supervisor_test.cpp supervisor/checkpoint_test.cpp
   LIBS coulomb_agent_supervisor)
-coulomb_test(agent_stack_tests SOURCES stack/agent_stack_test.cpp stack/snapshot_test.cpp LIBS coulomb_agent_stack)
+coulomb_test(agent_stack_tests SOURCES stack/agent_stack_test.cpp stack/snapshot_test.cpp stack/robot_driver_test.cpp
+  LIBS coulomb_agent_stack)
 
 # The robot build must not pull in the simulator or the learning libraries.
 add_test(NAME robot_build_links_no_mujoco_or_libtorch

@@ -14,10 +14,6 @@ TransferConfig transfer_config(const AgentConfig& c, const TeamFile& team) {
   return t;
 }
 
-std::shared_ptr<const DecisionTree> initial_tree(TreeReloader& reloader, const Theta& theta) {
-  return reloader.load_initial(theta);
-}
-
 }  // namespace
 
 AgentStack::AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr<Gate> gate)
@@ -31,7 +27,7 @@ AgentStack::AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr
       predict_(config.predict),
       world_model_(config.world, ArplScale(team_.theta.arpl(ArplParam::Tangent), team_.theta.arpl(ArplParam::Farthest)),
                    config.role, 0),
-      decision_(initial_tree(reloader_, team_.theta), team_.theta, config.low_level) {
+      decision_(reloader_.load_initial(team_.theta), team_.theta, config.low_level) {
   if (!gate_) throw std::invalid_argument("AgentStack needs a gate");
   gate_->open();
   supervisor_.add_layer(LayerId::Gate, [this] { gate_->restart(); });
@@ -162,6 +158,12 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
   }
   ++cycles_;
   return t;
+}
+
+void AgentStack::report_overrun(LayerId layer, double seconds) {
+  events_.record({cycles_, trace_.stamp, EventKind::MissedHeartbeat, layer, Channel::None, FaultKind::MissedHeartbeat,
+                  -1, seconds, "watchdog: cycle overran its deadline"});
+  supervisor_.restart(layer, "watchdog: overran by " + std::to_string(seconds) + " s");
 }
 
 AgentCheckpoint AgentStack::make_checkpoint() const {

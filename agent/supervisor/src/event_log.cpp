@@ -19,7 +19,7 @@ void EventLog::record(Event event) {
   ++by_layer_[static_cast<std::size_t>(event.kind)][static_cast<std::size_t>(event.layer)];
   ++total_;
   if (capacity_ == 0) return;
-  if (events_.size() == capacity_) events_.erase(events_.begin());
+  if (events_.size() == capacity_) events_.pop_front();
   events_.push_back(std::move(event));
 }
 

@@ -96,7 +96,7 @@ const Observation& TransferLayer::parse(const RawPercepts& raw, FaultReports& fa
   parse_encoders(raw, faults);
   ego_compensate(dt);
   if (raw.vision_fresh) {
-    parse_vision(raw, faults);
+    parse_vision(raw, dt, faults);
   } else {
     for (auto& o : obs.objects) o.seen = false;
   }
@@ -144,11 +144,10 @@ void TransferLayer::ego_compensate(double dt) {
   }
 }
 
-void TransferLayer::parse_vision(const RawPercepts& raw, FaultReports& faults) {
+void TransferLayer::parse_vision(const RawPercepts& raw, double dt, FaultReports& faults) {
   Observation& obs = observation_;
   for (auto& o : obs.objects) o.seen = false;
   const Stamp now = raw.stamp;
-  const double dt = 1.0 / 30.0;  // jump test per frame; widened by the actual gap below
 
   // Gather valid detections by kind. Goal posts are kept apart to form the goal centre.
   std::array<Vec2, 2> own_posts{}, opp_posts{};
@@ -160,7 +159,6 @@ void TransferLayer::parse_vision(const RawPercepts& raw, FaultReports& faults) {
   std::array<Vec2, kSlotCount> single_pos{};
 
   for (const VisionObject& v : raw.vision) {
-    int slot_hint = -1;
     ObjectKind kind = ObjectKind::Unknown;
     int index = 0;
     if (!known_vision_id(v.id)) {
@@ -168,16 +166,18 @@ void TransferLayer::parse_vision(const RawPercepts& raw, FaultReports& faults) {
       continue;
     }
     if (!classify(v.id, kind, index)) continue;
+    // Goal posts share their goal's slot; robots report against their kind's first slot.
+    const int fault_slot = slot_of(kind, kind == ObjectKind::OwnGoal || kind == ObjectKind::OppGoal ? 0 : std::min(index, slot_count(kind) - 1));
     if (std::isnan(v.distance) || std::isnan(v.angle)) {
-      report(faults, now, Channel::Vision, FaultKind::NotANumber, slot_hint, v.distance);
+      report(faults, now, Channel::Vision, FaultKind::NotANumber, fault_slot, v.distance);
       continue;
     }
     if (std::isinf(v.distance) || std::isinf(v.angle)) {
-      report(faults, now, Channel::Vision, FaultKind::Infinite, slot_hint, v.distance);
+      report(faults, now, Channel::Vision, FaultKind::Infinite, fault_slot, v.distance);
       continue;
     }
     if (v.distance < 0.0 || v.distance > config_.max_vision_range || std::abs(v.angle) > 360.0) {
-      report(faults, now, Channel::Vision, FaultKind::OutOfRange, slot_of(kind, 0), v.distance);
+      report(faults, now, Channel::Vision, FaultKind::OutOfRange, fault_slot, v.distance);
       continue;
     }
     const Vec2 p = polar_to_vec(v.distance, normalize_deg(v.angle));
@@ -225,12 +225,12 @@ void TransferLayer::parse_vision(const RawPercepts& raw, FaultReports& faults) {
     if (mem.valid && (now - mem.stamp).seconds() > config_.memory_lifetime) mem = SlotMemory{};
 }
 
-void TransferLayer::accept_single(int slot, const Vec2& p, Stamp now, double max_speed, double frame_dt,
+void TransferLayer::accept_single(int slot, const Vec2& p, Stamp now, double max_speed, double dt,
                                   FaultReports& faults) {
   SlotMemory& m = memory_[slot];
   const bool odometry = observation_.odometry.valid;
   if (m.valid && odometry) {
-    const double gap = std::max(frame_dt, (now - m.stamp).seconds());
+    const double gap = std::max(dt, (now - m.stamp).seconds());
     // The agent's own motion is compensated by odometry; what remains is the object's.
     const double allowed = (max_speed + config_.max_robot_speed * 0.25) * gap + config_.jump_margin;
     const double jump = (p - m.last).norm();

@@ -59,10 +59,14 @@ class AgentStack {
   const TeamFile& team() const { return team_; }
   Theta& theta() { return team_.theta; }  // learners adjust θ between or during cycles
   const DecisionTree& tree() const { return decision_.tree(); }
-  const Supervisor& supervisor() const { return supervisor_; }
+  const Supervisor& supervisor() const { return supervisor_; }  // running() is thread-safe
   const EventLog& events() const { return events_; }
   const ArplScale& arpl() const { return world_model_.scale(); }
   const TransferLayer& transfer() const { return transfer_; }
+
+  // The watchdog saw `layer` overrun its cycle deadline (a hung driver call): log it and restart
+  // the layer. Called on the cycle thread once the cycle has returned.
+  void report_overrun(LayerId layer, double seconds);
 
   // The next `count` calls into `layer` throw: fault injection for tests and experiments.
   void inject_exception(LayerId layer, int count) { injected_[static_cast<std::size_t>(layer)] += count; }

@@ -3,6 +3,7 @@
 // checkpoint and tree reload, with the cycle and game time it happened at.
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,7 @@ class EventLog {
   explicit EventLog(std::size_t capacity = 4096) : capacity_(capacity) {}
 
   void record(Event event);
-  const std::vector<Event>& events() const { return events_; }  // oldest first
+  const std::deque<Event>& events() const { return events_; }  // oldest first
   std::size_t count(EventKind kind) const { return counts_[static_cast<std::size_t>(kind)]; }
   std::size_t count(EventKind kind, LayerId layer) const;
   std::size_t total() const { return total_; }
@@ -52,7 +53,7 @@ class EventLog {
 
  private:
   std::size_t capacity_;
-  std::vector<Event> events_;
+  std::deque<Event> events_;
   std::array<std::size_t, static_cast<std::size_t>(EventKind::Count)> counts_{};
   std::array<std::array<std::size_t, kLayerCount>, static_cast<std::size_t>(EventKind::Count)> by_layer_{};
   std::size_t total_{0};

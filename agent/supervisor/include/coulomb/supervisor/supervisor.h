@@ -6,9 +6,11 @@
 // Erlang's one-for-one / rest-for-one with restart intensity. Time is the game clock passed
 // in, so a simulated match stays deterministic.
 #include <array>
+#include <atomic>
 #include <deque>
 #include <exception>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "coulomb/protocol/fault_report.h"
@@ -41,15 +43,24 @@ class Supervisor {
   // the caller uses the layer's fallback output this cycle.
   template <typename Body>
   bool run(LayerId layer, Body&& body) {
+    running_.store(static_cast<int>(layer), std::memory_order_relaxed);
+    bool ok = false;
     try {
       body();
-      return true;
+      ok = true;
     } catch (const std::exception& e) {
       on_exception(layer, e.what());
     } catch (...) {
       on_exception(layer, "unknown exception");
     }
-    return false;
+    running_.store(kNotRunning, std::memory_order_relaxed);
+    return ok;
+  }
+  // The layer inside run() right now, for a watchdog on another thread; nullopt between calls.
+  std::optional<LayerId> running() const {
+    const int layer = running_.load(std::memory_order_relaxed);
+    if (layer == kNotRunning) return std::nullopt;
+    return static_cast<LayerId>(layer);
   }
   void beat(LayerId layer) { last_beat_[static_cast<std::size_t>(layer)] = now_; }
   void report(const FaultReports& faults);
@@ -68,8 +79,11 @@ class Supervisor {
   void escalate(const std::string& why);
   static LayerId layer_behind(Channel channel);
 
+  static constexpr int kNotRunning = -1;
+
   SupervisorConfig config_;
   EventLog& log_;
+  std::atomic<int> running_{kNotRunning};
   std::array<Action, kLayerCount> restart_{};
   std::array<std::vector<LayerId>, kLayerCount> dependants_{};
   Action restart_stack_;

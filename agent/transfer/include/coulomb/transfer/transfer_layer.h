@@ -54,7 +54,7 @@ class TransferLayer {
 
   void parse_encoders(const RawPercepts& raw, FaultReports& faults);
   void ego_compensate(double dt);
-  void parse_vision(const RawPercepts& raw, FaultReports& faults);
+  void parse_vision(const RawPercepts& raw, double dt, FaultReports& faults);
   void accept_single(int slot, const Vec2& p, Stamp now, double max_speed, double dt, FaultReports& faults);
   void associate(ObjectKind kind, const Vec2* detections, int count, Stamp now, FaultReports& faults);
   void parse_datagrams(const RawPercepts& raw, FaultReports& faults);

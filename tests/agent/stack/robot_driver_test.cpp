@@ -1,0 +1,69 @@
+#include "coulomb/stack/robot_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "coulomb/transfer/intranet.h"
+
+namespace coulomb {
+namespace {
+
+// A camera whose driver hangs once, on its 10th read, for far longer than the watchdog allows.
+class HangingCamera : public InputChannel {
+ public:
+  std::string name() const override { return "hanging"; }
+  void read(Stamp, RawPercepts& into) override {
+    if (++reads_ == 10) std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    into.vision_fresh = true;
+    into.vision.push_back({VisionId::Ball, 2.0, 0.0});
+  }
+
+ private:
+  int reads_{0};
+};
+
+class CountingOutput : public OutputChannel {
+ public:
+  std::string name() const override { return "counting"; }
+  void write(const ActuatorCommand&) override { ++writes; }
+  std::atomic<int> writes{0};
+};
+
+TEST(RobotDriver, AHungLayerTripsTheWatchdogAndIsRestartedWhenItReturns) {
+  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  auto gate = std::make_unique<Gate>();
+  gate->add_input(std::make_unique<HangingCamera>());
+  auto output = std::make_unique<CountingOutput>();
+  CountingOutput* out = output.get();
+  gate->add_output(std::move(output));
+  AgentConfig config;
+  config.supervisor.heartbeat_timeout.fill(0.0);  // this test is about the watchdog alone
+  AgentStack stack(config, team, std::move(gate));
+
+  std::atomic<int> trips{0};
+  std::atomic<int> hung_layer{-1};
+  RobotDriver driver(stack, {0.01, 0.1}, [&](std::optional<LayerId> layer) {
+    hung_layer = layer ? static_cast<int>(*layer) : -2;
+    ++trips;
+  });
+  driver.start();
+  // Bounded wait for the hang and a few cycles after it; the loop never waits past 5 s.
+  for (int i = 0; i < 500 && (trips == 0 || driver.cycles() < 20); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  driver.stop();
+
+  EXPECT_EQ(trips.load(), 1);
+  EXPECT_EQ(driver.trips(), 1u);
+  EXPECT_EQ(hung_layer.load(), static_cast<int>(LayerId::Gate));
+  EXPECT_GE(driver.cycles(), 20u);
+  EXPECT_EQ(stack.supervisor().restarts(LayerId::Gate), 1u);
+  EXPECT_EQ(stack.supervisor().restarts(LayerId::Decision), 0u);
+  EXPECT_EQ(stack.events().count(EventKind::MissedHeartbeat, LayerId::Gate), 1u);
+  EXPECT_EQ(out->writes.load(), static_cast<int>(driver.cycles()));
+}
+
+}  // namespace
+}  // namespace coulomb
