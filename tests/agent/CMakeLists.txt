@@ -16,6 +16,7 @@ coulomb_test(agent_supervisor_tests SOURCES supervisor/supervisor_test.cpp super
   LIBS coulomb_agent_supervisor)
 coulomb_test(agent_stack_tests SOURCES stack/agent_stack_test.cpp stack/snapshot_test.cpp stack/robot_driver_test.cpp
   LIBS coulomb_agent_stack)
+coulomb_test(agent_stack_allocation_tests SOURCES stack/allocation_test.cpp LIBS coulomb_agent_stack)
 
 # The robot build must not pull in the simulator or the learning libraries.
 add_test(NAME robot_build_links_no_mujoco_or_libtorch

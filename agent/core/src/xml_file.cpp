@@ -26,6 +26,22 @@ namespace {
 
 }  // namespace
 
+std::string xml_escape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 XmlFile XmlFile::load(const std::string& path) {
   auto doc = std::make_unique<tinyxml2::XMLDocument>();
   const auto err = doc->LoadFile(path.c_str());

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <functional>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 
 #include "coulomb/core/xml_file.h"
@@ -202,11 +203,18 @@ int DecisionTree::run_block(const std::vector<int>& block, const ArplWorld& worl
   return -1;
 }
 
+const TreeNode& DecisionTree::decide_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const {
+  const int leaf = run_block(block, world, path);
+  // The loader guarantees every top-level block ends in a leaf that needs no test.
+  if (leaf < 0) throw std::logic_error("decision tree block fell through: loader validation missed it");
+  return nodes_[static_cast<std::size_t>(leaf)];
+}
+
 void DecisionTree::decide(const ArplWorld& world, TreeDecision& out) const {
   out.path.clear();
   out.coach_strategy_invalid = false;
   out.virtual_point.reset();
-  const TreeNode& s = nodes_[static_cast<std::size_t>(run_block(strategic_, world, out.path))];
+  const TreeNode& s = decide_block(strategic_, world, out.path);
   if (s.type == TreeNodeType::CoachStrategy) {
     out.strategy = world.coach_strategy;
     if (out.strategy >= static_cast<int>(strategy_blocks_.size())) {
@@ -216,10 +224,10 @@ void DecisionTree::decide(const ArplWorld& world, TreeDecision& out) const {
   } else {
     out.strategy = s.target;
   }
-  const TreeNode& l = nodes_[static_cast<std::size_t>(run_block(strategy_blocks_[static_cast<std::size_t>(out.strategy)], world, out.path))];
+  const TreeNode& l = decide_block(strategy_blocks_[static_cast<std::size_t>(out.strategy)], world, out.path);
   out.local = l.target;
   if (l.virtual_point.active) out.virtual_point = place_virtual_point(l.virtual_point, world);
-  const TreeNode& a = nodes_[static_cast<std::size_t>(run_block(local_blocks_[static_cast<std::size_t>(out.local)], world, out.path))];
+  const TreeNode& a = decide_block(local_blocks_[static_cast<std::size_t>(out.local)], world, out.path);
   out.atomic = static_cast<AtomicDecision>(a.target);
 }
 

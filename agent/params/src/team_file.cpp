@@ -167,9 +167,9 @@ std::string team_file_to_xml(const TeamFile& team, const std::string& tree_refer
   const Theta& t = team.theta;
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n";
-  out << "<coulomb-team format=\"" << kTeamFormatVersion << "\" name=\"" << team.name << "\" color=\""
+  out << "<coulomb-team format=\"" << kTeamFormatVersion << "\" name=\"" << xml_escape(team.name) << "\" color=\""
       << to_string(team.color) << "\">\n";
-  out << "  <tree file=\"" << tree_reference << "\"/>\n";
+  out << "  <tree file=\"" << xml_escape(tree_reference) << "\"/>\n";
   const ThetaBounds& b = t.bounds();
   out << "  <bounds charge=\"" << number_text(b.charge.lower) << " " << number_text(b.charge.upper)
       << "\" agent_charge=\"" << number_text(b.agent_charge.lower) << " " << number_text(b.agent_charge.upper)
@@ -183,14 +183,14 @@ std::string team_file_to_xml(const TeamFile& team, const std::string& tree_refer
     out << " " << to_string(static_cast<PsiParam>(p)) << "=\"" << number_text(t.psi(static_cast<PsiParam>(p))) << "\"";
   out << "/>\n";
   for (std::size_t s = 0; s < t.strategies().size(); ++s) {
-    out << "  <strategy name=\"" << t.strategies()[s] << "\"";
+    out << "  <strategy name=\"" << xml_escape(t.strategies()[s]) << "\"";
     for (int v = 0; v < kVectorTypeCount; ++v)
       out << " " << to_string(static_cast<VectorType>(v)) << "=\""
           << number_text(t.risk(static_cast<int>(s), static_cast<VectorType>(v))) << "\"";
     out << "/>\n";
   }
   for (std::size_t l = 0; l < t.locals().size(); ++l) {
-    out << "  <local name=\"" << t.locals()[l] << "\">\n";
+    out << "  <local name=\"" << xml_escape(t.locals()[l]) << "\">\n";
     for (int v = 0; v < kVectorTypeCount; ++v) {
       out << "    <" << to_string(static_cast<VectorType>(v));
       for (int k = 0; k < kObjectKindCount; ++k) {

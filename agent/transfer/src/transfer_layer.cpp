@@ -231,8 +231,9 @@ void TransferLayer::accept_single(int slot, const Vec2& p, Stamp now, double max
   const bool odometry = observation_.odometry.valid;
   if (m.valid && odometry) {
     const double gap = std::max(dt, (now - m.stamp).seconds());
-    // The agent's own motion is compensated by odometry; what remains is the object's.
-    const double allowed = (max_speed + config_.max_robot_speed * 0.25) * gap + config_.jump_margin;
+    // The agent's own motion is compensated by odometry; what remains is the object's own
+    // motion, the odometry's slip and measurement noise.
+    const double allowed = (max_speed + config_.odometry_slip * config_.max_robot_speed) * gap + config_.jump_margin;
     const double jump = (p - m.last).norm();
     if (jump > allowed && m.rejections < config_.jump_reject_limit) {
       ++m.rejections;

@@ -61,6 +61,12 @@ TEST(TeamFile, WriteThenReadGivesTheSameTheta) {
   EXPECT_EQ(back.name, t.name);
 }
 
+TEST(TeamFile, NamesThatNeedEscapingSurviveTheRoundTrip) {
+  TeamFile t = parse_team_file(with(kTeam, "name=\"t\"", "name=\"R&amp;D &quot;B&quot;\""), "team.xml", "/cfg");
+  EXPECT_EQ(t.name, "R&D \"B\"");
+  EXPECT_EQ(parse_team_file(team_file_to_xml(t, "a<b>.xml"), "back.xml", "/x").name, t.name);
+}
+
 TEST(TeamFile, WritesAtomically) {
   const auto dir = std::filesystem::temp_directory_path() / ("coulomb-team-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -12,6 +12,9 @@
 
 namespace coulomb {
 
+// Escapes text for an XML attribute value or element body.
+std::string xml_escape(const std::string& text);
+
 class XmlFile {
  public:
   static XmlFile load(const std::string& path);

@@ -72,6 +72,7 @@ class DecisionTree {
 
  private:
   int run_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const;
+  const TreeNode& decide_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const;
   friend class TreeBuilder;
 
   std::string name_, source_;

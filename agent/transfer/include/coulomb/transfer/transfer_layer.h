@@ -23,6 +23,7 @@ struct TransferConfig {
   double max_ball_speed{12.0};     // m/s: jump test for the ball
   double max_robot_speed{4.0};     // m/s: jump test for robots
   double jump_margin{0.4};         // m of measurement noise tolerated on top
+  double odometry_slip{0.25};      // fraction of max_robot_speed odometry may be off (wheel slip)
   int jump_reject_limit{3};        // after this many rejections in a row the object really moved
   int median_window{3};            // vision median filter length for single objects (1 = off)
   double association_gate{1.2};    // m: a robot detection farther than this from a slot is new
