@@ -4,6 +4,7 @@
 
 #include "coulomb/gate/gate_registry.h"
 #include "coulomb/gate/scripted_gate.h"
+#include "coulomb/gate/synthetic_camera.h"
 
 namespace coulomb {
 namespace {
@@ -51,6 +52,27 @@ TEST(GateRegistry, CreatesGatesByNameAndRejectsUnknownNames) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "unknown gate 'can-bus' (known: scripted)");
   }
+}
+
+}  // namespace
+}  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+TEST(SyntheticCamera, RendersAFullSceneEveryFrameAndStartsTheGameOnce) {
+  BoundedVector<RawDatagram, 4> datagrams;
+  datagrams.push_back(RawDatagram{});
+  SyntheticCamera camera(datagrams);
+  RawPercepts first, second;
+  camera.read(Stamp{0}, first);
+  camera.read(Stamp::from_seconds(0.5), second);
+  EXPECT_TRUE(first.vision_fresh);
+  EXPECT_EQ(first.vision.size(), 23u);
+  EXPECT_EQ(first.referee.size(), 2u);
+  EXPECT_TRUE(second.referee.empty());
+  EXPECT_NE(first.vision[0].distance, second.vision[0].distance);  // the ball moves
+  ASSERT_EQ(first.datagrams.size(), 1u);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "coulomb/gate/gate.h"
 #include "coulomb/stack/agent_stack.h"
+#include "coulomb/gate/synthetic_camera.h"
 #include "coulomb/transfer/intranet.h"
 
 namespace {
@@ -25,32 +26,6 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace coulomb {
 namespace {
 
-// Builds each frame in place, as a real camera driver fills a preallocated buffer.
-class MovingScene : public InputChannel {
- public:
-  std::string name() const override { return "moving"; }
-  void read(Stamp now, RawPercepts& into) override {
-    const double t = now.seconds();
-    into.vision_fresh = true;
-    into.encoders.fresh = true;
-    into.encoders.speeds = {0.4, -0.2, 0.1};
-    into.vision.push_back({VisionId::Ball, 2.0 + std::sin(t), 30.0 * std::cos(t)});
-    for (int i = 0; i < 5; ++i) into.vision.push_back({VisionId::OpPlayer, 2.0 + i, -70.0 + 35.0 * i + 5.0 * std::sin(t)});
-    for (int i = 0; i < 4; ++i) into.vision.push_back({VisionId::TmPlayer, 3.0 + i, 110.0 + 20.0 * i});
-    into.vision.push_back({VisionId::OpGoalLeft, 6.0, 9.0});
-    into.vision.push_back({VisionId::OpGoalRight, 6.0, -9.0});
-    into.vision.push_back({VisionId::LeftOut, 3.0, 90.0});
-    into.vision.push_back({VisionId::MidLine, 1.0, 180.0});
-    into.datagrams.push_back(strategy_);
-    if (first_) into.referee.push_back(RefereeCommand::Start);
-    first_ = false;
-  }
-
- private:
-  bool first_{true};
-  RawDatagram strategy_ = encode_datagram(CoachDatagram{0, StrategyData{0}});
-};
-
 class Sink : public OutputChannel {
  public:
   std::string name() const override { return "sink"; }
@@ -61,7 +36,9 @@ class Sink : public OutputChannel {
 TEST(AgentStackAllocations, SteadyStateCyclesAllocateNothing) {
   const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
   auto gate = std::make_unique<Gate>();
-  gate->add_input(std::make_unique<MovingScene>());
+  BoundedVector<RawDatagram, 4> coach;
+  coach.push_back(encode_datagram(CoachDatagram{0, StrategyData{0}}));
+  gate->add_input(std::make_unique<SyntheticCamera>(coach));
   gate->add_output(std::make_unique<Sink>());
   AgentConfig config;
   config.supervisor.checkpoint_interval = 1e9;  // checkpoints write text: keep them out of the window
