@@ -7,7 +7,10 @@
 #include "coulomb/core/errors.h"
 #include "coulomb/decision/tree.h"
 #include "coulomb/params/team_file.h"
+#include "coulomb/core/atomic_write.h"
+#include "coulomb/env/mjcf.h"
 #include "explain.h"
+#include "match_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"coulomb: layered multi-agent robot soccer (RoboCup MSL) research platform"};
@@ -25,6 +28,25 @@ int main(int argc, char** argv) {
   CLI::App* tree_cmd = app.add_subcommand("tree", "Print a team's decision tree as a Graphviz DOT graph");
   tree_cmd->add_option("--team", tree_team, "Team file")->required()->check(CLI::ExistingFile);
 
+  std::string scene_path = "configs/scenes/msl.xml", scene_out;
+  CLI::App* scene_cmd = app.add_subcommand("scene", "Write the generated MuJoCo model (MJCF) of a scene");
+  scene_cmd->add_option("--scene", scene_path, "Scene file")->check(CLI::ExistingFile);
+  scene_cmd->add_option("--out", scene_out, "MJCF file to write")->required();
+
+  coulomb::MatchOptions match;
+  CLI::App* match_cmd = app.add_subcommand("match", "Play a headless match and print the score and statistics");
+  match_cmd->add_option("--home", match.home, "Home team file (plays Magenta)")->required()->check(CLI::ExistingFile);
+  match_cmd->add_option("--away", match.away, "Away team file (plays Cyan)")->required()->check(CLI::ExistingFile);
+  match_cmd->add_option("--scene", match.scene, "Scene file")->check(CLI::ExistingFile);
+  match_cmd->add_option("--seed", match.seed, "Seed of every random draw");
+  match_cmd->add_option("--minutes", match.minutes, "Match length (both halves); default two scene halves")
+      ->check(CLI::PositiveNumber);
+  match_cmd->add_option("--log", match.log, "Replay log to write (JSON lines)");
+  match_cmd->add_flag("--quiet", match.quiet, "Print only the score line");
+  match_cmd->add_option("--fault", match.faults,
+                        "Inject a fault: camera-loss|corrupt-vision|motor-fault|intranet-loss:ROBOT:FROM-TO or "
+                        "exception:ROBOT:LAYER:FROM-TO (ROBOT m1..m5, c1..c5, all)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     std::string output;
@@ -33,10 +55,23 @@ int main(int argc, char** argv) {
     } else if (*tree_cmd) {
       const coulomb::TeamFile team = coulomb::load_team_file(tree_team);
       output = coulomb::tree_to_dot(*coulomb::load_tree(team.tree_path, team.theta));
+    } else if (*scene_cmd) {
+      coulomb::write_file_atomically(scene_out, coulomb::build_mjcf(coulomb::load_scene_config(scene_path)));
+      // MuJoCo itself must accept what was written.
+      coulomb::Simulation check(coulomb::load_scene_config(scene_path));
+      output = "wrote " + scene_out + "\n";
+    } else if (*match_cmd) {
+      coulomb::Match game(coulomb::match_config(match));
+      const coulomb::MatchResult result = game.run();
+      output = coulomb::format_result(result);
+      if (match.quiet) output = output.substr(0, output.find('\n') + 1);
     }
     std::cout << output;
     return std::cout.good() ? 0 : 1;
   } catch (const coulomb::ConfigError& e) {
+    std::cerr << "coulomb: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
     std::cerr << "coulomb: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -233,7 +233,8 @@ void TransferLayer::accept_single(int slot, const Vec2& p, Stamp now, double max
     const double gap = std::max(dt, (now - m.stamp).seconds());
     // The agent's own motion is compensated by odometry; what remains is the object's own
     // motion, the odometry's slip and measurement noise.
-    const double allowed = (max_speed + config_.odometry_slip * config_.max_robot_speed) * gap + config_.jump_margin;
+    const double allowed = (max_speed + config_.odometry_slip * config_.max_robot_speed) * gap + config_.jump_margin +
+                           config_.jump_margin_per_m * p.norm();
     const double jump = (p - m.last).norm();
     if (jump > allowed && m.rejections < config_.jump_reject_limit) {
       ++m.rejections;

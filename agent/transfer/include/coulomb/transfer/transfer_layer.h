@@ -19,10 +19,11 @@ struct TransferConfig {
   std::uint8_t player_number{1};
   OmniGeometry geometry;
   MotorProfile motors;
-  double max_vision_range{14.0};   // m: farther detections are impossible for this camera
+  double max_vision_range{25.0};   // m: beyond an MSL hall's diagonal nothing can be seen
   double max_ball_speed{12.0};     // m/s: jump test for the ball
   double max_robot_speed{4.0};     // m/s: jump test for robots
-  double jump_margin{0.4};         // m of measurement noise tolerated on top
+  double jump_margin{0.4};         // m of measurement noise tolerated on top ...
+  double jump_margin_per_m{0.15};  // ... plus this per metre of distance (omni-vision noise grows with it)
   double odometry_slip{0.25};      // fraction of max_robot_speed odometry may be off (wheel slip)
   int jump_reject_limit{3};        // after this many rejections in a row the object really moved
   int median_window{3};            // vision median filter length for single objects (1 = off)

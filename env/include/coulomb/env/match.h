@@ -1,0 +1,121 @@
+#pragma once
+// A headless match: two teams of five agent stacks in the MuJoCo scene, the referee and a
+// coach per team, stepped on the simulation clock. Same seed and configs give a byte-identical
+// replay log.
+#include <array>
+#include <deque>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coulomb/env/coach.h"
+#include "coulomb/env/referee.h"
+#include "coulomb/env/robot_body.h"
+#include "coulomb/env/sim_gate.h"
+#include "coulomb/stack/agent_stack.h"
+
+namespace coulomb {
+
+enum class FaultType : std::uint8_t { CameraLoss, CorruptVision, MotorFault, LayerException, IntranetLoss };
+
+// One injected fault: `robot` -1 hits every robot; times in match seconds.
+struct FaultWindow {
+  FaultType type{FaultType::CameraLoss};
+  int robot{-1};
+  double from{0.0}, to{0.0};
+  LayerId layer{LayerId::Decision};  // for LayerException: where the exception is thrown
+};
+
+// "camera-loss:m2:30-35", "exception:c1:Predict:20-21", "intranet-loss:all:0-60", ...
+// Throws std::invalid_argument naming what is wrong.
+FaultWindow parse_fault(const std::string& text);
+
+struct MatchConfig {
+  SceneConfig scene;
+  TeamFile home;  // plays Magenta
+  TeamFile away;  // plays Cyan
+  std::uint64_t seed{1};
+  double minutes{0.0};  // 0: two halves of the scene's half length
+  std::string log_path;  // empty: no replay log
+  std::vector<FaultWindow> faults;
+  AgentConfig agent;
+};
+
+struct TeamStats {
+  std::string name;
+  int goals{0};
+  double possession{0.0};  // seconds
+  int kicks{0};
+  int shots{0};  // kicks heading into the opponent goal mouth
+  std::array<int, 8> set_pieces{};
+  std::size_t faults{0};
+  std::size_t restarts{0};
+  std::size_t escalations{0};
+};
+
+struct MatchResult {
+  std::array<TeamStats, 2> teams;
+  double seconds{0.0};
+  std::int64_t cycles{0};
+  int dropped_balls{0};
+};
+
+class Match {
+ public:
+  explicit Match(MatchConfig config);
+  ~Match();
+
+  // One agent cycle (and the physics steps under it); false once the game has ended.
+  bool step();
+  MatchResult run();
+  MatchResult result() const;
+
+  const Simulation& simulation() const { return sim_; }
+  Simulation& simulation() { return sim_; }
+  const AgentStack& agent(int robot) const { return *stacks_[static_cast<std::size_t>(robot)]; }
+  const SimInput& input(int robot) const { return *inputs_[static_cast<std::size_t>(robot)]; }
+  const Referee& referee() const { return referee_; }
+  int holder() const { return holder_; }
+  const RobotBody& body(int robot) const { return bodies_[static_cast<std::size_t>(robot)]; }
+
+ private:
+  bool fault_active(FaultType type, int robot, double t) const;
+  void sense(int robot, double t, const RefereeCommands& issued);
+  void act(double dt);
+  void update_handlers();
+  int possessor() const;
+  void write_log_header();
+  void write_log_cycle(const RefereeCommands& issued);
+
+  MatchConfig config_;
+  double match_seconds_;
+  Simulation sim_;
+  Referee referee_;
+  std::array<Coach, 2> coaches_;
+  std::vector<RobotBody> bodies_;
+  std::vector<SimInput*> inputs_;
+  std::vector<SimOutput*> outputs_;
+  std::vector<std::unique_ptr<AgentStack>> stacks_;
+  std::vector<std::mt19937_64> sensor_rng_;
+  std::mt19937_64 intranet_rng_;
+  struct Pending {
+    double deliver_at;
+    int robot;
+    RawDatagram datagram;
+  };
+  std::deque<Pending> intranet_;
+  std::vector<CoachMessage> outbox_;
+  std::vector<bool> exception_armed_;
+  int last_touch_team_{-1};
+  int holder_{-1};
+  std::int64_t cycles_{0};
+  std::array<double, 2> possession_{};
+  std::array<int, 2> kicks_{}, shots_{};
+  std::string log_tmp_;
+  std::ofstream log_;
+  std::string line_;
+};
+
+}  // namespace coulomb

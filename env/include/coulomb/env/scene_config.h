@@ -1,0 +1,71 @@
+#pragma once
+// The simulated MSL scene (configs/scenes/*.xml): field geometry, ball, robots, physics,
+// sensor noise, intranet and referee timing. Constant for a match.
+#include <string>
+
+namespace coulomb {
+
+constexpr int kSceneFormatVersion = 1;
+
+struct FieldSpec {
+  double length{18.0}, width{12.0}, border{1.0};
+  double goal_width{2.0}, goal_height{1.0}, goal_depth{0.6};
+  double center_circle_radius{2.0};
+  double penalty_area_width{6.5}, penalty_area_depth{2.25};
+  double goal_area_width{3.5}, goal_area_depth{0.75};
+  double line_width{0.125};
+};
+
+struct BallSpec {
+  double radius{0.11}, mass{0.43}, rolling_friction{0.005};
+};
+
+struct RobotSpec {
+  double radius{0.25}, height{0.8}, mass{30.0};
+  double wheel_distance{0.2}, max_wheel_speed{3.0};
+  double acceleration{6.0}, deceleration{8.0}, emergency_deceleration{20.0};
+  double kick_max_speed{8.0};           // ball speed at kick power 1
+  double mouth_depth{0.40};             // ball centre this near the robot centre ...
+  double mouth_half_angle{25.0};        // ... and within this angle: in the mouth
+  double handler_max_turn_rate{4.0};    // rad/s above which a held ball escapes
+  double handler_steal_distance{0.5};   // an opponent this near a held ball can take it
+};
+
+struct PhysicsSpec {
+  double timestep{1.0 / 480.0};
+  int control_steps{16};  // physics steps per agent cycle: 16 * 1/480 s = 30 Hz
+};
+
+struct VisionSpec {
+  double range{9.0};
+  double distance_noise{0.02}, distance_noise_per_m{0.03};  // sigma = a + b * distance
+  double angle_noise{1.0};                                  // sigma, degrees
+  double dropout{0.03};                                     // chance an object is missed
+  double false_positive{0.02};                              // chance per frame of a ghost obstacle
+  bool occlusion{true};
+};
+
+struct SceneConfig {
+  std::string name{"msl"};
+  std::string file;
+  FieldSpec field;
+  BallSpec ball;
+  RobotSpec robot;
+  PhysicsSpec physics;
+  VisionSpec vision;
+  double odometry_slip_noise{0.03};  // relative sigma of each wheel encoder
+  double intranet_latency{0.05};     // s
+  double intranet_loss{0.02};        // chance a datagram is lost
+  double half_minutes{10.0};
+  double min_distance{2.0};          // non-kicking team's distance from the ball at set pieces
+  double setup_seconds{3.0};         // from a set-piece command to Start
+  double stalemate_seconds{15.0};    // ball stuck this long: dropped ball
+
+  double control_period() const { return physics.timestep * physics.control_steps; }
+};
+
+// Throws ConfigError (file:line) for malformed files and impossible values.
+SceneConfig load_scene_config(const std::string& path);
+SceneConfig parse_scene_config(const std::string& text, const std::string& name);
+
+}  // namespace coulomb

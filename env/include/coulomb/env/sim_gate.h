@@ -1,0 +1,48 @@
+#pragma once
+// The simulated gate: the agent's gate interfaces over MuJoCo. Each cycle the match renders
+// what robot i's omni-vision, encoders, refbox link and intranet deliver (sense_vision and
+// friends below) into the robot's SimInput; the agent reads it through its Gate like any
+// device, and its commands land in SimOutput for the robot's body to execute.
+#include <random>
+
+#include "coulomb/env/field_frame.h"
+#include "coulomb/env/robot_body.h"
+#include "coulomb/gate/gate.h"
+
+namespace coulomb {
+
+class SimInput : public InputChannel {
+ public:
+  std::string name() const override { return "sim-omnivision"; }
+  void open() override { ++opens_; }
+  void read(Stamp now, RawPercepts& into) override {
+    into = next_;
+    into.stamp = now;
+  }
+  RawPercepts& next() { return next_; }
+  int opens() const { return opens_; }
+
+ private:
+  RawPercepts next_;
+  int opens_{0};
+};
+
+class SimOutput : public OutputChannel {
+ public:
+  std::string name() const override { return "sim-motors"; }
+  void write(const ActuatorCommand& command) override { last_ = command; }
+  const ActuatorCommand& last() const { return last_; }
+  void clear() { last_ = ActuatorCommand{}; }
+
+ private:
+  ActuatorCommand last_;
+};
+
+// The VisionTunnel object list robot `self` sees: ball, teammates, opponents, goal posts,
+// the nearest points of the five lines, corners and the centre mark, with distance-dependent
+// noise, limited range, dropouts, occlusion by robots and ghost obstacles, every draw from
+// `rng`. `team_of` gives each robot's team (0 or 1).
+void sense_vision(const Simulation& sim, const SceneConfig& scene, const TeamFrame& frame, int self,
+                  std::mt19937_64& rng, RawPercepts& out);
+
+}  // namespace coulomb

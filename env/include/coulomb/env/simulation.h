@@ -1,0 +1,79 @@
+#pragma once
+// The MuJoCo side of a match: constant model and mutable data held by RAII owners, the ids
+// of the ball and robots resolved once, and typed access to their state. Nothing here
+// allocates after construction.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "coulomb/core/angle.h"
+#include "coulomb/env/mjcf.h"
+#include "coulomb/env/scene_config.h"
+
+namespace coulomb {
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+class SimError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Compiles MJCF text through MuJoCo's virtual file system; throws SimError with MuJoCo's
+// own message when it does not compile.
+ModelPtr compile_mjcf(const std::string& xml, const std::string& name);
+
+constexpr int kRobots = 2 * kPlayersPerTeam;
+
+struct Pose2 {
+  double x{0.0}, y{0.0}, yaw{0.0};  // field frame, radians
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const SceneConfig& scene);
+
+  const mjModel& model() const { return *model_; }
+  mjData& data() { return *data_; }
+  const mjData& data() const { return *data_; }
+  const SceneConfig& scene() const { return scene_; }
+
+  Pose2 robot_pose(int robot) const;
+  // Body-frame twist of a robot, measured.
+  Vec2 robot_velocity_world(int robot) const;
+  double robot_yaw_rate(int robot) const;
+  void set_robot_pose(int robot, const Pose2& pose);
+  // Velocity servo targets, field frame.
+  void command_robot(int robot, double vx_world, double vy_world, double yaw_rate);
+
+  Vec2 ball_position() const;
+  double ball_height() const;
+  Vec2 ball_velocity() const;
+  void set_ball(const Vec2& position, const Vec2& velocity);
+  // Touching the floor, still: velocity only.
+  void set_ball_velocity(const Vec2& velocity);
+
+  void step() { mj_step(model_.get(), data_.get()); }
+  double time() const { return data_->time; }
+  // Which robot touched the ball in the last step, if any (contacts ball-robot).
+  int robot_touching_ball() const;
+
+ private:
+  SceneConfig scene_;
+  ModelPtr model_;
+  DataPtr data_;
+  int ball_qpos_{0}, ball_qvel_{0}, ball_geom_{0};
+  std::array<int, kRobots> qpos_{}, qvel_{}, actuator_{}, geom_{};
+};
+
+}  // namespace coulomb

@@ -1,0 +1,395 @@
+#include "coulomb/env/match.h"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "coulomb/protocol/names.h"
+
+namespace coulomb {
+namespace {
+
+int team_of(int robot) { return robot / kPlayersPerTeam; }
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+void append(std::string& s, const char* format, ...) __attribute__((format(printf, 2, 3)));
+void append(std::string& s, const char* format, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, format);
+  const int n = std::vsnprintf(buf, sizeof buf, format, args);
+  va_end(args);
+  s.append(buf, static_cast<std::size_t>(std::min(n, static_cast<int>(sizeof buf) - 1)));
+}
+
+std::string json_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+  }
+  return out;
+}
+
+}  // namespace
+
+FaultWindow parse_fault(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
+  auto bad = [&](const std::string& why) {
+    return std::invalid_argument("fault '" + text + "': " + why +
+                                 " (form: camera-loss|corrupt-vision|motor-fault|intranet-loss:ROBOT:FROM-TO or "
+                                 "exception:ROBOT:LAYER:FROM-TO; ROBOT m1..m5, c1..c5 or all)");
+  };
+  if (parts.size() < 3) throw bad("too few fields");
+  FaultWindow f;
+  const std::string& type = parts[0];
+  if (type == "camera-loss") f.type = FaultType::CameraLoss;
+  else if (type == "corrupt-vision") f.type = FaultType::CorruptVision;
+  else if (type == "motor-fault") f.type = FaultType::MotorFault;
+  else if (type == "intranet-loss") f.type = FaultType::IntranetLoss;
+  else if (type == "exception") f.type = FaultType::LayerException;
+  else throw bad("unknown fault type '" + type + "'");
+  const std::string& robot = parts[1];
+  if (robot == "all") {
+    f.robot = -1;
+  } else {
+    if (robot.size() != 2 || (robot[0] != 'm' && robot[0] != 'c') || robot[1] < '1' || robot[1] > '5')
+      throw bad("unknown robot '" + robot + "'");
+    f.robot = (robot[0] == 'm' ? 0 : kPlayersPerTeam) + (robot[1] - '1');
+  }
+  std::size_t window = 2;
+  if (f.type == FaultType::LayerException) {
+    if (parts.size() != 4) throw bad("an exception needs a layer");
+    const auto layer = from_string<LayerId>(parts[2]);
+    if (!layer) throw bad("unknown layer '" + parts[2] + "' (Gate, Transfer, Predict, WorldModel, Decision)");
+    f.layer = *layer;
+    window = 3;
+  } else if (parts.size() != 3) {
+    throw bad("too many fields");
+  }
+  const std::string& times = parts[window];
+  const auto dash = times.find('-');
+  char* end = nullptr;
+  if (dash == std::string::npos) throw bad("the window must be FROM-TO in seconds");
+  f.from = std::strtod(times.substr(0, dash).c_str(), &end);
+  if (*end != '\0') throw bad("bad start time");
+  f.to = std::strtod(times.substr(dash + 1).c_str(), &end);
+  if (*end != '\0' || !(f.to >= f.from) || f.from < 0) throw bad("bad window");
+  return f;
+}
+
+Match::Match(MatchConfig config)
+    : config_(std::move(config)),
+      match_seconds_(config_.minutes > 0 ? config_.minutes * 60.0 : 2 * config_.scene.half_minutes * 60.0),
+      sim_(config_.scene),
+      referee_(sim_.scene(), match_seconds_),
+      coaches_{Coach(0, config_.home.theta), Coach(1, config_.away.theta)},
+      intranet_rng_(splitmix(config_.seed ^ 0x1a7e)) {
+  config_.home.color = TeamColor::Magenta;
+  config_.away.color = TeamColor::Cyan;
+  for (int r = 0; r < kRobots; ++r) {
+    bodies_.emplace_back(sim_.scene(), r);
+    auto gate = std::make_unique<Gate>();
+    auto in = std::make_unique<SimInput>();
+    auto out = std::make_unique<SimOutput>();
+    inputs_.push_back(in.get());
+    outputs_.push_back(out.get());
+    gate->add_input(std::move(in));
+    gate->add_output(std::move(out));
+    AgentConfig agent = config_.agent;
+    agent.player_number = static_cast<std::uint8_t>(r % kPlayersPerTeam + 1);
+    agent.role = r % kPlayersPerTeam == 0 ? Role::Goalie : Role::Player;
+    agent.predict.cycle_period = sim_.scene().control_period();
+    stacks_.push_back(std::make_unique<AgentStack>(agent, team_of(r) == 0 ? config_.home : config_.away, std::move(gate)));
+    sensor_rng_.emplace_back(splitmix(config_.seed * 1000003ULL + static_cast<std::uint64_t>(r)));
+  }
+  exception_armed_.assign(config_.faults.size(), true);
+  if (!config_.log_path.empty()) {
+    log_tmp_ = config_.log_path + ".partial";
+    log_.open(log_tmp_, std::ios::binary | std::ios::trunc);
+    if (!log_) throw std::runtime_error(config_.log_path + ": cannot create the replay log");
+    write_log_header();
+  }
+}
+
+Match::~Match() {
+  if (log_.is_open()) {  // a match that did not finish leaves no half-written log
+    log_.close();
+    std::remove(log_tmp_.c_str());
+  }
+}
+
+bool Match::fault_active(FaultType type, int robot, double t) const {
+  for (const FaultWindow& f : config_.faults)
+    if (f.type == type && (f.robot < 0 || f.robot == robot) && t >= f.from && t < f.to) return true;
+  return false;
+}
+
+int Match::possessor() const {
+  const Vec2 b = sim_.ball_position();
+  int best = -1;
+  double nearest = 0.45;
+  for (int r = 0; r < kRobots; ++r) {
+    const Pose2 p = sim_.robot_pose(r);
+    const double d = (Vec2(p.x, p.y) - b).norm();
+    if (d < nearest) {
+      nearest = d;
+      best = r;
+    }
+  }
+  return best;
+}
+
+void Match::sense(int r, double t, const RefereeCommands& issued) {
+  RawPercepts& p = inputs_[static_cast<std::size_t>(r)]->next();
+  p = RawPercepts{};
+  std::mt19937_64& rng = sensor_rng_[static_cast<std::size_t>(r)];
+  const TeamFrame frame = referee_.frame(team_of(r));
+  if (!fault_active(FaultType::CameraLoss, r, t)) {
+    sense_vision(sim_, sim_.scene(), frame, r, rng, p);
+    if (fault_active(FaultType::CorruptVision, r, t))
+      for (VisionObject& v : p.vision)
+        if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < 0.3)
+          v.distance = std::numeric_limits<double>::quiet_NaN();
+  }
+  p.encoders.fresh = true;
+  p.encoders.speeds = bodies_[static_cast<std::size_t>(r)].encoders(sim_, rng);
+  for (RefereeCommand c : issued) p.referee.push_back(c);
+  p.ball_in_handler = bodies_[static_cast<std::size_t>(r)].holding();
+  p.kicker = bodies_[static_cast<std::size_t>(r)].kicker_ready(t) ? KickerStatus::Ready : KickerStatus::Pending;
+}
+
+void Match::update_handlers() {
+  // A held ball escapes when its robot turns too fast or an opponent's handler reaches it.
+  if (holder_ >= 0) {
+    RobotBody& h = bodies_[static_cast<std::size_t>(holder_)];
+    bool lost = !h.holding() || std::abs(sim_.robot_yaw_rate(holder_)) > sim_.scene().robot.handler_max_turn_rate;
+    for (int r = 0; r < kRobots && !lost; ++r) {
+      if (team_of(r) == team_of(holder_) || !bodies_[static_cast<std::size_t>(r)].handler_on()) continue;
+      const Pose2 p = sim_.robot_pose(r);
+      if ((Vec2(p.x, p.y) - sim_.ball_position()).norm() < sim_.scene().robot.handler_steal_distance &&
+          bodies_[static_cast<std::size_t>(r)].ball_in_mouth(sim_))
+        lost = true;
+    }
+    if (lost) {
+      h.release();
+      holder_ = -1;
+    }
+  }
+  if (holder_ < 0) {
+    int catcher = -1, catchers = 0;
+    for (int r = 0; r < kRobots; ++r) {
+      RobotBody& b = bodies_[static_cast<std::size_t>(r)];
+      if (b.handler_on() && b.ball_in_mouth(sim_)) {
+        catcher = r;
+        ++catchers;
+      }
+    }
+    if (catchers == 1) {  // two robots on the ball: nobody holds it
+      bodies_[static_cast<std::size_t>(catcher)].grab();
+      holder_ = catcher;
+    }
+  }
+}
+
+void Match::act(double dt) {
+  const double t = sim_.time();
+  for (int r = 0; r < kRobots; ++r) {
+    RobotBody& body = bodies_[static_cast<std::size_t>(r)];
+    ActuatorCommand cmd = outputs_[static_cast<std::size_t>(r)]->last();
+    if (fault_active(FaultType::MotorFault, r, t)) cmd.wheel_speeds = {};  // the driver is dead
+    if (!referee_.playing()) cmd.kick = false;  // no kicking before Start
+    body.apply(cmd, sim_, dt);
+    if (body.try_kick(cmd, sim_)) {
+      if (holder_ == r) holder_ = -1;
+      last_touch_team_ = team_of(r);
+      ++kicks_[static_cast<std::size_t>(team_of(r))];
+      // A shot: the ball's path crosses the opponent goal line between the posts.
+      const TeamFrame frame = referee_.frame(team_of(r));
+      const Vec2 b = frame.to_team(sim_.ball_position()), v = frame.to_team(sim_.ball_velocity());
+      const double L = sim_.scene().field.length / 2;
+      if (v.x() > 0.0) {
+        const double y = b.y() + v.y() * (L - b.x()) / v.x();
+        if (std::abs(y) < sim_.scene().field.goal_width / 2) ++shots_[static_cast<std::size_t>(team_of(r))];
+      }
+    }
+  }
+  update_handlers();
+}
+
+bool Match::step() {
+  if (referee_.ended()) return false;
+  const double t = sim_.time();
+  const Stamp now = Stamp::from_seconds(t);
+  RefereeCommands issued;
+  referee_.update(sim_, last_touch_team_, issued);
+  if (referee_.ended()) {
+    write_log_cycle(issued);
+    if (log_.is_open()) {
+      log_.close();
+      if (!log_ || std::rename(log_tmp_.c_str(), config_.log_path.c_str()) != 0)
+        throw std::runtime_error(config_.log_path + ": cannot write the replay log");
+    }
+    return false;
+  }
+  if (!referee_.playing() && holder_ >= 0) {
+    bodies_[static_cast<std::size_t>(holder_)].release();
+    holder_ = -1;
+  }
+
+  const int possessing = holder_ >= 0 ? holder_ : possessor();
+  if (possessing >= 0 && referee_.playing()) possession_[static_cast<std::size_t>(team_of(possessing))] += sim_.scene().control_period();
+  outbox_.clear();
+  for (int team = 0; team < 2; ++team)
+    coaches_[static_cast<std::size_t>(team)].update(sim_, referee_.frame(team), holder_, possessor(), outbox_);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const CoachMessage& m : outbox_) {
+    const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, m.robot, t);
+    if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, m.robot, m.datagram});
+  }
+
+  for (int r = 0; r < kRobots; ++r) {
+    sense(r, t, issued);
+    RawPercepts& p = inputs_[static_cast<std::size_t>(r)]->next();
+    for (const Pending& m : intranet_)
+      if (m.robot == r && m.deliver_at <= t + 1e-9) p.datagrams.push_back(m.datagram);
+    for (std::size_t i = 0; i < config_.faults.size(); ++i) {
+      const FaultWindow& f = config_.faults[i];
+      if (f.type == FaultType::LayerException && exception_armed_[i] && (f.robot < 0 || f.robot == r) && t >= f.from &&
+          t < f.to) {
+        stacks_[static_cast<std::size_t>(r)]->inject_exception(f.layer, 1);
+        if (f.robot >= 0) exception_armed_[i] = false;
+      }
+    }
+    stacks_[static_cast<std::size_t>(r)]->cycle(now);
+  }
+  while (!intranet_.empty() && intranet_.front().deliver_at <= t + 1e-9) intranet_.pop_front();
+  // The queue is in send order and every message has the same latency, so the delivered ones
+  // are exactly the front of the queue.
+
+  const double dt = sim_.scene().control_period();
+  act(dt);
+  for (int k = 0; k < sim_.scene().physics.control_steps; ++k) {
+    if (holder_ >= 0) bodies_[static_cast<std::size_t>(holder_)].hold_ball(sim_);
+    sim_.step();
+    const int touch = holder_ >= 0 ? holder_ : sim_.robot_touching_ball();
+    if (touch >= 0) last_touch_team_ = team_of(touch);
+  }
+  ++cycles_;
+  write_log_cycle(issued);
+  return true;
+}
+
+MatchResult Match::run() {
+  while (step()) {
+  }
+  return result();
+}
+
+MatchResult Match::result() const {
+  MatchResult m;
+  m.seconds = sim_.time();
+  m.cycles = cycles_;
+  m.dropped_balls = referee_.stats().dropped_balls;
+  for (int team = 0; team < 2; ++team) {
+    TeamStats& s = m.teams[static_cast<std::size_t>(team)];
+    s.name = (team == 0 ? config_.home : config_.away).name;
+    s.goals = referee_.stats().goals[static_cast<std::size_t>(team)];
+    s.possession = possession_[static_cast<std::size_t>(team)];
+    s.kicks = kicks_[static_cast<std::size_t>(team)];
+    s.shots = shots_[static_cast<std::size_t>(team)];
+    s.set_pieces = referee_.stats().set_pieces[static_cast<std::size_t>(team)];
+    for (int p = 0; p < kPlayersPerTeam; ++p) {
+      const AgentStack& a = *stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
+      s.faults += a.events().count(EventKind::Fault);
+      for (int l = 0; l < kLayerCount; ++l) s.restarts += a.supervisor().restarts(static_cast<LayerId>(l));
+      s.escalations += a.supervisor().escalations();
+    }
+  }
+  return m;
+}
+
+void Match::write_log_header() {
+  line_.clear();
+  append(line_, "{\"coulomb_replay\":1,\"scene\":\"%s\",\"seed\":%llu,\"seconds\":%.3f,\"control_period\":%.6f,",
+         json_escape(config_.scene.name).c_str(), static_cast<unsigned long long>(config_.seed), match_seconds_,
+         config_.scene.control_period());
+  const FieldSpec& f = config_.scene.field;
+  append(line_, "\"field\":{\"length\":%g,\"width\":%g,\"border\":%g,\"goal_width\":%g,\"center_circle_radius\":%g,"
+                "\"penalty_area_width\":%g,\"penalty_area_depth\":%g,\"goal_area_width\":%g,\"goal_area_depth\":%g},",
+         f.length, f.width, f.border, f.goal_width, f.center_circle_radius, f.penalty_area_width, f.penalty_area_depth,
+         f.goal_area_width, f.goal_area_depth);
+  append(line_, "\"robot_radius\":%g,\"ball_radius\":%g,\"teams\":[", config_.scene.robot.radius, config_.scene.ball.radius);
+  for (int team = 0; team < 2; ++team) {
+    const AgentStack& a = *stacks_[static_cast<std::size_t>(team * kPlayersPerTeam)];
+    append(line_, "%s{\"name\":\"%s\",\"color\":\"%s\",\"tree\":[", team ? "," : "", json_escape(a.team().name).c_str(),
+           team == 0 ? "Magenta" : "Cyan");
+    for (std::size_t n = 0; n < a.tree().nodes().size(); ++n)
+      append(line_, "%s\"%s\"", n ? "," : "", json_escape(a.tree().label(static_cast<int>(n))).c_str());
+    append(line_, "],\"locals\":[");
+    for (std::size_t l = 0; l < a.team().theta.locals().size(); ++l)
+      append(line_, "%s\"%s\"", l ? "," : "", json_escape(a.team().theta.locals()[l]).c_str());
+    append(line_, "]}");
+  }
+  line_ += "]}\n";
+  log_ << line_;
+}
+
+void Match::write_log_cycle(const RefereeCommands& issued) {
+  if (!log_.is_open()) return;
+  line_.clear();
+  const Vec2 b = sim_.ball_position(), bv = sim_.ball_velocity();
+  append(line_, "{\"t\":%.4f,\"ball\":[%.3f,%.3f,%.3f,%.3f,%.3f],\"score\":[%d,%d],\"half\":%d,\"ref\":\"%s\",\"issued\":[",
+         sim_.time(), b.x(), b.y(), sim_.ball_height(), bv.x(), bv.y(), referee_.stats().goals[0],
+         referee_.stats().goals[1], referee_.half(), to_string(referee_.last_command()));
+  for (std::size_t i = 0; i < issued.size(); ++i) append(line_, "%s\"%s\"", i ? "," : "", to_string(issued[i]));
+  append(line_, "],\"holder\":%d,\"robots\":[", holder_);
+  for (int r = 0; r < kRobots; ++r) {
+    const Pose2 p = sim_.robot_pose(r);
+    const CycleTrace& t = stacks_[static_cast<std::size_t>(r)]->trace();
+    const Vec2& fm = t.fields[static_cast<int>(VectorType::Move)].vector;
+    const Vec2& fk = t.fields[static_cast<int>(VectorType::Kick)].vector;
+    // Field vectors are in the robot frame; the log gives them in the field frame to draw.
+    const Vec2 m = rotate(fm, p.yaw), k = rotate(fk, p.yaw), ft = rotate(t.motion.decision_vector, p.yaw);
+    append(line_, "%s{\"x\":%.3f,\"y\":%.3f,\"yaw\":%.3f,\"s\":%d,\"l\":%d,\"a\":\"%s\",\"psi\":\"%s\",", r ? "," : "", p.x,
+           p.y, p.yaw, t.decision.strategy, t.decision.local, to_string(t.decision.atomic), to_string(t.psi.reason));
+    append(line_, "\"fm\":[%.3f,%.3f],\"fk\":[%.3f,%.3f],\"ft\":[%.3f,%.3f],\"kick\":%d,\"faults\":%zu,\"path\":[", m.x(),
+           m.y(), k.x(), k.y(), ft.x(), ft.y(), t.actuators.kick ? 1 : 0, t.faults.size());
+    for (std::size_t i = 0; i < t.decision.path.size(); ++i) append(line_, "%s%d", i ? "," : "", t.decision.path[i]);
+    line_ += "]";
+    if (!t.faults.empty()) {
+      line_ += ",\"fault_list\":[";
+      for (std::size_t i = 0; i < t.faults.size(); ++i)
+        append(line_, "%s\"%s/%s\"", i ? "," : "", to_string(t.faults[i].kind), to_string(t.faults[i].channel));
+      line_ += "]";
+    }
+    bool any_down = false;
+    for (bool ok : t.layer_ok) any_down = any_down || !ok;
+    if (any_down) {
+      line_ += ",\"down\":[";
+      bool first = true;
+      for (int l = 0; l < kLayerCount; ++l)
+        if (!t.layer_ok[static_cast<std::size_t>(l)]) {
+          append(line_, "%s\"%s\"", first ? "" : ",", to_string(static_cast<LayerId>(l)));
+          first = false;
+        }
+      line_ += "]";
+    }
+    line_ += "}";
+  }
+  line_ += "]}\n";
+  log_ << line_;
+}
+
+}  // namespace coulomb

@@ -1,0 +1,78 @@
+#include "coulomb/env/sim_gate.h"
+
+#include <cmath>
+
+namespace coulomb {
+namespace {
+
+int team_of(int robot) { return robot / kPlayersPerTeam; }
+
+// True when a robot other than `self` and `target` stands between the camera and `p`.
+bool occluded(const Simulation& sim, const TeamFrame& frame, int self, int target, const Pose2& me, const Vec2& p,
+              double radius) {
+  const Vec2 origin(me.x, me.y);
+  const Vec2 ray = p - origin;
+  const double length = ray.norm();
+  if (length < 1e-9) return false;
+  const Vec2 dir = ray / length;
+  for (int r = 0; r < kRobots; ++r) {
+    if (r == self || r == target) continue;
+    const Pose2 q = frame.to_team(sim.robot_pose(r));
+    const Vec2 c = Vec2(q.x, q.y) - origin;
+    const double along = c.dot(dir);
+    if (along <= 0.0 || along >= length) continue;
+    if ((c - along * dir).norm() < radius) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void sense_vision(const Simulation& sim, const SceneConfig& scene, const TeamFrame& frame, int self,
+                  std::mt19937_64& rng, RawPercepts& out) {
+  const VisionSpec& v = scene.vision;
+  const Pose2 me = frame.to_team(sim.robot_pose(self));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  out.vision_fresh = true;
+
+  auto see = [&](VisionId id, const Vec2& p, double range, int target, bool can_be_occluded) {
+    const Polar rel = relative(me, p);
+    if (rel.distance > range) return;
+    if (unit(rng) < v.dropout) return;
+    if (can_be_occluded && v.occlusion && occluded(sim, frame, self, target, me, p, scene.robot.radius)) return;
+    const double sigma = v.distance_noise + v.distance_noise_per_m * rel.distance;
+    const double d = std::max(0.0, rel.distance + sigma * gauss(rng));
+    const double a = normalize_deg(rel.angle + v.angle_noise * gauss(rng));
+    out.vision.push_back({id, d, a});
+  };
+
+  see(VisionId::Ball, frame.to_team(sim.ball_position()), v.range, -1, true);
+  for (int r = 0; r < kRobots; ++r) {
+    if (r == self) continue;
+    const Pose2 q = frame.to_team(sim.robot_pose(r));
+    see(team_of(r) == team_of(self) ? VisionId::TmPlayer : VisionId::OpPlayer, {q.x, q.y}, v.range, r, true);
+  }
+  // Landmarks are large and coloured: seen to 1.5x the range, and not hidden by robots.
+  const FieldSpec& f = scene.field;
+  const double L = f.length / 2, W = f.width / 2, gw = f.goal_width / 2, far = 1.5 * v.range;
+  see(VisionId::TmGoalLeft, {-L, gw}, far, -1, false);
+  see(VisionId::TmGoalRight, {-L, -gw}, far, -1, false);
+  see(VisionId::OpGoalLeft, {L, gw}, far, -1, false);
+  see(VisionId::OpGoalRight, {L, -gw}, far, -1, false);
+  const double cx = std::clamp(me.x, -L, L), cy = std::clamp(me.y, -W, W);
+  see(VisionId::TmOut, {-L, cy}, far, -1, false);
+  see(VisionId::OpOut, {L, cy}, far, -1, false);
+  see(VisionId::LeftOut, {cx, W}, far, -1, false);
+  see(VisionId::RightOut, {cx, -W}, far, -1, false);
+  see(VisionId::MidLine, {0.0, cy}, far, -1, false);
+  see(VisionId::TmLeftCorner, {-L, W}, far, -1, false);
+  see(VisionId::TmRightCorner, {-L, -W}, far, -1, false);
+  see(VisionId::OpLeftCorner, {L, W}, far, -1, false);
+  see(VisionId::OpRightCorner, {L, -W}, far, -1, false);
+  see(VisionId::Center, {0.0, 0.0}, far, -1, false);
+  if (unit(rng) < v.false_positive)
+    out.vision.push_back({VisionId::Obstacle, 0.5 + unit(rng) * (v.range - 0.5), -180.0 + 360.0 * unit(rng)});
+}
+
+}  // namespace coulomb

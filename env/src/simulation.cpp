@@ -1,0 +1,118 @@
+#include "coulomb/env/simulation.h"
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace coulomb {
+
+ModelPtr compile_mjcf(const std::string& xml, const std::string& name) {
+  // mjVFS holds fixed arrays for thousands of files: too big for the stack.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const std::string file = name.empty() ? "scene.xml" : name;
+  if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0)
+    throw SimError("cannot create the in-memory MJCF file");
+  const int index = mj_findFileVFS(vfs.get(), file.c_str());
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) throw SimError(std::string("MuJoCo rejected the generated scene: ") + error);
+  return ModelPtr(m);
+}
+
+Simulation::Simulation(const SceneConfig& scene) : scene_(scene), model_(compile_mjcf(build_mjcf(scene), "scene.xml")) {
+  data_.reset(mj_makeData(model_.get()));
+  if (!data_) throw SimError("MuJoCo could not allocate the simulation data");
+  auto id = [&](mjtObj type, const std::string& name) {
+    const int i = mj_name2id(model_.get(), type, name.c_str());
+    if (i < 0) throw SimError("generated scene lacks " + name);
+    return i;
+  };
+  const int ball_joint = id(mjOBJ_JOINT, "ball_free");
+  ball_qpos_ = model_->jnt_qposadr[ball_joint];
+  ball_qvel_ = model_->jnt_dofadr[ball_joint];
+  ball_geom_ = id(mjOBJ_GEOM, "ball");
+  for (int r = 0; r < kRobots; ++r) {
+    const std::string n = robot_name(r / kPlayersPerTeam, r % kPlayersPerTeam);
+    const int jx = id(mjOBJ_JOINT, n + "_x");
+    qpos_[r] = model_->jnt_qposadr[jx];
+    qvel_[r] = model_->jnt_dofadr[jx];
+    actuator_[r] = id(mjOBJ_ACTUATOR, n + "_vx");
+    geom_[r] = id(mjOBJ_GEOM, n);
+  }
+  mj_forward(model_.get(), data_.get());
+}
+
+Pose2 Simulation::robot_pose(int r) const {
+  // Slide joints measure displacement from the body's initial position.
+  const mjtNum* q = data_->qpos + qpos_[r];
+  const int body = model_->geom_bodyid[geom_[r]];
+  return {model_->body_pos[3 * body] + q[0], model_->body_pos[3 * body + 1] + q[1], q[2]};
+}
+
+Vec2 Simulation::robot_velocity_world(int r) const {
+  const mjtNum* v = data_->qvel + qvel_[r];
+  return {v[0], v[1]};
+}
+
+double Simulation::robot_yaw_rate(int r) const { return data_->qvel[qvel_[r] + 2]; }
+
+void Simulation::set_robot_pose(int r, const Pose2& pose) {
+  const int body = model_->geom_bodyid[geom_[r]];
+  mjtNum* q = data_->qpos + qpos_[r];
+  q[0] = pose.x - model_->body_pos[3 * body];
+  q[1] = pose.y - model_->body_pos[3 * body + 1];
+  q[2] = pose.yaw;
+  mjtNum* v = data_->qvel + qvel_[r];
+  v[0] = v[1] = v[2] = 0.0;
+}
+
+void Simulation::command_robot(int r, double vx, double vy, double w) {
+  data_->ctrl[actuator_[r]] = vx;
+  data_->ctrl[actuator_[r] + 1] = vy;
+  data_->ctrl[actuator_[r] + 2] = w;
+}
+
+Vec2 Simulation::ball_position() const { return {data_->qpos[ball_qpos_], data_->qpos[ball_qpos_ + 1]}; }
+double Simulation::ball_height() const { return data_->qpos[ball_qpos_ + 2]; }
+Vec2 Simulation::ball_velocity() const { return {data_->qvel[ball_qvel_], data_->qvel[ball_qvel_ + 1]}; }
+
+void Simulation::set_ball(const Vec2& p, const Vec2& v) {
+  mjtNum* q = data_->qpos + ball_qpos_;
+  q[0] = p.x();
+  q[1] = p.y();
+  q[2] = scene_.ball.radius;
+  q[3] = 1.0;
+  q[4] = q[5] = q[6] = 0.0;
+  mjtNum* dq = data_->qvel + ball_qvel_;
+  for (int i = 0; i < 6; ++i) dq[i] = 0.0;
+  dq[0] = v.x();
+  dq[1] = v.y();
+}
+
+void Simulation::set_ball_velocity(const Vec2& v) {
+  mjtNum* dq = data_->qvel + ball_qvel_;
+  dq[0] = v.x();
+  dq[1] = v.y();
+  dq[2] = 0.0;
+  // Rolling without slipping: spin about the axis perpendicular to travel.
+  const double r = scene_.ball.radius;
+  dq[3] = -v.y() / r;
+  dq[4] = v.x() / r;
+  dq[5] = 0.0;
+}
+
+int Simulation::robot_touching_ball() const {
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int other = c.geom1 == ball_geom_ ? c.geom2 : (c.geom2 == ball_geom_ ? c.geom1 : -1);
+    if (other < 0) continue;
+    for (int r = 0; r < kRobots; ++r)
+      if (geom_[r] == other) return r;
+  }
+  return -1;
+}
+
+}  // namespace coulomb

@@ -1,0 +1,60 @@
+#include "match_command.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "coulomb/protocol/names.h"
+
+namespace coulomb {
+
+MatchConfig match_config(const MatchOptions& o) {
+  MatchConfig c;
+  c.scene = load_scene_config(o.scene);
+  c.home = load_team_file(o.home);
+  c.away = load_team_file(o.away);
+  // Both trees must load before the match starts: AgentStack loads them, but a broken
+  // tree should fail here with its file and line, not after the scene is built.
+  load_tree(c.home.tree_path, c.home.theta);
+  load_tree(c.away.tree_path, c.away.theta);
+  c.seed = o.seed;
+  c.minutes = o.minutes;
+  c.log_path = o.log;
+  for (const std::string& f : o.faults) c.faults.push_back(parse_fault(f));
+  return c;
+}
+
+std::string format_result(const MatchResult& r) {
+  std::ostringstream out;
+  char buf[256];
+  const TeamStats &h = r.teams[0], &a = r.teams[1];
+  std::snprintf(buf, sizeof buf, "%s %d : %d %s   (%.0f s simulated, %lld cycles)\n", h.name.c_str(), h.goals, a.goals,
+                a.name.c_str(), r.seconds, static_cast<long long>(r.cycles));
+  out << buf;
+  const double total = h.possession + a.possession;
+  std::snprintf(buf, sizeof buf, "%-22s %12s %12s\n", "", h.name.c_str(), a.name.c_str());
+  out << buf;
+  auto row = [&](const char* name, double x, double y, const char* fmt) {
+    char line[160], vx[40], vy[40];
+    std::snprintf(vx, sizeof vx, fmt, x);
+    std::snprintf(vy, sizeof vy, fmt, y);
+    std::snprintf(line, sizeof line, "%-22s %12s %12s\n", name, vx, vy);
+    out << line;
+  };
+  row("possession %", total > 0 ? 100 * h.possession / total : 0, total > 0 ? 100 * a.possession / total : 0, "%.1f");
+  row("goals", h.goals, a.goals, "%.0f");
+  row("shots on goal", h.shots, a.shots, "%.0f");
+  row("kicks", h.kicks, a.kicks, "%.0f");
+  for (int p = 1; p < 8; ++p) {
+    if (static_cast<SetPiece>(p) == SetPiece::DroppedBall) continue;
+    const std::string name = std::string("set pieces: ") + to_string(static_cast<SetPiece>(p));
+    row(name.c_str(), h.set_pieces[static_cast<std::size_t>(p)], a.set_pieces[static_cast<std::size_t>(p)], "%.0f");
+  }
+  row("faults reported", static_cast<double>(h.faults), static_cast<double>(a.faults), "%.0f");
+  row("layer restarts", static_cast<double>(h.restarts), static_cast<double>(a.restarts), "%.0f");
+  row("stack restarts", static_cast<double>(h.escalations), static_cast<double>(a.escalations), "%.0f");
+  std::snprintf(buf, sizeof buf, "dropped balls: %d\n", r.dropped_balls);
+  out << buf;
+  return out.str();
+}
+
+}  // namespace coulomb
