@@ -18,26 +18,25 @@ int main(int argc, char** argv) {
 
   coulomb::ExplainOptions explain;
   CLI::App* explain_cmd = app.add_subcommand("explain", "Run one agent cycle on a snapshot and show every step");
-  explain_cmd->add_option("--team", explain.team_path, "Team file (θ + tree)")->required()->check(CLI::ExistingFile);
+  explain_cmd->add_option("--team", explain.team_path, "Team file (θ + tree)")->required();
   explain_cmd->add_option("--snapshot", explain.snapshot_path, "Snapshot of one cycle's percepts")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   explain_cmd->add_flag("--json", explain.json, "Print one JSON document");
 
   std::string tree_team;
   CLI::App* tree_cmd = app.add_subcommand("tree", "Print a team's decision tree as a Graphviz DOT graph");
-  tree_cmd->add_option("--team", tree_team, "Team file")->required()->check(CLI::ExistingFile);
+  tree_cmd->add_option("--team", tree_team, "Team file")->required();
 
   std::string scene_path = "configs/scenes/msl.xml", scene_out;
   CLI::App* scene_cmd = app.add_subcommand("scene", "Write the generated MuJoCo model (MJCF) of a scene");
-  scene_cmd->add_option("--scene", scene_path, "Scene file")->check(CLI::ExistingFile);
+  scene_cmd->add_option("--scene", scene_path, "Scene file");
   scene_cmd->add_option("--out", scene_out, "MJCF file to write")->required();
 
   coulomb::MatchOptions match;
   CLI::App* match_cmd = app.add_subcommand("match", "Play a headless match and print the score and statistics");
-  match_cmd->add_option("--home", match.home, "Home team file (plays Magenta)")->required()->check(CLI::ExistingFile);
-  match_cmd->add_option("--away", match.away, "Away team file (plays Cyan)")->required()->check(CLI::ExistingFile);
-  match_cmd->add_option("--scene", match.scene, "Scene file")->check(CLI::ExistingFile);
+  match_cmd->add_option("--home", match.home, "Home team file (plays Magenta)")->required();
+  match_cmd->add_option("--away", match.away, "Away team file (plays Cyan)")->required();
+  match_cmd->add_option("--scene", match.scene, "Scene file");
   match_cmd->add_option("--seed", match.seed, "Seed of every random draw");
   match_cmd->add_option("--minutes", match.minutes, "Match length (both halves); default two scene halves")
       ->check(CLI::PositiveNumber);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "coulomb/protocol/names.h"
 
@@ -46,10 +47,12 @@ double number_of(const Condition::Operand& o, const ArplWorld& w) {
   if (o.global == G::Noise) return w.noise_factor;
   if (o.global == G::GoalDifference) return w.game.goals_for - w.game.goals_against;
   const ArplObject& obj = resolve(o.object, w);
-  const double inf = std::numeric_limits<double>::infinity();
+  // An object the agent does not know has no distance or angle: NaN makes every numeric
+  // comparison on it false (see compare()).
+  if (!obj.known()) return std::numeric_limits<double>::quiet_NaN();
   switch (o.field) {
-    case F::Distance: return obj.known() ? obj.distance : inf;
-    case F::AheadDistance: return obj.known() ? obj.ahead_distance : inf;
+    case F::Distance: return obj.distance;
+    case F::AheadDistance: return obj.ahead_distance;
     case F::Angle: return obj.angle;
     case F::AbsAngle: return std::abs(obj.angle);
     default: return 0.0;
@@ -59,6 +62,9 @@ double number_of(const Condition::Operand& o, const ArplWorld& w) {
 template <typename T>
 bool compare(T a, Condition::Cmp c, T b) {
   using C = Condition::Cmp;
+  if constexpr (std::is_floating_point_v<T>) {
+    if (std::isnan(a) || std::isnan(b)) return false;  // unknown: even != is false
+  }
   switch (c) {
     case C::Lt: return a < b;
     case C::Le: return a <= b;
@@ -293,6 +299,7 @@ class ConditionParser {
         char* end = nullptr;
         const double v = std::strtod(begin, &end);
         if (end != begin) {
+          if (!std::isfinite(v)) fail("numbers in tests must be finite");
           n.number = v;
           pos_ += static_cast<std::size_t>(end - begin);
         } else {

@@ -59,6 +59,7 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
   const XMLElement* agent = nullptr;
   const XMLElement* arpl = nullptr;
   const XMLElement* psi = nullptr;
+  const XMLElement* bounds_element = nullptr;
   for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     auto once = [&](const XMLElement*& slot) {
@@ -70,6 +71,7 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
     else if (tag == "arpl") once(arpl);
     else if (tag == "psi") once(psi);
     else if (tag == "bounds") {
+      once(bounds_element);
       f.only_attrs(*e, {"charge", "agent_charge", "risk"});
       bounds.charge = parse_bounds(f, *e, "charge", bounds.charge);
       bounds.agent_charge = parse_bounds(f, *e, "agent_charge", bounds.agent_charge);
@@ -128,9 +130,12 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
     } else if (tag == "local") {
       f.only_attrs(*e, {"name"});
       const std::string name = f.attr(*e, "name");
+      std::array<bool, kVectorTypeCount> given{};
       for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
         const auto type = from_string<VectorType>(c->Name());
         if (!type) f.fail(*c, std::string("unknown vector type <") + c->Name() + "> in local '" + name + "' (move, kick)");
+        if (given[static_cast<std::size_t>(*type)]) f.fail(*c, std::string("<") + c->Name() + "> given twice in local '" + name + "'");
+        given[static_cast<std::size_t>(*type)] = true;
         for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a != nullptr; a = a->Next()) {
           const auto kind = from_string<ObjectKind>(a->Name());
           if (!kind) f.fail(*c, std::string("unknown object kind '") + a->Name() + "' in local '" + name + "'");

@@ -70,7 +70,10 @@ void Theta::set_values(const std::vector<double>& values) {
   if (values.size() != values_.size())
     throw std::invalid_argument("theta has " + std::to_string(values_.size()) + " parameters, got " +
                                 std::to_string(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i) set(i, values[i]);
+  // Check every value before changing any: a rejected vector leaves θ as it was.
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]) || !infos_[i].bounds.contains(values[i])) set(i, values[i]);  // throws
+  values_ = values;
 }
 
 }  // namespace coulomb

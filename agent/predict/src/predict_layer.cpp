@@ -19,15 +19,19 @@ void PredictLayer::restart() {
 
 const TrackModel& PredictLayer::model_for(ObjectKind kind) const {
   if (kind == ObjectKind::Ball) return config_.ball;
+  // A line's nearest point slides along the line as the agent drives beside it: it moves in
+  // the agent frame like a robot would, not like a fixed marker.
   if (kind == ObjectKind::Teammate || kind == ObjectKind::Opponent || kind == ObjectKind::Obstacle ||
-      kind == ObjectKind::Unknown)
+      kind == ObjectKind::Unknown || is_line(kind))
     return config_.robot;
   return config_.fixed;
 }
 
 double PredictLayer::lifetime_for(ObjectKind kind) const {
   if (kind == ObjectKind::Ball) return config_.ball_lifetime;
-  if (&model_for(kind) == &config_.robot) return config_.robot_lifetime;
+  if (kind == ObjectKind::Teammate || kind == ObjectKind::Opponent || kind == ObjectKind::Obstacle ||
+      kind == ObjectKind::Unknown)
+    return config_.robot_lifetime;
   return config_.static_lifetime;
 }
 

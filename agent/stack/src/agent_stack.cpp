@@ -26,17 +26,26 @@ AgentStack::AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr
       transfer_(transfer_config(config, team_)),
       predict_(config.predict),
       world_model_(config.world, ArplScale(team_.theta.arpl(ArplParam::Tangent), team_.theta.arpl(ArplParam::Farthest)),
-                   config.role, 0),
+                   config.role, 0, static_cast<int>(team_.theta.strategies().size())),
       decision_(reloader_.load_initial(team_.theta), team_.theta, config.low_level) {
   if (!gate_) throw std::invalid_argument("AgentStack needs a gate");
   gate_->open();
   supervisor_.add_layer(LayerId::Gate, [this] { gate_->restart(); });
   // Predict's tracks are keyed by Transfer's slot assignment: they restart together.
-  supervisor_.add_layer(LayerId::Transfer, [this] { restore_layer(LayerId::Transfer); }, {LayerId::Predict});
-  supervisor_.add_layer(LayerId::Predict, [this] { restore_layer(LayerId::Predict); });
-  supervisor_.add_layer(LayerId::WorldModel, [this] { restore_layer(LayerId::WorldModel); });
-  supervisor_.add_layer(LayerId::Decision, [this] { restore_layer(LayerId::Decision); });
+  supervisor_.add_layer(LayerId::Transfer, [this] { restore_layer(LayerId::Transfer, false); }, {LayerId::Predict});
+  supervisor_.add_layer(LayerId::Predict, [this] { restore_layer(LayerId::Predict, false); });
+  supervisor_.add_layer(LayerId::WorldModel, [this] { restore_layer(LayerId::WorldModel, false); });
+  supervisor_.add_layer(LayerId::Decision, [this] { restore_layer(LayerId::Decision, false); });
   supervisor_.set_stack_restart([this] { restart_stack(); });
+  // A robot that rebooted resumes from the last recorded state on disk, if it is intact.
+  if (!config_.checkpoint_path.empty()) {
+    std::string error;
+    if (const auto saved = checkpoints_.load(&error)) {
+      restore(*saved, true);
+      events_.record({0, Stamp{}, EventKind::CheckpointRestored, LayerId::Gate, Channel::None, FaultKind::Exception, -1,
+                      0.0, "resumed from " + config_.checkpoint_path});
+    }
+  }
 }
 
 void AgentStack::maybe_throw(LayerId layer) {
@@ -72,6 +81,9 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
   t.layer_ok.fill(false);
   supervisor_.begin_cycle(cycles_, now);
   poll_tree();  // at the cycle boundary: never mid-decision
+  const double tangent = team_.theta.arpl(ArplParam::Tangent), farthest = team_.theta.arpl(ArplParam::Farthest);
+  if (tangent != world_model_.scale().tangent() || farthest != world_model_.scale().farthest())
+    world_model_.set_scale(ArplScale(tangent, farthest));
 
   bool& gate_ok = t.layer_ok[static_cast<int>(LayerId::Gate)];
   gate_ok = supervisor_.run(LayerId::Gate, [&] {
@@ -150,20 +162,29 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
 
   supervisor_.report(t.faults);
   supervisor_.end_cycle();
-  if (cycles_ == 0 || (now - last_checkpoint_).seconds() >= config_.supervisor.checkpoint_interval) {
-    checkpoints_.save(make_checkpoint());
-    last_checkpoint_ = now;
-    events_.record({cycles_, now, EventKind::CheckpointSaved, LayerId::Gate, Channel::None, FaultKind::Exception, -1,
-                    0.0, checkpoints_.path()});
-  }
+  if (cycles_ == 0 || (now - last_checkpoint_).seconds() >= config_.supervisor.checkpoint_interval) save_checkpoint(now);
   ++cycles_;
   return t;
 }
 
-void AgentStack::report_overrun(LayerId layer, double seconds) {
-  events_.record({cycles_, trace_.stamp, EventKind::MissedHeartbeat, layer, Channel::None, FaultKind::MissedHeartbeat,
-                  -1, seconds, "watchdog: cycle overran its deadline"});
-  supervisor_.restart(layer, "watchdog: overran by " + std::to_string(seconds) + " s");
+void AgentStack::save_checkpoint(Stamp now) {
+  last_checkpoint_ = now;
+  try {
+    checkpoints_.save(make_checkpoint());
+    events_.record({cycles_, now, EventKind::CheckpointSaved, LayerId::Gate, Channel::None, FaultKind::Exception, -1,
+                    0.0, checkpoints_.path()});
+  } catch (const std::exception& e) {
+    // A full disk must not stop the robot: the in-memory checkpoint is still taken.
+    events_.record({cycles_, now, EventKind::Exception, LayerId::Gate, Channel::None, FaultKind::Exception, -1, 0.0,
+                    std::string("checkpoint not written: ") + e.what()});
+  }
+}
+
+void AgentStack::report_overrun(std::optional<LayerId> layer, double seconds) {
+  events_.record({cycles_, trace_.stamp, EventKind::MissedHeartbeat, layer.value_or(LayerId::Gate), Channel::None,
+                  FaultKind::MissedHeartbeat, -1, seconds,
+                  layer ? "watchdog: cycle overran its deadline" : "watchdog: cycle overran outside any layer"});
+  if (layer) supervisor_.restart(*layer, "watchdog: overran by " + std::to_string(seconds) + " s");
 }
 
 AgentCheckpoint AgentStack::make_checkpoint() const {
@@ -184,36 +205,51 @@ AgentCheckpoint AgentStack::make_checkpoint() const {
   return c;
 }
 
-void AgentStack::restore_layer(LayerId layer) {
-  const std::optional<AgentCheckpoint> saved = checkpoints_.load();
+// A single layer restarts fresh and takes back its part of the last recorded state. The ball
+// is restored only with the whole stack: a lone Predict restart sees the ball again within a
+// frame, and a checkpointed ball up to a second old would only mislead it.
+void AgentStack::restore_layer(LayerId layer, bool with_ball) {
   switch (layer) {
-    case LayerId::Transfer:
-      transfer_.restart();
-      if (saved) transfer_.restore_game(saved->game);
-      break;
-    case LayerId::Predict:
-      predict_.restart();
-      if (saved && saved->ball_known) predict_.restore_ball(saved->ball, trace_.stamp);
-      break;
-    case LayerId::WorldModel:
-      world_model_.restart();
-      if (saved) {
-        CoachMemory memory;
-        memory.strategy = saved->coach_strategy;
-        memory.bravity = saved->bravity;
-        memory.virtual_point = saved->virtual_point;
-        world_model_.restore(memory);
-      }
-      break;
+    case LayerId::Transfer: transfer_.restart(); break;
+    case LayerId::Predict: predict_.restart(); break;
+    case LayerId::WorldModel: world_model_.restart(); break;
     case LayerId::Decision: decision_.restart(); break;
     case LayerId::Gate:
     case LayerId::Count: break;
   }
+  const std::optional<AgentCheckpoint> saved = checkpoints_.load();
+  if (!saved) return;
+  switch (layer) {
+    case LayerId::Transfer: transfer_.restore_game(saved->game); break;
+    case LayerId::Predict:
+      if (with_ball && saved->ball_known) predict_.restore_ball(saved->ball, trace_.stamp);
+      break;
+    case LayerId::WorldModel: {
+      CoachMemory memory;
+      memory.strategy = saved->coach_strategy;
+      memory.bravity = saved->bravity;
+      memory.virtual_point = saved->virtual_point;
+      world_model_.restore(memory);
+      break;
+    }
+    default: break;
+  }
+}
+
+void AgentStack::restore(const AgentCheckpoint& saved, bool with_ball) {
+  transfer_.restore_game(saved.game);
+  CoachMemory memory;
+  memory.strategy = saved.coach_strategy;
+  memory.bravity = saved.bravity;
+  memory.virtual_point = saved.virtual_point;
+  world_model_.restore(memory);
+  if (with_ball && saved.ball_known) predict_.restore_ball(saved.ball, trace_.stamp);
 }
 
 void AgentStack::restart_stack() {
   gate_->restart();
-  for (LayerId layer : {LayerId::Transfer, LayerId::Predict, LayerId::WorldModel, LayerId::Decision}) restore_layer(layer);
+  for (LayerId layer : {LayerId::Transfer, LayerId::Predict, LayerId::WorldModel, LayerId::Decision})
+    restore_layer(layer, true);
   std::string error;
   const bool restored = checkpoints_.load(&error).has_value();
   events_.record({cycles_, trace_.stamp, EventKind::CheckpointRestored, LayerId::Gate, Channel::None,

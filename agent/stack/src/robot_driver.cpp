@@ -18,7 +18,10 @@ void RobotDriver::start() {
 }
 
 void RobotDriver::stop() {
-  if (!running_.exchange(false)) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);  // under the lock: no waiter can miss the wake-up
+    if (!running_.exchange(false)) return;
+  }
   wake_.notify_all();
   if (cycle_thread_.joinable()) cycle_thread_.join();
   if (watchdog_thread_.joinable()) watchdog_thread_.join();
@@ -30,7 +33,13 @@ void RobotDriver::cycle_loop() {
   while (running_.load()) {
     const Stamp start = now();
     cycle_started_us_.store(start.micros);
-    stack_.cycle(start);
+    try {
+      stack_.cycle(start);
+    } catch (...) {
+      // The supervisor catches every layer's exceptions; one escaping it is a bug, but the
+      // robot keeps cycling rather than losing its control loop.
+      ++escaped_;
+    }
     const Stamp end = now();
     ++cycles_;
     std::optional<LayerId> hung;
@@ -43,7 +52,7 @@ void RobotDriver::cycle_loop() {
       tripped_layer_.reset();
     }
     // Only this thread touches the stack: the restart happens here, after the cycle returned.
-    if (tripped && hung) stack_.report_overrun(*hung, (end - start).seconds());
+    if (tripped) stack_.report_overrun(hung, (end - start).seconds());
     next += period;
     const auto now_time = Clock::now();
     if (next < now_time) next = now_time;  // overran: start the next cycle at once, don't burst

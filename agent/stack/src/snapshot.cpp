@@ -1,6 +1,8 @@
 #include "coulomb/stack/snapshot.h"
 
+#include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "coulomb/core/xml_file.h"
 #include "coulomb/protocol/names.h"
@@ -10,6 +12,7 @@ namespace coulomb {
 namespace {
 
 using tinyxml2::XMLElement;
+constexpr double kMaxSnapshotDistance = 25.0;
 
 Snapshot parse(const XmlFile& f) {
   const XMLElement& root = f.root("coulomb-snapshot", kSnapshotFormatVersion);
@@ -17,12 +20,17 @@ Snapshot parse(const XmlFile& f) {
   Snapshot s;
   s.file = f.name();
   s.name = f.attr(root, "name");
-  bool has_vision = false, has_game = false;
+  bool has_vision = false, has_game = false, has_agent = false;
+  std::vector<std::string> seen_tags;
   for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
+    for (const auto& t : seen_tags)
+      if (t == tag) f.fail(*e, "<" + tag + "> given twice");
+    seen_tags.push_back(tag);
     if (tag == "description") {
       s.description = e->GetText() != nullptr ? e->GetText() : "";
     } else if (tag == "agent") {
+      has_agent = true;
       f.only_attrs(*e, {"number", "role"});
       const int number = f.integer(*e, "number");
       if (number < 1 || number > 9) f.fail(*e, "agent number must be 1..9");
@@ -91,6 +99,8 @@ Snapshot parse(const XmlFile& f) {
         const double d = f.number(*o, "distance");
         const double a = f.number(*o, "angle");
         if (d < 0.0) f.fail(*o, "distance must not be negative");
+        if (d > kMaxSnapshotDistance) f.fail(*o, "distance beyond what a camera on an MSL field can see (25 m)");
+        if (std::abs(a) > 360.0) f.fail(*o, "angle must lie within -360..360 degrees");
         if (s.vision.size() == kMaxVisionObjects) f.fail(*o, "more vision objects than one frame holds");
         s.vision.push_back({*vid, d, a});
       }
@@ -98,6 +108,7 @@ Snapshot parse(const XmlFile& f) {
       f.fail(*e, "unknown element <" + tag + "> in snapshot");
     }
   }
+  if (!has_agent) f.fail(root, "snapshot has no <agent number=\"...\" role=\"...\"/>");
   if (!has_game) f.fail(root, "snapshot has no <game referee=\"...\" strategy=\"...\"/>");
   if (!has_vision) f.fail(root, "snapshot has no <vision> block");
   return s;
@@ -132,7 +143,8 @@ RawPercepts snapshot_percepts(const Snapshot& s, const Theta& theta, Stamp stamp
         world.ball_seen = true;
         world.ball = {v.distance, v.angle};
       }
-    if (!world.ball_seen && *s.owner != BallOwner::Invisible) world.ball_seen = true;  // the coach sees it for us
+    // With no ball in the snapshot the coach has no position to report: the owner then only
+    // matters once someone sees the ball.
     world.owner = *s.owner;
     p.datagrams.push_back(encode_datagram(CoachDatagram{s.player_number, world}));
   }

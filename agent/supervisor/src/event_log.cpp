@@ -1,5 +1,6 @@
 #include "coulomb/supervisor/event_log.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "coulomb/protocol/names.h"
@@ -40,10 +41,12 @@ std::string EventLog::to_json_line(const Event& e) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "{\"cycle\":%lld,\"t\":%.6f,\"event\":\"%s\",\"layer\":\"%s\",\"channel\":\"%s\",\"fault\":\"%s\","
-                "\"slot\":%d,\"value\":%.17g,\"detail\":\"",
+                "\"slot\":%d,\"value\":",
                 static_cast<long long>(e.cycle), e.stamp.seconds(), to_string(e.kind), to_string(e.layer),
-                to_string(e.channel), to_string(e.fault), e.slot, e.value);
-  return std::string(buf) + detail + "\"}";
+                to_string(e.channel), to_string(e.fault), e.slot);
+  char value[40] = "null";  // JSON has no NaN or Infinity
+  if (std::isfinite(e.value)) std::snprintf(value, sizeof value, "%.17g", e.value);
+  return std::string(buf) + value + ",\"detail\":\"" + detail + "\"}";
 }
 
 }  // namespace coulomb

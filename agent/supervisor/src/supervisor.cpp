@@ -28,7 +28,9 @@ LayerId Supervisor::layer_behind(Channel channel) {
 void Supervisor::report(const FaultReports& faults) {
   for (const FaultReport& f : faults) {
     log_.record({cycle_, f.stamp, EventKind::Fault, f.reporter, f.channel, f.kind, f.slot, f.value, ""});
-    if (f.channel == Channel::None) continue;
+    // Only input-channel data (Transfer, Predict) and commands indict a device; what the
+    // Decision layer reports about the data it was given is logged, not acted on.
+    if (f.channel == Channel::None || f.reporter == LayerId::Decision) continue;
     auto& recent = recent_faults_[static_cast<std::size_t>(f.channel)];
     recent.push_back(now_);
     while (!recent.empty() && (now_ - recent.front()).seconds() > config_.fault_window) recent.pop_front();
@@ -59,27 +61,57 @@ void Supervisor::restart(LayerId layer, const std::string& why) {
   const auto i = static_cast<std::size_t>(layer);
   ++restarts_[i];
   log_.record({cycle_, now_, EventKind::Restart, layer, Channel::None, FaultKind::Exception, -1, 0.0, why});
-  if (restart_[i]) restart_[i]();
+  bool restarted = attempt(layer);
   last_beat_[i] = now_;
   for (LayerId d : dependants_[i]) {
     const auto j = static_cast<std::size_t>(d);
     log_.record({cycle_, now_, EventKind::Restart, d, Channel::None, FaultKind::Exception, -1, 0.0,
                  std::string("depends on ") + to_string(layer)});
-    if (restart_[j]) restart_[j]();
+    restarted = attempt(d) && restarted;
     last_beat_[j] = now_;
   }
   recent_restarts_.push_back(now_);
   while (!recent_restarts_.empty() && (now_ - recent_restarts_.front()).seconds() > config_.restart_window)
     recent_restarts_.pop_front();
-  if (static_cast<int>(recent_restarts_.size()) > config_.max_restarts)
+  if (!restarted) {
+    escalate(std::string("restart of ") + to_string(layer) + " failed");
+  } else if (static_cast<int>(recent_restarts_.size()) > config_.max_restarts) {
     escalate(std::to_string(recent_restarts_.size()) + " restarts within " + std::to_string(config_.restart_window) + " s");
+  }
+}
+
+bool Supervisor::attempt(LayerId layer) {
+  const auto i = static_cast<std::size_t>(layer);
+  if (!restart_[i]) return true;
+  try {
+    restart_[i]();
+    return true;
+  } catch (const std::exception& e) {
+    log_.record({cycle_, now_, EventKind::Exception, layer, Channel::None, FaultKind::Exception, -1, 0.0,
+                 std::string("restart failed: ") + e.what()});
+  } catch (...) {
+    log_.record({cycle_, now_, EventKind::Exception, layer, Channel::None, FaultKind::Exception, -1, 0.0,
+                 "restart failed: unknown exception"});
+  }
+  return false;
 }
 
 void Supervisor::escalate(const std::string& why) {
   ++escalations_;
   recent_restarts_.clear();
   log_.record({cycle_, now_, EventKind::Escalation, LayerId::Gate, Channel::None, FaultKind::Exception, -1, 0.0, why});
-  if (restart_stack_) restart_stack_();
+  if (escalating_) return;  // a failure inside the stack restart must not recurse
+  escalating_ = true;
+  try {
+    if (restart_stack_) restart_stack_();
+  } catch (const std::exception& e) {
+    log_.record({cycle_, now_, EventKind::Exception, LayerId::Gate, Channel::None, FaultKind::Exception, -1, 0.0,
+                 std::string("stack restart failed: ") + e.what()});
+  } catch (...) {
+    log_.record({cycle_, now_, EventKind::Exception, LayerId::Gate, Channel::None, FaultKind::Exception, -1, 0.0,
+                 "stack restart failed: unknown exception"});
+  }
+  escalating_ = false;
   last_beat_.fill(now_);
 }
 

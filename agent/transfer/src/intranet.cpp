@@ -10,6 +10,8 @@ namespace {
 
 constexpr std::uint8_t kMagic = 'C';
 constexpr std::size_t kHeader = 5;
+constexpr double kMaxDistance = 30.0;  // m: more than any hall's diagonal
+constexpr double kMaxBravity = 10.0;   // the risk coefficients' own upper bound
 
 // CRC-16/CCITT-FALSE. (Fletcher-16 was tried first: it cannot tell 0x00 from 0xff.)
 std::uint16_t crc16(const std::uint8_t* data, std::size_t n) {
@@ -69,10 +71,17 @@ class Reader {
     if (!std::isfinite(v)) ok_ = false;
     return v;
   }
+  // A position on an MSL field: 0..kMaxDistance m, |angle| <= 360°.
   Polar polar() {
     const double d = f64();
     const double a = f64();
+    if (!(d >= 0.0 && d <= kMaxDistance && std::abs(a) <= 360.0)) ok_ = false;
     return {d, a};
+  }
+  double in_range(double lo, double hi) {
+    const double v = f64();
+    if (!(v >= lo && v <= hi)) ok_ = false;
+    return v;
   }
   bool boolean() {
     const std::uint8_t v = u8();
@@ -175,7 +184,7 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
   };
   if (raw.size < kHeader + 2 || raw.size > raw.bytes.size()) return refuse("datagram length out of range");
   if (raw.bytes[0] != kMagic) return refuse("bad magic byte");
-  if (raw.bytes[1] != kProtocolVersion) return refuse("unsupported protocol version");
+  if (raw.bytes[1] != kProtocolVersion) return refuse("protocol version mismatch");
   const std::size_t body_end = raw.size - 2u;
   const std::uint16_t sum = static_cast<std::uint16_t>(raw.bytes[body_end] | (raw.bytes[body_end + 1] << 8));
   if (sum != crc16(raw.bytes.data(), body_end)) return refuse("checksum mismatch");
@@ -201,8 +210,8 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
       }
       case CoachDataType::BravityCoeff: {
         BravityCoeffData p;
-        p.move = r.f64();
-        p.kick = r.f64();
+        p.move = r.in_range(0.0, kMaxBravity);
+        p.kick = r.in_range(0.0, kMaxBravity);
         d.payload = p;
         break;
       }
@@ -259,7 +268,7 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
     }
     out.value = d;
   }
-  if (!r.ok()) return refuse("truncated payload or non-finite number");
+  if (!r.ok()) return refuse("truncated payload or a number out of range");
   if (!r.at_end()) return refuse("trailing bytes after payload");
   return out;
 }

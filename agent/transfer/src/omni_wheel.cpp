@@ -38,6 +38,7 @@ WheelSpeeds limit_speed(const WheelSpeeds& wheels, double max_wheel_speed) {
 }
 
 WheelSpeeds WheelProfiler::step(const WheelSpeeds& requested, double dt, bool emergency) {
+  dt = std::max(dt, 0.0);  // a clock that stepped back must not drive the wheels backwards
   const WheelSpeeds target = limit_speed(requested, profile_.max_wheel_speed);
   double scale = 1.0;
   for (int i = 0; i < kWheelCount; ++i) {
@@ -48,6 +49,7 @@ WheelSpeeds WheelProfiler::step(const WheelSpeeds& requested, double dt, bool em
                                   : (speeding_up ? profile_.acceleration : profile_.deceleration);
     scale = std::min(scale, rate * dt / std::abs(delta));
   }
+  scale = std::clamp(scale, 0.0, 1.0);
   for (int i = 0; i < kWheelCount; ++i) last_[i] += scale * (target[i] - last_[i]);
   return last_;
 }

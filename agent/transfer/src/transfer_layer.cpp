@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "coulomb/transfer/intranet.h"
@@ -205,11 +206,13 @@ void TransferLayer::parse_vision(const RawPercepts& raw, double dt, FaultReports
     single_seen[slot] = true;
     single_pos[slot] = p;
   }
+  // The goal is the midpoint of its posts. With one post hidden the centre is unknown this
+  // frame (a post alone is a goal width/2 off): Predict coasts rather than jump.
   auto goal = [&](ObjectKind kind, const std::array<Vec2, 2>& posts, const std::array<bool, 2>& seen) {
-    if (!seen[0] && !seen[1]) return;
+    if (!seen[0] || !seen[1]) return;
     const int slot = slot_of(kind, 0);
     single_seen[slot] = true;
-    single_pos[slot] = seen[0] && seen[1] ? Vec2(0.5 * (posts[0] + posts[1])) : (seen[0] ? posts[0] : posts[1]);
+    single_pos[slot] = 0.5 * (posts[0] + posts[1]);
   };
   goal(ObjectKind::OwnGoal, own_posts, own_seen);
   goal(ObjectKind::OppGoal, opp_posts, opp_seen);
@@ -317,9 +320,13 @@ void TransferLayer::parse_datagrams(const RawPercepts& raw, FaultReports& faults
   IntranetNews& news = observation_.intranet;
   news = IntranetNews{};
   for (const RawDatagram& d : raw.datagrams) {
-    const auto decoded = decode_datagram(d);
+    const char* why = "";
+    const auto decoded = decode_datagram(d, &why);
     if (!decoded) {
-      report(faults, raw.stamp, Channel::Intranet, FaultKind::CorruptDatagram, -1, d.size);
+      // Well-formed datagrams of types this agent does not use (GUI, calibration, ...) are
+      // ignored; only corrupt ones are faults.
+      if (std::strncmp(why, "unsupported", 11) != 0)
+        report(faults, raw.stamp, Channel::Intranet, FaultKind::CorruptDatagram, -1, d.size);
       continue;
     }
     if (const auto* player = std::get_if<PlayerDatagram>(&decoded->value)) {

@@ -3,8 +3,8 @@
 namespace coulomb {
 
 WorldModelLayer::WorldModelLayer(const WorldModelConfig& config, ArplScale scale, Role role,
-                                 std::uint8_t default_strategy)
-    : config_(config), scale_(scale), role_(role), default_strategy_(default_strategy) {
+                                 std::uint8_t default_strategy, int strategy_count)
+    : config_(config), scale_(scale), role_(role), default_strategy_(default_strategy), strategy_count_(strategy_count) {
   restart();
 }
 
@@ -28,9 +28,15 @@ void WorldModelLayer::fill(ArplObject& o, Polar now, Polar ahead, bool visible, 
 
 const ArplWorld& WorldModelLayer::update(const Observation& obs, const Prediction& prediction) {
   const IntranetNews& news = obs.intranet;
-  if (news.strategy) coach_.strategy = *news.strategy;
+  if (news.strategy && *news.strategy < strategy_count_) coach_.strategy = *news.strategy;
   if (news.bravity) coach_.bravity = *news.bravity;
-  if (news.virtual_point) coach_.virtual_point = *news.virtual_point;
+  if (news.virtual_point) {
+    coach_.virtual_point = *news.virtual_point;
+    coach_.virtual_point_stamp = obs.stamp;
+  }
+  // A relative point goes stale as the agent moves: without a refresh it lapses.
+  if (coach_.virtual_point.active && (obs.stamp - coach_.virtual_point_stamp).seconds() > config_.virtual_point_lifetime)
+    coach_.virtual_point.active = false;
   if (news.coach_world) {
     coach_.world = news.coach_world;
     coach_.world_stamp = obs.stamp;

@@ -37,7 +37,11 @@ TEST(Condition, ComparesNumbersAndOtherOperands) {
   EXPECT_TRUE(holds("ball.angle < -10.5", w));
   EXPECT_TRUE(holds("opponent.distance < ball.distance", w));
   EXPECT_TRUE(holds("goal_difference >= 1", w));
-  EXPECT_FALSE(holds("own_goal.distance < 100", w));  // unknown objects are infinitely far
+  // Unknown objects have no distance or angle: every numeric comparison on them is false.
+  EXPECT_FALSE(holds("own_goal.distance < 100", w));
+  EXPECT_FALSE(holds("own_goal.distance > 100", w));
+  EXPECT_FALSE(holds("own_goal.abs_angle < 20", w));
+  EXPECT_FALSE(holds("own_goal.angle != 0", w));
 }
 
 TEST(Condition, ComparesGameStateNames) {
@@ -74,6 +78,7 @@ TEST(Condition, ReportsTheColumnOfTheFirstDefect) {
   EXPECT_EQ(column_of("(ball <= Near"), 13);
   EXPECT_EQ(column_of("ball <= Near )"), 13);
   EXPECT_EQ(column_of("ball"), 4);
+  EXPECT_EQ(column_of("ball.distance < nan"), 16);
 }
 
 }  // namespace

@@ -87,7 +87,9 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(Snapshot, BadInputNamesFileAndLine) {
-  const std::string head = "<coulomb-snapshot format=\"1\" name=\"x\">\n<game referee=\"Start\" strategy=\"Attack\"/>\n<vision>\n";
+  const std::string head =
+      "<coulomb-snapshot format=\"1\" name=\"x\"><agent number=\"2\" role=\"Player\"/>\n"
+      "<game referee=\"Start\" strategy=\"Attack\"/>\n<vision>\n";
   EXPECT_THAT(error_of(head + "<object id=\"Ball\" distance=\"nan\" angle=\"0\"/>\n</vision></coulomb-snapshot>"),
               HasSubstr("s.xml:4: 'distance' must be finite"));
   EXPECT_THAT(error_of(head + "<object id=\"Ballon\" distance=\"1\" angle=\"0\"/>\n</vision></coulomb-snapshot>"),
@@ -96,17 +98,27 @@ TEST(Snapshot, BadInputNamesFileAndLine) {
               HasSubstr("s.xml:4: <object> is missing attribute 'angle'"));
   EXPECT_THAT(error_of(head + "<object id=\"100\" distance=\"-2\" angle=\"0\"/>\n</vision></coulomb-snapshot>"),
               HasSubstr("s.xml:4: distance must not be negative"));
-  EXPECT_THAT(error_of("<coulomb-snapshot format=\"1\" name=\"x\">\n<game referee=\"Kickoff\" strategy=\"Attack\"/>"
-                       "<vision/></coulomb-snapshot>"),
+  EXPECT_THAT(error_of(head + "<object id=\"100\" distance=\"40\" angle=\"0\"/>\n</vision></coulomb-snapshot>"),
+              HasSubstr("s.xml:4: distance beyond what a camera"));
+  EXPECT_THAT(error_of(head + "<object id=\"100\" distance=\"4\" angle=\"400\"/>\n</vision></coulomb-snapshot>"),
+              HasSubstr("s.xml:4: angle must lie within"));
+  EXPECT_THAT(error_of(head + "</vision>\n<vision/></coulomb-snapshot>"), HasSubstr("s.xml:5: <vision> given twice"));
+  EXPECT_THAT(error_of("<coulomb-snapshot format=\"1\" name=\"x\"><agent number=\"2\" role=\"Player\"/>\n"
+                       "<game referee=\"Kickoff\" strategy=\"Attack\"/><vision/></coulomb-snapshot>"),
               HasSubstr("s.xml:2: unknown referee command 'Kickoff'"));
-  EXPECT_THAT(error_of("<coulomb-snapshot format=\"1\" name=\"x\"><vision/></coulomb-snapshot>"),
+  EXPECT_THAT(error_of("<coulomb-snapshot format=\"1\" name=\"x\"><agent number=\"2\" role=\"Player\"/><vision/>"
+                       "</coulomb-snapshot>"),
               HasSubstr("s.xml:1: snapshot has no <game"));
+  EXPECT_THAT(error_of("<coulomb-snapshot format=\"1\" name=\"x\"><game referee=\"Start\" strategy=\"Attack\"/><vision/>"
+                       "</coulomb-snapshot>"),
+              HasSubstr("s.xml:1: snapshot has no <agent"));
 }
 
 TEST(Snapshot, AStrategyTheTeamDoesNotHaveIsAnError) {
   const TeamFile team = load_team_file(kConfigs + "teams/baseline.xml");
   const Snapshot s = parse_snapshot(
-      "<coulomb-snapshot format=\"1\" name=\"x\">\n\n<game referee=\"Start\" strategy=\"Tiki\"/><vision/></coulomb-snapshot>",
+      "<coulomb-snapshot format=\"1\" name=\"x\"><agent number=\"2\" role=\"Player\"/>\n\n"
+      "<game referee=\"Start\" strategy=\"Tiki\"/><vision/></coulomb-snapshot>",
       "s.xml");
   try {
     snapshot_percepts(s, team.theta, Stamp{0});

@@ -60,7 +60,15 @@ TEST(Intranet, NonFiniteNumbersAreRefusedEvenWithAValidChecksum) {
       encode_datagram(CoachDatagram{1, VirtualPointData{true, {std::numeric_limits<double>::quiet_NaN(), 0.0}}});
   const char* why = nullptr;
   EXPECT_FALSE(decode_datagram(d, &why).has_value());
-  EXPECT_STREQ(why, "truncated payload or non-finite number");
+  EXPECT_STREQ(why, "truncated payload or a number out of range");
+}
+
+TEST(Intranet, ValuesOutsideTheirPhysicalRangeAreRefused) {
+  EXPECT_FALSE(decode_datagram(encode_datagram(CoachDatagram{1, BravityCoeffData{-1.0, 1.0}})).has_value());
+  EXPECT_FALSE(decode_datagram(encode_datagram(CoachDatagram{1, VirtualPointData{true, {-2.0, 0.0}}})).has_value());
+  EXPECT_FALSE(decode_datagram(encode_datagram(CoachDatagram{1, CoachWorldData{true, {3.0, 900.0}, BallOwner::Free}}))
+                   .has_value());
+  EXPECT_TRUE(decode_datagram(encode_datagram(CoachDatagram{1, BravityCoeffData{0.0, 10.0}})).has_value());
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ struct AgentConfig {
   Role role{Role::Player};
   std::uint8_t player_number{1};
   int tree_poll_cycles{30};     // check the tree file for changes once a second at 30 Hz
-  std::string checkpoint_path;  // empty: checkpoints stay in memory
+  std::string checkpoint_path;  // empty: checkpoints stay in memory; else resumed from at start
 };
 
 // Everything one cycle produced: what `coulomb explain` prints and replay logs record.
@@ -57,7 +57,9 @@ class AgentStack {
   const CycleTrace& trace() const { return trace_; }
 
   const TeamFile& team() const { return team_; }
-  Theta& theta() { return team_.theta; }  // learners adjust θ between or during cycles
+  // Learners adjust θ between cycles (on a robot: from the cycle thread). ARPL bounds are
+  // picked up at the next cycle.
+  Theta& theta() { return team_.theta; }
   const DecisionTree& tree() const { return decision_.tree(); }
   const Supervisor& supervisor() const { return supervisor_; }  // running() is thread-safe
   const EventLog& events() const { return events_; }
@@ -66,7 +68,8 @@ class AgentStack {
 
   // The watchdog saw `layer` overrun its cycle deadline (a hung driver call): log it and restart
   // the layer. Called on the cycle thread once the cycle has returned.
-  void report_overrun(LayerId layer, double seconds);
+  // With no layer known (the overrun happened between layer calls) it is only logged.
+  void report_overrun(std::optional<LayerId> layer, double seconds);
 
   // The next `count` calls into `layer` throw: fault injection for tests and experiments.
   void inject_exception(LayerId layer, int count) { injected_[static_cast<std::size_t>(layer)] += count; }
@@ -75,7 +78,9 @@ class AgentStack {
   void maybe_throw(LayerId layer);
   void poll_tree();
   AgentCheckpoint make_checkpoint() const;
-  void restore_layer(LayerId layer);
+  void restore_layer(LayerId layer, bool with_ball);
+  void restore(const AgentCheckpoint& checkpoint, bool with_ball);
+  void save_checkpoint(Stamp now);
   void restart_stack();
 
   AgentConfig config_;

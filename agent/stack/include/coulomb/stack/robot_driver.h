@@ -36,6 +36,7 @@ class RobotDriver {
 
   std::size_t cycles() const { return cycles_.load(); }
   std::size_t trips() const { return trips_.load(); }
+  std::size_t escaped_exceptions() const { return escaped_.load(); }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -50,7 +51,7 @@ class RobotDriver {
   std::thread cycle_thread_, watchdog_thread_;
   std::atomic<bool> running_{false};
   std::atomic<std::int64_t> cycle_started_us_{-1};  // -1: between cycles
-  std::atomic<std::size_t> cycles_{0}, trips_{0};
+  std::atomic<std::size_t> cycles_{0}, trips_{0}, escaped_{0};
   std::optional<LayerId> tripped_layer_;  // written by the watchdog under mutex_
   bool tripped_{false};
   std::mutex mutex_;

@@ -77,6 +77,7 @@ class Supervisor {
  private:
   void on_exception(LayerId layer, const std::string& what);
   void escalate(const std::string& why);
+  bool attempt(LayerId layer);  // runs a restart action; false (logged) if it threw
   static LayerId layer_behind(Channel channel);
 
   static constexpr int kNotRunning = -1;
@@ -92,6 +93,7 @@ class Supervisor {
   std::deque<Stamp> recent_restarts_;
   std::array<std::deque<Stamp>, 8> recent_faults_{};  // by Channel
   std::size_t escalations_{0};
+  bool escalating_{false};
   std::int64_t cycle_{0};
   Stamp now_{};
   bool started_{false};

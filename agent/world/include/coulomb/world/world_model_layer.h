@@ -17,6 +17,7 @@ struct WorldModelConfig {
   BallOwnerModel owner;
   FieldModel field;
   double coach_world_lifetime{0.5};  // s a coach ball report stands in for our own vision
+  double virtual_point_lifetime{1.0};  // s a coach virtual point holds without a refresh
 };
 
 // What the world model remembers from the intranet; also what a checkpoint restores.
@@ -26,11 +27,14 @@ struct CoachMemory {
   VirtualPointData virtual_point{};
   std::optional<CoachWorldData> world;
   Stamp world_stamp{};
+  Stamp virtual_point_stamp{};
 };
 
 class WorldModelLayer {
  public:
-  WorldModelLayer(const WorldModelConfig& config, ArplScale scale, Role role, std::uint8_t default_strategy);
+  // `strategy_count`: how many strategies the team has; a coach naming another is ignored.
+  WorldModelLayer(const WorldModelConfig& config, ArplScale scale, Role role, std::uint8_t default_strategy,
+                  int strategy_count);
 
   const ArplWorld& update(const Observation& observation, const Prediction& prediction);
   // Sets (or clears) the tree-chosen virtual point before fields are generated.
@@ -38,6 +42,7 @@ class WorldModelLayer {
   void fields(const ArplWorld& world, const ChargeSet& charges, FieldSet& out) const;
 
   const ArplScale& scale() const { return scale_; }
+  void set_scale(const ArplScale& scale) { scale_ = scale; }
   const CoachMemory& coach() const { return coach_; }
   void restore(const CoachMemory& memory) { coach_ = memory; }
   void restart();
@@ -49,6 +54,7 @@ class WorldModelLayer {
   ArplScale scale_;
   Role role_;
   std::uint8_t default_strategy_;
+  int strategy_count_;
   CoachMemory coach_;
   ArplWorld world_;
 };
