@@ -23,5 +23,8 @@
     <object id="LeftOut" distance="4.00" angle="0.0"/>
     <object id="RightOut" distance="8.00" angle="-180.0"/>
     <object id="MidLine" distance="3.00" angle="90.0"/>
+    <object id="TmGoalLeft" distance="12.04" angle="94.8"/>
+    <object id="TmGoalRight" distance="12.37" angle="104.0"/>
+    <object id="TmOut" distance="12.00" angle="90.0"/>
   </vision>
 </coulomb-snapshot>

@@ -50,6 +50,22 @@ TEST(PredictLayer, ReplacesAnOutlierByTheMeanOfLastValidAndPredictedAndReportsIt
   EXPECT_GT(ball.noise_factor, 0.0);
 }
 
+TEST(PredictLayer, TheReplacementIsTheMidpointOfLastValidAndPredictedForAMovingBall) {
+  PredictLayer p(PredictConfig{});
+  FaultReports faults;
+  // 1.5 m/s away from the agent: prediction and last valid value differ by one step.
+  for (int c = 0; c < 60; ++c) p.update(observe(c, true, 2.0 + 1.5 * c * kDt), faults);
+  ASSERT_TRUE(faults.empty());
+  const double last_valid = 2.0 + 1.5 * 59 * kDt;
+  const double predicted = last_valid + 1.5 * kDt;
+  const TrackedObject& ball = p.update(observe(60, true, last_valid + 4.0), faults).objects[kBall];
+  ASSERT_EQ(ball.source, TrackSource::Replaced);
+  // The filter takes the midpoint (last valid + predicted) / 2 as its measurement: the
+  // estimate lands between the two, nowhere near the outlier.
+  EXPECT_GT(ball.now.distance, last_valid - 0.02);
+  EXPECT_LT(ball.now.distance, predicted + 0.02);
+}
+
 TEST(PredictLayer, FollowsAnObjectThatReallyMovedAfterRepeatedDiscrepancies) {
   PredictConfig config;
   config.max_replacements = 3;

@@ -129,6 +129,25 @@ TEST(AgentStack, EscalationRestartsTheStackFromTheCheckpoint) {
   EXPECT_EQ(t.world.game.half, Half::First);
 }
 
+TEST(AgentStack, ARebootedRobotResumesFromTheCheckpointOnDisk) {
+  const auto dir = std::filesystem::temp_directory_path() / ("coulomb-resume-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  AgentConfig config;
+  config.checkpoint_path = (dir / "agent.ckpt").string();
+  {
+    Rig first(config);
+    for (int c = 0; c < 40; ++c) first.step(c);  // Start at cycle 0; checkpoints at 0 and ~1 s
+    ASSERT_EQ(first.stack->trace().world.game.play, PlayState::Running);
+  }
+  Rig second(config);  // a new process: nothing in memory, and no Start in its frames
+  EXPECT_EQ(second.stack->events().count(EventKind::CheckpointRestored), 1u);
+  second.input->push(frame(1, false));
+  const CycleTrace& t = second.stack->cycle(Stamp::from_seconds(0.0));
+  EXPECT_EQ(t.world.game.play, PlayState::Running);
+  EXPECT_EQ(t.world.game.half, Half::First);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(AgentStack, AChangedTreeIsPickedUpAndABrokenOneRejected) {
   const auto dir = std::filesystem::temp_directory_path() / ("coulomb-stack-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -77,6 +77,23 @@ TEST(Snapshot, TheHeldBallIsShotWithTheKicker) {
   EXPECT_GT(t.actuators.kick_power, 0.0);
 }
 
+TEST(Snapshot, LosingTheBallSendsThePlayerToAPointInFrontOfItsOwnGoal) {
+  const TeamFile team = load_team_file(kConfigs + "teams/baseline.xml");
+  const Snapshot s = load_snapshot(kConfigs + "snapshots/ball-lost.xml");
+  ScriptedGate gate = make_scripted_gate();
+  gate.input->push(snapshot_percepts(s, team.theta, Stamp{0}));
+  AgentStack stack(AgentConfig{}, team, std::move(gate.gate));
+  const CycleTrace& t = stack.cycle(Stamp{0});
+  const ArplObject& vp = t.world.object(ObjectKind::VirtualPoint);
+  ASSERT_TRUE(vp.known());
+  EXPECT_EQ(vp.source, ObjectSource::Tree);
+  // The agent stands at (3, 2) facing +y; 5 m from the own goal (-9, 0) toward the centre is
+  // (-4, 0): 7.28 m away at 106° in the agent frame.
+  EXPECT_NEAR(vp.distance, 7.28, 0.15);
+  EXPECT_NEAR(vp.angle, 106.0, 2.0);
+  EXPECT_GT(t.motion.velocity.y(), 0.0);  // heading there
+}
+
 std::string error_of(const std::string& text) {
   try {
     parse_snapshot(text, "s.xml");
