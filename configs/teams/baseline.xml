@@ -21,24 +21,24 @@
     <kick OppGoal="-6" Opponent="1"/>
   </local>
   <local name="LocalAttack">
-    <move OppGoal="-3" Teammate="0.4" Opponent="0.8" LeftLine="0.3" RightLine="0.3"/>
+    <move OppGoal="-20" Teammate="0.4" Opponent="0.8" LeftLine="0.3" RightLine="0.3"/>
     <kick OppGoal="-6" Opponent="0.6"/>
   </local>
   <local name="GotoGoal">
-    <move OppGoal="-6" Teammate="0.5" Opponent="1" LeftLine="0.4" RightLine="0.4"/>
-    <kick OppGoal="-6" Opponent="1"/>
+    <move OppGoal="-40" Teammate="0.5" Opponent="0.8" LeftLine="0.4" RightLine="0.4"/>
+    <kick OppGoal="-20" Opponent="1"/>
   </local>
   <local name="Shoot">
-    <move OppGoal="-4" Opponent="1"/>
-    <kick OppGoal="-20" Opponent="1.5"/>
+    <move OppGoal="-40" Opponent="0.8"/>
+    <kick OppGoal="-40" Opponent="1.5"/>
   </local>
   <local name="Pass">
     <move OppGoal="-2" Opponent="1"/>
     <kick Teammate="-8" Opponent="1.5"/>
   </local>
   <local name="Dribble">
-    <move OppGoal="-6" Teammate="0.4" Opponent="1.2" LeftLine="0.4" RightLine="0.4"/>
-    <kick OppGoal="-8" Opponent="1"/>
+    <move OppGoal="-40" Teammate="0.4" Opponent="1" LeftLine="0.4" RightLine="0.4"/>
+    <kick OppGoal="-20" Opponent="1"/>
   </local>
   <local name="Intercept">
     <move Ball="-8" Opponent="0.3" LeftLine="0.3" RightLine="0.3"/>
@@ -57,7 +57,7 @@
     <kick OppGoal="-6" Opponent="1"/>
   </local>
   <local name="Support">
-    <move OppGoal="-2" Ball="-1.5" Teammate="2" Opponent="1" LeftLine="0.4" RightLine="0.4"/>
+    <move OppGoal="-10" Ball="-1.5" Teammate="2" Opponent="1" LeftLine="0.4" RightLine="0.4"/>
     <kick OppGoal="-4"/>
   </local>
   <local name="ReturnHome">

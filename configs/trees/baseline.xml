@@ -17,7 +17,7 @@
   <strategy name="Attack">
     <if test="role == Goalie"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.8"/></if>
     <if test="owner == Me">
-      <if test="opp_goal <= Middle"><local name="Shoot"/></if>
+      <if test="opp_goal <= SoFar"><local name="Shoot"/></if>
       <if test="opponent <= TooNear and teammate <= Far"><local name="Pass"/></if>
       <local name="Dribble"/>
     </if>

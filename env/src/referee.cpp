@@ -57,7 +57,8 @@ void Referee::clear_min_distance(Simulation& sim) const {
   }
 }
 
-void Referee::award(SetPiece piece, int team, const Vec2& spot, Simulation& sim, RefereeCommands& issued) {
+void Referee::award(SetPiece piece, int team, const Vec2& spot, Simulation& sim, RefereeCommands& issued,
+                    bool line_up) {
   if (last_command_ != RefereeCommand::Stop) issue(RefereeCommand::Stop, issued);
   piece_ = piece;
   piece_team_ = team;
@@ -65,7 +66,9 @@ void Referee::award(SetPiece piece, int team, const Vec2& spot, Simulation& sim,
   phase_ = Phase::Setup;
   phase_since_ = sim.time();
   sim.set_ball(spot_, {0.0, 0.0});
-  if (piece == SetPiece::KickOff) kickoff_formation(team, sim);
+  // Teams line up by hand only before each half; after a goal the robots take their kick-off
+  // positions themselves (the tree's set-piece strategies), as on a real field.
+  if (line_up) kickoff_formation(team, sim);
   if (piece == SetPiece::DroppedBall) {
     ++stats_.dropped_balls;
     issue(RefereeCommand::DroppedBall, issued);
@@ -82,7 +85,7 @@ void Referee::update(Simulation& sim, int last_touch_team, RefereeCommands& issu
   if (half_ == 0) {
     half_ = 1;
     issue(RefereeCommand::FirstHalf, issued);
-    award(SetPiece::KickOff, 0, {0.0, 0.0}, sim, issued);
+    award(SetPiece::KickOff, 0, {0.0, 0.0}, sim, issued, true);
     return;
   }
   if (t >= half_ * half_length) {
@@ -95,7 +98,7 @@ void Referee::update(Simulation& sim, int last_touch_team, RefereeCommands& issu
     issue(RefereeCommand::HalfTime, issued);
     half_ = 2;
     issue(RefereeCommand::SecondHalf, issued);
-    award(SetPiece::KickOff, 1, {0.0, 0.0}, sim, issued);
+    award(SetPiece::KickOff, 1, {0.0, 0.0}, sim, issued, true);
     return;
   }
   if (phase_ == Phase::Setup) {

@@ -35,7 +35,8 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
   }
   m.speed = speed;
   m.velocity = magnitude > 0.0 ? Vec2(psi.decision_vector / magnitude * speed) : Vec2(0.0, 0.0);
-  m.omega = std::clamp(model.heading_gain * deg_to_rad(normalize_deg(heading)), -model.max_omega, model.max_omega);
+  const double max_omega = world.owner == BallOwner::Me ? model.dribble_omega : model.max_omega;
+  m.omega = std::clamp(model.heading_gain * deg_to_rad(normalize_deg(heading)), -max_omega, max_omega);
   m.handler_on = atomic == AtomicDecision::MoveNHandleOn || atomic == AtomicDecision::MoveNKick ||
                  atomic == AtomicDecision::Kick;
   m.kick = psi.kick && world.status.kicker_ready;

@@ -39,7 +39,8 @@ class Referee {
 
  private:
   enum class Phase { Setup, Playing, Ended };
-  void award(SetPiece piece, int team, const Vec2& spot, Simulation& sim, RefereeCommands& issued);
+  void award(SetPiece piece, int team, const Vec2& spot, Simulation& sim, RefereeCommands& issued,
+             bool line_up = false);
   void kickoff_formation(int kicking_team, Simulation& sim) const;
   void clear_min_distance(Simulation& sim) const;
   void issue(RefereeCommand c, RefereeCommands& issued);

@@ -11,6 +11,7 @@ struct LowLevelModel {
   double max_speed{2.5};      // m/s
   double dribble_speed{1.5};  // m/s while the ball is mine
   double max_omega{6.0};      // rad/s
+  double dribble_omega{3.0};  // rad/s while the ball is mine: faster turns lose it
   double heading_gain{5.0};   // rad/s per rad of heading error
 };
 
