@@ -13,5 +13,6 @@ endfunction()
 
 add_subdirectory(agent)
 if(NOT COULOMB_ROBOT_BUILD)
+  add_subdirectory(env)
   add_subdirectory(experiments)
 endif()

@@ -53,6 +53,9 @@ const Prediction& PredictLayer::update(const Observation& obs, FaultReports& fau
   out.steps_ahead = config_.steps_ahead;
   const double horizon = config_.steps_ahead * config_.cycle_period;
   const Vec2 own_velocity = obs.odometry.valid ? Vec2(obs.odometry.vx, obs.odometry.vy) : Vec2(0.0, 0.0);
+  // The agent was moved (Transfer saw every landmark jump): nothing predicted still holds.
+  if (obs.relocated)
+    for (Slot& s : slots_) s.track.clear();
   double worst_noise = 0.0;
 
   for (int slot = 0; slot < kSlotCount; ++slot) {

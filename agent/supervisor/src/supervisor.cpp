@@ -1,5 +1,7 @@
 #include "coulomb/supervisor/supervisor.h"
 
+#include <algorithm>
+
 #include "coulomb/protocol/names.h"
 
 namespace coulomb {
@@ -34,8 +36,11 @@ void Supervisor::report(const FaultReports& faults) {
     auto& recent = recent_faults_[static_cast<std::size_t>(f.channel)];
     recent.push_back(now_);
     while (!recent.empty() && (now_ - recent.front()).seconds() > config_.fault_window) recent.pop_front();
-    if (static_cast<int>(recent.size()) > config_.fault_limit) {
+    // One flood restarts the device once: faults during the next window are its aftermath.
+    Stamp& last = last_flood_restart_[static_cast<std::size_t>(f.channel)];
+    if (static_cast<int>(recent.size()) > config_.fault_limit && (now_ - last).seconds() > config_.fault_window) {
       recent.clear();
+      last = now_;
       restart(layer_behind(f.channel), std::string("too many faults on channel ") + to_string(f.channel));
     }
   }
@@ -43,11 +48,15 @@ void Supervisor::report(const FaultReports& faults) {
 
 void Supervisor::end_cycle() {
   for (int i = 0; i < kLayerCount; ++i) {
-    const double timeout = config_.heartbeat_timeout[static_cast<std::size_t>(i)];
-    if (timeout <= 0.0 || (now_ - last_beat_[static_cast<std::size_t>(i)]).seconds() <= timeout) continue;
+    const auto index = static_cast<std::size_t>(i);
+    // A restart that did not bring the heartbeat back is retried with a doubling wait: an
+    // unplugged camera is retried, not escalated into a whole-stack restart that cannot fix it.
+    const double timeout = config_.heartbeat_timeout[index] * static_cast<double>(1 << std::min(missed_streak_[index], 4));
+    if (timeout <= 0.0 || (now_ - last_beat_[index]).seconds() <= timeout) continue;
     const auto layer = static_cast<LayerId>(i);
     log_.record({cycle_, now_, EventKind::MissedHeartbeat, layer, Channel::None, FaultKind::MissedHeartbeat, -1,
-                 (now_ - last_beat_[static_cast<std::size_t>(i)]).seconds(), "no heartbeat"});
+                 (now_ - last_beat_[index]).seconds(), "no heartbeat"});
+    ++missed_streak_[index];
     restart(layer, "missed heartbeat");
   }
 }

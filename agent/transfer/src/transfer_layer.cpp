@@ -87,6 +87,7 @@ const Observation& TransferLayer::parse(const RawPercepts& raw, FaultReports& fa
   has_last_stamp_ = true;
   obs.stamp = raw.stamp;
   obs.vision_fresh = raw.vision_fresh;
+  relocated_ = false;
   obs.status.ball_in_handler = raw.ball_in_handler;
   obs.status.kicker_ready = raw.kicker == KickerStatus::Ready;
   if (raw.version != kProtocolVersion) {
@@ -110,6 +111,7 @@ const Observation& TransferLayer::parse(const RawPercepts& raw, FaultReports& fa
   }
   parse_datagrams(raw, faults);
   obs.game = referee_.state();
+  obs.relocated = relocated_;
   return obs;
 }
 
@@ -217,6 +219,20 @@ void TransferLayer::parse_vision(const RawPercepts& raw, double dt, FaultReports
   goal(ObjectKind::OwnGoal, own_posts, own_seen);
   goal(ObjectKind::OppGoal, opp_posts, opp_seen);
 
+  // Landmarks cannot move. When most of them jump together, it is the agent that was moved
+  // (picked up and put down: a "kidnapping"): one fault, and every memory starts afresh.
+  int landmarks = 0, jumped = 0;
+  for (int slot = 0; slot < kSlotCount; ++slot) {
+    const ObjectKind kind = kind_of_slot(slot);
+    if (!single_seen[slot] || kind == ObjectKind::Ball || !memory_[slot].valid) continue;
+    ++landmarks;
+    jumped += (single_pos[slot] - memory_[slot].last).norm() > config_.jump_margin + config_.jump_margin_per_m * single_pos[slot].norm();
+  }
+  if (jumped >= 3 && 2 * jumped >= landmarks) {
+    report(faults, now, Channel::Vision, FaultKind::ImpossibleJump, -1, jumped);
+    memory_ = {};
+    relocated_ = true;
+  }
   for (int slot = 0; slot < kSlotCount; ++slot) {
     if (!single_seen[slot]) continue;
     const ObjectKind kind = kind_of_slot(slot);

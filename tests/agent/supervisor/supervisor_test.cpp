@@ -101,6 +101,16 @@ TEST_F(SupervisorTest, AMissedHeartbeatRestartsTheSilentLayer) {
   at(0.8);  // a restart grants a fresh timeout
   supervisor_->end_cycle();
   EXPECT_EQ(restarted(LayerId::Gate), 1);
+  at(1.2);  // still silent: the next try waits twice as long (1.0 s after the restart)
+  supervisor_->end_cycle();
+  EXPECT_EQ(restarted(LayerId::Gate), 1);
+  at(1.7);
+  supervisor_->end_cycle();
+  EXPECT_EQ(restarted(LayerId::Gate), 2);
+  supervisor_->beat(LayerId::Gate);  // back: the wait resets
+  at(2.3);
+  supervisor_->end_cycle();
+  EXPECT_EQ(restarted(LayerId::Gate), 3);
 }
 
 TEST_F(SupervisorTest, AFloodOfFaultsFromAChannelRestartsTheLayerBehindIt) {

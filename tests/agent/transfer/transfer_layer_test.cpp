@@ -99,6 +99,25 @@ TEST(TransferLayer, AnImpossibleJumpIsReportedAndDroppedUntilItPersists) {
   EXPECT_EQ(count(faults, FaultKind::ImpossibleJump), 2);
 }
 
+TEST(TransferLayer, WhenEveryLandmarkJumpsTheAgentWasMovedNotTheField) {
+  TransferLayer t(TransferConfig{});
+  FaultReports faults;
+  t.parse(frame(0.0, {{VisionId::Center, 3.0, 0.0}, {VisionId::OpGoalLeft, 6.0, 10.0}, {VisionId::OpGoalRight, 6.0, -10.0},
+                      {VisionId::LeftOut, 2.0, 90.0}, {VisionId::OpOut, 7.0, 0.0}}),
+          faults);
+  // Carried 3 m back: everything ahead is 3 m farther at once; the side line is where it was.
+  const Observation& o = t.parse(frame(1.0 / 30, {{VisionId::Center, 6.0, 0.0}, {VisionId::OpGoalLeft, 9.0, 7.0},
+                                                  {VisionId::OpGoalRight, 9.0, -7.0}, {VisionId::LeftOut, 2.0, 90.0},
+                                                  {VisionId::OpOut, 10.0, 0.0}}),
+                                 faults);
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].kind, FaultKind::ImpossibleJump);
+  EXPECT_EQ(faults[0].slot, -1);
+  EXPECT_TRUE(o.relocated);
+  EXPECT_TRUE(at(o, ObjectKind::CenterMark).seen);
+  EXPECT_TRUE(at(o, ObjectKind::OppGoal).seen);
+}
+
 TEST(TransferLayer, MedianFilterRemovesASingleFrameSpike) {
   TransferConfig config;
   config.jump_margin = 5.0;  // let the spike through the jump test to reach the filter

@@ -45,6 +45,7 @@ struct Observation {
   std::uint16_t version{kProtocolVersion};
   Stamp stamp{};
   bool vision_fresh{false};
+  bool relocated{false};  // the landmarks all jumped: the agent itself was moved
   std::array<ObservedObject, kSlotCount> objects{};
   Odometry odometry;
   GameState game;

@@ -62,7 +62,10 @@ class Supervisor {
     if (layer == kNotRunning) return std::nullopt;
     return static_cast<LayerId>(layer);
   }
-  void beat(LayerId layer) { last_beat_[static_cast<std::size_t>(layer)] = now_; }
+  void beat(LayerId layer) {
+    last_beat_[static_cast<std::size_t>(layer)] = now_;
+    missed_streak_[static_cast<std::size_t>(layer)] = 0;
+  }
   void report(const FaultReports& faults);
   // Heartbeat checks; call once at the end of every cycle.
   void end_cycle();
@@ -90,8 +93,11 @@ class Supervisor {
   Action restart_stack_;
   std::array<Stamp, kLayerCount> last_beat_{};
   std::array<std::size_t, kLayerCount> restarts_{};
+  std::array<int, kLayerCount> missed_streak_{};  // heartbeat restarts since the last beat
   std::deque<Stamp> recent_restarts_;
   std::array<std::deque<Stamp>, 8> recent_faults_{};  // by Channel
+  std::array<Stamp, 8> last_flood_restart_{{Stamp{-1000000000}, Stamp{-1000000000}, Stamp{-1000000000}, Stamp{-1000000000},
+                                            Stamp{-1000000000}, Stamp{-1000000000}, Stamp{-1000000000}, Stamp{-1000000000}}};
   std::size_t escalations_{0};
   bool escalating_{false};
   std::int64_t cycle_{0};

@@ -68,6 +68,7 @@ class TransferLayer {
   std::array<SlotMemory, kSlotCount> memory_{};
   Stamp last_stamp_{};
   bool has_last_stamp_{false};
+  bool relocated_{false};
   WheelSpeeds wheel_targets_{};
   Observation observation_;
 };

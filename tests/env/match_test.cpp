@@ -1,0 +1,112 @@
+#include "coulomb/env/match.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "coulomb/protocol/names.h"
+#include "env_fixtures.h"
+
+namespace coulomb {
+namespace {
+
+MatchConfig config(const std::string& away, std::uint64_t seed, double minutes) {
+  MatchConfig c;
+  c.scene = test::msl();
+  c.home = load_team_file(test::kConfigs + "teams/baseline.xml");
+  c.away = load_team_file(test::kConfigs + "teams/" + away + ".xml");
+  c.seed = seed;
+  c.minutes = minutes;
+  return c;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("coulomb-" + std::to_string(::getpid()) + "-" + name)).string();
+}
+
+TEST(Match, OneSeedGivesAByteIdenticalReplayLog) {
+  std::string logs[3];
+  const std::uint64_t seeds[3] = {7, 7, 8};
+  for (int i = 0; i < 3; ++i) {
+    MatchConfig c = config("chaser", seeds[i], 0.5);
+    c.log_path = temp("log" + std::to_string(i) + ".jsonl");
+    Match(c).run();
+    logs[i] = read(c.log_path);
+    std::filesystem::remove(c.log_path);
+  }
+  ASSERT_GT(logs[0].size(), 100000u);
+  EXPECT_EQ(logs[0], logs[1]);
+  EXPECT_NE(logs[0], logs[2]);
+}
+
+TEST(Match, AnUnfinishedMatchLeavesNoLog) {
+  MatchConfig c = config("chaser", 1, 0.5);
+  c.log_path = temp("unfinished.jsonl");
+  {
+    Match m(c);
+    for (int i = 0; i < 30; ++i) m.step();
+  }
+  EXPECT_FALSE(std::filesystem::exists(c.log_path));
+  EXPECT_FALSE(std::filesystem::exists(c.log_path + ".partial"));
+}
+
+TEST(Match, TheBaselineBeatsTheKeeperOnlyTeamOverSeveralSeeds) {
+  int goals_for = 0, goals_against = 0, wins = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const MatchResult r = Match(config("keeper-only", seed, 2.0)).run();
+    goals_for += r.teams[0].goals;
+    goals_against += r.teams[1].goals;
+    wins += r.teams[0].goals > r.teams[1].goals;
+  }
+  EXPECT_GE(wins, 2);
+  EXPECT_GT(goals_for, goals_against);
+}
+
+TEST(Match, UnderCameraLossTheGateRestartsTheOtherLayersDoNotAndTheMatchFinishes) {
+  MatchConfig c = config("chaser", 3, 0.5);
+  c.faults.push_back(parse_fault("camera-loss:m2:10-12"));
+  Match m(c);
+  const MatchResult r = m.run();
+  EXPECT_NEAR(r.seconds, 30.0, 0.1);
+  const AgentStack& m2 = m.agent(1);
+  EXPECT_GE(m2.supervisor().restarts(LayerId::Gate), 1u);
+  EXPECT_GE(m2.events().count(EventKind::MissedHeartbeat, LayerId::Gate), 1u);
+  EXPECT_GE(m.input(1).opens(), 2);  // the camera driver was reopened
+  for (LayerId other : {LayerId::Transfer, LayerId::Predict, LayerId::WorldModel, LayerId::Decision})
+    EXPECT_EQ(m2.supervisor().restarts(other), 0u) << to_string(other);
+  EXPECT_EQ(m2.supervisor().escalations(), 0u);
+}
+
+TEST(Match, AnExceptionInjectedIntoOneLayerRestartsThatLayerOnly) {
+  MatchConfig c = config("chaser", 4, 0.5);
+  c.faults.push_back(parse_fault("exception:c3:Predict:5-6"));
+  Match m(c);
+  m.run();
+  const AgentStack& c3 = m.agent(kPlayersPerTeam + 2);
+  EXPECT_EQ(c3.supervisor().restarts(LayerId::Predict), 1u);
+  EXPECT_EQ(c3.events().count(EventKind::Exception, LayerId::Predict), 1u);
+  EXPECT_EQ(c3.supervisor().restarts(LayerId::Decision), 0u);
+}
+
+TEST(Match, FaultSpecificationsAreParsedOrRejected) {
+  const FaultWindow f = parse_fault("motor-fault:c5:1.5-3");
+  EXPECT_EQ(f.type, FaultType::MotorFault);
+  EXPECT_EQ(f.robot, 9);
+  EXPECT_EQ(f.from, 1.5);
+  EXPECT_EQ(f.to, 3.0);
+  EXPECT_EQ(parse_fault("intranet-loss:all:0-60").robot, -1);
+  EXPECT_THROW(parse_fault("camera-loss:m7:1-2"), std::invalid_argument);
+  EXPECT_THROW(parse_fault("meteor:m1:1-2"), std::invalid_argument);
+  EXPECT_THROW(parse_fault("exception:m1:Brain:1-2"), std::invalid_argument);
+  EXPECT_THROW(parse_fault("camera-loss:m1:5-2"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace coulomb
