@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp)
+add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp src/bench_match.cpp)
 target_include_directories(coulomb_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(coulomb_experiments PUBLIC coulomb_agent_stack coulomb_env PRIVATE nlohmann_json::nlohmann_json)
 

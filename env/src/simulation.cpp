@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 #include <vector>
 
 namespace coulomb {
@@ -60,6 +61,7 @@ Vec2 Simulation::robot_velocity_world(int r) const {
 double Simulation::robot_yaw_rate(int r) const { return data_->qvel[qvel_[r] + 2]; }
 
 void Simulation::set_robot_pose(int r, const Pose2& pose) {
+  touched();
   const int body = model_->geom_bodyid[geom_[r]];
   mjtNum* q = data_->qpos + qpos_[r];
   q[0] = pose.x - model_->body_pos[3 * body];
@@ -67,6 +69,37 @@ void Simulation::set_robot_pose(int r, const Pose2& pose) {
   q[2] = pose.yaw;
   mjtNum* v = data_->qvel + qvel_[r];
   v[0] = v[1] = v[2] = 0.0;
+}
+
+void Simulation::record_step() {
+  const auto nu = static_cast<std::size_t>(model_->nu);
+  std::vector<double> ctrl(data_->ctrl, data_->ctrl + nu);
+  if (ctrl != last_ctrl_) {
+    script_->ctrl.push_back(ctrl);
+    script_->ctrl_steps.push_back(steps_);
+    last_ctrl_ = std::move(ctrl);
+  }
+  if (state_touched_) {
+    script_->overrides.push_back({steps_, std::vector<double>(data_->qpos, data_->qpos + model_->nq),
+                                  std::vector<double>(data_->qvel, data_->qvel + model_->nv)});
+    state_touched_ = false;
+  }
+}
+
+void Simulation::replay(const PhysicsScript& script, long steps) {
+  std::size_t next_ctrl = 0, next_override = 0;
+  for (long s = 0; s < steps; ++s) {
+    if (next_ctrl < script.ctrl_steps.size() && script.ctrl_steps[next_ctrl] == s) {
+      std::copy(script.ctrl[next_ctrl].begin(), script.ctrl[next_ctrl].end(), data_->ctrl);
+      ++next_ctrl;
+    }
+    if (next_override < script.overrides.size() && script.overrides[next_override].step == s) {
+      const auto& o = script.overrides[next_override++];
+      std::copy(o.qpos.begin(), o.qpos.end(), data_->qpos);
+      std::copy(o.qvel.begin(), o.qvel.end(), data_->qvel);
+    }
+    mj_step(model_.get(), data_.get());
+  }
 }
 
 void Simulation::command_robot(int r, double vx, double vy, double w) {
@@ -80,6 +113,7 @@ double Simulation::ball_height() const { return data_->qpos[ball_qpos_ + 2]; }
 Vec2 Simulation::ball_velocity() const { return {data_->qvel[ball_qvel_], data_->qvel[ball_qvel_ + 1]}; }
 
 void Simulation::set_ball(const Vec2& p, const Vec2& v) {
+  touched();
   mjtNum* q = data_->qpos + ball_qpos_;
   q[0] = p.x();
   q[1] = p.y();
@@ -93,6 +127,7 @@ void Simulation::set_ball(const Vec2& p, const Vec2& v) {
 }
 
 void Simulation::set_ball_velocity(const Vec2& v) {
+  touched();
   mjtNum* dq = data_->qvel + ball_qvel_;
   dq[0] = v.x();
   dq[1] = v.y();

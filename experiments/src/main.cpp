@@ -9,6 +9,7 @@
 #include "coulomb/params/team_file.h"
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/env/mjcf.h"
+#include "bench_match.h"
 #include "explain.h"
 #include "match_command.h"
 
@@ -46,6 +47,17 @@ int main(int argc, char** argv) {
                         "Inject a fault: camera-loss|corrupt-vision|motor-fault|intranet-loss:ROBOT:FROM-TO or "
                         "exception:ROBOT:LAYER:FROM-TO (ROBOT m1..m5, c1..c5, all)");
 
+  coulomb::BenchMatchOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
+  CLI::App* bench_match_cmd = bench_cmd->add_subcommand("match", "Simulated seconds per wall second vs bare mj_step; --jobs");
+  bench_cmd->require_subcommand(1);
+  bench_match_cmd->add_option("--home", bench.home, "Home team file");
+  bench_match_cmd->add_option("--away", bench.away, "Away team file");
+  bench_match_cmd->add_option("--scene", bench.scene, "Scene file");
+  bench_match_cmd->add_option("--minutes", bench.minutes, "Simulated minutes per match")->check(CLI::PositiveNumber);
+  bench_match_cmd->add_option("--jobs", bench.jobs, "Independent matches in parallel")->check(CLI::Range(1, 64));
+  bench_match_cmd->add_option("--seed", bench.seed, "Seed");
+
   CLI11_PARSE(app, argc, argv);
   try {
     std::string output;
@@ -59,6 +71,8 @@ int main(int argc, char** argv) {
       // MuJoCo itself must accept what was written.
       coulomb::Simulation check(coulomb::load_scene_config(scene_path));
       output = "wrote " + scene_out + "\n";
+    } else if (*bench_match_cmd) {
+      output = coulomb::bench_match(bench);
     } else if (*match_cmd) {
       coulomb::Match game(coulomb::match_config(match));
       const coulomb::MatchResult result = game.run();

@@ -1,5 +1,6 @@
 #include "coulomb/transfer/intranet.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -13,14 +14,21 @@ constexpr std::size_t kHeader = 5;
 constexpr double kMaxDistance = 30.0;  // m: more than any hall's diagonal
 constexpr double kMaxBravity = 10.0;   // the risk coefficients' own upper bound
 
-// CRC-16/CCITT-FALSE. (Fletcher-16 was tried first: it cannot tell 0x00 from 0xff.)
+// CRC-16/CCITT-FALSE, table-driven. (Fletcher-16 was tried first: it cannot tell 0x00 from 0xff.)
+constexpr std::array<std::uint16_t, 256> kCrcTable = [] {
+  std::array<std::uint16_t, 256> table{};
+  for (int byte = 0; byte < 256; ++byte) {
+    auto crc = static_cast<std::uint16_t>(byte << 8);
+    for (int bit = 0; bit < 8; ++bit) crc = static_cast<std::uint16_t>((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
+    table[static_cast<std::size_t>(byte)] = crc;
+  }
+  return table;
+}();
+
 std::uint16_t crc16(const std::uint8_t* data, std::size_t n) {
   std::uint16_t crc = 0xffff;
-  for (std::size_t i = 0; i < n; ++i) {
-    crc = static_cast<std::uint16_t>(crc ^ (data[i] << 8));
-    for (int bit = 0; bit < 8; ++bit)
-      crc = static_cast<std::uint16_t>((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    crc = static_cast<std::uint16_t>((crc << 8) ^ kCrcTable[((crc >> 8) ^ data[i]) & 0xff]);
   return crc;
 }
 

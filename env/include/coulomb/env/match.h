@@ -73,6 +73,7 @@ class Match {
   MatchResult result() const;
 
   const Simulation& simulation() const { return sim_; }
+  void record_physics(PhysicsScript* script) { sim_.record(script); }
   Simulation& simulation() { return sim_; }
   const AgentStack& agent(int robot) const { return *stacks_[static_cast<std::size_t>(robot)]; }
   const SimInput& input(int robot) const { return *inputs_[static_cast<std::size_t>(robot)]; }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "coulomb/core/angle.h"
 #include "coulomb/env/mjcf.h"
@@ -39,6 +40,19 @@ struct Pose2 {
   double x{0.0}, y{0.0}, yaw{0.0};  // field frame, radians
 };
 
+// Everything a match did to the physics besides stepping it: controls, and the state it set
+// by hand (held ball, kicks, referee placements). Replaying it on a fresh model reproduces the
+// match's physics without the agents: the "bare physics of the same scene" of DESIGN §6.
+struct PhysicsScript {
+  struct Override {
+    long step;
+    std::vector<double> qpos, qvel;  // the whole state after the intervention
+  };
+  std::vector<std::vector<double>> ctrl;  // per step, only when it changed
+  std::vector<long> ctrl_steps;
+  std::vector<Override> overrides;
+};
+
 class Simulation {
  public:
   explicit Simulation(const SceneConfig& scene);
@@ -63,7 +77,16 @@ class Simulation {
   // Touching the floor, still: velocity only.
   void set_ball_velocity(const Vec2& velocity);
 
-  void step() { mj_step(model_.get(), data_.get()); }
+  void step() {
+    if (script_ != nullptr) record_step();
+    mj_step(model_.get(), data_.get());
+    ++steps_;
+  }
+  long steps() const { return steps_; }
+  // Records every control and hand-set state into `script` from now on (nullptr: stop).
+  void record(PhysicsScript* script) { script_ = script; }
+  // Steps a fresh simulation through a recorded script: physics only.
+  void replay(const PhysicsScript& script, long steps);
   double time() const { return data_->time; }
   // Which robot touched the ball in the last step, if any (contacts ball-robot).
   int robot_touching_ball() const;
@@ -74,6 +97,12 @@ class Simulation {
   DataPtr data_;
   int ball_qpos_{0}, ball_qvel_{0}, ball_geom_{0};
   std::array<int, kRobots> qpos_{}, qvel_{}, actuator_{}, geom_{};
+  void record_step();
+  void touched() { state_touched_ = true; }
+  PhysicsScript* script_{nullptr};
+  long steps_{0};
+  bool state_touched_{false};
+  std::vector<double> last_ctrl_;
 };
 
 }  // namespace coulomb

@@ -48,20 +48,24 @@ constexpr std::array<int, kObjectKindCount> kSlotsPerKind = {
     4,   // Unknown
 };
 
-constexpr int first_slot(ObjectKind kind) {
-  int s = 0;
-  for (int k = 0; k < static_cast<int>(kind); ++k) s += kSlotsPerKind[k];
-  return s;
-}
+// Slot lookups run in every layer's per-object loop: tables built at compile time.
+constexpr std::array<int, kObjectKindCount + 1> kFirstSlot = [] {
+  std::array<int, kObjectKindCount + 1> first{};
+  for (int k = 0; k < kObjectKindCount; ++k) first[k + 1] = first[k] + kSlotsPerKind[k];
+  return first;
+}();
+constexpr int first_slot(ObjectKind kind) { return kFirstSlot[static_cast<int>(kind)]; }
 constexpr int slot_count(ObjectKind kind) { return kSlotsPerKind[static_cast<int>(kind)]; }
-constexpr int kSlotCount = first_slot(ObjectKind::Count);
+constexpr int kSlotCount = kFirstSlot[kObjectKindCount];
 constexpr int slot_of(ObjectKind kind, int index) { return first_slot(kind) + index; }
 
-constexpr ObjectKind kind_of_slot(int slot) {
-  int k = 0;
-  while (k + 1 < kObjectKindCount && slot >= first_slot(static_cast<ObjectKind>(k + 1))) ++k;
-  return static_cast<ObjectKind>(k);
-}
+constexpr std::array<ObjectKind, kSlotCount> kSlotKind = [] {
+  std::array<ObjectKind, kSlotCount> kinds{};
+  for (int k = 0; k < kObjectKindCount; ++k)
+    for (int s = kFirstSlot[k]; s < kFirstSlot[k + 1]; ++s) kinds[s] = static_cast<ObjectKind>(k);
+  return kinds;
+}();
+constexpr ObjectKind kind_of_slot(int slot) { return kSlotKind[slot]; }
 constexpr int index_in_kind(int slot) { return slot - first_slot(kind_of_slot(slot)); }
 
 // Lines act through their nearest point; everything else is a point object.

@@ -1,0 +1,102 @@
+#include "bench_match.h"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include "coulomb/env/match.h"
+
+namespace coulomb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+MatchConfig config(const BenchMatchOptions& o, std::uint64_t seed) {
+  MatchConfig c;
+  c.scene = load_scene_config(o.scene);
+  c.home = load_team_file(o.home);
+  c.away = load_team_file(o.away);
+  c.seed = seed;
+  c.minutes = o.minutes;
+  return c;
+}
+
+// Wall seconds for one full match.
+double time_match(const MatchConfig& c, PhysicsScript* script = nullptr) {
+  Match m(c);
+  m.record_physics(script);
+  const auto start = Clock::now();
+  m.run();
+  return seconds_since(start);
+}
+
+// Wall seconds of bare mj_step over `steps`, on a fresh model; replaying `script` if given.
+double time_physics(const SceneConfig& scene, long steps, const PhysicsScript* script) {
+  Simulation bare(scene);
+  const auto start = Clock::now();
+  if (script != nullptr) {
+    bare.replay(*script, steps);
+  } else {
+    for (long i = 0; i < steps; ++i) bare.step();
+  }
+  return seconds_since(start);
+}
+
+}  // namespace
+
+std::string bench_match(const BenchMatchOptions& o) {
+  const MatchConfig base = config(o, o.seed);
+  const double simulated = o.minutes * 60.0;
+
+  // 1. The match: ten agent stacks, sensing, referee, coaches and physics. The physics
+  // script is recorded in a second, untimed run (recording copies state every held step).
+  const double match_wall = time_match(base);
+  PhysicsScript script;
+  time_match(base, &script);
+  const long steps = static_cast<long>(simulated / base.scene.physics.timestep + 0.5);
+
+  // 2. Bare physics on the same generated model, timestep and contacts, mj_step alone: with
+  // the match's own controls and hand-set states replayed (the same motion and contacts),
+  // and standing still, as mujoco-testspeed runs a model.
+  const double replay_wall = time_physics(base.scene, steps, &script);
+  const double still_wall = time_physics(base.scene, steps, nullptr);
+
+  char buf[1024];
+  std::string out;
+  const double match_rate = simulated / match_wall, replay_rate = simulated / replay_wall,
+               still_rate = simulated / still_wall;
+  std::snprintf(buf, sizeof buf,
+                "5v5 match            %.0f simulated s in %6.2f wall s: %6.1f simulated s per wall s\n"
+                "bare mj_step, replay %.0f simulated s in %6.2f wall s: %6.1f  (the match's motion and contacts)\n"
+                "bare mj_step, still  %.0f simulated s in %6.2f wall s: %6.1f  (robots and ball at rest)\n"
+                "ratio to the replayed bare physics %.3f (budget >= 0.85); to the still scene %.3f\n",
+                simulated, match_wall, match_rate, simulated, replay_wall, replay_rate, simulated, still_wall, still_rate,
+                match_rate / replay_rate, match_rate / still_rate);
+  out += buf;
+
+  // 3. Independent matches in parallel: matches per hour with `jobs` threads vs one.
+  if (o.jobs > 1) {
+    const double one = time_match(config(o, o.seed + 1));
+    std::vector<double> walls(static_cast<std::size_t>(o.jobs));
+    std::vector<std::thread> threads;
+    const auto parallel_start = Clock::now();
+    for (int j = 0; j < o.jobs; ++j)
+      threads.emplace_back([&, j] { walls[static_cast<std::size_t>(j)] = time_match(config(o, o.seed + 1 + static_cast<std::uint64_t>(j))); });
+    for (auto& t : threads) t.join();
+    const double parallel_wall = seconds_since(parallel_start);
+    const double serial_per_hour = 3600.0 / one, parallel_per_hour = 3600.0 * o.jobs / parallel_wall;
+    std::snprintf(buf, sizeof buf,
+                  "%d jobs: %.0f matches/hour vs %.0f with one job: %.2fx (budget >= 1.8x on 2 cores; %u cores here)\n",
+                  o.jobs, parallel_per_hour, serial_per_hour, parallel_per_hour / serial_per_hour,
+                  std::thread::hardware_concurrency());
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace coulomb
