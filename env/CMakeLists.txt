@@ -5,3 +5,8 @@ add_library(coulomb_env STATIC
   src/coach.cpp src/match.cpp)
 target_include_directories(coulomb_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(coulomb_env PUBLIC coulomb_agent_stack mujoco::mujoco)
+
+# Offscreen rendering: OSMesa + MuJoCo's renderer, kept out of the match library.
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(coulomb_env_render STATIC src/renderer.cpp)
+target_link_libraries(coulomb_env_render PUBLIC coulomb_env PRIVATE ${OSMESA_LIBRARY})

@@ -10,6 +10,8 @@
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/env/mjcf.h"
 #include "bench_match.h"
+#include "render_command.h"
+#include "replay_html.h"
 #include "explain.h"
 #include "match_command.h"
 
@@ -47,6 +49,22 @@ int main(int argc, char** argv) {
                         "Inject a fault: camera-loss|corrupt-vision|motor-fault|intranet-loss:ROBOT:FROM-TO or "
                         "exception:ROBOT:LAYER:FROM-TO (ROBOT m1..m5, c1..c5, all)");
 
+  std::string replay_log, replay_out;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "Turn a replay log into a self-contained HTML viewer");
+  replay_cmd->add_option("log", replay_log, "Replay log written by coulomb match --log")->required();
+  replay_cmd->add_option("--html", replay_out, "HTML file to write")->required();
+
+  coulomb::RenderCommandOptions render;
+  CLI::App* render_cmd = app.add_subcommand("render", "Render a replay log to video (OSMesa offscreen + ffmpeg)");
+  render_cmd->add_option("log", render.log, "Replay log")->required();
+  auto* render_out = render_cmd->add_option("--out", render.out, "MP4 file to write");
+  auto* render_frames = render_cmd->add_option("--frames", render.frames_dir, "Folder for a PNG sequence instead");
+  render_out->excludes(render_frames);
+  render_cmd->add_option("--scene", render.scene, "Scene the log was recorded in");
+  render_cmd->add_option("--every", render.every, "Render every n-th cycle")->check(CLI::PositiveNumber);
+  render_cmd->add_option("--width", render.width, "Width in pixels (<= 1280)")->check(CLI::Range(16, 1280));
+  render_cmd->add_option("--height", render.height, "Height in pixels (<= 720)")->check(CLI::Range(16, 720));
+
   coulomb::BenchMatchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_match_cmd = bench_cmd->add_subcommand("match", "Simulated seconds per wall second vs bare mj_step; --jobs");
@@ -71,6 +89,12 @@ int main(int argc, char** argv) {
       // MuJoCo itself must accept what was written.
       coulomb::Simulation check(coulomb::load_scene_config(scene_path));
       output = "wrote " + scene_out + "\n";
+    } else if (*render_cmd) {
+      if (render.out.empty() && render.frames_dir.empty()) throw std::invalid_argument("render needs --out FILE.mp4 or --frames DIR");
+      output = coulomb::render_command(render);
+    } else if (*replay_cmd) {
+      coulomb::write_file_atomically(replay_out, coulomb::replay_html(replay_log));
+      output = "wrote " + replay_out + "\n";
     } else if (*bench_match_cmd) {
       output = coulomb::bench_match(bench);
     } else if (*match_cmd) {

@@ -9,9 +9,9 @@ namespace coulomb {
 
 MatchConfig match_config(const MatchOptions& o) {
   MatchConfig c;
-  c.scene = load_scene_config(o.scene);
   c.home = load_team_file(o.home);
   c.away = load_team_file(o.away);
+  c.scene = load_scene_config(o.scene);
   // Both trees must load before the match starts: AgentStack loads them, but a broken
   // tree should fail here with its file and line, not after the scene is built.
   load_tree(c.home.tree_path, c.home.theta);

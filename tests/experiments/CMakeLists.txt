@@ -13,3 +13,17 @@ add_test(NAME cli_bad_snapshot_fails_with_file_and_line
   COMMAND sh -c "printf '<coulomb-snapshot format=\"1\" name=\"x\">\\n<game referee=\"Start\" strategy=\"Attack\"/>\\n<vision><object id=\"Ball\" distance=\"NaN\" angle=\"0\"/></vision></coulomb-snapshot>' > bad-snapshot.xml; ${coulomb_cli} explain --team ${configs}/teams/baseline.xml --snapshot bad-snapshot.xml; echo exit=$?")
 set_tests_properties(cli_bad_snapshot_fails_with_file_and_line PROPERTIES
   PASS_REGULAR_EXPRESSION "coulomb: error: bad-snapshot.xml:3: 'distance' must be finite.*exit=2")
+add_test(NAME replay_page_in_headless_chromium
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_in_chromium.sh ${coulomb_cli} ${configs})
+add_test(NAME render_replay_to_video COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_video.sh ${coulomb_cli} ${configs})
+add_test(NAME cli_match_reports_score_and_writes_a_log
+  COMMAND sh -c "${coulomb_cli} match --home ${configs}/teams/baseline.xml --away ${configs}/teams/keeper-only.xml --scene ${configs}/scenes/msl.xml --minutes 0.2 --log cli-match.jsonl && test -s cli-match.jsonl")
+set_tests_properties(cli_match_reports_score_and_writes_a_log PROPERTIES PASS_REGULAR_EXPRESSION "baseline [0-9]+ : [0-9]+ keeper-only")
+add_test(NAME cli_broken_scene_fails_with_file_and_line
+  COMMAND sh -c "printf '<coulomb-scene format=\"1\" name=\"x\">\\n<robot mass=\"-2\"/>\\n</coulomb-scene>' > bad-scene.xml; ${coulomb_cli} match --home ${configs}/teams/baseline.xml --away ${configs}/teams/chaser.xml --scene bad-scene.xml --log never.jsonl; echo exit=$?; test ! -e never.jsonl && echo nothing-written")
+set_tests_properties(cli_broken_scene_fails_with_file_and_line PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad-scene.xml:2: robot mass = -2.000000 is impossible.*exit=2.*nothing-written")
+add_test(NAME cli_unknown_team_file_fails_with_its_name
+  COMMAND sh -c "${coulomb_cli} match --home ${configs}/teams/nosuch.xml --away ${configs}/teams/chaser.xml; echo exit=$?")
+set_tests_properties(cli_unknown_team_file_fails_with_its_name PROPERTIES
+  PASS_REGULAR_EXPRESSION "nosuch.xml:0: malformed XML: cannot open file.*exit=2")

@@ -1,0 +1,99 @@
+#include "coulomb/env/renderer.h"
+
+#include <GL/osmesa.h>
+
+#include <cstdio>
+#include <memory>
+
+namespace coulomb {
+namespace {
+
+struct OsMesa {
+  OSMesaContext context{nullptr};
+  ~OsMesa() {
+    if (context != nullptr) OSMesaDestroyContext(context);
+  }
+};
+
+struct Pipe {
+  FILE* file{nullptr};
+  ~Pipe() {
+    if (file != nullptr) pclose(file);
+  }
+};
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+void render_frames(const SceneConfig& scene, const std::vector<RenderFrame>& frames, const RenderOptions& o) {
+  if (o.mp4.empty() == o.frames_dir.empty()) throw SimError("render needs exactly one of an MP4 path or a frames folder");
+  Simulation sim(scene);
+  const mjModel& m = sim.model();
+  const int W = o.width, H = o.height;
+  if (W > m.vis.global.offwidth || H > m.vis.global.offheight)
+    throw SimError("render size exceeds the scene's offscreen buffer (1280 x 720)");
+
+  // The OSMesa buffer is only the default framebuffer; MuJoCo renders into its own offscreen one.
+  OsMesa gl;
+  gl.context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  std::vector<unsigned char> window(static_cast<std::size_t>(W) * H * 4);
+  if (gl.context == nullptr || !OSMesaMakeCurrent(gl.context, window.data(), GL_UNSIGNED_BYTE, W, H))
+    throw SimError("cannot create an OSMesa context (is libosmesa6 installed?)");
+  mjvScene scn;
+  mjvCamera cam;
+  mjvOption opt;
+  mjrContext con;
+  mjv_defaultScene(&scn);
+  mjv_defaultCamera(&cam);
+  mjv_defaultOption(&opt);
+  mjr_defaultContext(&con);
+  mjv_makeScene(&m, &scn, 2000);
+  mjr_makeContext(&m, &con, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &con);
+  if (con.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&con);
+    mjv_freeScene(&scn);
+    throw SimError("MuJoCo's offscreen framebuffer is not available");
+  }
+  cam.type = mjCAMERA_FREE;
+  cam.lookat[0] = 0.0;
+  cam.lookat[1] = -1.0;
+  cam.lookat[2] = 0.0;
+  cam.distance = 0.95 * scene.field.length;
+  cam.elevation = -62.0;
+  cam.azimuth = 90.0;
+
+  char size[32];
+  std::snprintf(size, sizeof size, "%dx%d", W, H);
+  std::string command = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::string(size) + " -r " +
+                        std::to_string(o.fps) + " -i - -vf vflip ";
+  command += o.mp4.empty() ? quoted(o.frames_dir + "/frame_%05d.png") : "-pix_fmt yuv420p " + quoted(o.mp4);
+  Pipe ffmpeg;
+  ffmpeg.file = popen(command.c_str(), "w");
+  if (ffmpeg.file == nullptr) throw SimError("cannot start ffmpeg");
+
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(W) * H * 3);
+  const mjrRect viewport{0, 0, W, H};
+  for (const RenderFrame& f : frames) {
+    for (int r = 0; r < kRobots && r < static_cast<int>(f.robots.size()); ++r) sim.set_robot_pose(r, f.robots[static_cast<std::size_t>(r)]);
+    sim.set_ball({f.ball_x, f.ball_y}, {0.0, 0.0});
+    sim.data().qpos[m.jnt_qposadr[mj_name2id(&m, mjOBJ_JOINT, "ball_free")] + 2] = f.ball_z;
+    mj_forward(&m, &sim.data());
+    mjv_updateScene(&m, &sim.data(), &opt, nullptr, &cam, mjCAT_ALL, &scn);
+    mjr_render(viewport, &scn, &con);
+    mjr_readPixels(rgb.data(), nullptr, viewport, &con);
+    if (std::fwrite(rgb.data(), 1, rgb.size(), ffmpeg.file) != rgb.size()) break;
+  }
+  mjr_freeContext(&con);
+  mjv_freeScene(&scn);
+  const int status = pclose(ffmpeg.file);
+  ffmpeg.file = nullptr;
+  if (status != 0) throw SimError("ffmpeg failed to write the video (exit status " + std::to_string(status) + ")");
+}
+
+}  // namespace coulomb

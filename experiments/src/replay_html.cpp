@@ -1,0 +1,133 @@
+#include "replay_html.h"
+
+#include "replay_log.h"
+
+#include <nlohmann/json.hpp>
+
+
+namespace coulomb {
+namespace {
+
+using nlohmann::json;
+
+// The viewer: canvas field, robots, ball trail, timeline, and a panel for the selected robot
+// with its tree path and field vectors. Plain JS, no libraries, no network.
+constexpr const char* kPage = R"HTML(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>coulomb replay</title>
+<style>
+body{margin:0;font:13px/1.4 system-ui,sans-serif;background:#1d2127;color:#e6e6e6;display:flex;height:100vh}
+#main{flex:1;display:flex;flex-direction:column;min-width:0}
+canvas{flex:1;min-height:0;width:100%;background:#2a7a3a;cursor:crosshair}
+#bar{display:flex;gap:8px;align-items:center;padding:6px 10px;background:#111}
+#bar input[type=range]{flex:1}
+#side{width:330px;padding:10px;overflow:auto;background:#16191e;border-left:1px solid #333}
+h2{font-size:14px;margin:8px 0 4px} .k{color:#9aa} code{color:#ffd27f}
+.score{font-size:18px;font-weight:600} button,select{background:#333;color:#eee;border:1px solid #555;border-radius:3px}
+li{margin:1px 0} .fault{color:#ff8a80}
+</style></head><body>
+<div id="main"><canvas id="field"></canvas>
+<div id="bar"><button id="play">▶</button><select id="speed"><option>0.25</option><option>0.5</option><option selected>1</option><option>2</option><option>4</option><option>8</option></select>
+<input id="time" type="range" min="0" value="0" step="1"><span id="clock">0.0 s</span></div></div>
+<div id="side"><div class="score" id="score"></div><div id="ref" class="k"></div>
+<h2>Selected robot</h2><div id="robot" class="k">click a robot</div>
+<h2>Legend</h2><div class="k">arrows: <span style="color:#6ab0ff">F_move</span>, <span style="color:#ff6b6b">F_kick</span>, <span style="color:#ffe066">F_T</span> (eq. 2.2, 2.3)</div></div>
+<script id="replay-data" type="application/json">@DATA@</script>
+<script>
+"use strict";
+const status = {errors: []};
+window.addEventListener('error', e => { status.errors.push(String(e.message)); document.body.dataset.errors = status.errors.join(' | '); });
+const D = JSON.parse(document.getElementById('replay-data').textContent);
+const H = D.header, F = D.frames, field = H.field;
+const canvas = document.getElementById('field'), ctx = canvas.getContext('2d');
+const slider = document.getElementById('time'); slider.max = F.length - 1;
+let frame = 0, playing = false, selected = 1, last = null, scale = 1, ox = 0, oy = 0;
+function resize() { canvas.width = canvas.clientWidth; canvas.height = canvas.clientHeight;
+  const L = field.length + 2 * field.border, W = field.width + 2 * field.border;
+  scale = Math.min(canvas.width / L, canvas.height / W); ox = canvas.width / 2; oy = canvas.height / 2; draw(); }
+const X = x => ox + x * scale, Y = y => oy - y * scale;
+function line(x0, y0, x1, y1) { ctx.beginPath(); ctx.moveTo(X(x0), Y(y0)); ctx.lineTo(X(x1), Y(y1)); ctx.stroke(); }
+function drawField() {
+  ctx.fillStyle = '#2a7a3a'; ctx.fillRect(0, 0, canvas.width, canvas.height);
+  const L = field.length / 2, W = field.width / 2;
+  ctx.strokeStyle = '#fff'; ctx.lineWidth = Math.max(1, 0.1 * scale);
+  ctx.strokeRect(X(-L), Y(W), field.length * scale, field.width * scale); line(0, -W, 0, W);
+  ctx.beginPath(); ctx.arc(X(0), Y(0), field.center_circle_radius * scale, 0, 2 * Math.PI); ctx.stroke();
+  for (const s of [-1, 1]) {
+    for (const [w, d] of [[field.penalty_area_width, field.penalty_area_depth], [field.goal_area_width, field.goal_area_depth]])
+      ctx.strokeRect(X(s > 0 ? L - d : -L), Y(w / 2), d * scale, w * scale);
+    ctx.fillStyle = s < 0 ? '#d81fa5' : '#1fc0d8';
+    ctx.fillRect(X(s > 0 ? L : -L - 0.6), Y(field.goal_width / 2), 0.6 * scale, field.goal_width * scale);
+  }
+}
+function arrow(x, y, vx, vy, color) {
+  const n = Math.hypot(vx, vy); if (n < 1e-6) return;
+  const len = Math.min(3, 0.6 + Math.log1p(n)), ux = vx / n, uy = vy / n, ex = x + ux * len, ey = y + uy * len;
+  ctx.strokeStyle = color; ctx.fillStyle = color; ctx.lineWidth = 2; line(x, y, ex, ey);
+  ctx.beginPath(); ctx.moveTo(X(ex), Y(ey));
+  ctx.lineTo(X(ex - 0.3 * ux + 0.15 * uy), Y(ey - 0.3 * uy - 0.15 * ux)); ctx.lineTo(X(ex - 0.3 * ux - 0.15 * uy), Y(ey - 0.3 * uy + 0.15 * ux)); ctx.fill();
+}
+function draw() {
+  if (!F.length) return; drawField();
+  const f = F[frame], teams = H.teams;
+  ctx.fillStyle = 'rgba(255,160,60,0.45)';
+  for (let i = Math.max(0, frame - 45); i < frame; i++) { ctx.beginPath(); ctx.arc(X(F[i].b[0]), Y(F[i].b[1]), 0.05 * scale, 0, 7); ctx.fill(); }
+  f.r.forEach((r, i) => {
+    const team = i < 5 ? 0 : 1;
+    ctx.fillStyle = team ? '#1fc0d8' : '#d81fa5'; ctx.strokeStyle = i === selected ? '#ffe066' : '#000'; ctx.lineWidth = i === selected ? 3 : 1;
+    ctx.beginPath(); ctx.arc(X(r[0]), Y(r[1]), H.robot_radius * scale, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+    ctx.strokeStyle = '#fff'; ctx.lineWidth = 2; line(r[0], r[1], r[0] + Math.cos(r[2]) * H.robot_radius, r[1] + Math.sin(r[2]) * H.robot_radius);
+    ctx.fillStyle = '#fff'; ctx.font = Math.max(9, 0.3 * scale) + 'px sans-serif'; ctx.textAlign = 'center';
+    ctx.fillText((team ? 'c' : 'm') + (i % 5 + 1), X(r[0]), Y(r[1] + H.robot_radius + 0.12));
+    if (i === selected) { arrow(r[0], r[1], r[6], r[7], '#6ab0ff'); arrow(r[0], r[1], r[8], r[9], '#ff6b6b'); arrow(r[0], r[1], r[10], r[11], '#ffe066'); }
+  });
+  ctx.fillStyle = '#ff7a00'; ctx.beginPath(); ctx.arc(X(f.b[0]), Y(f.b[1]), Math.max(3, H.ball_radius * scale), 0, 2 * Math.PI); ctx.fill();
+  document.getElementById('score').textContent = teams[0].name + ' ' + f.s[0] + ' : ' + f.s[1] + ' ' + teams[1].name;
+  document.getElementById('ref').textContent = 'half ' + f.h + ' · referee ' + f.ref + (f.i.length ? ' · now: ' + f.i.join(', ') : '');
+  document.getElementById('clock').textContent = f.t.toFixed(1) + ' s';
+  slider.value = frame; panel(f);
+}
+function panel(f) {
+  const r = f.r[selected], team = selected < 5 ? 0 : 1, T = H.teams[team];
+  const path = r[14].map(n => '<li>' + (T.tree[n] || n) + '</li>').join('');
+  const faults = r[15].length ? '<div class="fault">faults: ' + r[15].join(', ') + '</div>' : '';
+  document.getElementById('robot').innerHTML = '<b>' + (team ? 'c' : 'm') + (selected % 5 + 1) + '</b> (' + T.name + ')<br>' +
+    'local <code>' + (T.locals[r[3]] || r[3]) + '</code>, atomic <code>' + r[4] + '</code><br>ψ: ' + r[5] +
+    (r[12] ? ' · <b>kick</b>' : '') + '<h2>Tree path</h2><ol>' + path + '</ol>' +
+    'F_move (' + r[6].toFixed(2) + ', ' + r[7].toFixed(2) + ') · F_kick (' + r[8].toFixed(2) + ', ' + r[9].toFixed(2) + ')' + faults;
+}
+canvas.addEventListener('click', e => {
+  const rect = canvas.getBoundingClientRect(), x = (e.clientX - rect.left - ox) / scale, y = -(e.clientY - rect.top - oy) / scale;
+  let best = -1, d = 1e9; F[frame].r.forEach((r, i) => { const di = Math.hypot(r[0] - x, r[1] - y); if (di < d) { d = di; best = i; } });
+  if (d < 1.0) { selected = best; draw(); }
+});
+slider.addEventListener('input', () => { frame = +slider.value; draw(); });
+document.getElementById('play').addEventListener('click', () => { playing = !playing; document.getElementById('play').textContent = playing ? '❚❚' : '▶'; last = null; });
+function tick(now) {
+  if (playing && last !== null) {
+    const speed = +document.getElementById('speed').value, dt = (now - last) / 1000 * speed;
+    frame = Math.min(F.length - 1, frame + Math.max(1, Math.round(dt / H.control_period)));
+    if (frame === F.length - 1) playing = false; draw();
+  }
+  last = now; requestAnimationFrame(tick);
+}
+window.addEventListener('resize', resize); resize(); requestAnimationFrame(tick);
+// For tests: what the page drew, read back from the canvas.
+const px = ctx.getImageData(X(field.length / 4) | 0, Y(field.width / 4) | 0, 1, 1).data;
+document.body.dataset.drawn = 'frames=' + F.length + ' field-rgb=' + px[0] + ',' + px[1] + ',' + px[2];
+</script></body></html>
+)HTML";
+
+}  // namespace
+
+std::string replay_html(const std::string& log_path) {
+  const ReplayLog log = read_replay_log(log_path);
+  json data = {{"header", log.header}, {"frames", log.frames}};
+  std::string payload = data.dump();
+  // Inside <script> the only sequence that can end the block early is "</": escape it.
+  for (std::size_t p = payload.find("</"); p != std::string::npos; p = payload.find("</", p + 2)) payload.replace(p, 2, "<\\/");
+  std::string page = kPage;
+  page.replace(page.find("@DATA@"), 6, payload);
+  return page;
+}
+
+}  // namespace coulomb

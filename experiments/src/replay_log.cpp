@@ -1,0 +1,57 @@
+#include "replay_log.h"
+
+#include <fstream>
+
+#include "coulomb/core/errors.h"
+
+namespace coulomb {
+
+using nlohmann::json;
+
+ReplayLog read_replay_log(const std::string& log_path) {
+  std::ifstream in(log_path);
+  if (!in) throw ConfigError(log_path, 0, "cannot open replay log");
+  std::string text;
+  int line_number = 0;
+  json header;
+  json frames = json::array();
+  while (std::getline(in, text)) {
+    ++line_number;
+    json record;
+    try {
+      record = json::parse(text);
+    } catch (const json::exception& e) {
+      throw ConfigError(log_path, line_number, std::string("not a JSON record: ") + e.what());
+    }
+    if (line_number == 1) {
+      if (!record.contains("coulomb_replay") || record["coulomb_replay"] != 1)
+        throw ConfigError(log_path, 1, "not a coulomb replay log (no coulomb_replay: 1 header)");
+      header = record;
+      continue;
+    }
+    try {
+      json f;
+      f["t"] = record.at("t");
+      f["b"] = record.at("ball");
+      f["s"] = record.at("score");
+      f["h"] = record.at("half");
+      f["ref"] = record.at("ref");
+      f["i"] = record.at("issued");
+      json robots = json::array();
+      for (const json& r : record.at("robots")) {
+        json faults = r.contains("fault_list") ? r["fault_list"] : json::array();
+        robots.push_back({r.at("x"), r.at("y"), r.at("yaw"), r.at("l"), r.at("a"), r.at("psi"), r.at("fm")[0],
+                          r.at("fm")[1], r.at("fk")[0], r.at("fk")[1], r.at("ft")[0], r.at("ft")[1], r.at("kick"),
+                          r.at("faults"), r.at("path"), faults});
+      }
+      f["r"] = robots;
+      frames.push_back(f);
+    } catch (const json::exception& e) {
+      throw ConfigError(log_path, line_number, std::string("malformed replay record: ") + e.what());
+    }
+  }
+  if (header.is_null()) throw ConfigError(log_path, 1, "empty replay log");
+  return {header, frames};
+}
+
+}  // namespace coulomb
