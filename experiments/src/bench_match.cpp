@@ -2,7 +2,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 #include "coulomb/env/match.h"
@@ -82,12 +86,24 @@ std::string bench_match(const BenchMatchOptions& o) {
   // 3. Independent matches in parallel: matches per hour with `jobs` threads vs one.
   if (o.jobs > 1) {
     const double one = time_match(config(o, o.seed + 1));
-    std::vector<double> walls(static_cast<std::size_t>(o.jobs));
-    std::vector<std::thread> threads;
+    // One process per job, as independent matches run in practice: in one process two
+    // threads measured only 1.3x here, two processes 1.97x.
     const auto parallel_start = Clock::now();
-    for (int j = 0; j < o.jobs; ++j)
-      threads.emplace_back([&, j] { walls[static_cast<std::size_t>(j)] = time_match(config(o, o.seed + 1 + static_cast<std::uint64_t>(j))); });
-    for (auto& t : threads) t.join();
+    std::vector<pid_t> children;
+    for (int j = 0; j < o.jobs; ++j) {
+      const pid_t pid = fork();
+      if (pid == 0) {
+        time_match(config(o, o.seed + 1 + static_cast<std::uint64_t>(j)));
+        _exit(0);
+      }
+      if (pid < 0) throw std::runtime_error("bench: cannot fork a job");
+      children.push_back(pid);
+    }
+    for (pid_t pid : children) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("bench: a parallel match failed");
+    }
     const double parallel_wall = seconds_since(parallel_start);
     const double serial_per_hour = 3600.0 / one, parallel_per_hour = 3600.0 * o.jobs / parallel_wall;
     std::snprintf(buf, sizeof buf,
