@@ -42,6 +42,7 @@ endfunction()
 add_subdirectory(agent)
 if(NOT COULOMB_ROBOT_BUILD)
   add_subdirectory(env)
+  add_subdirectory(learning)
   add_subdirectory(experiments)
 endif()
 

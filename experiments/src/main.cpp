@@ -14,6 +14,7 @@
 #include "replay_html.h"
 #include "explain.h"
 #include "match_command.h"
+#include "mdp_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"coulomb: layered multi-agent robot soccer (RoboCup MSL) research platform"};
@@ -65,6 +66,19 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--width", render.width, "Width in pixels (<= 1280)")->check(CLI::Range(16, 1280));
   render_cmd->add_option("--height", render.height, "Height in pixels (<= 720)")->check(CLI::Range(16, 720));
 
+  coulomb::MdpCommandOptions mdp;
+  CLI::App* mdp_cmd = app.add_subcommand("mdp", "Finite Markov decision processes");
+  mdp_cmd->require_subcommand(1);
+  CLI::App* mdp_solve_cmd = mdp_cmd->add_subcommand("solve", "Value iteration (eq. 4.1, 4.2), policy evaluation or Q-learning");
+  mdp_solve_cmd->add_option("file", mdp.file, "MDP file (configs/README.md)")->required();
+  mdp_solve_cmd->add_option("--method", mdp.method, "value-iteration | policy-evaluation | q-learning");
+  mdp_solve_cmd->add_option("--gamma", mdp.gamma, "Discount, 0 < gamma < 1 (default: the file's)");
+  mdp_solve_cmd->add_option("--policy", mdp.policy, "For policy-evaluation: uniform or a policy file");
+  mdp_solve_cmd->add_option("--episodes", mdp.episodes, "Q-learning episodes")->check(CLI::PositiveNumber);
+  mdp_solve_cmd->add_option("--seed", mdp.seed, "Q-learning seed");
+  mdp_solve_cmd->add_option("--tolerance", mdp.tolerance, "Stop when a sweep changes no value by more")->check(CLI::PositiveNumber);
+  mdp_solve_cmd->add_flag("--json", mdp.json, "Print V, Q and pi as one JSON document");
+
   coulomb::BenchMatchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_match_cmd = bench_cmd->add_subcommand("match", "Simulated seconds per wall second vs bare mj_step; --jobs");
@@ -89,6 +103,8 @@ int main(int argc, char** argv) {
       // MuJoCo itself must accept what was written.
       coulomb::Simulation check(coulomb::load_scene_config(scene_path));
       output = "wrote " + scene_out + "\n";
+    } else if (*mdp_solve_cmd) {
+      output = coulomb::mdp_solve(mdp);
     } else if (*render_cmd) {
       if (render.out.empty() && render.frames_dir.empty()) throw std::invalid_argument("render needs --out FILE.mp4 or --frames DIR");
       output = coulomb::render_command(render);

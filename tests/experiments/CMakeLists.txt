@@ -27,3 +27,9 @@ add_test(NAME cli_unknown_team_file_fails_with_its_name
   COMMAND sh -c "${coulomb_cli} match --home ${configs}/teams/nosuch.xml --away ${configs}/teams/chaser.xml; echo exit=$?")
 set_tests_properties(cli_unknown_team_file_fails_with_its_name PROPERTIES
   PASS_REGULAR_EXPRESSION "nosuch.xml:0: malformed XML: cannot open file.*exit=2")
+add_test(NAME cli_mdp_solve_json COMMAND ${coulomb_cli} mdp solve ${configs}/mdps/corridor.xml --json)
+set_tests_properties(cli_mdp_solve_json PROPERTIES PASS_REGULAR_EXPRESSION "\"pi\": \\{[^}]*\"s0\": \"forward\"")
+add_test(NAME cli_mdp_bad_probabilities_fail_with_file_and_line
+  COMMAND sh -c "printf '<coulomb-mdp format=\"1\" name=\"x\">\\n<state name=\"a\"/><state name=\"b\" terminal=\"true\"/><action name=\"go\"/>\\n<transition from=\"a\" action=\"go\" to=\"b\" probability=\"0.4\"/>\\n</coulomb-mdp>' > bad-mdp.xml; ${coulomb_cli} mdp solve bad-mdp.xml; echo exit=$?")
+set_tests_properties(cli_mdp_bad_probabilities_fail_with_file_and_line PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad-mdp.xml:3: probabilities of 'go' in state 'a' sum to 0.400000, not 1.*exit=2")

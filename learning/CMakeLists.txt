@@ -1,0 +1,4 @@
+# Learning over θ (thesis ch. 4). Each learner its own target; finite MDPs need only the core.
+add_library(coulomb_learning_mdp STATIC src/mdp.cpp src/mdp_solvers.cpp)
+target_include_directories(coulomb_learning_mdp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(coulomb_learning_mdp PUBLIC coulomb_agent_core)
