@@ -2,3 +2,6 @@
 add_library(coulomb_learning_mdp STATIC src/mdp.cpp src/mdp_solvers.cpp)
 target_include_directories(coulomb_learning_mdp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(coulomb_learning_mdp PUBLIC coulomb_agent_core)
+
+add_library(coulomb_learning_evaluation STATIC src/evaluation_stats.cpp)
+target_include_directories(coulomb_learning_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

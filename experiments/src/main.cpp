@@ -13,6 +13,7 @@
 #include "render_command.h"
 #include "replay_html.h"
 #include "explain.h"
+#include "evaluate_command.h"
 #include "match_command.h"
 #include "mdp_command.h"
 
@@ -79,6 +80,18 @@ int main(int argc, char** argv) {
   mdp_solve_cmd->add_option("--tolerance", mdp.tolerance, "Stop when a sweep changes no value by more")->check(CLI::PositiveNumber);
   mdp_solve_cmd->add_flag("--json", mdp.json, "Print V, Q and pi as one JSON document");
 
+  coulomb::EvaluateOptions evaluation;
+  CLI::App* evaluate_cmd = app.add_subcommand("evaluate", "Candidate vs baseline over paired seeds, or a league table");
+  evaluate_cmd->add_option("--candidate", evaluation.candidate, "Team file under test");
+  evaluate_cmd->add_option("--baseline", evaluation.baseline, "Team file to compare with");
+  evaluate_cmd->add_option("--league", evaluation.league, "Several team files: round robin with Bradley-Terry ratings");
+  evaluate_cmd->add_option("--matches", evaluation.matches, "Matches per pairing (even: each seed twice, sides swapped)");
+  evaluate_cmd->add_option("--jobs", evaluation.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));
+  evaluate_cmd->add_option("--seed", evaluation.seed, "First seed (keep evaluation seeds apart from training seeds)");
+  evaluate_cmd->add_option("--minutes", evaluation.minutes, "Length of each match")->check(CLI::PositiveNumber);
+  evaluate_cmd->add_option("--scene", evaluation.scene, "Scene file");
+  evaluate_cmd->add_option("--csv", evaluation.csv, "Write one CSV row per match");
+
   coulomb::BenchMatchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_match_cmd = bench_cmd->add_subcommand("match", "Simulated seconds per wall second vs bare mj_step; --jobs");
@@ -103,6 +116,8 @@ int main(int argc, char** argv) {
       // MuJoCo itself must accept what was written.
       coulomb::Simulation check(coulomb::load_scene_config(scene_path));
       output = "wrote " + scene_out + "\n";
+    } else if (*evaluate_cmd) {
+      output = coulomb::evaluate(evaluation);
     } else if (*mdp_solve_cmd) {
       output = coulomb::mdp_solve(mdp);
     } else if (*render_cmd) {

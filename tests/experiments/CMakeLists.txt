@@ -33,3 +33,15 @@ add_test(NAME cli_mdp_bad_probabilities_fail_with_file_and_line
   COMMAND sh -c "printf '<coulomb-mdp format=\"1\" name=\"x\">\\n<state name=\"a\"/><state name=\"b\" terminal=\"true\"/><action name=\"go\"/>\\n<transition from=\"a\" action=\"go\" to=\"b\" probability=\"0.4\"/>\\n</coulomb-mdp>' > bad-mdp.xml; ${coulomb_cli} mdp solve bad-mdp.xml; echo exit=$?")
 set_tests_properties(cli_mdp_bad_probabilities_fail_with_file_and_line PROPERTIES
   PASS_REGULAR_EXPRESSION "bad-mdp.xml:3: probabilities of 'go' in state 'a' sum to 0.400000, not 1.*exit=2")
+add_test(NAME cli_evaluate_paired_seeds
+  COMMAND ${coulomb_cli} evaluate --candidate ${configs}/teams/baseline.xml --baseline ${configs}/teams/keeper-only.xml
+    --scene ${configs}/scenes/msl.xml --matches 2 --jobs 2 --minutes 0.2 --csv evaluate.csv)
+set_tests_properties(cli_evaluate_paired_seeds PROPERTIES
+  PASS_REGULAR_EXPRESSION "2 matches of 0.2 min.*wins [0-9]+  draws [0-9]+  losses [0-9]+.*95% bootstrap interval.*sign test p =")
+add_test(NAME cli_evaluate_league
+  COMMAND ${coulomb_cli} evaluate --league ${configs}/teams/baseline.xml ${configs}/teams/chaser.xml ${configs}/teams/keeper-only.xml
+    --scene ${configs}/scenes/msl.xml --matches 2 --minutes 0.1)
+set_tests_properties(cli_evaluate_league PROPERTIES PASS_REGULAR_EXPRESSION "league: 3 teams.*BT \\(Elo\\)")
+add_test(NAME cli_evaluate_odd_matches_is_refused
+  COMMAND sh -c "${coulomb_cli} evaluate --candidate ${configs}/teams/baseline.xml --baseline ${configs}/teams/chaser.xml --matches 3; echo exit=$?")
+set_tests_properties(cli_evaluate_odd_matches_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "must be even.*exit=2")

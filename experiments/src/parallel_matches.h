@@ -1,0 +1,24 @@
+#pragma once
+// Independent matches in worker processes: a match owns a whole core, and nothing is shared.
+#include <string>
+#include <vector>
+
+#include "coulomb/env/match.h"
+
+namespace coulomb {
+
+struct MatchSpec {
+  std::string home, away;  // team files
+  std::uint64_t seed{1};
+};
+
+struct MatchOutcome {
+  int home_goals{0}, away_goals{0};
+};
+
+// Plays every spec with `jobs` processes; outcomes come back in the order of `specs`.
+// Throws std::runtime_error if a worker fails.
+std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, const SceneConfig& scene, double minutes,
+                                       int jobs);
+
+}  // namespace coulomb
