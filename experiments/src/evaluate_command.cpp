@@ -7,7 +7,7 @@
 
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/learning/evaluation_stats.h"
-#include "parallel_matches.h"
+#include "coulomb/env/parallel_matches.h"
 
 namespace coulomb {
 namespace {

@@ -15,6 +15,7 @@
 #include "explain.h"
 #include "evaluate_command.h"
 #include "match_command.h"
+#include "train_command.h"
 #include "mdp_command.h"
 
 int main(int argc, char** argv) {
@@ -92,6 +93,15 @@ int main(int argc, char** argv) {
   evaluate_cmd->add_option("--scene", evaluation.scene, "Scene file");
   evaluate_cmd->add_option("--csv", evaluation.csv, "Write one CSV row per match");
 
+  coulomb::TrainOptions training;
+  CLI::App* train_cmd = app.add_subcommand("train", "Run a learning experiment headless");
+  train_cmd->add_option("experiment", training.experiment, "Experiment file (configs/experiments/)")->required();
+  train_cmd->add_option("--jobs", training.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));
+  train_cmd->add_option("--resume", training.resume, "Results folder of an interrupted run: continue it exactly");
+  train_cmd->add_option("--budget", training.budget, "Named budget of the experiment (default short)");
+  train_cmd->add_option("--results", training.results, "Folder for new runs (default results)");
+  train_cmd->add_option("--stop-after", training.stop_after, "Stop after this many new evaluations (resumable)");
+
   coulomb::BenchMatchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_match_cmd = bench_cmd->add_subcommand("match", "Simulated seconds per wall second vs bare mj_step; --jobs");
@@ -116,6 +126,8 @@ int main(int argc, char** argv) {
       // MuJoCo itself must accept what was written.
       coulomb::Simulation check(coulomb::load_scene_config(scene_path));
       output = "wrote " + scene_out + "\n";
+    } else if (*train_cmd) {
+      output = coulomb::train(training);
     } else if (*evaluate_cmd) {
       output = coulomb::evaluate(evaluation);
     } else if (*mdp_solve_cmd) {

@@ -1,2 +1,2 @@
-coulomb_test(learning_tests SOURCES mdp_test.cpp mdp_solvers_test.cpp evaluation_stats_test.cpp
-  LIBS coulomb_learning_mdp coulomb_learning_evaluation)
+coulomb_test(learning_tests SOURCES mdp_test.cpp mdp_solvers_test.cpp evaluation_stats_test.cpp cmaes_learner_test.cpp
+  LIBS coulomb_learning_mdp coulomb_learning_evaluation coulomb_learning_cmaes)

@@ -8,8 +8,10 @@
 namespace coulomb {
 
 struct MatchSpec {
-  std::string home, away;  // team files
+  std::string home, away;  // team files ...
   std::uint64_t seed{1};
+  const TeamFile* home_team{nullptr};  // ... or teams in memory (a learner's candidate θ)
+  const TeamFile* away_team{nullptr};
 };
 
 struct MatchOutcome {

@@ -1,4 +1,4 @@
-#include "parallel_matches.h"
+#include "coulomb/env/parallel_matches.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,8 +20,8 @@ MatchOutcome play(const MatchSpec& s, const SceneConfig& scene, double minutes, 
   };
   MatchConfig c;
   c.scene = scene;
-  c.home = team(s.home);
-  c.away = team(s.away);
+  c.home = s.home_team != nullptr ? *s.home_team : team(s.home);
+  c.away = s.away_team != nullptr ? *s.away_team : team(s.away);
   c.seed = s.seed;
   c.minutes = minutes;
   const MatchResult r = Match(c).run();

@@ -1,0 +1,205 @@
+#include "train_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "coulomb/core/atomic_write.h"
+#include "coulomb/core/errors.h"
+#include "coulomb/env/parallel_matches.h"
+#include "coulomb/learning/cmaes_learner.h"
+#include "coulomb/params/team_file.h"
+
+namespace coulomb {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct StopRequested {};
+
+std::string stamp() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return buf;
+}
+
+std::string git_commit() {
+  FILE* p = popen("git rev-parse HEAD 2>/dev/null", "r");
+  if (p == nullptr) return "unknown";
+  char buf[64] = "";
+  const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
+  pclose(p);
+  std::string s = got ? buf : "unknown";
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  return s.empty() ? "unknown" : s;
+}
+
+// checkpoint.csv: index,generation,fitness,z0;z1;... with every double at full precision.
+std::vector<EvaluationRecord> read_checkpoint(const std::string& path) {
+  std::vector<EvaluationRecord> records;
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, 0, "cannot open the checkpoint of the run to resume");
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1) continue;  // header
+    std::stringstream row(line);
+    std::string index, generation, fitness, z;
+    if (!std::getline(row, index, ',') || !std::getline(row, generation, ',') || !std::getline(row, fitness, ',') ||
+        !std::getline(row, z)) {
+      // A run killed mid-write leaves at most a torn last line: the evaluation is redone.
+      if (in.peek() == EOF) break;
+      throw ConfigError(path, number, "malformed checkpoint row");
+    }
+    EvaluationRecord r;
+    r.index = std::stoi(index);
+    r.generation = std::stoi(generation);
+    r.fitness = std::strtod(fitness.c_str(), nullptr);
+    std::stringstream zs(z);
+    for (std::string v; std::getline(zs, v, ';');) r.z.push_back(std::strtod(v.c_str(), nullptr));
+    if (r.index != static_cast<int>(records.size())) throw ConfigError(path, number, "checkpoint rows out of order");
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+std::string full(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string train(const TrainOptions& o) {
+  const ExperimentConfig e = load_experiment(o.experiment);
+  const auto budget = e.budgets.find(o.budget);
+  if (budget == e.budgets.end()) throw std::invalid_argument("experiment has no budget named '" + o.budget + "'");
+  const TeamFile start = load_team_file(e.team);
+  std::vector<TeamFile> opponents;
+  for (const std::string& path : e.opponents) opponents.push_back(load_team_file(path));
+  const SceneConfig scene = load_scene_config(e.scene);
+
+  const std::string dir = o.resume.empty() ? o.results + "/" + e.name + "-" + stamp() : o.resume;
+  std::vector<EvaluationRecord> replay;
+  if (o.resume.empty()) {
+    fs::create_directories(dir);
+    fs::copy_file(o.experiment, dir + "/experiment.xml", fs::copy_options::overwrite_existing);
+    std::ofstream(dir + "/checkpoint.csv") << "index,generation,fitness,z\n";
+    std::ofstream(dir + "/metrics.csv") << "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
+  } else {
+    replay = read_checkpoint(dir + "/checkpoint.csv");
+    // Rewrite both files from the record: a torn last line disappears.
+    std::ofstream checkpoint(dir + "/checkpoint.csv");
+    checkpoint << "index,generation,fitness,z\n";
+    std::ofstream metrics(dir + "/metrics.csv");
+    metrics << "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
+  }
+
+  const int generations = budget->second;
+  const int total = (generations + 1) * e.population;  // the first population, then each generation
+  int fresh = 0;
+  double best = std::numeric_limits<double>::infinity();
+  const auto started = std::chrono::steady_clock::now();
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+
+  // Fitness: minus the mean goal difference over every opponent and side-swapped seed.
+  const FitnessFunction fitness = [&](const Theta& theta) {
+    if (o.stop_after >= 0 && fresh >= o.stop_after) throw StopRequested{};
+    TeamFile candidate = start;
+    candidate.theta = theta;
+    std::vector<MatchSpec> specs;
+    for (const TeamFile& opponent : opponents)
+      for (int k = 0; k < e.matches / 2; ++k) {
+        const std::uint64_t seed = e.training_seed + static_cast<std::uint64_t>(k);
+        specs.push_back({"", "", seed, &candidate, &opponent});
+        specs.push_back({"", "", seed, &opponent, &candidate});
+      }
+    const std::vector<MatchOutcome> outcomes = play_matches(specs, scene, e.minutes, o.jobs);
+    double gd = 0.0;
+    for (std::size_t i = 0; i < outcomes.size(); ++i)
+      gd += i % 2 == 0 ? outcomes[i].home_goals - outcomes[i].away_goals : outcomes[i].away_goals - outcomes[i].home_goals;
+    ++fresh;
+    return -gd / static_cast<double>(outcomes.size());
+  };
+  const EvaluationObserver observer = [&](const EvaluationRecord& r, bool replayed) {
+    best = std::min(best, r.fitness);
+    std::ofstream checkpoint(dir + "/checkpoint.csv", std::ios::app);
+    checkpoint << r.index << "," << r.generation << "," << full(r.fitness) << ",";
+    for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint << (k ? ";" : "") << full(r.z[k]);
+    checkpoint << "\n";
+    checkpoint.flush();
+    std::ofstream(dir + "/metrics.csv", std::ios::app)
+        << r.index << "," << r.generation << "," << full(r.fitness) << "," << -r.fitness << "," << -best << "\n";
+    if (replayed) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double eta = fresh > 0 ? elapsed / fresh * (total - r.index - 1) : 0.0;
+    char line[200];
+    std::snprintf(line, sizeof line, "%s generation %d  evaluation %d/%d  goal difference %+.2f  best %+.2f  ETA %.0f s",
+                  terminal ? "\r" : "", r.generation + 1, r.index + 1, total, -r.fitness, -best, eta);
+    std::fprintf(stderr, "%s%s", line, terminal ? "\033[K" : "\n");
+  };
+
+  CmaesResult result;
+  bool stopped = false;
+  try {
+    result = run_cmaes(e, start.theta, generations, fitness, replay, observer);
+  } catch (const StopRequested&) {
+    stopped = true;
+  }
+  if (terminal) std::fprintf(stderr, "\n");
+  if (stopped)
+    return "stopped after " + std::to_string(fresh) + " new evaluations; resume with --resume " + dir + "\n";
+
+  TeamFile tuned = start;
+  tuned.theta = result.best;
+  tuned.name = start.name + "-" + e.name;
+  write_team_file(dir + "/params.xml", tuned, fs::absolute(start.tree_path).string());
+
+  nlohmann::json summary;
+  summary["experiment"] = e.name;
+  summary["experiment_file"] = o.experiment;
+  summary["learner"] = e.learner;
+  summary["budget"] = {{"name", o.budget}, {"generations", generations}, {"population", e.population}};
+  summary["evaluations"] = result.evaluations;
+  summary["matches_per_evaluation"] = e.matches * static_cast<int>(opponents.size());
+  summary["minutes_per_match"] = e.minutes;
+  summary["training_seeds"] = {e.training_seed, e.training_seed + static_cast<std::uint64_t>(e.matches / 2) - 1};
+  summary["learner_seed"] = e.seed;
+  summary["start_team"] = e.team;
+  summary["opponents"] = e.opponents;
+  summary["best_mean_goal_difference"] = -result.best_fitness;
+  summary["git_commit"] = git_commit();
+  nlohmann::json tuned_params = nlohmann::json::object();
+  for (std::size_t i = 0; i < start.theta.size(); ++i)
+    if (start.theta.value(i) != result.best.value(i))
+      tuned_params[start.theta.info(i).name] = {{"start", start.theta.value(i)}, {"best", result.best.value(i)}};
+  summary["changed_parameters"] = tuned_params;
+  write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
+
+  // The learning curve; gnuplot is a plotting tool, not a dependency of the result.
+  const std::string plot = "gnuplot -e \"set terminal svg size 800,450; set output '" + dir +
+                           "/learning-curve.svg'; set datafile separator ','; set key autotitle columnhead; "
+                           "set xlabel 'evaluation'; set ylabel 'mean goal difference'; plot '" + dir +
+                           "/metrics.csv' using 1:4 with points pt 7 ps 0.5, '' using 1:5 with lines lw 2\" 2>/dev/null";
+  const bool plotted = std::system(plot.c_str()) == 0;
+
+  std::ostringstream out;
+  out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
+      << " evaluations, best mean goal difference " << full(-result.best_fitness) << "\n";
+  out << "results: " << dir << "/ (params.xml, summary.json, metrics.csv, checkpoint.csv"
+      << (plotted ? ", learning-curve.svg" : "; gnuplot missing: no plot") << ")\n";
+  return out.str();
+}
+
+}  // namespace coulomb

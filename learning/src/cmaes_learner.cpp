@@ -1,0 +1,121 @@
+#include "coulomb/learning/cmaes_learner.h"
+
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace coulomb {
+
+ThetaSearchSpace::ThetaSearchSpace(const Theta& start, const std::vector<std::string>& patterns) : start_(start) {
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    const ParameterInfo& p = start.info(i);
+    if (!p.learnable || !selected(p.name, patterns)) continue;
+    // A charge that starts at 0 means "this object does not act on this vector": keep it so.
+    if (p.family == ParamFamily::Charge && start.value(i) == 0.0) continue;
+    indices_.push_back(i);
+    const double range = p.bounds.upper - p.bounds.lower;
+    scale_.push_back(std::max(0.5 * std::abs(start.value(i)), 0.02 * range));
+  }
+  if (indices_.empty()) throw std::invalid_argument("the experiment's <tune> patterns select no learnable θ entry");
+}
+
+Theta ThetaSearchSpace::to_theta(const std::vector<double>& z) const {
+  Theta t = start_;
+  for (std::size_t k = 0; k < indices_.size(); ++k) {
+    const ParameterInfo& p = t.info(indices_[k]);
+    t.set(indices_[k], std::clamp(start_.value(indices_[k]) + scale_[k] * z[k], p.bounds.lower, p.bounds.upper));
+  }
+  return t;
+}
+
+std::pair<std::vector<double>, std::vector<double>> ThetaSearchSpace::bounds() const {
+  std::vector<double> lo, hi;
+  for (std::size_t k = 0; k < indices_.size(); ++k) {
+    const ParameterInfo& p = start_.info(indices_[k]);
+    lo.push_back((p.bounds.lower - start_.value(indices_[k])) / scale_[k]);
+    hi.push_back((p.bounds.upper - start_.value(indices_[k])) / scale_[k]);
+  }
+  return {lo, hi};
+}
+
+namespace {
+
+// pagmo's problem: each call plays matches, or takes the answer from the record of an
+// interrupted run.
+struct MatchProblem {
+  const ThetaSearchSpace* space{nullptr};
+  const FitnessFunction* evaluate{nullptr};
+  const std::vector<EvaluationRecord>* replay{nullptr};
+  const EvaluationObserver* observer{nullptr};
+  int population{1};
+  std::shared_ptr<int> count = std::make_shared<int>(0);
+  std::shared_ptr<double> best = std::make_shared<double>(std::numeric_limits<double>::infinity());
+  std::shared_ptr<std::vector<double>> best_z = std::make_shared<std::vector<double>>();
+
+  pagmo::vector_double fitness(const pagmo::vector_double& z) const {
+    const int index = (*count)++;
+    EvaluationRecord r{index, index / population, z, 0.0};
+    bool replayed = false;
+    if (index < static_cast<int>(replay->size())) {
+      const EvaluationRecord& old = (*replay)[static_cast<std::size_t>(index)];
+      if (old.z != z) throw std::runtime_error("resume: evaluation " + std::to_string(index) + " differs from the record");
+      r.fitness = old.fitness;
+      replayed = true;
+    } else {
+      r.fitness = (*evaluate)(space->to_theta(z));
+    }
+    if (!std::isfinite(r.fitness))
+      throw std::runtime_error("fitness of evaluation " + std::to_string(index) + " is not finite; run stopped");
+    if (r.fitness < *best) {
+      *best = r.fitness;
+      *best_z = z;
+    }
+    if (*observer) (*observer)(r, replayed);
+    return {r.fitness};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return space->bounds(); }
+};
+
+}  // namespace
+
+CmaesResult run_cmaes(const ExperimentConfig& e, const Theta& start, int generations, const FitnessFunction& fitness,
+                      const std::vector<EvaluationRecord>& replay, const EvaluationObserver& observer) {
+  const ThetaSearchSpace space(start, e.include);
+  MatchProblem udp;
+  udp.space = &space;
+  udp.evaluate = &fitness;
+  udp.replay = &replay;
+  udp.observer = &observer;
+  udp.population = e.population;
+  auto count = udp.count;
+  auto best = udp.best;
+  auto best_z = udp.best_z;
+  pagmo::problem problem(udp);
+  // The first population: the starting θ itself, and the rest drawn around it.
+  pagmo::population pop(problem, 0u, static_cast<unsigned>(e.seed));
+  std::mt19937_64 rng(e.seed);
+  std::normal_distribution<double> gauss(0.0, e.sigma);
+  const auto [lo, hi] = space.bounds();
+  for (int i = 0; i < e.population; ++i) {
+    std::vector<double> z(space.size(), 0.0);
+    if (i > 0)
+      for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(gauss(rng), lo[k], hi[k]);
+    pop.push_back(z);
+  }
+  // memory=true: each evolve() call continues the adaptation; one generation per call.
+  // ftol = xtol = 0: noisy match fitness is often flat; the budget, not a tolerance, ends the run.
+  pagmo::cmaes algorithm(1u, -1, -1, -1, -1, e.sigma, 0.0, 0.0, true, true, static_cast<unsigned>(e.seed));
+  for (int g = 0; g < generations; ++g) pop = algorithm.evolve(pop);
+  CmaesResult r;
+  r.best = space.to_theta(*best_z);
+  r.best_fitness = *best;
+  r.evaluations = *count;
+  return r;
+}
+
+}  // namespace coulomb

@@ -1,0 +1,93 @@
+#include "train_command.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "coulomb/params/team_file.h"
+
+namespace coulomb {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kConfigs = std::string(COULOMB_SOURCE_DIR) + "/configs/";
+
+class TrainTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("coulomb-train-" + std::to_string(::getpid()));
+    fs::create_directories(root_);
+    experiment_ = (root_ / "tiny.xml").string();
+    std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name="tiny">
+  <learner name="cmaes" population="5" sigma="0.5" seed="3"/>
+  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
+  <opponent file=")" << kConfigs << R"(teams/keeper-only.xml"/>
+  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
+  <tune parameters="charge.Shoot.kick.OppGoal"/>
+  <tune parameters="psi.kick_ratio"/>
+  <matches per_evaluation="2" minutes="0.05" seed="1"/>
+  <budget name="short" generations="2"/>
+</coulomb-experiment>
+)";
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string run(const std::string& results, const std::string& resume = "", int stop_after = -1) {
+    TrainOptions o;
+    o.experiment = experiment_;
+    o.results = (root_ / results).string();
+    o.resume = resume;
+    o.stop_after = stop_after;
+    return train(o);
+  }
+  static std::string only_run_in(const fs::path& dir) {
+    for (const auto& entry : fs::directory_iterator(dir)) return entry.path().string();
+    return "";
+  }
+  fs::path root_;
+  std::string experiment_;
+};
+
+TEST_F(TrainTest, WritesEveryResultFile) {
+  const std::string out = run("a");
+  const std::string dir = only_run_in(root_ / "a");
+  for (const char* file : {"experiment.xml", "metrics.csv", "checkpoint.csv", "params.xml", "summary.json"})
+    EXPECT_TRUE(fs::exists(dir + "/" + file)) << file;
+  std::ifstream summary(dir + "/summary.json");
+  const nlohmann::json s = nlohmann::json::parse(summary);
+  EXPECT_EQ(s["evaluations"], 15);  // the first population, then two generations of five
+  EXPECT_EQ(s["learner"], "cmaes");
+  const TeamFile tuned = load_team_file(dir + "/params.xml");
+  EXPECT_EQ(tuned.theta.strategies(), load_team_file(kConfigs + "teams/baseline.xml").theta.strategies());
+  // metrics: a header and one row per evaluation
+  std::ifstream metrics(dir + "/metrics.csv");
+  int rows = 0;
+  for (std::string line; std::getline(metrics, line);) ++rows;
+  EXPECT_EQ(rows, 16);
+}
+
+TEST_F(TrainTest, AResumedRunEndsWithTheSameThetaAsAnUninterruptedOne) {
+  run("whole");
+  const TeamFile whole = load_team_file(only_run_in(root_ / "whole") + "/params.xml");
+  const std::string stopped = run("parts", "", 3);
+  EXPECT_NE(stopped.find("stopped after 3 new evaluations"), std::string::npos) << stopped;
+  const std::string dir = only_run_in(root_ / "parts");
+  EXPECT_FALSE(fs::exists(dir + "/params.xml"));
+  run("parts", dir);
+  const TeamFile resumed = load_team_file(dir + "/params.xml");
+  EXPECT_TRUE(resumed.theta == whole.theta);
+  // Not only the end: every evaluated parameter vector and fitness is the same, bit for bit.
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string a = read(only_run_in(root_ / "whole") + "/checkpoint.csv"), b = read(dir + "/checkpoint.csv");
+  EXPECT_EQ(a, b);
+  EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 15);
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -1,0 +1,58 @@
+#include "coulomb/learning/cmaes_learner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coulomb/params/team_file.h"
+
+namespace coulomb {
+namespace {
+
+TEST(Cmaes, ImprovesASimpleFunctionOfTheta) {
+  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  ExperimentConfig e;
+  e.population = 8;
+  e.sigma = 0.5;
+  e.seed = 5;
+  e.include = {"psi.kick_ratio", "psi.cone_half_angle"};
+  // Minimum at kick_ratio 2.5, cone 20°: far from the baseline's 1.0 and 10°.
+  const FitnessFunction f = [](const Theta& t) {
+    return std::pow(t.psi(PsiParam::KickRatio) - 2.5, 2) + std::pow((t.psi(PsiParam::ConeHalfAngle) - 20.0) / 10.0, 2);
+  };
+  const double start = f(team.theta);
+  int evaluations = 0;
+  const CmaesResult r = run_cmaes(e, team.theta, 30, f, {}, [&](const EvaluationRecord&, bool) { ++evaluations; });
+  EXPECT_EQ(evaluations, 31 * 8);
+  EXPECT_LT(r.best_fitness, 0.01 * start);
+  EXPECT_NEAR(r.best.psi(PsiParam::KickRatio), 2.5, 0.1);
+  EXPECT_NEAR(r.best.psi(PsiParam::ConeHalfAngle), 20.0, 1.0);
+  // Parameters it was not asked to tune stay where they were.
+  EXPECT_EQ(r.best.psi(PsiParam::KickFull), team.theta.psi(PsiParam::KickFull));
+}
+
+TEST(Cmaes, ANonFiniteFitnessStopsTheRunNamingTheEvaluation) {
+  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  ExperimentConfig e;
+  e.include = {"psi.kick_ratio"};
+  int calls = 0;
+  const FitnessFunction f = [&](const Theta&) { return ++calls == 3 ? std::nan("") : 1.0; };
+  try {
+    run_cmaes(e, team.theta, 2, f, {}, {});
+    FAIL();
+  } catch (const std::runtime_error& err) {
+    EXPECT_NE(std::string(err.what()).find("evaluation 2 is not finite"), std::string::npos) << err.what();
+  }
+}
+
+TEST(ThetaSearchSpace, SelectsLearnableNonZeroEntriesAndRespectsBounds) {
+  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  const ThetaSearchSpace space(team.theta, {"charge.GotoBall.move.*"});
+  EXPECT_EQ(space.size(), 8u);  // the eight non-zero GotoBall move charges
+  const Theta far = space.to_theta(std::vector<double>(space.size(), 1e6));
+  for (std::size_t i : space.indices()) EXPECT_EQ(far.value(i), far.info(i).bounds.upper);
+  EXPECT_THROW(ThetaSearchSpace(team.theta, {"charge.Nothing.*"}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace coulomb
