@@ -164,7 +164,8 @@ std::string train(const TrainOptions& o) {
   TeamFile tuned = start;
   tuned.theta = result.best;
   tuned.name = start.name + "-" + e.name;
-  write_team_file(dir + "/params.xml", tuned, fs::absolute(start.tree_path).string());
+  // Relative, so the folder can move with its repository (results/reference/ is committed).
+  write_team_file(dir + "/params.xml", tuned, fs::relative(fs::absolute(start.tree_path), fs::absolute(dir)).string());
 
   nlohmann::json summary;
   summary["experiment"] = e.name;
@@ -188,7 +189,7 @@ std::string train(const TrainOptions& o) {
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
 
   // The learning curve; gnuplot is a plotting tool, not a dependency of the result.
-  const std::string plot = "gnuplot -e \"set terminal svg size 800,450; set output '" + dir +
+  const std::string plot = "gnuplot -e \"set terminal svg size 800,450 noenhanced; set output '" + dir +
                            "/learning-curve.svg'; set datafile separator ','; set key autotitle columnhead; "
                            "set xlabel 'evaluation'; set ylabel 'mean goal difference'; plot '" + dir +
                            "/metrics.csv' using 1:4 with points pt 7 ps 0.5, '' using 1:5 with lines lw 2\" 2>/dev/null";

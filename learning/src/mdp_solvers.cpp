@@ -36,24 +36,31 @@ void greedy(const FiniteMdp& m, MdpSolution& s) {
   }
 }
 
+// One sweep of Q(s,a) = R(s,a) + gamma * sum_s' P(s'|s,a) V(s') over every available (s, a);
+// returns the largest change. With V = max_a Q this is eq. 4.1; with V = V^pi, evaluation.
+double sweep_q(const FiniteMdp& m, const std::vector<double>& v, double gamma, MdpSolution& s) {
+  double change = 0.0;
+  for (int st = 0; st < m.state_count(); ++st)
+    for (int a = 0; a < m.action_count(); ++a) {
+      if (!m.available(st, a)) continue;
+      double q = 0.0;
+      for (const MdpTransition& t : m.outcomes[static_cast<std::size_t>(st)][static_cast<std::size_t>(a)])
+        q += t.probability * (t.reward + gamma * v[static_cast<std::size_t>(t.next)]);
+      double& old = s.q[static_cast<std::size_t>(st)][static_cast<std::size_t>(a)];
+      change = std::max(change, std::abs(q - old));
+      old = q;
+    }
+  return change;
+}
+
 }  // namespace
 
 MdpSolution value_iteration(const FiniteMdp& m, const ValueIterationOptions& o) {
   MdpSolution s = empty_solution(m);
   std::vector<double> v(m.states.size(), 0.0);
   for (s.iterations = 1; s.iterations <= o.max_iterations; ++s.iterations) {
-    double change = 0.0;
     // Eq. 4.1: Q(s,a) = R(s,a) + gamma * sum_s' P(s'|s,a) max_a' Q(s',a').
-    for (int st = 0; st < m.state_count(); ++st)
-      for (int a = 0; a < m.action_count(); ++a) {
-        if (!m.available(st, a)) continue;
-        double q = 0.0;
-        for (const MdpTransition& t : m.outcomes[static_cast<std::size_t>(st)][static_cast<std::size_t>(a)])
-          q += t.probability * (t.reward + o.gamma * v[static_cast<std::size_t>(t.next)]);
-        double& old = s.q[static_cast<std::size_t>(st)][static_cast<std::size_t>(a)];
-        change = std::max(change, std::abs(q - old));
-        old = q;
-      }
+    const double change = sweep_q(m, v, o.gamma, s);
     greedy(m, s);
     v = s.value;
     s.residual = change;
@@ -69,17 +76,7 @@ MdpSolution value_iteration(const FiniteMdp& m, const ValueIterationOptions& o) 
 MdpSolution evaluate_policy(const FiniteMdp& m, const StochasticPolicy& pi, const ValueIterationOptions& o) {
   MdpSolution s = empty_solution(m);
   for (s.iterations = 1; s.iterations <= o.max_iterations; ++s.iterations) {
-    double change = 0.0;
-    for (int st = 0; st < m.state_count(); ++st)
-      for (int a = 0; a < m.action_count(); ++a) {
-        if (!m.available(st, a)) continue;
-        double q = 0.0;
-        for (const MdpTransition& t : m.outcomes[static_cast<std::size_t>(st)][static_cast<std::size_t>(a)])
-          q += t.probability * (t.reward + o.gamma * s.value[static_cast<std::size_t>(t.next)]);
-        double& old = s.q[static_cast<std::size_t>(st)][static_cast<std::size_t>(a)];
-        change = std::max(change, std::abs(q - old));
-        old = q;
-      }
+    const double change = sweep_q(m, s.value, o.gamma, s);
     for (int st = 0; st < m.state_count(); ++st) {
       double v = 0.0;
       if (!m.terminal[static_cast<std::size_t>(st)])
