@@ -22,6 +22,9 @@ if(COULOMB_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(COULOMB_SANITIZE)
+  # Under ASan Eigen stops trusting malloc's alignment and frees with its own header; pagmo's
+  # library (built without ASan) allocates CMA-ES's Eigen vectors the plain way. Keep them agreed.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

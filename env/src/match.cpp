@@ -80,12 +80,13 @@ FaultWindow parse_fault(const std::string& text) {
   }
   const std::string& times = parts[window];
   const auto dash = times.find('-');
-  char* end = nullptr;
   if (dash == std::string::npos) throw bad("the window must be FROM-TO in seconds");
-  f.from = std::strtod(times.substr(0, dash).c_str(), &end);
-  if (*end != '\0') throw bad("bad start time");
-  f.to = std::strtod(times.substr(dash + 1).c_str(), &end);
-  if (*end != '\0' || !(f.to >= f.from) || f.from < 0) throw bad("bad window");
+  const std::string from = times.substr(0, dash), to = times.substr(dash + 1);
+  char* end = nullptr;
+  f.from = std::strtod(from.c_str(), &end);
+  if (from.empty() || *end != '\0') throw bad("bad start time");
+  f.to = std::strtod(to.c_str(), &end);
+  if (to.empty() || *end != '\0' || !(f.to >= f.from) || f.from < 0) throw bad("bad window");
   return f;
 }
 
@@ -111,6 +112,7 @@ Match::Match(MatchConfig config)
     agent.player_number = static_cast<std::uint8_t>(r % kPlayersPerTeam + 1);
     agent.role = r % kPlayersPerTeam == 0 ? Role::Goalie : Role::Player;
     agent.predict.cycle_period = sim_.scene().control_period();
+    agent.tree_poll_cycles = 0;  // a tree file edited during a match must not change it
     stacks_.push_back(std::make_unique<AgentStack>(agent, team_of(r) == 0 ? config_.home : config_.away, std::move(gate)));
     sensor_rng_.emplace_back(splitmix(config_.seed * 1000003ULL + static_cast<std::uint64_t>(r)));
   }
@@ -165,7 +167,10 @@ void Match::sense(int r, double t, const RefereeCommands& issued) {
   }
   p.encoders.fresh = true;
   p.encoders.speeds = bodies_[static_cast<std::size_t>(r)].encoders(sim_, rng);
-  for (RefereeCommand c : issued) p.referee.push_back(c);
+  auto& pending = pending_referee_[static_cast<std::size_t>(r)];
+  for (RefereeCommand c : issued) pending.push_back(c);
+  while (pending.size() > p.referee.capacity()) pending.erase(pending.begin());  // keep the newest
+  for (RefereeCommand c : pending) p.referee.push_back(c);
   p.ball_in_handler = bodies_[static_cast<std::size_t>(r)].holding();
   p.kicker = bodies_[static_cast<std::size_t>(r)].kicker_ready(t) ? KickerStatus::Ready : KickerStatus::Pending;
 }
@@ -205,7 +210,11 @@ void Match::update_handlers() {
 
 void Match::act(double dt) {
   const double t = sim_.time();
-  for (int r = 0; r < kRobots; ++r) {
+  // Kicks in one cycle are resolved with the teams taking turns to go first, so a same-cycle
+  // duel favours neither colour.
+  const int first = cycles_ % 2 == 0 ? 0 : kPlayersPerTeam;
+  for (int k = 0; k < kRobots; ++k) {
+    const int r = (first + k) % kRobots;
     RobotBody& body = bodies_[static_cast<std::size_t>(r)];
     ActuatorCommand cmd = outputs_[static_cast<std::size_t>(r)]->last();
     if (fault_active(FaultType::MotorFault, r, t)) cmd.wheel_speeds = {};  // the driver is dead
@@ -272,7 +281,10 @@ bool Match::step() {
         if (f.robot >= 0) exception_armed_[i] = false;
       }
     }
-    stacks_[static_cast<std::size_t>(r)]->cycle(now);
+    const CycleTrace& trace = stacks_[static_cast<std::size_t>(r)]->cycle(now);
+    // A refbox command counts as delivered once the robot's gate and transfer took it in.
+    if (trace.layer_ok[static_cast<int>(LayerId::Gate)] && trace.layer_ok[static_cast<int>(LayerId::Transfer)])
+      pending_referee_[static_cast<std::size_t>(r)].clear();
   }
   while (!intranet_.empty() && intranet_.front().deliver_at <= t + 1e-9) intranet_.pop_front();
   // The queue is in send order and every message has the same latency, so the delivered ones
@@ -283,7 +295,7 @@ bool Match::step() {
   for (int k = 0; k < sim_.scene().physics.control_steps; ++k) {
     if (holder_ >= 0) bodies_[static_cast<std::size_t>(holder_)].hold_ball(sim_);
     sim_.step();
-    const int touch = holder_ >= 0 ? holder_ : sim_.robot_touching_ball();
+    const int touch = holder_ >= 0 ? holder_ : sim_.robot_touching_ball(last_touch_team_);
     if (touch >= 0) last_touch_team_ = team_of(touch);
   }
   ++cycles_;

@@ -77,7 +77,12 @@ std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, cons
   std::size_t received = 0;
   for (const Worker& w : workers) {
     Record r;
-    while (read(w.fd, &r, sizeof r) == static_cast<ssize_t>(sizeof r)) {
+    for (;;) {
+      // A record is tiny (12 bytes < PIPE_BUF): it arrives whole or not at all.
+      const ssize_t n = read(w.fd, &r, sizeof r);
+      if (n < 0 && errno == EINTR) continue;
+      if (n != static_cast<ssize_t>(sizeof r)) break;
+      if (r.index < 0 || static_cast<std::size_t>(r.index) >= out.size()) break;
       out[static_cast<std::size_t>(r.index)] = {r.home, r.away};
       ++received;
     }
@@ -86,8 +91,10 @@ std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, cons
   bool failed = false;
   for (const Worker& w : workers) {
     int status = 0;
-    waitpid(w.pid, &status, 0);
-    failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+    pid_t done;
+    while ((done = waitpid(w.pid, &status, 0)) < 0 && errno == EINTR) {
+    }
+    failed = failed || done != w.pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
   }
   if (failed || received != specs.size()) throw std::runtime_error("a match worker failed");
   return out;

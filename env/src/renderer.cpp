@@ -2,6 +2,7 @@
 
 #include <GL/osmesa.h>
 
+#include <csignal>
 #include <cstdio>
 #include <memory>
 
@@ -20,6 +21,26 @@ struct Pipe {
   ~Pipe() {
     if (file != nullptr) pclose(file);
   }
+};
+
+// MuJoCo's visual scene and GL context, freed on every path out.
+struct Visuals {
+  mjvScene scene;
+  mjrContext context;
+  Visuals() {
+    mjv_defaultScene(&scene);
+    mjr_defaultContext(&context);
+  }
+  ~Visuals() {
+    mjr_freeContext(&context);
+    mjv_freeScene(&scene);
+  }
+};
+
+// ffmpeg dying early must be an error message, not a SIGPIPE that kills coulomb.
+struct IgnoreSigpipe {
+  void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);
+  ~IgnoreSigpipe() { std::signal(SIGPIPE, previous); }
 };
 
 std::string quoted(const std::string& s) {
@@ -44,22 +65,17 @@ void render_frames(const SceneConfig& scene, const std::vector<RenderFrame>& fra
   std::vector<unsigned char> window(static_cast<std::size_t>(W) * H * 4);
   if (gl.context == nullptr || !OSMesaMakeCurrent(gl.context, window.data(), GL_UNSIGNED_BYTE, W, H))
     throw SimError("cannot create an OSMesa context (is libosmesa6 installed?)");
-  mjvScene scn;
+  Visuals visuals;
+  mjvScene& scn = visuals.scene;
+  mjrContext& con = visuals.context;
   mjvCamera cam;
   mjvOption opt;
-  mjrContext con;
-  mjv_defaultScene(&scn);
   mjv_defaultCamera(&cam);
   mjv_defaultOption(&opt);
-  mjr_defaultContext(&con);
   mjv_makeScene(&m, &scn, 2000);
   mjr_makeContext(&m, &con, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &con);
-  if (con.currentBuffer != mjFB_OFFSCREEN) {
-    mjr_freeContext(&con);
-    mjv_freeScene(&scn);
-    throw SimError("MuJoCo's offscreen framebuffer is not available");
-  }
+  if (con.currentBuffer != mjFB_OFFSCREEN) throw SimError("MuJoCo's offscreen framebuffer is not available");
   cam.type = mjCAMERA_FREE;
   cam.lookat[0] = 0.0;
   cam.lookat[1] = -1.0;
@@ -73,6 +89,7 @@ void render_frames(const SceneConfig& scene, const std::vector<RenderFrame>& fra
   std::string command = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::string(size) + " -r " +
                         std::to_string(o.fps) + " -i - -vf vflip ";
   command += o.mp4.empty() ? quoted(o.frames_dir + "/frame_%05d.png") : "-pix_fmt yuv420p " + quoted(o.mp4);
+  IgnoreSigpipe no_sigpipe;
   Pipe ffmpeg;
   ffmpeg.file = popen(command.c_str(), "w");
   if (ffmpeg.file == nullptr) throw SimError("cannot start ffmpeg");
@@ -89,8 +106,6 @@ void render_frames(const SceneConfig& scene, const std::vector<RenderFrame>& fra
     mjr_readPixels(rgb.data(), nullptr, viewport, &con);
     if (std::fwrite(rgb.data(), 1, rgb.size(), ffmpeg.file) != rgb.size()) break;
   }
-  mjr_freeContext(&con);
-  mjv_freeScene(&scn);
   const int status = pclose(ffmpeg.file);
   ffmpeg.file = nullptr;
   if (status != 0) throw SimError("ffmpeg failed to write the video (exit status " + std::to_string(status) + ")");

@@ -50,7 +50,7 @@ bool RobotBody::ball_in_mouth(const Simulation& sim) const {
 
 Vec2 RobotBody::mouth_point(const Simulation& sim) const {
   const Pose2 pose = sim.robot_pose(index_);
-  const double reach = scene_.robot.radius + scene_.ball.radius - 0.02;
+  const double reach = scene_.robot.radius + scene_.ball.radius + 0.005;  // just clear of the body
   return Vec2(pose.x, pose.y) + reach * Vec2(std::cos(pose.yaw), std::sin(pose.yaw));
 }
 
@@ -71,7 +71,7 @@ void RobotBody::hold_ball(Simulation& sim) const {
   const Vec2 p = mouth_point(sim);
   const Pose2 pose = sim.robot_pose(index_);
   // The ball moves with the mouth: the robot's velocity plus the mouth's swing.
-  const double reach = scene_.robot.radius + scene_.ball.radius - 0.02;
+  const double reach = scene_.robot.radius + scene_.ball.radius + 0.005;
   const Vec2 swing = sim.robot_yaw_rate(index_) * reach * Vec2(-std::sin(pose.yaw), std::cos(pose.yaw));
   sim.set_ball(p, sim.robot_velocity_world(index_) + swing);
 }

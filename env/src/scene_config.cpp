@@ -35,6 +35,7 @@ SceneConfig parse(const XmlFile& f) {
   s.file = f.name();
   s.name = f.attr(root, "name");
   double control_steps = s.physics.control_steps;
+  const XMLElement* robot_element = nullptr;
   for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     if (tag == "field") {
@@ -74,8 +75,7 @@ SceneConfig parse(const XmlFile& f) {
                           {"mouth_half_angle", &r.mouth_half_angle, 1, 90},
                           {"handler_max_turn_rate", &r.handler_max_turn_rate, 0.1, 50},
                           {"handler_steal_distance", &r.handler_steal_distance, 0.05, 2}});
-      if (r.mouth_depth <= r.radius - 0.05 || r.mouth_depth > r.radius + 2 * s.ball.radius + 0.2)
-        f.fail(*e, "mouth_depth must lie just beyond the robot radius");
+      robot_element = e;
     } else if (tag == "physics") {
       read_fields(f, *e, {{"timestep", &s.physics.timestep, 1e-4, 0.02}, {"control_steps", &control_steps, 1, 200}});
       if (control_steps != static_cast<int>(control_steps)) f.fail(*e, "control_steps must be an integer");
@@ -103,6 +103,11 @@ SceneConfig parse(const XmlFile& f) {
       f.fail(*e, "unknown element <" + tag + "> in scene");
     }
   }
+  // Checked once everything is read: the ball's radius may come after the robot.
+  const RobotSpec& r = s.robot;
+  if (r.mouth_depth <= r.radius + s.ball.radius || r.mouth_depth > r.radius + 2 * s.ball.radius + 0.2)
+    f.fail(robot_element != nullptr ? *robot_element : root,
+           "mouth_depth must exceed robot radius + ball radius (the ball cannot come nearer) by at most a ball");
   return s;
 }
 

@@ -139,15 +139,28 @@ void Simulation::set_ball_velocity(const Vec2& v) {
   dq[5] = 0.0;
 }
 
-int Simulation::robot_touching_ball() const {
+int Simulation::robot_touching_ball(int prefer_team) const {
+  int chosen = -1;
+  double nearest = 1e9;
+  bool preferred = false;
+  const Vec2 ball = ball_position();
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     const int other = c.geom1 == ball_geom_ ? c.geom2 : (c.geom2 == ball_geom_ ? c.geom1 : -1);
     if (other < 0) continue;
-    for (int r = 0; r < kRobots; ++r)
-      if (geom_[r] == other) return r;
+    for (int r = 0; r < kRobots; ++r) {
+      if (geom_[r] != other) continue;
+      const bool of_team = r / kPlayersPerTeam == prefer_team;
+      const Pose2 p = robot_pose(r);
+      const double d = (Vec2(p.x, p.y) - ball).norm();
+      if ((of_team && !preferred) || (of_team == preferred && d < nearest)) {
+        chosen = r;
+        nearest = d;
+        preferred = of_team;
+      }
+    }
   }
-  return -1;
+  return chosen;
 }
 
 }  // namespace coulomb

@@ -61,7 +61,7 @@ std::string evaluate(const EvaluateOptions& o) {
   std::ostringstream out;
   if (!league) {
     // Candidate's view; the unit of resampling is a seed: both side-swapped matches together.
-    int wins = 0, draws = 0, losses = 0;
+    int wins = 0, draws = 0, losses = 0, seed_wins = 0, seed_losses = 0;
     std::vector<double> pair_gd;
     double total = 0.0;
     for (std::size_t i = 0; i < specs.size(); i += 2) {
@@ -74,6 +74,8 @@ std::string evaluate(const EvaluateOptions& o) {
         total += gd;
       }
       pair_gd.push_back(0.5 * (gd1 + gd2));
+      seed_wins += gd1 + gd2 > 0;
+      seed_losses += gd1 + gd2 < 0;
     }
     const double mean = total / static_cast<double>(specs.size());
     const Interval ci = bootstrap_mean_interval(pair_gd, 0.95, 10000, o.seed);
@@ -82,7 +84,9 @@ std::string evaluate(const EvaluateOptions& o) {
     out << "wins " << wins << "  draws " << draws << "  losses " << losses << "\n";
     out << "mean goal difference " << fmt("%+.3f", mean) << "  95% bootstrap interval [" << fmt("%+.3f", ci.low) << ", "
         << fmt("%+.3f", ci.high) << "] (over seeds, 10000 resamples)\n";
-    out << "sign test p = " << fmt("%.4g", sign_test_p_value(wins, losses)) << " (two-sided, draws dropped)\n";
+    // The two side-swapped matches of a seed are not independent: the sign test counts seeds.
+    out << "sign test over seeds: " << seed_wins << " won, " << seed_losses << " lost, p = "
+        << fmt("%.4g", sign_test_p_value(seed_wins, seed_losses)) << " (two-sided, tied seeds dropped)\n";
   } else {
     const std::size_t n = teams.size();
     std::vector<std::vector<double>> win(n, std::vector<double>(n, 0.0));

@@ -122,9 +122,10 @@ int main(int argc, char** argv) {
       const coulomb::TeamFile team = coulomb::load_team_file(tree_team);
       output = coulomb::tree_to_dot(*coulomb::load_tree(team.tree_path, team.theta));
     } else if (*scene_cmd) {
-      coulomb::write_file_atomically(scene_out, coulomb::build_mjcf(coulomb::load_scene_config(scene_path)));
-      // MuJoCo itself must accept what was written.
-      coulomb::Simulation check(coulomb::load_scene_config(scene_path));
+      // MuJoCo itself must accept the model before anything is written.
+      const coulomb::SceneConfig scene = coulomb::load_scene_config(scene_path);
+      coulomb::Simulation check(scene);
+      coulomb::write_file_atomically(scene_out, coulomb::build_mjcf(scene));
       output = "wrote " + scene_out + "\n";
     } else if (*train_cmd) {
       output = coulomb::train(training);

@@ -40,13 +40,13 @@ const D = JSON.parse(document.getElementById('replay-data').textContent);
 const H = D.header, F = D.frames, field = H.field;
 const canvas = document.getElementById('field'), ctx = canvas.getContext('2d');
 const slider = document.getElementById('time'); slider.max = F.length - 1;
-let frame = 0, playing = false, selected = 1, last = null, scale = 1, ox = 0, oy = 0;
+let frame = 0, playing = false, selected = 1, last = null, scale = 1, ox = 0, oy = 0, owed = 0;
 function resize() { canvas.width = canvas.clientWidth; canvas.height = canvas.clientHeight;
   const L = field.length + 2 * field.border, W = field.width + 2 * field.border;
   scale = Math.min(canvas.width / L, canvas.height / W); ox = canvas.width / 2; oy = canvas.height / 2; draw(); }
 const X = x => ox + x * scale, Y = y => oy - y * scale;
 function line(x0, y0, x1, y1) { ctx.beginPath(); ctx.moveTo(X(x0), Y(y0)); ctx.lineTo(X(x1), Y(y1)); ctx.stroke(); }
-function drawField() {
+function drawField(half) {
   ctx.fillStyle = '#2a7a3a'; ctx.fillRect(0, 0, canvas.width, canvas.height);
   const L = field.length / 2, W = field.width / 2;
   ctx.strokeStyle = '#fff'; ctx.lineWidth = Math.max(1, 0.1 * scale);
@@ -55,7 +55,8 @@ function drawField() {
   for (const s of [-1, 1]) {
     for (const [w, d] of [[field.penalty_area_width, field.penalty_area_depth], [field.goal_area_width, field.goal_area_depth]])
       ctx.strokeRect(X(s > 0 ? L - d : -L), Y(w / 2), d * scale, w * scale);
-    ctx.fillStyle = s < 0 ? '#d81fa5' : '#1fc0d8';
+    // The goal a team defends: Magenta defends -x in the first half, +x after the change of ends.
+    ctx.fillStyle = (s < 0) === (half !== 2) ? '#d81fa5' : '#1fc0d8';
     ctx.fillRect(X(s > 0 ? L : -L - 0.6), Y(field.goal_width / 2), 0.6 * scale, field.goal_width * scale);
   }
 }
@@ -67,8 +68,8 @@ function arrow(x, y, vx, vy, color) {
   ctx.lineTo(X(ex - 0.3 * ux + 0.15 * uy), Y(ey - 0.3 * uy - 0.15 * ux)); ctx.lineTo(X(ex - 0.3 * ux - 0.15 * uy), Y(ey - 0.3 * uy + 0.15 * ux)); ctx.fill();
 }
 function draw() {
-  if (!F.length) return; drawField();
-  const f = F[frame], teams = H.teams;
+  if (!F.length) return;
+  const f = F[frame], teams = H.teams; drawField(f.h);
   ctx.fillStyle = 'rgba(255,160,60,0.45)';
   for (let i = Math.max(0, frame - 45); i < frame; i++) { ctx.beginPath(); ctx.arc(X(F[i].b[0]), Y(F[i].b[1]), 0.05 * scale, 0, 7); ctx.fill(); }
   f.r.forEach((r, i) => {
@@ -101,12 +102,14 @@ canvas.addEventListener('click', e => {
   if (d < 1.0) { selected = best; draw(); }
 });
 slider.addEventListener('input', () => { frame = +slider.value; draw(); });
-document.getElementById('play').addEventListener('click', () => { playing = !playing; document.getElementById('play').textContent = playing ? '❚❚' : '▶'; last = null; });
+document.getElementById('play').addEventListener('click', () => { playing = !playing; document.getElementById('play').textContent = playing ? '❚❚' : '▶'; last = null; owed = 0; });
 function tick(now) {
   if (playing && last !== null) {
-    const speed = +document.getElementById('speed').value, dt = (now - last) / 1000 * speed;
-    frame = Math.min(F.length - 1, frame + Math.max(1, Math.round(dt / H.control_period)));
-    if (frame === F.length - 1) playing = false; draw();
+    // Simulated time owed at this speed; whole cycles of it advance the frame.
+    owed += (now - last) / 1000 * +document.getElementById('speed').value;
+    const steps = Math.floor(owed / H.control_period);
+    if (steps > 0) { owed -= steps * H.control_period; frame = Math.min(F.length - 1, frame + steps); draw(); }
+    if (frame === F.length - 1) playing = false;
   }
   last = now; requestAnimationFrame(tick);
 }

@@ -3,7 +3,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -43,41 +46,60 @@ std::string git_commit() {
   return s.empty() ? "unknown" : s;
 }
 
-// checkpoint.csv: index,generation,fitness,z0;z1;... with every double at full precision.
-std::vector<EvaluationRecord> read_checkpoint(const std::string& path) {
-  std::vector<EvaluationRecord> records;
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "cannot open the checkpoint of the run to resume");
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (number == 1) continue;  // header
-    std::stringstream row(line);
-    std::string index, generation, fitness, z;
-    if (!std::getline(row, index, ',') || !std::getline(row, generation, ',') || !std::getline(row, fitness, ',') ||
-        !std::getline(row, z)) {
-      // A run killed mid-write leaves at most a torn last line: the evaluation is redone.
-      if (in.peek() == EOF) break;
-      throw ConfigError(path, number, "malformed checkpoint row");
-    }
-    EvaluationRecord r;
-    r.index = std::stoi(index);
-    r.generation = std::stoi(generation);
-    r.fitness = std::strtod(fitness.c_str(), nullptr);
-    std::stringstream zs(z);
-    for (std::string v; std::getline(zs, v, ';');) r.z.push_back(std::strtod(v.c_str(), nullptr));
-    if (r.index != static_cast<int>(records.size())) throw ConfigError(path, number, "checkpoint rows out of order");
-    records.push_back(std::move(r));
-  }
-  return records;
-}
-
 std::string full(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
+
+double parse_exact(const std::string& text, const std::string& path, int line) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') throw ConfigError(path, line, "malformed number '" + text + "' in checkpoint");
+  return v;
+}
+
+// checkpoint.csv: index,generation,fitness,z0;z1;... with every double at full precision.
+// A run killed mid-write leaves at most a torn last line (no newline): it is dropped and that
+// evaluation is played again. `torn` says whether that happened.
+std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& torn) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, "cannot open the checkpoint of the run to resume");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  torn = !text.empty() && text.back() != '\n';
+  std::vector<EvaluationRecord> records;
+  std::stringstream lines(text);
+  std::string line;
+  int number = 0;
+  const std::size_t complete = torn ? std::count(text.begin(), text.end(), '\n') : static_cast<std::size_t>(-1);
+  while (std::getline(lines, line)) {
+    ++number;
+    if (static_cast<std::size_t>(number) > complete) break;  // the torn tail
+    if (number == 1) continue;                                // header
+    std::stringstream row(line);
+    std::string index, generation, fitness, z;
+    if (!std::getline(row, index, ',') || !std::getline(row, generation, ',') || !std::getline(row, fitness, ',') ||
+        !std::getline(row, z))
+      throw ConfigError(path, number, "malformed checkpoint row");
+    EvaluationRecord r;
+    r.index = static_cast<int>(parse_exact(index, path, number));
+    r.generation = static_cast<int>(parse_exact(generation, path, number));
+    r.fitness = parse_exact(fitness, path, number);
+    std::stringstream zs(z);
+    for (std::string v; std::getline(zs, v, ';');) r.z.push_back(parse_exact(v, path, number));
+    if (r.index != static_cast<int>(records.size())) throw ConfigError(path, number, "checkpoint rows out of order");
+    if (!records.empty() && r.z.size() != records.front().z.size())
+      throw ConfigError(path, number, "checkpoint row has another number of coordinates");
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 
 }  // namespace
 
@@ -90,20 +112,37 @@ std::string train(const TrainOptions& o) {
   for (const std::string& path : e.opponents) opponents.push_back(load_team_file(path));
   const SceneConfig scene = load_scene_config(e.scene);
 
-  const std::string dir = o.resume.empty() ? o.results + "/" + e.name + "-" + stamp() : o.resume;
+  std::string dir = o.resume;
   std::vector<EvaluationRecord> replay;
+  const std::string metrics_header = "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
   if (o.resume.empty()) {
+    dir = o.results + "/" + e.name + "-" + stamp();
+    for (int n = 2; fs::exists(dir); ++n) dir = o.results + "/" + e.name + "-" + stamp() + "-" + std::to_string(n);
     fs::create_directories(dir);
-    fs::copy_file(o.experiment, dir + "/experiment.xml", fs::copy_options::overwrite_existing);
-    std::ofstream(dir + "/checkpoint.csv") << "index,generation,fitness,z\n";
-    std::ofstream(dir + "/metrics.csv") << "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
+    fs::copy_file(o.experiment, dir + "/experiment.xml");
+    write_file_atomically(dir + "/checkpoint.csv", "index,generation,fitness,z\n");
+    write_file_atomically(dir + "/metrics.csv", metrics_header);
   } else {
-    replay = read_checkpoint(dir + "/checkpoint.csv");
-    // Rewrite both files from the record: a torn last line disappears.
-    std::ofstream checkpoint(dir + "/checkpoint.csv");
-    checkpoint << "index,generation,fitness,z\n";
-    std::ofstream metrics(dir + "/metrics.csv");
-    metrics << "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
+    // The record is only valid for the very experiment that produced it.
+    if (read_text(o.experiment) != read_text(dir + "/experiment.xml"))
+      throw std::invalid_argument(o.experiment + " differs from " + dir + "/experiment.xml: resume the run with the experiment it was started with");
+    bool torn = false;
+    replay = read_checkpoint(dir + "/checkpoint.csv", torn);
+    if (torn) {
+      // Rewrite the record without its torn tail, whole or not at all; metrics follow it.
+      std::string checkpoint = "index,generation,fitness,z\n", metrics = metrics_header;
+      double best_so_far = std::numeric_limits<double>::infinity();
+      for (const EvaluationRecord& r : replay) {
+        checkpoint += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + full(r.fitness) + ",";
+        for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint += (k ? ";" : "") + full(r.z[k]);
+        checkpoint += "\n";
+        best_so_far = std::min(best_so_far, r.fitness);
+        metrics += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + full(r.fitness) + "," +
+                   full(-r.fitness) + "," + full(-best_so_far) + "\n";
+      }
+      write_file_atomically(dir + "/checkpoint.csv", checkpoint);
+      write_file_atomically(dir + "/metrics.csv", metrics);
+    }
   }
 
   const int generations = budget->second;
@@ -134,6 +173,7 @@ std::string train(const TrainOptions& o) {
   };
   const EvaluationObserver observer = [&](const EvaluationRecord& r, bool replayed) {
     best = std::min(best, r.fitness);
+    if (replayed) return;  // already in the record
     std::ofstream checkpoint(dir + "/checkpoint.csv", std::ios::app);
     checkpoint << r.index << "," << r.generation << "," << full(r.fitness) << ",";
     for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint << (k ? ";" : "") << full(r.z[k]);
@@ -141,7 +181,6 @@ std::string train(const TrainOptions& o) {
     checkpoint.flush();
     std::ofstream(dir + "/metrics.csv", std::ios::app)
         << r.index << "," << r.generation << "," << full(r.fitness) << "," << -r.fitness << "," << -best << "\n";
-    if (replayed) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const double eta = fresh > 0 ? elapsed / fresh * (total - r.index - 1) : 0.0;
     char line[200];

@@ -80,6 +80,9 @@ FiniteMdp parse(const XmlFile& f) {
                         "probabilities of '" + m.actions[static_cast<std::size_t>(key.second)] + "' in state '" +
                             m.states[static_cast<std::size_t>(key.first)] + "' sum to " + std::to_string(total) + ", not 1");
   }
+  bool any_open = false;
+  for (bool t : m.terminal) any_open = any_open || !t;
+  if (!any_open) f.fail(root, "every state is terminal: there is nothing to decide");
   for (int s = 0; s < m.state_count(); ++s) {
     if (m.terminal[static_cast<std::size_t>(s)]) continue;
     bool any = false;

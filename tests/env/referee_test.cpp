@@ -124,3 +124,25 @@ TEST(Referee, TheNonKickingTeamIsKeptAtTheMinimumDistance) {
 
 }  // namespace
 }  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+TEST(Referee, InTheSecondHalfAGoalAtPlusXIsCyans) {
+  Simulation sim(test::msl());
+  Referee referee(sim.scene(), 20.0);
+  while (referee.half() < 2 || !referee.playing()) {
+    RefereeCommands issued;
+    referee.update(sim, -1, issued);
+    for (int i = 0; i < sim.scene().physics.control_steps; ++i) sim.step();
+  }
+  sim.set_ball({9.3, 0.1}, {0.0, 0.0});
+  RefereeCommands issued;
+  referee.update(sim, 1, issued);
+  EXPECT_TRUE(has(issued, RefereeCommand::GoalCyan));
+  EXPECT_TRUE(has(issued, RefereeCommand::KickOffMagenta));
+  EXPECT_EQ(referee.stats().goals[1], 1);
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -37,7 +37,7 @@ add_test(NAME cli_evaluate_paired_seeds
   COMMAND ${coulomb_cli} evaluate --candidate ${configs}/teams/baseline.xml --baseline ${configs}/teams/keeper-only.xml
     --scene ${configs}/scenes/msl.xml --matches 2 --jobs 2 --minutes 0.2 --csv evaluate.csv)
 set_tests_properties(cli_evaluate_paired_seeds PROPERTIES
-  PASS_REGULAR_EXPRESSION "2 matches of 0.2 min.*wins [0-9]+  draws [0-9]+  losses [0-9]+.*95% bootstrap interval.*sign test p =")
+  PASS_REGULAR_EXPRESSION "2 matches of 0.2 min.*wins [0-9]+  draws [0-9]+  losses [0-9]+.*95% bootstrap interval.*sign test over seeds: [0-9]+ won, [0-9]+ lost, p =")
 add_test(NAME cli_evaluate_league
   COMMAND ${coulomb_cli} evaluate --league ${configs}/teams/baseline.xml ${configs}/teams/chaser.xml ${configs}/teams/keeper-only.xml
     --scene ${configs}/scenes/msl.xml --matches 2 --minutes 0.1)

@@ -109,6 +109,7 @@ class Match {
   std::deque<Pending> intranet_;
   std::vector<CoachMessage> outbox_;
   std::vector<bool> exception_armed_;
+  std::array<std::vector<RefereeCommand>, kRobots> pending_referee_{};
   int last_touch_team_{-1};
   int holder_{-1};
   std::int64_t cycles_{0};

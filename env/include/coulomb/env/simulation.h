@@ -88,8 +88,10 @@ class Simulation {
   // Steps a fresh simulation through a recorded script: physics only.
   void replay(const PhysicsScript& script, long steps);
   double time() const { return data_->time; }
-  // Which robot touched the ball in the last step, if any (contacts ball-robot).
-  int robot_touching_ball() const;
+  // Which robot touched the ball in the last step (-1: none). With several, the one of
+  // `prefer_team` if it is among them (the ball stays with that team), else the nearest:
+  // never "whichever MuJoCo listed first", which would favour one team.
+  int robot_touching_ball(int prefer_team = -1) const;
 
  private:
   SceneConfig scene_;
