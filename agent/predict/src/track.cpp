@@ -29,28 +29,31 @@ void Track::start(const Vec2& z, const TrackModel& m, double distance) {
 
 void Track::predict(double dt, const Odometry& odo, const TrackModel& m) {
   if (!active_ || dt <= 0.0) return;
-  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
-  F(0, 2) = F(1, 3) = dt;
+  // F = [[I, dt I], [0, I]] and Q (white acceleration) in 2x2 blocks: P = [[A, B], [B^T, C]].
+  // This runs for every track of every agent each cycle, hence the blocks instead of 4x4 products.
+  x_.head<2>() += dt * x_.tail<2>();
+  const Eigen::Matrix2d A = P_.topLeftCorner<2, 2>(), B = P_.topRightCorner<2, 2>(), C = P_.bottomRightCorner<2, 2>();
   const double q = m.process_noise;
-  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
-  Q(0, 0) = Q(1, 1) = q * dt * dt * dt / 3.0;
-  Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = q * dt * dt / 2.0;
-  Q(2, 2) = Q(3, 3) = q * dt;
-  x_ = F * x_;
-  P_ = F * P_ * F.transpose() + Q;
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d B1 = B + dt * C + (q * dt * dt / 2.0) * I;
+  P_.topLeftCorner<2, 2>() = A + dt * (B + B.transpose()) + dt * dt * C + (q * dt * dt * dt / 3.0) * I;
+  P_.topRightCorner<2, 2>() = B1;
+  P_.bottomLeftCorner<2, 2>() = B1.transpose();
+  P_.bottomRightCorner<2, 2>() = C + (q * dt) * I;
   if (!odo.valid) return;
   // Into the new agent frame: positions shift and rotate, velocities only rotate.
   const double turn = -odo.omega * dt;
   const double c = std::cos(turn), s = std::sin(turn);
-  Eigen::Matrix4d R = Eigen::Matrix4d::Zero();
-  R(0, 0) = R(2, 2) = c;
-  R(0, 1) = R(2, 3) = -s;
-  R(1, 0) = R(3, 2) = s;
-  R(1, 1) = R(3, 3) = c;
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
   x_(0) -= odo.vx * dt;
   x_(1) -= odo.vy * dt;
-  x_ = R * x_;
-  P_ = R * P_ * R.transpose();
+  x_.head<2>() = R * x_.head<2>().eval();
+  x_.tail<2>() = R * x_.tail<2>().eval();
+  P_.topLeftCorner<2, 2>() = R * P_.topLeftCorner<2, 2>() * R.transpose();
+  P_.topRightCorner<2, 2>() = R * P_.topRightCorner<2, 2>() * R.transpose();
+  P_.bottomLeftCorner<2, 2>() = P_.topRightCorner<2, 2>().transpose();
+  P_.bottomRightCorner<2, 2>() = R * P_.bottomRightCorner<2, 2>() * R.transpose();
 }
 
 void Track::update(const Vec2& z, const TrackModel& m, double distance, double noise_scale) {
