@@ -110,3 +110,30 @@ TEST(Match, FaultSpecificationsAreParsedOrRejected) {
 
 }  // namespace
 }  // namespace coulomb
+
+#include "coulomb/env/parallel_matches.h"
+
+namespace coulomb {
+namespace {
+
+TEST(ParallelMatches, WorkerProcessesGiveTheSameOutcomesAsOneProcess) {
+  const std::string baseline = test::kConfigs + "teams/baseline.xml", keeper = test::kConfigs + "teams/keeper-only.xml";
+  std::vector<MatchSpec> specs;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    specs.push_back({baseline, keeper, seed});
+    specs.push_back({keeper, baseline, seed});
+  }
+  const auto serial = play_matches(specs, test::msl(), 0.4, 1);
+  const auto parallel = play_matches(specs, test::msl(), 0.4, 2);
+  ASSERT_EQ(serial.size(), parallel.size());
+  int goals = 0;
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    EXPECT_EQ(serial[i].home_goals, parallel[i].home_goals) << i;
+    EXPECT_EQ(serial[i].away_goals, parallel[i].away_goals) << i;
+    goals += serial[i].home_goals + serial[i].away_goals;
+  }
+  EXPECT_GT(goals, 0);  // the comparison is not between two sets of 0:0 draws
+}
+
+}  // namespace
+}  // namespace coulomb
