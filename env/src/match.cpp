@@ -257,11 +257,12 @@ bool Match::step() {
     holder_ = -1;
   }
 
-  const int possessing = holder_ >= 0 ? holder_ : possessor();
+  const int nearest = possessor();
+  const int possessing = holder_ >= 0 ? holder_ : nearest;
   if (possessing >= 0 && referee_.playing()) possession_[static_cast<std::size_t>(team_of(possessing))] += sim_.scene().control_period();
   outbox_.clear();
   for (int team = 0; team < 2; ++team)
-    coaches_[static_cast<std::size_t>(team)].update(sim_, referee_.frame(team), holder_, possessor(), outbox_);
+    coaches_[static_cast<std::size_t>(team)].update(sim_, referee_.frame(team), holder_, nearest, outbox_);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (const CoachMessage& m : outbox_) {
     const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, m.robot, t);

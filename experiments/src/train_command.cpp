@@ -17,6 +17,7 @@
 
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/core/errors.h"
+#include "coulomb/core/number_text.h"
 #include "coulomb/env/parallel_matches.h"
 #include "coulomb/learning/cmaes_learner.h"
 #include "coulomb/params/team_file.h"
@@ -46,11 +47,6 @@ std::string git_commit() {
   return s.empty() ? "unknown" : s;
 }
 
-std::string full(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 double parse_exact(const std::string& text, const std::string& path, int line) {
   char* end = nullptr;
@@ -133,12 +129,12 @@ std::string train(const TrainOptions& o) {
       std::string checkpoint = "index,generation,fitness,z\n", metrics = metrics_header;
       double best_so_far = std::numeric_limits<double>::infinity();
       for (const EvaluationRecord& r : replay) {
-        checkpoint += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + full(r.fitness) + ",";
-        for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint += (k ? ";" : "") + full(r.z[k]);
+        checkpoint += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + exact_number_text(r.fitness) + ",";
+        for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint += (k ? ";" : "") + exact_number_text(r.z[k]);
         checkpoint += "\n";
         best_so_far = std::min(best_so_far, r.fitness);
-        metrics += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + full(r.fitness) + "," +
-                   full(-r.fitness) + "," + full(-best_so_far) + "\n";
+        metrics += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + exact_number_text(r.fitness) + "," +
+                   exact_number_text(-r.fitness) + "," + exact_number_text(-best_so_far) + "\n";
       }
       write_file_atomically(dir + "/checkpoint.csv", checkpoint);
       write_file_atomically(dir + "/metrics.csv", metrics);
@@ -175,12 +171,12 @@ std::string train(const TrainOptions& o) {
     best = std::min(best, r.fitness);
     if (replayed) return;  // already in the record
     std::ofstream checkpoint(dir + "/checkpoint.csv", std::ios::app);
-    checkpoint << r.index << "," << r.generation << "," << full(r.fitness) << ",";
-    for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint << (k ? ";" : "") << full(r.z[k]);
+    checkpoint << r.index << "," << r.generation << "," << exact_number_text(r.fitness) << ",";
+    for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint << (k ? ";" : "") << exact_number_text(r.z[k]);
     checkpoint << "\n";
     checkpoint.flush();
     std::ofstream(dir + "/metrics.csv", std::ios::app)
-        << r.index << "," << r.generation << "," << full(r.fitness) << "," << -r.fitness << "," << -best << "\n";
+        << r.index << "," << r.generation << "," << exact_number_text(r.fitness) << "," << -r.fitness << "," << -best << "\n";
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const double eta = fresh > 0 ? elapsed / fresh * (total - r.index - 1) : 0.0;
     char line[200];
@@ -236,7 +232,7 @@ std::string train(const TrainOptions& o) {
 
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
-      << " evaluations, best mean goal difference " << full(-result.best_fitness) << "\n";
+      << " evaluations, best mean goal difference " << exact_number_text(-result.best_fitness) << "\n";
   out << "results: " << dir << "/ (params.xml, summary.json, metrics.csv, checkpoint.csv"
       << (plotted ? ", learning-curve.svg" : "; gnuplot missing: no plot") << ")\n";
   return out.str();

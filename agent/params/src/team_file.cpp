@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "coulomb/core/atomic_write.h"
+#include "coulomb/core/number_text.h"
 #include "coulomb/core/xml_file.h"
 #include "coulomb/protocol/names.h"
 
@@ -148,17 +149,6 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
   return team;
 }
 
-std::string number_text(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  // Prefer the shortest text that reads back to the same double.
-  for (int precision = 1; precision < 17; ++precision) {
-    char shorter[40];
-    std::snprintf(shorter, sizeof shorter, "%.*g", precision, v);
-    if (std::strtod(shorter, nullptr) == v) return shorter;
-  }
-  return buf;
-}
 
 }  // namespace
 
@@ -176,22 +166,22 @@ std::string team_file_to_xml(const TeamFile& team, const std::string& tree_refer
       << to_string(team.color) << "\">\n";
   out << "  <tree file=\"" << xml_escape(tree_reference) << "\"/>\n";
   const ThetaBounds& b = t.bounds();
-  out << "  <bounds charge=\"" << number_text(b.charge.lower) << " " << number_text(b.charge.upper)
-      << "\" agent_charge=\"" << number_text(b.agent_charge.lower) << " " << number_text(b.agent_charge.upper)
-      << "\" risk=\"" << number_text(b.risk.lower) << " " << number_text(b.risk.upper) << "\"/>\n";
-  out << "  <agent charge=\"" << number_text(t.agent_charge()) << "\"/>\n";
+  out << "  <bounds charge=\"" << exact_number_text(b.charge.lower) << " " << exact_number_text(b.charge.upper)
+      << "\" agent_charge=\"" << exact_number_text(b.agent_charge.lower) << " " << exact_number_text(b.agent_charge.upper)
+      << "\" risk=\"" << exact_number_text(b.risk.lower) << " " << exact_number_text(b.risk.upper) << "\"/>\n";
+  out << "  <agent charge=\"" << exact_number_text(t.agent_charge()) << "\"/>\n";
   const bool arpl_learnable = t.info(static_cast<std::size_t>(t.index_of("arpl.tangent"))).learnable;
-  out << "  <arpl tangent=\"" << number_text(t.arpl(ArplParam::Tangent)) << "\" farthest=\""
-      << number_text(t.arpl(ArplParam::Farthest)) << "\"" << (arpl_learnable ? " learnable=\"true\"" : "") << "/>\n";
+  out << "  <arpl tangent=\"" << exact_number_text(t.arpl(ArplParam::Tangent)) << "\" farthest=\""
+      << exact_number_text(t.arpl(ArplParam::Farthest)) << "\"" << (arpl_learnable ? " learnable=\"true\"" : "") << "/>\n";
   out << "  <psi";
   for (int p = 0; p < kPsiParamCount; ++p)
-    out << " " << to_string(static_cast<PsiParam>(p)) << "=\"" << number_text(t.psi(static_cast<PsiParam>(p))) << "\"";
+    out << " " << to_string(static_cast<PsiParam>(p)) << "=\"" << exact_number_text(t.psi(static_cast<PsiParam>(p))) << "\"";
   out << "/>\n";
   for (std::size_t s = 0; s < t.strategies().size(); ++s) {
     out << "  <strategy name=\"" << xml_escape(t.strategies()[s]) << "\"";
     for (int v = 0; v < kVectorTypeCount; ++v)
       out << " " << to_string(static_cast<VectorType>(v)) << "=\""
-          << number_text(t.risk(static_cast<int>(s), static_cast<VectorType>(v))) << "\"";
+          << exact_number_text(t.risk(static_cast<int>(s), static_cast<VectorType>(v))) << "\"";
     out << "/>\n";
   }
   for (std::size_t l = 0; l < t.locals().size(); ++l) {
@@ -200,7 +190,7 @@ std::string team_file_to_xml(const TeamFile& team, const std::string& tree_refer
       out << "    <" << to_string(static_cast<VectorType>(v));
       for (int k = 0; k < kObjectKindCount; ++k) {
         const double q = t.charge(static_cast<int>(l), static_cast<VectorType>(v), static_cast<ObjectKind>(k));
-        if (q != 0.0) out << " " << to_string(static_cast<ObjectKind>(k)) << "=\"" << number_text(q) << "\"";
+        if (q != 0.0) out << " " << to_string(static_cast<ObjectKind>(k)) << "=\"" << exact_number_text(q) << "\"";
       }
       out << "/>\n";
     }

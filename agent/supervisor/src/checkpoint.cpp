@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "coulomb/core/atomic_write.h"
+#include "coulomb/core/number_text.h"
 
 namespace coulomb {
 namespace {
@@ -19,12 +20,6 @@ std::uint64_t fnv1a(const std::string& s) {
     h *= 1099511628211ULL;
   }
   return h;
-}
-
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
 }
 
 }  // namespace
@@ -41,10 +36,10 @@ std::string encode_checkpoint(const AgentCheckpoint& c) {
   body << "game " << int(c.game.last_command) << " " << int(c.game.play) << " " << int(c.game.set_piece) << " "
        << int(c.game.side) << " " << int(c.game.half) << " " << c.game.goals_for << " " << c.game.goals_against << "\n";
   body << "coach_strategy " << int(c.coach_strategy) << "\n";
-  body << "bravity " << num(c.bravity.move) << " " << num(c.bravity.kick) << "\n";
-  body << "virtual_point " << int(c.virtual_point.active) << " " << num(c.virtual_point.point.distance) << " "
-       << num(c.virtual_point.point.angle) << "\n";
-  body << "ball " << int(c.ball_known) << " " << num(c.ball.distance) << " " << num(c.ball.angle) << "\n";
+  body << "bravity " << exact_number_text(c.bravity.move) << " " << exact_number_text(c.bravity.kick) << "\n";
+  body << "virtual_point " << int(c.virtual_point.active) << " " << exact_number_text(c.virtual_point.point.distance) << " "
+       << exact_number_text(c.virtual_point.point.angle) << "\n";
+  body << "ball " << int(c.ball_known) << " " << exact_number_text(c.ball.distance) << " " << exact_number_text(c.ball.angle) << "\n";
   body << "decision " << c.strategy << " " << c.local << " " << int(c.atomic) << "\n";
   const std::string text = body.str();
   char sum[40];
