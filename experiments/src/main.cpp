@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--resume", training.resume, "Results folder of an interrupted run: continue it exactly");
   train_cmd->add_option("--budget", training.budget, "Named budget of the experiment (default short)");
   train_cmd->add_option("--results", training.results, "Folder for new runs (default results)");
-  train_cmd->add_option("--stop-after", training.stop_after, "Stop after this many new evaluations (resumable)");
+  train_cmd->add_option("--stop-after", training.stop_after, "Stop after this many new evaluations (CMA-ES) or training matches (online learners); resumable");
 
   coulomb::BenchMatchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <algorithm>
+#include <array>
+#include <memory>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -20,6 +22,7 @@
 #include "coulomb/core/number_text.h"
 #include "coulomb/env/parallel_matches.h"
 #include "coulomb/learning/cmaes_learner.h"
+#include "coulomb/learning/online_learner.h"
 #include "coulomb/params/team_file.h"
 
 namespace coulomb {
@@ -96,6 +99,35 @@ std::string read_text(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+std::string plot_curve(const std::string& dir, const std::string& csv, int x, int y, const std::string& xlabel,
+                       const std::string& ylabel, const std::string& extra) {
+  // The learning curve; gnuplot is a plotting tool, not a dependency of the result.
+  const std::string plot = "gnuplot -e \"set terminal svg size 800,450 noenhanced; set output '" + dir +
+                           "/learning-curve.svg'; set datafile separator ','; set key autotitle columnhead; "
+                           "set xlabel '" + xlabel + "'; set ylabel '" + ylabel + "'; plot '" + dir + "/" + csv + "' using " +
+                           std::to_string(x) + ":" + std::to_string(y) + " with points pt 7 ps 0.5" + extra + "\" 2>/dev/null";
+  return std::system(plot.c_str()) == 0 ? ", learning-curve.svg" : "; gnuplot missing: no plot";
+}
+
+std::string new_results_dir(const TrainOptions& o, const ExperimentConfig& e) {
+  std::string dir = o.results + "/" + e.name + "-" + stamp();
+  for (int n = 2; fs::exists(dir); ++n) dir = o.results + "/" + e.name + "-" + stamp() + "-" + std::to_string(n);
+  fs::create_directories(dir);
+  fs::copy_file(o.experiment, dir + "/experiment.xml");
+  return dir;
+}
+
+void check_resumable(const TrainOptions& o, const std::string& dir) {
+  // The record is only valid for the very experiment that produced it.
+  if (read_text(o.experiment) != read_text(dir + "/experiment.xml"))
+    throw std::invalid_argument(o.experiment + " differs from " + dir +
+                                "/experiment.xml: resume the run with the experiment it was started with");
+}
+
+std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int budget, const TeamFile& start,
+                         const std::vector<TeamFile>& opponents, const SceneConfig& scene);
+std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int budget, const TeamFile& start,
+                        const std::vector<TeamFile>& opponents, const SceneConfig& scene);
 
 }  // namespace
 
@@ -107,21 +139,24 @@ std::string train(const TrainOptions& o) {
   std::vector<TeamFile> opponents;
   for (const std::string& path : e.opponents) opponents.push_back(load_team_file(path));
   const SceneConfig scene = load_scene_config(e.scene);
+  if (e.budget_unit == BudgetUnit::Matches) return train_online(o, e, budget->second, start, opponents, scene);
+  return train_cmaes(o, e, budget->second, start, opponents, scene);
+}
+
+namespace {
+
+std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int budget_generations, const TeamFile& start,
+                        const std::vector<TeamFile>& opponents, const SceneConfig& scene) {
 
   std::string dir = o.resume;
   std::vector<EvaluationRecord> replay;
   const std::string metrics_header = "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
   if (o.resume.empty()) {
-    dir = o.results + "/" + e.name + "-" + stamp();
-    for (int n = 2; fs::exists(dir); ++n) dir = o.results + "/" + e.name + "-" + stamp() + "-" + std::to_string(n);
-    fs::create_directories(dir);
-    fs::copy_file(o.experiment, dir + "/experiment.xml");
+    dir = new_results_dir(o, e);
     write_file_atomically(dir + "/checkpoint.csv", "index,generation,fitness,z\n");
     write_file_atomically(dir + "/metrics.csv", metrics_header);
   } else {
-    // The record is only valid for the very experiment that produced it.
-    if (read_text(o.experiment) != read_text(dir + "/experiment.xml"))
-      throw std::invalid_argument(o.experiment + " differs from " + dir + "/experiment.xml: resume the run with the experiment it was started with");
+    check_resumable(o, dir);
     bool torn = false;
     replay = read_checkpoint(dir + "/checkpoint.csv", torn);
     if (torn) {
@@ -141,7 +176,7 @@ std::string train(const TrainOptions& o) {
     }
   }
 
-  const int generations = budget->second;
+  const int generations = budget_generations;
   const int total = (generations + 1) * e.population;  // the first population, then each generation
   int fresh = 0;
   double best = std::numeric_limits<double>::infinity();
@@ -223,19 +258,161 @@ std::string train(const TrainOptions& o) {
   summary["changed_parameters"] = tuned_params;
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
 
-  // The learning curve; gnuplot is a plotting tool, not a dependency of the result.
-  const std::string plot = "gnuplot -e \"set terminal svg size 800,450 noenhanced; set output '" + dir +
-                           "/learning-curve.svg'; set datafile separator ','; set key autotitle columnhead; "
-                           "set xlabel 'evaluation'; set ylabel 'mean goal difference'; plot '" + dir +
-                           "/metrics.csv' using 1:4 with points pt 7 ps 0.5, '' using 1:5 with lines lw 2\" 2>/dev/null";
-  const bool plotted = std::system(plot.c_str()) == 0;
+  const std::string plotted = plot_curve(dir, "metrics.csv", 1, 4, "evaluation", "mean goal difference", ", '' using 1:5 with lines lw 2");
 
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
       << " evaluations, best mean goal difference " << exact_number_text(-result.best_fitness) << "\n";
   out << "results: " << dir << "/ (params.xml, summary.json, metrics.csv, checkpoint.csv"
-      << (plotted ? ", learning-curve.svg" : "; gnuplot missing: no plot") << ")\n";
+      << plotted << ")\n";
   return out.str();
 }
 
+// The online learners: training match k plays seed training_seed + k, the learner at home in
+// even matches and away in odd ones, against the opponents in turn. A checkpoint after every
+// match holds the whole learner state; metrics rows of a match not yet checkpointed are dropped
+// on resume, so a resumed run writes exactly what an uninterrupted one does.
+std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int budget, const TeamFile& start,
+                         const std::vector<TeamFile>& opponents, const SceneConfig& scene) {
+  const std::unique_ptr<OnlineLearner> learner = make_online_learner(e, start);
+  std::string header = "update,match";
+  for (const std::string& n : learner->metric_names()) header += "," + n;
+  header += "\n";
+  const std::string matches_header = "match,seed,side,opponent,goals_for,goals_against\n";
+  std::string dir = o.resume;
+  int done = 0;
+  long updates = 0;
+  if (o.resume.empty()) {
+    dir = new_results_dir(o, e);
+    write_file_atomically(dir + "/metrics.csv", header);
+    write_file_atomically(dir + "/matches.csv", matches_header);
+  } else {
+    check_resumable(o, dir);
+    const std::string checkpoint_path = dir + "/learner-checkpoint.txt";
+    if (fs::exists(checkpoint_path)) {
+      const std::string text = read_text(checkpoint_path);
+      const auto newline = text.find('\n');
+      if (text.rfind("match ", 0) != 0 || newline == std::string::npos)
+        throw ConfigError(checkpoint_path, 1, "not a learner checkpoint (expected 'match N')");
+      done = static_cast<int>(parse_exact(text.substr(6, newline - 6), checkpoint_path, 1));
+      learner->load(text.substr(newline + 1), checkpoint_path);
+    }
+    // Keep the rows of checkpointed matches only (the header, then match < done).
+    auto keep = [&](const std::string& file, const std::string& head, int match_column) {
+      std::stringstream lines(read_text(dir + "/" + file));
+      std::string kept = head, line;
+      long rows = 0;
+      for (int n = 0; std::getline(lines, line); ++n) {
+        if (n == 0 || line.empty()) continue;
+        std::stringstream row(line);
+        std::string cell;
+        for (int c = 0; c <= match_column; ++c) std::getline(row, cell, ',');
+        if (parse_exact(cell, dir + "/" + file, n + 1) < done) kept += line + "\n", ++rows;
+      }
+      write_file_atomically(dir + "/" + file, kept);
+      return rows;
+    };
+    updates = keep("metrics.csv", header, 1);
+    keep("matches.csv", matches_header, 0);
+  }
+
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  const auto started = std::chrono::steady_clock::now();
+  int fresh = 0;
+  for (int k = done; k < budget; ++k) {
+    if (o.stop_after >= 0 && fresh >= o.stop_after)
+      return "stopped after " + std::to_string(fresh) + " new training matches; resume with --resume " + dir + "\n";
+    const int side = k % 2;
+    const std::size_t opponent = static_cast<std::size_t>(k / 2) % opponents.size();
+    MatchConfig c;
+    c.scene = scene;
+    c.home = side == 0 ? start : opponents[opponent];
+    c.away = side == 0 ? opponents[opponent] : start;
+    c.seed = e.training_seed + static_cast<std::uint64_t>(k);
+    c.minutes = e.minutes;
+    Match match(c);
+    MetricRows rows;
+    std::string metrics;
+    auto take_rows = [&] {
+      for (const auto& row : rows) {
+        metrics += std::to_string(++updates) + "," + std::to_string(k);
+        for (double v : row) metrics += "," + exact_number_text(v);
+        metrics += "\n";
+      }
+      rows.clear();
+    };
+    try {
+      learner->begin_match(match, side);
+      while (match.step()) {
+        learner->after_cycle(match, rows);
+        take_rows();
+      }
+      learner->end_match(match, rows);
+      take_rows();
+    } catch (const LearningDiverged& d) {
+      throw std::runtime_error(std::string(d.what()) + " (training match " + std::to_string(k) +
+                               "); the run stopped, its last checkpoint (after " + std::to_string(k) +
+                               " matches) is intact in " + dir);
+    }
+    const MatchResult r = match.result();
+    const int gf = r.teams[static_cast<std::size_t>(side)].goals, ga = r.teams[static_cast<std::size_t>(1 - side)].goals;
+    std::ofstream(dir + "/metrics.csv", std::ios::app) << metrics;
+    std::ofstream(dir + "/matches.csv", std::ios::app)
+        << k << "," << c.seed << "," << (side == 0 ? "home" : "away") << "," << opponents[opponent].name << "," << gf << "," << ga << "\n";
+    write_file_atomically(dir + "/learner-checkpoint.txt", "match " + std::to_string(k + 1) + "\n" + learner->save());
+    ++fresh;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    char line[200];
+    std::snprintf(line, sizeof line, "%s match %d/%d  %d-%d  updates %ld  ETA %.0f s", terminal ? "\r" : "", k + 1, budget, gf, ga,
+                  updates, elapsed / fresh * (budget - k - 1));
+    std::fprintf(stderr, "%s%s", line, terminal ? "\033[K" : "\n");
+  }
+  if (terminal) std::fprintf(stderr, "\n");
+
+  TeamFile tuned = start;
+  tuned.theta = learner->theta();
+  tuned.name = start.name + "-" + e.name;
+  const std::string tree = learner->export_files(dir);
+  const std::string tree_path = tree.empty() ? start.tree_path : tree;
+  write_team_file(dir + "/params.xml", tuned, fs::relative(fs::absolute(tree_path), fs::absolute(dir)).string());
+
+  nlohmann::json summary;
+  summary["experiment"] = e.name;
+  summary["experiment_file"] = o.experiment;
+  summary["learner"] = e.learner;
+  if (!e.method.empty()) summary["method"] = e.method;
+  summary["options"] = e.options;
+  summary["budget"] = {{"name", o.budget}, {"matches", budget}};
+  summary["updates"] = updates;
+  summary["minutes_per_match"] = e.minutes;
+  summary["training_seeds"] = {e.training_seed, e.training_seed + static_cast<std::uint64_t>(budget) - 1};
+  summary["learner_seed"] = e.seed;
+  summary["start_team"] = e.team;
+  summary["tree"] = fs::relative(fs::absolute(tree_path), fs::absolute(dir)).string();
+  summary["opponents"] = e.opponents;
+  nlohmann::json changed = nlohmann::json::object();
+  for (std::size_t i = 0; i < start.theta.size(); ++i)
+    if (start.theta.value(i) != tuned.theta.value(i))
+      changed[start.theta.info(i).name] = {{"start", start.theta.value(i)}, {"learned", tuned.theta.value(i)}};
+  summary["changed_parameters"] = changed;
+  summary["git_commit"] = git_commit();
+  write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
+
+  // Column 5 of metrics.csv is each learner's own error signal (see metric_names()).
+  const std::string names = header.substr(0, header.size() - 1);  // without the newline
+  std::vector<std::string> columns;
+  std::stringstream cs(names);
+  for (std::string c; std::getline(cs, c, ',');) columns.push_back(c);
+  const int y = e.learner == "soccer-mdp" ? 5 : e.learner == "actor-critic" ? 6 : 5;
+  const std::string plotted = plot_curve(dir, "metrics.csv", 1, y, "update", columns[static_cast<std::size_t>(y - 1)], "");
+
+  std::ostringstream out;
+  out << "trained " << e.name << " (" << e.learner << (e.method.empty() ? "" : " " + e.method) << ", budget " << o.budget
+      << "): " << budget << " training matches, " << updates << " updates\n";
+  out << "results: " << dir << "/ (params.xml, summary.json, metrics.csv, matches.csv, learner-checkpoint.txt"
+      << (tree.empty() ? "" : ", policy-tree.xml, policy.csv") << plotted << ")\n";
+  return out.str();
+}
+
+}  // namespace
 }  // namespace coulomb

@@ -1,8 +1,40 @@
 #include "coulomb/learning/experiment.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "coulomb/core/number_text.h"
 #include "coulomb/core/xml_file.h"
 
 namespace coulomb {
+
+const std::vector<LearnerKind>& learner_kinds() {
+  static const std::vector<LearnerKind> kinds = {
+      {"cmaes", BudgetUnit::Generations, {{"population", 8, 5, 200, true}, {"sigma", 0.5, 1e-6, 10.0}}, {}},
+      {"error-correction",
+       BudgetUnit::Matches,
+       {{"rate", 0.02, 1e-6, 1.0}, {"batch_seconds", 1.0, 0.1, 60.0}},
+       {}},
+      {"actor-critic",
+       BudgetUnit::Matches,
+       {{"period", 1.0, 0.1, 10.0},
+        {"gamma", 0.95, 0.0, 0.9999},
+        {"lambda", 0.8, 0.0, 1.0},
+        {"critic_rate", 0.05, 1e-6, 1.0},
+        {"actor_rate", 0.05, 1e-6, 10.0},
+        {"sigma", 0.3, 1e-3, 5.0},
+        {"hidden", 16, 1, 256, true}},
+       {}},
+      {"soccer-mdp",
+       BudgetUnit::Matches,
+       {{"period", 0.5, 0.1, 10.0},
+        {"gamma", 0.95, 0.0, 0.9999},
+        {"epsilon", 0.15, 0.0, 1.0},
+        {"alpha", 0.2, 1e-6, 1.0}},
+       {"value-iteration", "q-learning"}},
+  };
+  return kinds;
+}
 
 bool selected(const std::string& name, const std::vector<std::string>& patterns) {
   for (const std::string& p : patterns) {
@@ -27,18 +59,43 @@ ExperimentConfig load_experiment(const std::string& path) {
   c.file = path;
   c.name = f.attr(root, "name");
   const XMLElement* learner = nullptr;
+  const XMLElement* matches = nullptr;
   for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     if (tag == "learner") {
       if (learner != nullptr) f.fail(*e, "<learner> given twice");
       learner = e;
-      f.only_attrs(*e, {"name", "population", "sigma", "seed"});
       c.learner = f.attr(*e, "name");
-      if (c.learner != "cmaes") f.fail(*e, "unknown learner '" + c.learner + "' (this build has: cmaes)");
-      c.population = f.optional_number(*e, "population") ? f.integer(*e, "population") : c.population;
-      if (c.population < 5 || c.population > 200) f.fail(*e, "population must be 5..200 (CMA-ES needs 5)");
-      c.sigma = f.optional_number(*e, "sigma").value_or(c.sigma);
-      if (!(c.sigma > 0.0 && c.sigma <= 10.0)) f.fail(*e, "sigma must lie in (0, 10]");
+      const auto& kinds = learner_kinds();
+      const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const LearnerKind& k) { return k.name == c.learner; });
+      if (kind == kinds.end()) {
+        std::string known;
+        for (const LearnerKind& k : kinds) known += (known.empty() ? "" : ", ") + k.name;
+        f.fail(*e, "unknown learner '" + c.learner + "' (this build has: " + known + ")");
+      }
+      std::vector<std::string> allowed = {"name", "seed"};
+      if (!kind->methods.empty()) allowed.push_back("method");
+      for (const LearnerOption& o : kind->options) allowed.push_back(o.name);
+      std::vector<const char*> allowed_names;
+      for (const std::string& a : allowed) allowed_names.push_back(a.c_str());
+      f.only_attrs(*e, allowed_names);
+      c.budget_unit = kind->unit;
+      for (const LearnerOption& o : kind->options) {
+        const double v = f.optional_number(*e, o.name.c_str()).value_or(o.default_value);
+        if (!(v >= o.lower && v <= o.upper) || (o.integer && v != std::floor(v)))
+          f.fail(*e, o.name + " must be " + (o.integer ? "an integer " : "") + "in [" + exact_number_text(o.lower) + ", " +
+                         exact_number_text(o.upper) + "]");
+        c.options[o.name] = v;
+      }
+      if (!kind->methods.empty()) {
+        c.method = e->Attribute("method") != nullptr ? f.attr(*e, "method") : kind->methods.front();
+        if (std::find(kind->methods.begin(), kind->methods.end(), c.method) == kind->methods.end())
+          f.fail(*e, "unknown method '" + c.method + "' for learner " + c.learner);
+      }
+      if (c.learner == "cmaes") {
+        c.population = static_cast<int>(c.option("population"));
+        c.sigma = c.option("sigma");
+      }
       if (e->Attribute("seed") != nullptr) c.seed = static_cast<std::uint64_t>(f.integer(*e, "seed"));
     } else if (tag == "team") {
       f.only_attrs(*e, {"file"});
@@ -54,16 +111,21 @@ ExperimentConfig load_experiment(const std::string& path) {
       c.include.push_back(f.attr(*e, "parameters"));
     } else if (tag == "matches") {
       f.only_attrs(*e, {"per_evaluation", "minutes", "seed"});
-      c.matches = f.integer(*e, "per_evaluation");
-      if (c.matches < 2 || c.matches % 2 != 0) f.fail(*e, "per_evaluation must be even (each seed twice, sides swapped)");
+      matches = e;
+      if (e->Attribute("per_evaluation") != nullptr) {
+        c.matches = f.integer(*e, "per_evaluation");
+        if (c.matches < 2 || c.matches % 2 != 0) f.fail(*e, "per_evaluation must be even (each seed twice, sides swapped)");
+      }
       c.minutes = f.number(*e, "minutes");
       if (!(c.minutes > 0.0)) f.fail(*e, "minutes must be positive");
       c.training_seed = static_cast<std::uint64_t>(f.integer(*e, "seed"));
     } else if (tag == "budget") {
-      f.only_attrs(*e, {"name", "generations"});
+      if (learner == nullptr) f.fail(*e, "<budget> before <learner>: the learner says what a budget counts");
+      const char* unit = c.budget_unit == BudgetUnit::Generations ? "generations" : "matches";
+      f.only_attrs(*e, {"name", unit});
       const std::string name = f.attr(*e, "name");
-      const int g = f.integer(*e, "generations");
-      if (g < 1) f.fail(*e, "generations must be at least 1");
+      const int g = f.integer(*e, unit);
+      if (g < 1) f.fail(*e, std::string(unit) + " must be at least 1");
       if (!c.budgets.emplace(name, g).second) f.fail(*e, "budget '" + name + "' given twice");
     } else {
       f.fail(*e, "unknown element <" + tag + "> in experiment");
@@ -72,6 +134,12 @@ ExperimentConfig load_experiment(const std::string& path) {
   if (learner == nullptr) f.fail(root, "experiment names no <learner>");
   if (c.team.empty()) f.fail(root, "experiment has no <team file=\"...\"/>");
   if (c.opponents.empty()) f.fail(root, "experiment has no <opponent file=\"...\"/>");
+  if (matches == nullptr) f.fail(root, "experiment has no <matches minutes=\"...\" seed=\"...\"/>");
+  const bool per_evaluation = matches->Attribute("per_evaluation") != nullptr;
+  if (c.budget_unit == BudgetUnit::Generations && !per_evaluation)
+    f.fail(*matches, "CMA-ES needs per_evaluation: the matches behind each fitness value");
+  if (c.budget_unit == BudgetUnit::Matches && per_evaluation)
+    f.fail(*matches, "per_evaluation is for CMA-ES; " + c.learner + " learns during every training match");
   if (c.scene.empty()) f.fail(root, "experiment has no <scene file=\"...\"/>");
   if (c.include.empty()) f.fail(root, "experiment tunes nothing: add <tune parameters=\"...\"/>");
   if (c.budgets.count("short") == 0) f.fail(root, "experiment needs a <budget name=\"short\" .../>");

@@ -89,5 +89,37 @@ TEST_F(TrainTest, AResumedRunEndsWithTheSameThetaAsAnUninterruptedOne) {
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 15);
 }
 
+TEST_F(TrainTest, AnOnlineLearnerResumesToTheSameThetaAndRecord) {
+  std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name="tiny-online">
+  <learner name="error-correction" rate="0.05" seed="3"/>
+  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
+  <opponent file=")" << kConfigs << R"(teams/chaser.xml"/>
+  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
+  <tune parameters="charge.GotoBall.*"/>
+  <matches minutes="0.2" seed="1"/>
+  <budget name="short" matches="3"/>
+</coulomb-experiment>
+)";
+  run("whole");
+  const std::string whole = only_run_in(root_ / "whole");
+  for (const char* file : {"metrics.csv", "matches.csv", "learner-checkpoint.txt", "params.xml", "summary.json"})
+    EXPECT_TRUE(fs::exists(whole + "/" + file)) << file;
+  const std::string stopped = run("parts", "", 2);
+  EXPECT_NE(stopped.find("stopped after 2 new training matches"), std::string::npos) << stopped;
+  const std::string dir = only_run_in(root_ / "parts");
+  // A run killed after writing a match's metrics but before its checkpoint: the rows go.
+  std::ofstream(dir + "/metrics.csv", std::ios::app) << "999,2,1,2,3,4\n";
+  run("parts", dir);
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  EXPECT_TRUE(load_team_file(dir + "/params.xml").theta == load_team_file(whole + "/params.xml").theta);
+  EXPECT_EQ(read(dir + "/metrics.csv"), read(whole + "/metrics.csv"));
+  EXPECT_EQ(read(dir + "/matches.csv"), read(whole + "/matches.csv"));
+  const std::string matches = read(whole + "/matches.csv");
+  EXPECT_EQ(std::count(matches.begin(), matches.end(), '\n'), 4);  // the header and three matches
+}
+
 }  // namespace
 }  // namespace coulomb

@@ -210,7 +210,7 @@ const TreeNode& DecisionTree::decide_block(const std::vector<int>& block, const 
   return nodes_[static_cast<std::size_t>(leaf)];
 }
 
-void DecisionTree::decide(const ArplWorld& world, TreeDecision& out) const {
+void DecisionTree::decide(const ArplWorld& world, TreeDecision& out, const LocalOverride& override_local) const {
   out.path.clear();
   out.coach_strategy_invalid = false;
   out.virtual_point.reset();
@@ -224,9 +224,13 @@ void DecisionTree::decide(const ArplWorld& world, TreeDecision& out) const {
   } else {
     out.strategy = s.target;
   }
-  const TreeNode& l = decide_block(strategy_blocks_[static_cast<std::size_t>(out.strategy)], world, out.path);
-  out.local = l.target;
-  if (l.virtual_point.active) out.virtual_point = place_virtual_point(l.virtual_point, world);
+  if (override_local.applies(out.strategy, world.role)) {
+    out.local = override_local.local;
+  } else {
+    const TreeNode& l = decide_block(strategy_blocks_[static_cast<std::size_t>(out.strategy)], world, out.path);
+    out.local = l.target;
+    if (l.virtual_point.active) out.virtual_point = place_virtual_point(l.virtual_point, world);
+  }
   const TreeNode& a = decide_block(local_blocks_[static_cast<std::size_t>(out.local)], world, out.path);
   out.atomic = static_cast<AtomicDecision>(a.target);
 }

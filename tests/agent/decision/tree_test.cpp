@@ -67,6 +67,32 @@ TEST(DecisionTree, TraversesStrategicThenLocalThenAtomic) {
                                                        "local Shoot", "atomic Kick"));
 }
 
+TEST(DecisionTree, ALocalOverrideReplacesTheStrategyBlockForItsStrategiesAndPlayersOnly) {
+  const Theta theta = test::small_theta();
+  const auto tree = parse_tree(kTree, "t.xml", theta);
+  ArplWorld w;
+  w.game.play = PlayState::Running;
+  w.owner = BallOwner::Me;
+  w.coach_strategy = static_cast<std::uint8_t>(theta.strategy_index("Attack"));
+  test::place(w, ObjectKind::OppGoal, 0, 3.0, 0.0);
+  test::place(w, ObjectKind::Ball, 0, 0.1, 0.0);
+  LocalOverride o;
+  o.strategies = 1u << theta.strategy_index("Attack");
+  o.local = theta.local_index("GotoBall");
+  TreeDecision d;
+  tree->decide(w, d, o);
+  EXPECT_EQ(d.local, theta.local_index("GotoBall"));  // the tree alone would Shoot
+  EXPECT_EQ(d.atomic, AtomicDecision::MoveNHandleOn);  // GotoBall's own block, ball <= Close
+  w.role = Role::Goalie;
+  tree->decide(w, d, o);
+  EXPECT_EQ(d.local, theta.local_index("Shoot"));
+  w.role = Role::Player;
+  w.game.play = PlayState::Stopped;  // Defend: not an overridden strategy
+  tree->decide(w, d, o);
+  EXPECT_EQ(d.strategy, theta.strategy_index("Defend"));
+  EXPECT_EQ(d.local, theta.local_index("GotoBall"));
+}
+
 TEST(DecisionTree, AnIfWhoseBodyFallsThroughIsNotOnThePath) {
   const auto tree = parse_tree(kTree, "t.xml", test::small_theta());
   ArplWorld w;

@@ -76,6 +76,8 @@ class Match {
   void record_physics(PhysicsScript* script) { sim_.record(script); }
   Simulation& simulation() { return sim_; }
   const AgentStack& agent(int robot) const { return *stacks_[static_cast<std::size_t>(robot)]; }
+  // Online learners adjust θ and decisions between cycles.
+  AgentStack& agent(int robot) { return *stacks_[static_cast<std::size_t>(robot)]; }
   const SimInput& input(int robot) const { return *inputs_[static_cast<std::size_t>(robot)]; }
   const Referee& referee() const { return referee_; }
   int holder() const { return holder_; }

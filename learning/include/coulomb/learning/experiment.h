@@ -10,9 +10,28 @@ namespace coulomb {
 
 constexpr int kExperimentFormatVersion = 1;
 
+// The learners an experiment can name (a registry keyed by name): CMA-ES counts its budget
+// in generations, the online learners of chapter 4 in training matches.
+enum class BudgetUnit : std::uint8_t { Generations, Matches };
+struct LearnerOption {
+  std::string name;
+  double default_value, lower, upper;
+  bool integer{false};
+};
+struct LearnerKind {
+  std::string name;
+  BudgetUnit unit;
+  std::vector<LearnerOption> options;  // <learner> attributes besides name and seed
+  std::vector<std::string> methods;    // allowed values of method="...", first is the default
+};
+const std::vector<LearnerKind>& learner_kinds();
+
 struct ExperimentConfig {
   std::string file, name;
-  std::string learner;                 // "cmaes"
+  std::string learner;                 // a learner_kinds() name
+  std::string method;                  // the learner's variant, if it has several
+  std::map<std::string, double> options;  // every option of the learner, defaults filled in
+  BudgetUnit budget_unit{BudgetUnit::Generations};
   std::string team;                    // the starting θ and its tree
   std::vector<std::string> opponents;  // fitness: mean goal difference against each, averaged
   std::string scene;
@@ -22,8 +41,10 @@ struct ExperimentConfig {
   std::uint64_t seed{1};               // the learner's own generator
   int matches{4};                      // per fitness evaluation and opponent (even: sides swapped)
   double minutes{1.0};
-  std::uint64_t training_seed{1};      // match seeds training_seed .. + matches/2 - 1
-  std::map<std::string, int> budgets;  // name -> generations; "short" is the default
+  std::uint64_t training_seed{1};      // CMA-ES: seeds training_seed .. + matches/2 - 1;
+                                       // online learners: training match k plays seed training_seed + k
+  std::map<std::string, int> budgets;  // name -> generations or matches; "short" is the default
+  double option(const std::string& key) const { return options.at(key); }
 };
 
 // Paths in the file are resolved against its folder. Throws ConfigError (file:line).

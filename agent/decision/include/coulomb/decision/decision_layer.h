@@ -25,12 +25,15 @@ class DecisionLayer {
   const PsiResult& psi() const { return psi_; }
   const DecisionTree& tree() const { return *tree_; }
   void set_tree(std::shared_ptr<const DecisionTree> tree) { tree_ = std::move(tree); }
+  // A learner's command, not layer state: it survives restarts.
+  void set_local_override(const LocalOverride& o) { override_ = o; }
   void restart();
 
  private:
   std::shared_ptr<const DecisionTree> tree_;
   const Theta& theta_;
   LowLevelModel model_;
+  LocalOverride override_;
   TreeDecision decision_;
   PsiResult psi_;
   MotionCommand motion_;

@@ -51,11 +51,22 @@ struct TreeDecision {
   TreePath path;                       // every node entered, root to leaves
 };
 
+// A learner's Local decision in place of the tree's (the soccer MDP acts through it): used
+// when the decided strategy's bit is set in `strategies` and the robot is not the goalie.
+// The chosen local's own block still picks the Atomic decision.
+struct LocalOverride {
+  std::uint32_t strategies{0};
+  int local{-1};  // -1: the tree decides
+  bool applies(int strategy, Role role) const {
+    return local >= 0 && role != Role::Goalie && ((strategies >> strategy) & 1u) != 0;
+  }
+};
+
 class DecisionTree {
  public:
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }
-  void decide(const ArplWorld& world, TreeDecision& out) const;
+  void decide(const ArplWorld& world, TreeDecision& out, const LocalOverride& override_local = {}) const;
 
   const std::vector<TreeNode>& nodes() const { return nodes_; }
   const std::vector<Condition>& conditions() const { return conditions_; }

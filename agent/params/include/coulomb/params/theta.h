@@ -82,6 +82,13 @@ class Theta {
   void set_psi(PsiParam p, double v) { set(psi_base_ + static_cast<std::size_t>(p), v); }
   void set_arpl(ArplParam p, double v) { set(arpl_base_ + static_cast<std::size_t>(p), v); }
 
+  // Where the typed entries sit in the flat view (for gradients with respect to θ).
+  std::size_t charge_index(int local, VectorType type, ObjectKind kind) const { return charge_at(local, type, kind); }
+  std::size_t agent_charge_index() const { return agent_charge_; }
+  std::size_t risk_index(int strategy, VectorType type) const {
+    return risk_base_ + static_cast<std::size_t>(strategy) * kVectorTypeCount + static_cast<std::size_t>(type);
+  }
+
   // Flat view: what learners use.
   std::size_t size() const { return values_.size(); }
   double value(std::size_t i) const { return values_.at(i); }

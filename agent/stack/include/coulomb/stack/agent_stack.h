@@ -61,6 +61,8 @@ class AgentStack {
   // picked up at the next cycle.
   Theta& theta() { return team_.theta; }
   const DecisionTree& tree() const { return decision_.tree(); }
+  // A learner picks the Local decision for some strategies (see LocalOverride).
+  void set_local_override(const LocalOverride& o) { decision_.set_local_override(o); }
   const Supervisor& supervisor() const { return supervisor_; }  // running() is thread-safe
   const EventLog& events() const { return events_; }
   const ArplScale& arpl() const { return world_model_.scale(); }

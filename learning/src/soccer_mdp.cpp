@@ -1,0 +1,171 @@
+#include "coulomb/learning/soccer_mdp.h"
+
+#include <tinyxml2.h>
+
+#include <stdexcept>
+
+#include "coulomb/core/atomic_write.h"
+#include "coulomb/core/errors.h"
+#include "coulomb/core/number_text.h"
+
+namespace coulomb {
+namespace {
+
+const std::vector<std::string> kOwnerNames = {"Me", "Teammate", "Opponent", "Loose"};
+const std::vector<std::string> kZoneNames = {"Attack", "Defence", "Midfield"};
+const std::vector<std::string> kBallNames = {"At", "Near", "Mid", "Far"};
+const std::vector<std::string> kSectorNames = {"Ahead", "Side", "Behind"};
+
+// Mutually exclusive, so that a branch without a leaf can fall through to the tree's own
+// block without another branch catching the state. Unseen objects compare false.
+const std::vector<std::string> kOwnerTests = {"owner == Me", "owner == Teammate", "owner == Opponent",
+                                              "owner == Free or owner == Invisible"};
+const std::vector<std::string> kZoneTests = {"opp_goal <= SoFar", "own_goal <= SoFar and not (opp_goal <= SoFar)",
+                                             "not (opp_goal <= SoFar) and not (own_goal <= SoFar)"};
+const std::vector<std::string> kBallTests = {"ball <= TooNear", "ball > TooNear and ball <= Near",
+                                             "ball > Near and ball <= SoFar", "not (ball <= SoFar)"};
+const std::vector<std::string> kSectorTests = {"ball.abs_angle < 30", "ball.abs_angle >= 30 and ball.abs_angle < 90",
+                                               "not (ball.abs_angle < 90)"};
+
+const std::vector<std::string> kWithBall = {"Shoot", "Pass", "Dribble", "GotoGoal"};
+const std::vector<std::string> kWithoutBall = {"GotoBall", "Intercept", "Support", "MarkOpponent"};
+
+std::vector<Condition> compile_all(const std::vector<std::string>& tests) {
+  std::vector<Condition> out;
+  for (const std::string& t : tests) out.push_back(Condition::compile(t));
+  return out;
+}
+
+int first_true(const std::vector<Condition>& tests, const ArplWorld& world) {
+  for (std::size_t i = 0; i < tests.size(); ++i)
+    if (tests[i].evaluate(world)) return static_cast<int>(i);
+  return static_cast<int>(tests.size()) - 1;  // unreachable: the tests cover every world
+}
+
+}  // namespace
+
+SoccerAbstraction::SoccerAbstraction(const Theta& theta)
+    : owner_(compile_all(kOwnerTests)), zone_(compile_all(kZoneTests)), ball_(compile_all(kBallTests)), sector_(compile_all(kSectorTests)) {
+  for (const auto* group : {&kWithBall, &kWithoutBall})
+    for (const std::string& name : *group) {
+      const int local = theta.local_index(name);
+      if (local < 0) throw std::invalid_argument("the soccer MDP needs the local decision '" + name + "' in the team's θ");
+      names_.push_back(name);
+      locals_.push_back(local);
+    }
+  for (const char* s : {"Attack", "CounterAttack"}) {
+    const int i = theta.strategy_index(s);
+    if (i < 0) throw std::invalid_argument(std::string("the soccer MDP needs the strategy '") + s + "'");
+    strategies_ |= 1u << i;
+  }
+}
+
+int SoccerAbstraction::state(const ArplWorld& w) const {
+  return ((first_true(owner_, w) * kSoccerZones + first_true(zone_, w)) * kSoccerBalls + first_true(ball_, w)) * kSoccerSectors +
+         first_true(sector_, w);
+}
+
+SoccerComponents SoccerAbstraction::components(int s) {
+  SoccerComponents c;
+  c.sector = s % kSoccerSectors;
+  s /= kSoccerSectors;
+  c.ball = s % kSoccerBalls;
+  s /= kSoccerBalls;
+  c.zone = s % kSoccerZones;
+  c.owner = s / kSoccerZones;
+  return c;
+}
+
+std::string SoccerAbstraction::state_name(int s) {
+  const SoccerComponents c = components(s);
+  return kOwnerNames[c.owner] + "/" + kZoneNames[c.zone] + "/" + kBallNames[c.ball] + "/" + kSectorNames[c.sector];
+}
+
+const std::string& SoccerAbstraction::owner_test(int v) { return kOwnerTests.at(static_cast<std::size_t>(v)); }
+const std::string& SoccerAbstraction::zone_test(int v) { return kZoneTests.at(static_cast<std::size_t>(v)); }
+const std::string& SoccerAbstraction::ball_test(int v) { return kBallTests.at(static_cast<std::size_t>(v)); }
+const std::string& SoccerAbstraction::sector_test(int v) { return kSectorTests.at(static_cast<std::size_t>(v)); }
+
+int SoccerAbstraction::action_of_local(int local) const {
+  for (std::size_t a = 0; a < locals_.size(); ++a)
+    if (locals_[a] == local) return static_cast<int>(a);
+  return -1;
+}
+
+bool SoccerAbstraction::available(int s, int a) const {
+  const bool with_ball = components(s).owner == 0;
+  return with_ball == (a < static_cast<int>(kWithBall.size()));
+}
+
+std::string policy_subtree(const SoccerAbstraction& abstraction, const std::vector<int>& policy, const std::string& comment) {
+  auto decided = [&](int owner, int zone, int ball, int sector) {
+    const int s = ((owner * kSoccerZones + zone) * kSoccerBalls + ball) * kSoccerSectors + sector;
+    return policy.at(static_cast<std::size_t>(s));
+  };
+  std::string out = "<!-- " + comment + " -->\n<if test=\"role == Player\">\n";
+  for (int o = 0; o < kSoccerOwners; ++o) {
+    std::string owner_body;
+    for (int z = 0; z < kSoccerZones; ++z) {
+      std::string zone_body;
+      for (int b = 0; b < kSoccerBalls; ++b) {
+        std::string ball_body;
+        for (int s = 0; s < kSoccerSectors; ++s) {
+          const int a = decided(o, z, b, s);
+          if (a < 0) continue;
+          ball_body += "        <if test=\"" + SoccerAbstraction::sector_test(s) + "\"><local name=\"" +
+                       abstraction.action_names()[static_cast<std::size_t>(a)] + "\"/></if>\n";
+        }
+        if (!ball_body.empty()) zone_body += "      <if test=\"" + SoccerAbstraction::ball_test(b) + "\">\n" + ball_body + "      </if>\n";
+      }
+      if (!zone_body.empty()) owner_body += "    <if test=\"" + SoccerAbstraction::zone_test(z) + "\">\n" + zone_body + "    </if>\n";
+    }
+    if (!owner_body.empty()) out += "  <if test=\"" + SoccerAbstraction::owner_test(o) + "\">\n" + owner_body + "  </if>\n";
+  }
+  return out + "</if>\n";
+}
+
+void write_policy_tree(const std::string& tree_path, const std::string& out_path, const SoccerAbstraction& abstraction,
+                       const std::vector<int>& policy, const std::string& comment, const Theta& theta) {
+  using namespace tinyxml2;
+  XMLDocument doc;
+  if (doc.LoadFile(tree_path.c_str()) != XML_SUCCESS) throw ConfigError(tree_path, doc.ErrorLineNum(), doc.ErrorStr());
+  XMLElement* root = doc.RootElement();
+  if (root == nullptr) throw ConfigError(tree_path, 0, "no root element");
+  const std::string subtree = policy_subtree(abstraction, policy, comment);
+  bool placed = false;
+  for (XMLElement* e = root->FirstChildElement("strategy"); e != nullptr; e = e->NextSiblingElement("strategy")) {
+    const char* name = e->Attribute("name");
+    const int index = name != nullptr ? theta.strategy_index(name) : -1;
+    if (index < 0 || ((abstraction.strategies() >> index) & 1u) == 0) continue;
+    XMLDocument fragment;
+    fragment.Parse(("<x>" + subtree + "</x>").c_str());
+    XMLNode* after = nullptr;
+    for (const XMLNode* n = fragment.RootElement()->FirstChild(); n != nullptr; n = n->NextSibling()) {
+      XMLNode* copy = n->DeepClone(&doc);
+      after = after == nullptr ? e->InsertFirstChild(copy) : e->InsertAfterChild(after, copy);
+    }
+    placed = true;
+  }
+  if (!placed) throw ConfigError(tree_path, 0, "the tree has no block for the MDP's strategies");
+  XMLPrinter printer;
+  doc.Print(&printer);
+  const std::string text = printer.CStr();
+  parse_tree(text, out_path, theta);  // a written tree must load
+  write_file_atomically(out_path, text);
+}
+
+std::string mdp_to_xml(const FiniteMdp& m) {
+  std::string out = "<?xml version=\"1.0\"?>\n<coulomb-mdp format=\"1\" name=\"" + m.name + "\" gamma=\"" + exact_number_text(m.gamma) + "\">\n";
+  for (int s = 0; s < m.state_count(); ++s)
+    out += "  <state name=\"" + m.states[static_cast<std::size_t>(s)] + "\"" + (m.terminal[static_cast<std::size_t>(s)] ? " terminal=\"true\"" : "") + "/>\n";
+  for (const std::string& a : m.actions) out += "  <action name=\"" + a + "\"/>\n";
+  for (int s = 0; s < m.state_count(); ++s)
+    for (int a = 0; a < m.action_count(); ++a)
+      for (const MdpTransition& t : m.outcomes[static_cast<std::size_t>(s)][static_cast<std::size_t>(a)])
+        out += "  <transition from=\"" + m.states[static_cast<std::size_t>(s)] + "\" action=\"" + m.actions[static_cast<std::size_t>(a)] +
+               "\" to=\"" + m.states[static_cast<std::size_t>(t.next)] + "\" probability=\"" + exact_number_text(t.probability) +
+               "\" reward=\"" + exact_number_text(t.reward) + "\"/>\n";
+  return out + "</coulomb-mdp>\n";
+}
+
+}  // namespace coulomb

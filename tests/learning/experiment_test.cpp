@@ -1,0 +1,70 @@
+#include "coulomb/learning/experiment.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "coulomb/core/errors.h"
+
+namespace coulomb {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::string& body) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("exp-" + std::to_string(::getpid()) + ".xml")).string();
+  std::ofstream(path) << "<coulomb-experiment format=\"1\" name=\"x\">\n" << body << "</coulomb-experiment>\n";
+  std::string what;
+  try {
+    load_experiment(path);
+  } catch (const ConfigError& e) {
+    what = e.what();
+  }
+  std::filesystem::remove(path);
+  return what;
+}
+
+const std::string kRest = R"(  <team file="t.xml"/>
+  <opponent file="o.xml"/>
+  <scene file="s.xml"/>
+  <tune parameters="psi.*"/>
+)";
+
+TEST(Experiment, EveryShippedExperimentLoadsWithAShortBudget) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(COULOMB_SOURCE_DIR) + "/configs/experiments")) {
+    const ExperimentConfig e = load_experiment(entry.path().string());
+    EXPECT_EQ(e.budgets.count("short"), 1u) << entry.path();
+  }
+}
+
+TEST(Experiment, AnOnlineLearnerCountsMatchesAndFillsItsDefaults) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("exp-ok-" + std::to_string(::getpid()) + ".xml")).string();
+  std::ofstream(path) << "<coulomb-experiment format=\"1\" name=\"x\">\n<learner name=\"actor-critic\" sigma=\"0.2\"/>\n" << kRest
+                      << "<matches minutes=\"1\" seed=\"5\"/>\n<budget name=\"short\" matches=\"3\"/>\n</coulomb-experiment>\n";
+  const ExperimentConfig e = load_experiment(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(e.budget_unit, BudgetUnit::Matches);
+  EXPECT_EQ(e.budgets.at("short"), 3);
+  EXPECT_DOUBLE_EQ(e.option("sigma"), 0.2);
+  EXPECT_DOUBLE_EQ(e.option("gamma"), 0.95);
+}
+
+TEST(Experiment, BadFilesNameTheLine) {
+  EXPECT_THAT(error_of("<learner name=\"genetic\"/>\n"), HasSubstr(":2: unknown learner 'genetic'"));
+  EXPECT_THAT(error_of("<learner name=\"actor-critic\" rate=\"1\"/>\n"), HasSubstr(":2: <learner> has unknown attribute 'rate'"));
+  EXPECT_THAT(error_of("<learner name=\"actor-critic\" gamma=\"1.5\"/>\n"), HasSubstr(":2: gamma must be in"));
+  EXPECT_THAT(error_of("<learner name=\"soccer-mdp\" method=\"sarsa\"/>\n"), HasSubstr(":2: unknown method 'sarsa'"));
+  EXPECT_THAT(error_of("<learner name=\"error-correction\"/>\n" + kRest + "<matches minutes=\"1\" seed=\"1\"/>\n"),
+              HasSubstr("needs a <budget name=\"short\""));
+  EXPECT_THAT(error_of("<learner name=\"error-correction\"/>\n" + kRest +
+                       "<matches minutes=\"1\" seed=\"1\"/>\n<budget name=\"short\" generations=\"3\"/>\n"),
+              HasSubstr(":8: <budget> has unknown attribute 'generations'"));
+  EXPECT_THAT(error_of("<learner name=\"cmaes\"/>\n" + kRest + "<matches minutes=\"1\" seed=\"1\"/>\n<budget name=\"short\" generations=\"3\"/>\n"),
+              HasSubstr(":7: CMA-ES needs per_evaluation"));
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -1,0 +1,141 @@
+#include "coulomb/learning/online_learner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "coulomb/core/errors.h"
+#include "coulomb/learning/coach_teacher.h"
+#include "coulomb/learning/primary_reinforcement.h"
+#include "coulomb/learning/soccer_mdp.h"
+
+namespace coulomb {
+namespace {
+
+const std::string kConfigs = std::string(COULOMB_SOURCE_DIR) + "/configs/";
+
+ExperimentConfig experiment(const std::string& file) { return load_experiment(kConfigs + "experiments/" + file); }
+
+MatchConfig match_config(std::uint64_t seed, double minutes) {
+  MatchConfig c;
+  c.scene = load_scene_config(kConfigs + "scenes/msl.xml");
+  c.home = load_team_file(kConfigs + "teams/baseline.xml");
+  c.away = c.home;
+  c.seed = seed;
+  c.minutes = minutes;
+  return c;
+}
+
+// Plays one match with the learner on `team`; returns the metric rows.
+MetricRows play(OnlineLearner& learner, std::uint64_t seed, double minutes, int team = 0) {
+  Match match(match_config(seed, minutes));
+  MetricRows rows;
+  learner.begin_match(match, team);
+  while (match.step()) learner.after_cycle(match, rows);
+  learner.end_match(match, rows);
+  return rows;
+}
+
+double mean(const MetricRows& rows, std::size_t column, std::size_t from, std::size_t to) {
+  double s = 0.0;
+  for (std::size_t i = from; i < to; ++i) s += rows[i][column];
+  return s / static_cast<double>(to - from);
+}
+
+TEST(ErrorCorrection, TheCoachsErrorFallsOverTrainingMatches) {
+  const ExperimentConfig e = experiment("error-correction-vs-baseline.xml");
+  const TeamFile start = load_team_file(e.team);
+  auto learner = make_online_learner(e, start);
+  const std::size_t error = 2;  // seconds, examples, mean_squared_error, gradient_norm
+  std::vector<double> per_match;
+  for (int k = 0; k < 5; ++k) {
+    const MetricRows rows = play(*learner, e.training_seed + static_cast<std::uint64_t>(k), 1.0, k % 2);
+    ASSERT_GT(rows.size(), 40u);  // one update a second of play
+    per_match.push_back(mean(rows, error, 0, rows.size()));
+  }
+  EXPECT_LT(per_match.back(), 0.75 * per_match.front());
+  // Only selected, non-zero charges and the move risks moved, and all stayed in bounds.
+  const Theta learned = learner->theta();
+  for (std::size_t i = 0; i < learned.size(); ++i) {
+    EXPECT_TRUE(learned.info(i).bounds.contains(learned.value(i)));
+    if (learned.value(i) != start.theta.value(i)) {
+      const ParamFamily f = learned.info(i).family;
+      EXPECT_TRUE(f == ParamFamily::Charge || f == ParamFamily::Risk) << learned.info(i).name;
+      EXPECT_NE(start.theta.value(i), 0.0) << learned.info(i).name;
+    }
+  }
+  EXPECT_FALSE(learned == start.theta);
+}
+
+TEST(ErrorCorrection, TheTeacherSendsTheHolderToTheOpponentGoal) {
+  Match match(match_config(3, 0.5));
+  int checked = 0;
+  while (match.step() && checked < 20) {
+    const int h = match.holder();
+    if (h < 0 || h % kPlayersPerTeam == 0) continue;
+    const auto t = coach_target(match, h, 1.5);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_DOUBLE_EQ(t->point.x(), 0.5 * match.simulation().scene().field.length);
+    EXPECT_NEAR(t->vector.norm(), 1.5, 1e-9);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+  EXPECT_FALSE(coach_target(match, 0, 1.5).has_value());  // the goalie is not taught
+}
+
+TEST(ActorCritic, LearnsOnlyTheTunedEntriesAndResumesExactly) {
+  const ExperimentConfig e = experiment("actor-critic-vs-baseline.xml");
+  const TeamFile start = load_team_file(e.team);
+  auto whole = make_online_learner(e, start);
+  play(*whole, 1, 0.4, 0);
+  const std::string after_one = whole->save();
+  const MetricRows second = play(*whole, 2, 0.4, 1);
+  ASSERT_GT(second.size(), 20u);  // one update a second
+  for (const auto& row : second) EXPECT_TRUE(std::isfinite(row[3]));  // td_error
+  auto resumed = make_online_learner(e, start);
+  resumed->load(after_one, "checkpoint");
+  play(*resumed, 2, 0.4, 1);
+  EXPECT_EQ(resumed->save(), whole->save());
+  EXPECT_FALSE(whole->theta() == start.theta);
+  EXPECT_THROW(resumed->load("mu 1 2\n", "broken.txt"), ConfigError);
+}
+
+TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
+  ExperimentConfig e = experiment("soccer-mdp-vs-baseline.xml");
+  const TeamFile start = load_team_file(e.team);
+  for (const char* method : {"value-iteration", "q-learning"}) {
+    e.method = method;
+    auto learner = make_online_learner(e, start);
+    const MetricRows rows = play(*learner, 4, 0.5);
+    ASSERT_FALSE(rows.empty());
+    EXPECT_GT(std::accumulate(rows.begin(), rows.end(), 0.0, [](double s, const auto& r) { return s + r[1]; }), 20.0);  // decisions
+    EXPECT_GT(rows.back()[4], 0.0) << method;  // states with a policy
+    const std::string dir = testing::TempDir();
+    const std::string tree = learner->export_files(dir);
+    EXPECT_NO_THROW(load_tree(tree, start.theta));
+    EXPECT_TRUE(learner->theta() == start.theta);  // the MDP learns decisions, not charges
+  }
+}
+
+TEST(PrimaryReinforcement, AGoalIsWorthOneAndTheFeaturesAreInTheTeamFrame) {
+  Match match(match_config(7, 1.0));
+  PrimaryReinforcement home, away;
+  home.begin(match, 0);
+  away.begin(match, 1);
+  double total_home = 0.0, total_away = 0.0;
+  while (match.step()) {
+    total_home += home.collect(match);
+    total_away += away.collect(match);
+    const TeamFeatures a = team_features(match, 0), b = team_features(match, 1);
+    ASSERT_DOUBLE_EQ(a[0], -b[0]);           // the ball's x mirrors between the teams' frames
+    ASSERT_DOUBLE_EQ(a[4] + a[5] + a[6], 1.0);  // possession one-hot
+  }
+  const auto goals = match.result();
+  const int difference = goals.teams[0].goals - goals.teams[1].goals;
+  // Possession and progress terms are small next to goals: the sums follow the goal difference.
+  EXPECT_NEAR(total_home - total_away, 2.0 * difference, 1.5);
+}
+
+}  // namespace
+}  // namespace coulomb
