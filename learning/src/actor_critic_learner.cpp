@@ -50,7 +50,7 @@ class ActorCriticLearner final : public OnlineLearner {
 
   void end_match(Match& match, MetricRows& rows) override {
     step(match, rows, true);
-    set_team_theta(match, space_.to_theta(mu_));
+    set_team_theta(match, team_, space_.to_theta(mu_));
   }
 
   Theta theta() const override { return space_.to_theta(mu_); }
@@ -78,17 +78,13 @@ class ActorCriticLearner final : public OnlineLearner {
     return {f.begin(), f.end()};
   }
 
-  void set_team_theta(Match& match, const Theta& theta) const {
-    for (int r = team_ * kPlayersPerTeam; r < (team_ + 1) * kPlayersPerTeam; ++r) match.agent(r).theta().set_values(theta.values());
-  }
-
   // Draws the period's exploration and puts μ + σ ε on the field.
   void explore(Match& match) {
     std::normal_distribution<double> gauss(0.0, 1.0);
     for (double& x : epsilon_) x = gauss(rng_);
     std::vector<double> z(space_.size());
     for (std::size_t k = 0; k < z.size(); ++k) z[k] = mu_[k] + sigma_ * epsilon_[k];
-    set_team_theta(match, space_.to_theta(z));
+    set_team_theta(match, team_, space_.to_theta(z));
   }
 
   void step(Match& match, MetricRows& rows, bool terminal) {

@@ -23,7 +23,9 @@ class ErrorCorrectionLearner final : public OnlineLearner {
         z_(space_.size(), 0.0),
         m_(space_.size(), 0.0),
         v_(space_.size(), 0.0),
-        theta_(start.theta) {}
+        theta_(start.theta) {
+    for (const std::string& local : start.theta.locals()) intents_.push_back(intent_of_local(local));
+  }
 
   std::vector<std::string> metric_names() const override { return {"seconds", "examples", "mean_squared_error", "gradient_norm"}; }
 
@@ -31,7 +33,7 @@ class ErrorCorrectionLearner final : public OnlineLearner {
     team_ = team;
     batch_.clear();
     batch_started_ = match.simulation().time();
-    for (int r = team * kPlayersPerTeam; r < (team + 1) * kPlayersPerTeam; ++r) match.agent(r).theta().set_values(theta_.values());
+    set_team_theta(match, team, theta_);
   }
 
   void after_cycle(Match& match, MetricRows& rows) override {
@@ -41,7 +43,8 @@ class ErrorCorrectionLearner final : public OnlineLearner {
       if (trace.psi.chosen != VectorType::Move || !trace.layer_ok[static_cast<std::size_t>(LayerId::Decision)]) continue;
       const Field& move = trace.fields[static_cast<std::size_t>(VectorType::Move)];
       if (move.terms.empty()) continue;
-      const std::optional<TeacherTarget> target = coach_target(match, r, speed_saturation);
+      const TeacherIntent intent = intents_[static_cast<std::size_t>(trace.decision.local)];
+      const std::optional<TeacherTarget> target = coach_target(match, r, intent, speed_saturation);
       if (!target) continue;
       FieldExample x;
       x.local = trace.decision.local;
@@ -103,7 +106,7 @@ class ErrorCorrectionLearner final : public OnlineLearner {
       z_[k] = std::clamp(z_[k] - rate_ * (m_[k] / c1) / (std::sqrt(v_[k] / c2) + kEpsilon), lo[k], hi[k]);
     }
     theta_ = space_.to_theta(z_);
-    for (int r = team_ * kPlayersPerTeam; r < (team_ + 1) * kPlayersPerTeam; ++r) match.agent(r).theta().set_values(theta_.values());
+    set_team_theta(match, team_, theta_);
     rows.push_back({match.simulation().time(), static_cast<double>(batch_.size()), 2.0 * loss.loss, norm});
     batch_.clear();
   }
@@ -116,6 +119,7 @@ class ErrorCorrectionLearner final : public OnlineLearner {
   int team_{0};
   double batch_started_{0.0};
   std::vector<FieldExample> batch_;
+  std::vector<TeacherIntent> intents_;  // by θ local index
 };
 
 }  // namespace

@@ -30,7 +30,8 @@ const std::vector<LearnerKind>& learner_kinds() {
        {{"period", 0.5, 0.1, 10.0},
         {"gamma", 0.95, 0.0, 0.9999},
         {"epsilon", 0.15, 0.0, 1.0},
-        {"alpha", 0.2, 1e-6, 1.0}},
+        {"alpha", 0.2, 1e-6, 1.0},
+        {"min_visits", 10, 1, 1e6, true}},
        {"value-iteration", "q-learning"}},
   };
   return kinds;

@@ -1,5 +1,6 @@
 #include "coulomb/learning/learner_state.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -49,7 +50,8 @@ std::vector<double> LearnerState::get(const std::string& key, long expected) con
   for (std::string word; in >> word;) {
     char* end = nullptr;
     const double v = std::strtod(word.c_str(), &end);
-    if (*end != '\0') throw ConfigError(source_, 0, "malformed number '" + word + "' in learner state '" + key + "'");
+    if (*end != '\0' || !std::isfinite(v))
+      throw ConfigError(source_, 0, "malformed or non-finite number '" + word + "' in learner state '" + key + "'");
     values.push_back(v);
   }
   if (expected >= 0 && static_cast<long>(values.size()) != expected)

@@ -10,6 +10,10 @@
 
 namespace coulomb {
 
+void set_team_theta(Match& match, int team, const Theta& theta) {
+  for (int r = team * kPlayersPerTeam; r < (team + 1) * kPlayersPerTeam; ++r) match.agent(r).theta().set_values(theta.values());
+}
+
 std::unique_ptr<OnlineLearner> make_online_learner(const ExperimentConfig& experiment, const TeamFile& start) {
   using Factory = std::function<std::unique_ptr<OnlineLearner>(const ExperimentConfig&, const TeamFile&)>;
   static const std::map<std::string, Factory> registry = {

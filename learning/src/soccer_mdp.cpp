@@ -2,6 +2,10 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 #include "coulomb/core/atomic_write.h"
@@ -102,7 +106,7 @@ std::string policy_subtree(const SoccerAbstraction& abstraction, const std::vect
     const int s = ((owner * kSoccerZones + zone) * kSoccerBalls + ball) * kSoccerSectors + sector;
     return policy.at(static_cast<std::size_t>(s));
   };
-  std::string out = "<!-- " + comment + " -->\n<if test=\"role == Player\">\n";
+  std::string out;
   for (int o = 0; o < kSoccerOwners; ++o) {
     std::string owner_body;
     for (int z = 0; z < kSoccerZones; ++z) {
@@ -121,35 +125,40 @@ std::string policy_subtree(const SoccerAbstraction& abstraction, const std::vect
     }
     if (!owner_body.empty()) out += "  <if test=\"" + SoccerAbstraction::owner_test(o) + "\">\n" + owner_body + "  </if>\n";
   }
-  return out + "</if>\n";
+  // An empty <if> does not load: a policy that decides nothing leaves only the comment.
+  return "<!-- " + comment + " -->\n" + (out.empty() ? "" : "<if test=\"role == Player\">\n" + out + "</if>\n");
 }
 
 void write_policy_tree(const std::string& tree_path, const std::string& out_path, const SoccerAbstraction& abstraction,
                        const std::vector<int>& policy, const std::string& comment, const Theta& theta) {
+  // The subtree goes in as text right after each block's start tag, so the rest of the file —
+  // its comments, layout and unescaped conditions — stays as its author wrote it.
   using namespace tinyxml2;
+  std::ifstream in(tree_path, std::ios::binary);
+  if (!in) throw ConfigError(tree_path, 0, "cannot open the tree");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   XMLDocument doc;
-  if (doc.LoadFile(tree_path.c_str()) != XML_SUCCESS) throw ConfigError(tree_path, doc.ErrorLineNum(), doc.ErrorStr());
-  XMLElement* root = doc.RootElement();
-  if (root == nullptr) throw ConfigError(tree_path, 0, "no root element");
-  const std::string subtree = policy_subtree(abstraction, policy, comment);
-  bool placed = false;
-  for (XMLElement* e = root->FirstChildElement("strategy"); e != nullptr; e = e->NextSiblingElement("strategy")) {
+  if (doc.Parse(text.c_str()) != XML_SUCCESS) throw ConfigError(tree_path, doc.ErrorLineNum(), doc.ErrorStr());
+  std::vector<int> lines;
+  for (const XMLElement* e = doc.RootElement()->FirstChildElement("strategy"); e != nullptr; e = e->NextSiblingElement("strategy")) {
     const char* name = e->Attribute("name");
     const int index = name != nullptr ? theta.strategy_index(name) : -1;
-    if (index < 0 || ((abstraction.strategies() >> index) & 1u) == 0) continue;
-    XMLDocument fragment;
-    fragment.Parse(("<x>" + subtree + "</x>").c_str());
-    XMLNode* after = nullptr;
-    for (const XMLNode* n = fragment.RootElement()->FirstChild(); n != nullptr; n = n->NextSibling()) {
-      XMLNode* copy = n->DeepClone(&doc);
-      after = after == nullptr ? e->InsertFirstChild(copy) : e->InsertAfterChild(after, copy);
-    }
-    placed = true;
+    if (index >= 0 && ((abstraction.strategies() >> index) & 1u) != 0) lines.push_back(e->GetLineNum());
   }
-  if (!placed) throw ConfigError(tree_path, 0, "the tree has no block for the MDP's strategies");
-  XMLPrinter printer;
-  doc.Print(&printer);
-  const std::string text = printer.CStr();
+  if (lines.empty()) throw ConfigError(tree_path, 0, "the tree has no block for the MDP's strategies");
+  std::string indented;
+  std::istringstream subtree(policy_subtree(abstraction, policy, comment));
+  for (std::string line; std::getline(subtree, line);) indented += "    " + line + "\n";
+  // Insert from the last block up, so earlier positions stay valid.
+  std::sort(lines.rbegin(), lines.rend());
+  for (const int line : lines) {
+    std::size_t at = 0;
+    for (int n = 1; n < line; ++n) at = text.find('\n', at) + 1;
+    const std::size_t tag = text.find("<strategy", at);
+    const std::size_t end = text.find('>', tag);
+    if (tag == std::string::npos || end == std::string::npos) throw ConfigError(tree_path, line, "cannot find the <strategy> tag");
+    text.insert(end + 1, "\n" + indented);
+  }
   parse_tree(text, out_path, theta);  // a written tree must load
   write_file_atomically(out_path, text);
 }

@@ -28,6 +28,7 @@ class SoccerMdpLearner final : public OnlineLearner {
         gamma_(e.option("gamma")),
         epsilon_(e.option("epsilon")),
         alpha_(e.option("alpha")),
+        min_visits_(e.option("min_visits")),
         rng_(e.seed),
         actions_(static_cast<int>(abstraction_.action_names().size())),
         counts_(static_cast<std::size_t>(kSoccerStates * actions_ * (kSoccerStates + 1)), 0.0),
@@ -206,7 +207,7 @@ class SoccerMdpLearner final : public OnlineLearner {
     for (int s = 0; s < kSoccerStates; ++s)
       for (int a = 0; a < actions_; ++a) {
         const double n = visits(s, a);
-        if (n == 0.0) continue;
+        if (n < min_visits_) continue;
         m.terminal[static_cast<std::size_t>(s)] = false;
         const double r = reward_sums_[sa(s, a)] / n;
         for (int t = 0; t <= kSoccerStates; ++t) {
@@ -237,7 +238,7 @@ class SoccerMdpLearner final : public OnlineLearner {
     for (int s = 0; s < kSoccerStates; ++s) {
       int best = -1;
       for (int a : available(s))
-        if (visits(s, a) > 0.0 && (best < 0 || q_[sa(s, a)] > q_[sa(s, best)])) best = a;
+        if (visits(s, a) >= min_visits_ && (best < 0 || q_[sa(s, a)] > q_[sa(s, best)])) best = a;
       policy[static_cast<std::size_t>(s)] = best;
     }
     return policy;
@@ -259,6 +260,7 @@ class SoccerMdpLearner final : public OnlineLearner {
   TeamFile start_;
   bool q_learning_;
   double period_, gamma_, epsilon_, alpha_;
+  double min_visits_;  // fewer tries of an action in a state say too little to act on
   std::mt19937_64 rng_;
   int actions_;
   std::vector<double> counts_;       // [s][a][s'] with s' = kEnd for the match end

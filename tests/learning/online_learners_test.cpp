@@ -51,7 +51,7 @@ TEST(ErrorCorrection, TheCoachsErrorFallsOverTrainingMatches) {
   std::vector<double> per_match;
   for (int k = 0; k < 5; ++k) {
     const MetricRows rows = play(*learner, e.training_seed + static_cast<std::uint64_t>(k), 1.0, k % 2);
-    ASSERT_GT(rows.size(), 40u);  // one update a second of play
+    ASSERT_GT(rows.size(), 10u);  // an update each second in which the coach taught something
     per_match.push_back(mean(rows, error, 0, rows.size()));
   }
   EXPECT_LT(per_match.back(), 0.75 * per_match.front());
@@ -74,14 +74,17 @@ TEST(ErrorCorrection, TheTeacherSendsTheHolderToTheOpponentGoal) {
   while (match.step() && checked < 20) {
     const int h = match.holder();
     if (h < 0 || h % kPlayersPerTeam == 0) continue;
-    const auto t = coach_target(match, h, 1.5);
+    const auto t = coach_target(match, h, TeacherIntent::CarryBall, 1.5);
     ASSERT_TRUE(t.has_value());
     EXPECT_DOUBLE_EQ(t->point.x(), 0.5 * match.simulation().scene().field.length);
     EXPECT_NEAR(t->vector.norm(), 1.5, 1e-9);
     ++checked;
   }
   EXPECT_GT(checked, 0);
-  EXPECT_FALSE(coach_target(match, 0, 1.5).has_value());  // the goalie is not taught
+  EXPECT_FALSE(coach_target(match, 0, TeacherIntent::WinBall, 1.5).has_value());  // the goalie is not taught
+  EXPECT_FALSE(coach_target(match, 1, TeacherIntent::None, 1.5).has_value());     // nor positional play
+  EXPECT_EQ(intent_of_local("Intercept"), TeacherIntent::WinBall);
+  EXPECT_EQ(intent_of_local("MarkOpponent"), TeacherIntent::None);
 }
 
 TEST(ActorCritic, LearnsOnlyTheTunedEntriesAndResumesExactly) {
@@ -99,6 +102,9 @@ TEST(ActorCritic, LearnsOnlyTheTunedEntriesAndResumesExactly) {
   EXPECT_EQ(resumed->save(), whole->save());
   EXPECT_FALSE(whole->theta() == start.theta);
   EXPECT_THROW(resumed->load("mu 1 2\n", "broken.txt"), ConfigError);
+  std::string poisoned = after_one;
+  poisoned.replace(poisoned.find("mu ") + 3, 0, "nan ");
+  EXPECT_THROW(resumed->load(poisoned, "poisoned.txt"), ConfigError);  // non-finite state is refused
 }
 
 TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
@@ -106,6 +112,7 @@ TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
   const TeamFile start = load_team_file(e.team);
   for (const char* method : {"value-iteration", "q-learning"}) {
     e.method = method;
+    e.options["min_visits"] = 1;  // half a minute of play: act on every tried action
     auto learner = make_online_learner(e, start);
     const MetricRows rows = play(*learner, 4, 0.5);
     ASSERT_FALSE(rows.empty());

@@ -1,6 +1,6 @@
 #pragma once
 // Coach-supervised error-correction learning (thesis §4.1, fig. 4.1): during play the coach
-// gives each field player a target for F_move (coach_teacher.h); every `batch_seconds` of
+// gives field players carrying out a decision it teaches a target for F_move (coach_teacher.h); every `batch_seconds` of
 // play θ takes one step down the gradient of the mean squared error between the motion
 // F_move(θ) commands and the motion the target commands (both through ψ's speed law, see
 // field_autograd.h) over the cycles of the batch, the gradient from LibTorch autograd

@@ -39,6 +39,9 @@ class OnlineLearner {
   }
 };
 
+// Puts θ on every robot of `team` (robots team*5 .. team*5+4).
+void set_team_theta(Match& match, int team, const Theta& theta);
+
 // Throws std::invalid_argument for a learner that is not online (cmaes).
 std::unique_ptr<OnlineLearner> make_online_learner(const ExperimentConfig& experiment, const TeamFile& start);
 
