@@ -316,6 +316,10 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
     keep("matches.csv", matches_header, 0);
   }
 
+  // Each learner's own signal, shown while it runs and plotted at the end: the TD error, the
+  // coach's error, the mean reward per decision.
+  const std::vector<std::string> names = learner->metric_names();
+  const std::size_t signal = e.learner == "actor-critic" ? 3 : 2;
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const auto started = std::chrono::steady_clock::now();
   int fresh = 0;
@@ -333,8 +337,11 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
     Match match(c);
     MetricRows rows;
     std::string metrics;
+    double signal_sum = 0.0;
+    long signal_rows = 0;
     auto take_rows = [&] {
       for (const auto& row : rows) {
+        signal_sum += row[signal], ++signal_rows;
         metrics += std::to_string(++updates) + "," + std::to_string(k);
         for (double v : row) metrics += "," + exact_number_text(v);
         metrics += "\n";
@@ -363,8 +370,9 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
     ++fresh;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     char line[200];
-    std::snprintf(line, sizeof line, "%s match %d/%d  %d-%d  updates %ld  ETA %.0f s", terminal ? "\r" : "", k + 1, budget, gf, ga,
-                  updates, elapsed / fresh * (budget - k - 1));
+    std::snprintf(line, sizeof line, "%s match %d/%d  %d-%d  updates %ld  mean %s %.4g  ETA %.0f s", terminal ? "\r" : "", k + 1,
+                  budget, gf, ga, updates, names[signal].c_str(), signal_rows > 0 ? signal_sum / static_cast<double>(signal_rows) : 0.0,
+                  elapsed / fresh * (budget - k - 1));
     std::fprintf(stderr, "%s%s", line, terminal ? "\033[K" : "\n");
   }
   if (terminal) std::fprintf(stderr, "\n");
@@ -398,13 +406,16 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
   summary["git_commit"] = git_commit();
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
 
-  // Column 5 of metrics.csv is each learner's own error signal (see metric_names()).
-  const std::string names = header.substr(0, header.size() - 1);  // without the newline
-  std::vector<std::string> columns;
-  std::stringstream cs(names);
-  for (std::string c; std::getline(cs, c, ',');) columns.push_back(c);
-  const int y = e.learner == "soccer-mdp" ? 5 : e.learner == "actor-critic" ? 6 : 5;
-  const std::string plotted = plot_curve(dir, "metrics.csv", 1, y, "update", columns[static_cast<std::size_t>(y - 1)], "");
+  // Two panels: the learner's own signal per update, and the training matches' goal difference.
+  const std::string plot = "gnuplot -e \"set terminal svg size 800,700 noenhanced; set output '" + dir +
+                           "/learning-curve.svg'; set datafile separator ','; set multiplot layout 2,1; "
+                           "set xlabel 'update'; set ylabel '" + names[signal] + "'; plot '" + dir + "/metrics.csv' using 1:" +
+                           std::to_string(signal + 3) + " with points pt 7 ps 0.3 title '" + names[signal] + "', '' using 1:" +
+                           std::to_string(signal + 3) + " smooth bezier lw 2 title 'trend'; "
+                           "set xlabel 'training match'; set ylabel 'goals for - against'; plot '" + dir +
+                           "/matches.csv' using 1:(column(5)-column(6)) with impulses title 'goal difference', '' using 1:(column(5)-column(6)) "
+                           "smooth bezier lw 2 title 'trend'; unset multiplot\" 2>/dev/null";
+  const std::string plotted = std::system(plot.c_str()) == 0 ? ", learning-curve.svg" : "; gnuplot missing: no plot";
 
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << (e.method.empty() ? "" : " " + e.method) << ", budget " << o.budget
