@@ -292,14 +292,22 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
     if (fs::exists(checkpoint_path)) {
       const std::string text = read_text(checkpoint_path);
       const auto newline = text.find('\n');
-      if (text.rfind("match ", 0) != 0 || newline == std::string::npos)
-        throw ConfigError(checkpoint_path, 1, "not a learner checkpoint (expected 'match N')");
-      done = static_cast<int>(parse_exact(text.substr(6, newline - 6), checkpoint_path, 1));
+      const std::string first = text.substr(0, newline);
+      const auto budget_at = first.find(" budget ");
+      if (first.rfind("match ", 0) != 0 || newline == std::string::npos || budget_at == std::string::npos)
+        throw ConfigError(checkpoint_path, 1, "not a learner checkpoint (expected 'match N budget NAME')");
+      done = static_cast<int>(parse_exact(first.substr(6, budget_at - 6), checkpoint_path, 1));
+      const std::string started_with = first.substr(budget_at + 8);
+      if (started_with != o.budget)
+        throw std::invalid_argument(dir + " was started with budget '" + started_with + "': resume it with --budget " + started_with);
+      if (done < 0 || done > budget) throw ConfigError(checkpoint_path, 1, "match count outside the budget");
       learner->load(text.substr(newline + 1), checkpoint_path);
     }
     // Keep the rows of checkpointed matches only (the header, then match < done).
     auto keep = [&](const std::string& file, const std::string& head, int match_column) {
-      std::stringstream lines(read_text(dir + "/" + file));
+      std::string text = read_text(dir + "/" + file);
+      text.erase(text.find_last_of('\n') + 1);  // a torn last line belongs to an unfinished match
+      std::stringstream lines(text);
       std::string kept = head, line;
       long rows = 0;
       for (int n = 0; std::getline(lines, line); ++n) {
@@ -363,10 +371,14 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
     }
     const MatchResult r = match.result();
     const int gf = r.teams[static_cast<std::size_t>(side)].goals, ga = r.teams[static_cast<std::size_t>(1 - side)].goals;
-    std::ofstream(dir + "/metrics.csv", std::ios::app) << metrics;
-    std::ofstream(dir + "/matches.csv", std::ios::app)
-        << k << "," << c.seed << "," << (side == 0 ? "home" : "away") << "," << opponents[opponent].name << "," << gf << "," << ga << "\n";
-    write_file_atomically(dir + "/learner-checkpoint.txt", "match " + std::to_string(k + 1) + "\n" + learner->save());
+    // The match's rows first, checked; only then the checkpoint that says the match is done.
+    std::ofstream metrics_out(dir + "/metrics.csv", std::ios::app), matches_out(dir + "/matches.csv", std::ios::app);
+    metrics_out << metrics << std::flush;
+    matches_out << k << "," << c.seed << "," << (side == 0 ? "home" : "away") << "," << opponents[opponent].name << "," << gf << ","
+                << ga << "\n" << std::flush;
+    if (!metrics_out || !matches_out) throw std::runtime_error("cannot append to the records in " + dir);
+    write_file_atomically(dir + "/learner-checkpoint.txt",
+                          "match " + std::to_string(k + 1) + " budget " + o.budget + "\n" + learner->save());
     ++fresh;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     char line[200];

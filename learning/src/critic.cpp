@@ -1,5 +1,7 @@
 #include "coulomb/learning/critic.h"
 
+#include "coulomb/learning/field_autograd.h"
+
 #include <torch/torch.h>
 
 #include <cmath>
@@ -25,8 +27,7 @@ struct Critic::Net {
 };
 
 Critic::Critic(int inputs, int hidden, std::uint64_t seed) : net_(std::make_unique<Net>()) {
-  // Small, single-threaded networks: one thread keeps runs bit-reproducible and is faster here.
-  torch::set_num_threads(1);
+  use_one_torch_thread();
   net_->inputs = inputs;
   net_->hidden = hidden;
   std::mt19937_64 rng(seed);

@@ -40,10 +40,15 @@ class ErrorCorrectionLearner final : public OnlineLearner {
     const double speed_saturation = theta_.psi(PsiParam::SpeedSaturation);
     for (int r = team_ * kPlayersPerTeam; r < (team_ + 1) * kPlayersPerTeam; ++r) {
       const CycleTrace& trace = match.agent(r).trace();
-      if (trace.psi.chosen != VectorType::Move || !trace.layer_ok[static_cast<std::size_t>(LayerId::Decision)]) continue;
+      // Only cycles in which the robot drives along F_move teach: not a Rotate, Stop or Kick.
+      const AtomicDecision atomic = trace.decision.atomic;
+      const bool drives = atomic == AtomicDecision::Move || atomic == AtomicDecision::MoveNHandleOn || atomic == AtomicDecision::MoveNKick;
+      if (!drives || trace.psi.chosen != VectorType::Move || !trace.layer_ok[static_cast<std::size_t>(LayerId::Decision)]) continue;
       const Field& move = trace.fields[static_cast<std::size_t>(VectorType::Move)];
       if (move.terms.empty()) continue;
       const TeacherIntent intent = intents_[static_cast<std::size_t>(trace.decision.local)];
+      // Chasing a ball the agent does not see would bend every other charge toward it.
+      if (intent == TeacherIntent::WinBall && !trace.world.object(ObjectKind::Ball).known()) continue;
       const std::optional<TeacherTarget> target = coach_target(match, r, intent, speed_saturation);
       if (!target) continue;
       FieldExample x;

@@ -23,7 +23,7 @@ const std::vector<LearnerKind>& learner_kinds() {
         {"critic_rate", 0.05, 1e-6, 1.0},
         {"actor_rate", 0.05, 1e-6, 10.0},
         {"sigma", 0.3, 1e-3, 5.0},
-        {"hidden", 16, 1, 256, true}},
+        {"hidden", 16, 0, 256, true}},
        {}},
       {"soccer-mdp",
        BudgetUnit::Matches,

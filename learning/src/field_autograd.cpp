@@ -4,12 +4,22 @@
 
 namespace coulomb {
 
+void use_one_torch_thread() {
+  // Small tensors: one thread is faster here and keeps every run bit-reproducible.
+  static const bool once = [] {
+    torch::set_num_threads(1);
+    return true;
+  }();
+  (void)once;
+}
+
 Vec2 commanded_motion(const Vec2& field, double saturation) {
   const double n = field.norm();
   return n > 0.0 ? Vec2(field * (std::tanh(n / saturation) / n)) : Vec2(0.0, 0.0);
 }
 
 FieldLoss field_loss(const Theta& theta, const std::vector<FieldExample>& examples) {
+  use_one_torch_thread();
   FieldLoss out;
   out.gradient.assign(theta.size(), 0.0);
   if (examples.empty()) return out;
@@ -36,6 +46,7 @@ FieldLoss field_loss(const Theta& theta, const std::vector<FieldExample>& exampl
   const auto f64 = torch::TensorOptions().dtype(torch::kFloat64);
   const auto i64 = torch::TensorOptions().dtype(torch::kInt64);
   const auto n = static_cast<std::int64_t>(charge_at.size());
+  if (n == 0) return out;  // no object acted on any example: nothing depends on θ
   const auto m = static_cast<std::int64_t>(examples.size());
   torch::Tensor th = torch::from_blob(const_cast<double*>(theta.values().data()), {static_cast<std::int64_t>(theta.size())}, f64)
                          .clone()

@@ -24,7 +24,7 @@ void PrimaryReinforcement::begin(const Match& match, int team) {
   const auto& goals = match.referee().stats().goals;
   goals_for_ = goals[static_cast<std::size_t>(team)];
   goals_against_ = goals[static_cast<std::size_t>(1 - team)];
-  holder_team_ = holder_team(match);
+  possession_ = holder_team(match);
   ball_x_ = ball_x_team(match, team);
   playing_ = match.referee().playing();
 }
@@ -38,8 +38,10 @@ double PrimaryReinforcement::collect(const Match& match) {
   goals_for_ += scored;
   goals_against_ += conceded;
   const int holder = holder_team(match);
-  if (holder != holder_team_ && holder >= 0) r += holder == team_ ? kPossessionReward : -kPossessionReward;
-  holder_team_ = holder;
+  if (holder >= 0 && holder != possession_) {
+    r += holder == team_ ? kPossessionReward : -kPossessionReward;
+    possession_ = holder;
+  }
   // Progress only while the ball rolls in play: a placement by the referee is nobody's doing.
   const double x = ball_x_team(match, team_);
   const bool playing = match.referee().playing();

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "coulomb/core/atomic_write.h"
+#include "coulomb/core/errors.h"
 #include "coulomb/core/number_text.h"
 #include "coulomb/learning/learner_state.h"
 #include "coulomb/learning/mdp_solvers.h"
@@ -18,10 +19,23 @@ namespace {
 
 constexpr int kEnd = kSoccerStates;  // the terminal state at the end of a match
 
+// The MDP's actions must be decisions the team's tree can carry out (a block of their own).
+SoccerAbstraction checked_abstraction(const TeamFile& team) {
+  SoccerAbstraction a(team.theta);
+  const auto tree = load_tree(team.tree_path, team.theta);
+  for (std::size_t i = 0; i < a.action_names().size(); ++i) {
+    const auto local = static_cast<std::size_t>(a.action_local(static_cast<int>(i)));
+    if (local >= tree->local_blocks().size() || tree->local_blocks()[local].empty())
+      throw std::invalid_argument("the soccer MDP acts with '" + a.action_names()[i] + "', which " + team.tree_path +
+                                  " has no <local> block for");
+  }
+  return a;
+}
+
 class SoccerMdpLearner final : public OnlineLearner {
  public:
   SoccerMdpLearner(const ExperimentConfig& e, const TeamFile& start)
-      : abstraction_(start.theta),
+      : abstraction_(checked_abstraction(start)),
         start_(start),
         q_learning_(e.method == "q-learning"),
         period_(e.option("period")),
@@ -45,6 +59,7 @@ class SoccerMdpLearner final : public OnlineLearner {
     reinforcement_.begin(match, team);
     for (Pending& p : pending_) p = Pending{};
     period_started_ = match.simulation().time();
+    periods_ = 0;
     for (int r = team * kPlayersPerTeam; r < (team + 1) * kPlayersPerTeam; ++r) match.agent(r).set_local_override({});
     stats_ = {};
   }
@@ -53,6 +68,14 @@ class SoccerMdpLearner final : public OnlineLearner {
     const double r = reinforcement_.collect(match);
     for (Pending& p : pending_)
       if (p.state >= 0) p.reward += r;
+    // A change of owner ends a robot's step at once: Shoot must not outlive the ball.
+    for (int i = 0; i < kPlayersPerTeam; ++i) {
+      Pending& p = pending_[static_cast<std::size_t>(i)];
+      const int robot = team_ * kPlayersPerTeam + i;
+      if (p.state >= 0 && SoccerAbstraction::components(abstraction_.state(match.agent(robot).trace().world)).owner !=
+                              SoccerAbstraction::components(p.state).owner)
+        decide(match, robot, p);
+    }
     if (match.simulation().time() - period_started_ < period_) return;
     period_started_ = match.simulation().time();
     for (int i = 0; i < kPlayersPerTeam; ++i) decide(match, team_ * kPlayersPerTeam + i, pending_[static_cast<std::size_t>(i)]);
@@ -76,6 +99,7 @@ class SoccerMdpLearner final : public OnlineLearner {
     s.put("q", q_);
     std::vector<double> policy(policy_.begin(), policy_.end());
     s.put("policy", policy);
+    s.put("value", value_);
     s.put("rng", rng_);
     return s.text();
   }
@@ -86,23 +110,35 @@ class SoccerMdpLearner final : public OnlineLearner {
     reward_sums_ = s.get("reward_sums", static_cast<long>(reward_sums_.size()));
     q_ = s.get("q", static_cast<long>(q_.size()));
     const std::vector<double> policy = s.get("policy", kSoccerStates);
-    for (int i = 0; i < kSoccerStates; ++i) policy_[static_cast<std::size_t>(i)] = static_cast<int>(policy[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < kSoccerStates; ++i) {
+      const double a = policy[static_cast<std::size_t>(i)];
+      if (a != std::floor(a) || a < -1.0 || a >= actions_ || (a >= 0.0 && !abstraction_.available(i, static_cast<int>(a))))
+        throw ConfigError(source, 0, "learner state 'policy' names an impossible action for " + SoccerAbstraction::state_name(i));
+      policy_[static_cast<std::size_t>(i)] = static_cast<int>(a);
+    }
+    for (double c : counts_)
+      if (c < 0.0) throw ConfigError(source, 0, "learner state 'counts' has a negative count");
+    value_ = s.get("value", kSoccerStates);
     s.get("rng", rng_);
   }
 
   std::string export_files(const std::string& dir) const override {
     const std::vector<int> policy = q_learning_ ? greedy_q_policy() : policy_;
-    std::string csv = "state,action,visits,value\n";
+    std::string csv = q_learning_ ? "state,action,visits,q\n" : "state,action,visits,value\n";
     int decided = 0;
     for (int s = 0; s < kSoccerStates; ++s) {
       const int a = policy[static_cast<std::size_t>(s)];
       if (a < 0) continue;
       ++decided;
       csv += SoccerAbstraction::state_name(s) + "," + abstraction_.action_names()[static_cast<std::size_t>(a)] + "," +
-             std::to_string(static_cast<long>(visits(s, a))) + "," + exact_number_text(value_[static_cast<std::size_t>(s)]) + "\n";
+             std::to_string(static_cast<long>(visits(s, a))) + "," +
+             exact_number_text(q_learning_ ? q_[sa(s, a)] : value_[static_cast<std::size_t>(s)]) + "\n";
     }
     write_file_atomically(dir + "/policy.csv", csv);
-    if (!q_learning_) write_file_atomically(dir + "/soccer-mdp.xml", mdp_to_xml(model()));
+    const FiniteMdp m = model();
+    // An MDP with no state to decide in is no MDP file (`coulomb mdp solve` refuses it).
+    if (!q_learning_ && std::find(m.terminal.begin(), m.terminal.end(), false) != m.terminal.end())
+      write_file_atomically(dir + "/soccer-mdp.xml", mdp_to_xml(m));
     const std::string comment = std::string("learned by soccer-mdp (") + (q_learning_ ? "Q-learning" : "value iteration") +
                                 "): " + std::to_string(decided) + " of " + std::to_string(kSoccerStates) +
                                 " ARPL states decided, the rest fall through to the tree";
@@ -150,6 +186,11 @@ class SoccerMdpLearner final : public OnlineLearner {
     TreeDecision tree_choice;
     agent.tree().decide(trace.world, tree_choice);
     const int a = choose(s, abstraction_.action_of_local(tree_choice.local));
+    if (a < 0) {  // the tree's own decision, and not one the MDP has: as the exported tree does
+      p = Pending{};
+      agent.set_local_override({});
+      return;
+    }
     p = {s, a, 0.0};
     agent.set_local_override({abstraction_.strategies(), abstraction_.action_local(a)});
   }
@@ -161,19 +202,26 @@ class SoccerMdpLearner final : public OnlineLearner {
     return out;
   }
 
-  // ε-greedy around the greedy action; the tree's own action breaks ties and fills gaps.
+  // ε-greedy: a random available action, or the policy's, or — where the policy has none —
+  // the tree's own choice, -1 when that is not an MDP action (the exported tree falls through
+  // to the tree there too).
   int choose(int s, int tree_action) {
     const std::vector<int> options = available(s);
-    if (std::find(options.begin(), options.end(), tree_action) == options.end()) tree_action = options.front();
     std::uniform_real_distribution<double> u(0.0, 1.0);
     if (u(rng_) < epsilon_) {
       std::uniform_int_distribution<std::size_t> pick(0, options.size() - 1);
       return options[pick(rng_)];
     }
-    if (!q_learning_) return policy_[static_cast<std::size_t>(s)] >= 0 ? policy_[static_cast<std::size_t>(s)] : tree_action;
-    int best = tree_action;
-    for (int a : options)
-      if (q_[sa(s, a)] > q_[sa(s, best)]) best = a;
+    const int greedy = q_learning_ ? greedy_q(s) : policy_[static_cast<std::size_t>(s)];
+    if (greedy >= 0) return greedy;
+    return std::find(options.begin(), options.end(), tree_action) != options.end() ? tree_action : -1;
+  }
+
+  // argmax Q over the actions tried at least min_visits times; -1 if none was.
+  int greedy_q(int s) const {
+    int best = -1;
+    for (int a : available(s))
+      if (visits(s, a) >= min_visits_ && (best < 0 || q_[sa(s, a)] > q_[sa(s, best)])) best = a;
     return best;
   }
 
@@ -235,20 +283,16 @@ class SoccerMdpLearner final : public OnlineLearner {
 
   std::vector<int> greedy_q_policy() const {
     std::vector<int> policy(kSoccerStates, -1);
-    for (int s = 0; s < kSoccerStates; ++s) {
-      int best = -1;
-      for (int a : available(s))
-        if (visits(s, a) >= min_visits_ && (best < 0 || q_[sa(s, a)] > q_[sa(s, best)])) best = a;
-      policy[static_cast<std::size_t>(s)] = best;
-    }
+    for (int s = 0; s < kSoccerStates; ++s) policy[static_cast<std::size_t>(s)] = greedy_q(s);
     return policy;
   }
 
   void flush_row(const Match& match, MetricRows& rows) {
     int visited = 0, decided = 0;
+    const std::vector<int> policy = q_learning_ ? greedy_q_policy() : policy_;
     for (int s = 0; s < kSoccerStates; ++s) {
       for (int a = 0; a < actions_; ++a) visited += visits(s, a) > 0.0 ? 1 : 0;
-      decided += (q_learning_ ? greedy_q_policy()[static_cast<std::size_t>(s)] : policy_[static_cast<std::size_t>(s)]) >= 0 ? 1 : 0;
+      decided += policy[static_cast<std::size_t>(s)] >= 0 ? 1 : 0;
     }
     const double mean_reward = stats_.decisions > 0 ? stats_.reward / stats_.decisions : 0.0;
     const double fourth = q_learning_ ? (stats_.td_updates > 0 ? stats_.abs_td / stats_.td_updates : 0.0) : visited;

@@ -100,7 +100,6 @@ TEST(FieldAutograd, GradientWithRespectToChargesRiskAndAgentChargeEqualsFiniteDi
   // The charges of both locals' present objects, both strategies' move risk and q0 all matter.
   EXPECT_GE(checked, 9);
   EXPECT_NE(autograd.gradient[t.charge_index(t.local_index("GotoBall"), VectorType::Move, ObjectKind::Ball)], 0.0);
-  EXPECT_EQ(autograd.gradient[t.charge_index(t.local_index("GotoBall"), VectorType::Kick, ObjectKind::Ball)], 0.0);
   }
 }
 

@@ -122,7 +122,19 @@ TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
     const std::string tree = learner->export_files(dir);
     EXPECT_NO_THROW(load_tree(tree, start.theta));
     EXPECT_TRUE(learner->theta() == start.theta);  // the MDP learns decisions, not charges
+    // Resumed from the checkpoint after one match, a second match ends in the same state.
+    const std::string after_one = learner->save();
+    play(*learner, 5, 0.3, 1);
+    auto resumed = make_online_learner(e, start);
+    resumed->load(after_one, "checkpoint");
+    play(*resumed, 5, 0.3, 1);
+    EXPECT_EQ(resumed->save(), learner->save()) << method;
   }
+}
+
+TEST(SoccerMdpLearner, RefusesATeamWhoseTreeCannotCarryOutItsActions) {
+  const ExperimentConfig e = experiment("soccer-mdp-vs-baseline.xml");
+  EXPECT_THROW(make_online_learner(e, load_team_file(kConfigs + "teams/chaser.xml")), std::invalid_argument);
 }
 
 TEST(PrimaryReinforcement, AGoalIsWorthOneAndTheFeaturesAreInTheTeamFrame) {

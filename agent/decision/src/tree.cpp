@@ -224,7 +224,11 @@ void DecisionTree::decide(const ArplWorld& world, TreeDecision& out, const Local
   } else {
     out.strategy = s.target;
   }
-  if (override_local.applies(out.strategy, world.role)) {
+  // A learner's local must have a block of its own in this tree, or the tree decides.
+  const bool overridden = override_local.applies(out.strategy, world.role) &&
+                          static_cast<std::size_t>(override_local.local) < local_blocks_.size() &&
+                          !local_blocks_[static_cast<std::size_t>(override_local.local)].empty();
+  if (overridden) {
     out.local = override_local.local;
   } else {
     const TreeNode& l = decide_block(strategy_blocks_[static_cast<std::size_t>(out.strategy)], world, out.path);

@@ -10,8 +10,8 @@
 //     centre of the opponent goal.
 // Positional decisions (support, marking, keeping, set pieces) are the tree's virtual points
 // and lines: the coach does not second-guess them. The target's length is
-// speed_saturation * min(1, distance / 1 m): full speed far from the point, slowing on
-// arrival, through the same speed law ψ applies to |F_T|.
+// speed_saturation * min(1, distance / 1 m): through the speed law ψ applies to |F_T|,
+// tanh(1) ≈ 76 % of top speed far from the point (less with the ball), slowing on arrival.
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -36,6 +36,9 @@ struct FieldLoss {
   std::vector<double> gradient;   // d loss / d θ_i for every entry of θ
 };
 
+// LibTorch's intra-op threads, set once for the process: learners' tensors are small.
+void use_one_torch_thread();
+
 FieldLoss field_loss(const Theta& theta, const std::vector<FieldExample>& examples);
 
 }  // namespace coulomb

@@ -12,7 +12,8 @@
 
 namespace coulomb {
 
-// One row of metrics.csv per learner update: the columns of metric_names().
+// Rows of metrics.csv, the columns of metric_names(): one per update (the soccer MDP, which
+// updates every decision, writes one per 20 decision periods and one per match).
 using MetricRows = std::vector<std::vector<double>>;
 
 class OnlineLearner {

@@ -1,7 +1,8 @@
 #pragma once
 // The environment's primary reinforcement for a team (thesis fig. 4.2), from the ground truth:
 //   +1 for a goal scored, -1 for a goal conceded,
-//   +0.1 when the team's handler gains the ball, -0.1 when an opponent's does,
+//   +0.1 when possession passes to the team, -0.1 when it passes to the opponents (possession
+//   is the team whose handler held the ball last: a ball that runs free changes nothing),
 //   +0.1 * the ball's progress toward the opponent goal, in half field lengths, during play.
 // And the state vector the critic sees (team frame, so it holds after the change of ends).
 #include <array>
@@ -24,7 +25,7 @@ class PrimaryReinforcement {
  private:
   int team_{0};
   int goals_for_{0}, goals_against_{0};
-  int holder_team_{-1};
+  int possession_{-1};  // the team whose handler held the ball last, -1 before anyone did
   double ball_x_{0.0};  // team frame
   bool playing_{false};
 };

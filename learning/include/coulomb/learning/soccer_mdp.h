@@ -34,7 +34,7 @@ class SoccerAbstraction {
 
   int state(const ArplWorld& world) const;
   static SoccerComponents components(int state);
-  static std::string state_name(int state);  // "owner=Me zone=Attack ball=At sector=Ahead"
+  static std::string state_name(int state);  // "Me/Attack/At/Ahead": owner/zone/ball/sector
   // The condition text of each component value, in the tree's condition language.
   static const std::string& owner_test(int v);
   static const std::string& zone_test(int v);
