@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   coulomb::TrainOptions training;
   CLI::App* train_cmd = app.add_subcommand("train", "Run a learning experiment headless");
   train_cmd->add_option("experiment", training.experiment, "Experiment file (configs/experiments/)")->required();
-  train_cmd->add_option("--jobs", training.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));
+  train_cmd->add_option("--jobs", training.jobs, "CMA-ES: matches of an evaluation in parallel (processes); online learners learn in one match at a time")->check(CLI::Range(1, 64));
   train_cmd->add_option("--resume", training.resume, "Results folder of an interrupted run: continue it exactly");
   train_cmd->add_option("--budget", training.budget, "Named budget of the experiment (default short)");
   train_cmd->add_option("--results", training.results, "Folder for new runs (default results)");

@@ -275,6 +275,8 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int budget, const TeamFile& start,
                          const std::vector<TeamFile>& opponents, const SceneConfig& scene) {
   const std::unique_ptr<OnlineLearner> learner = make_online_learner(e, start);
+  if (o.jobs > 1)
+    std::fprintf(stderr, "note: %s learns inside one match at a time; --jobs %d is not used for training\n", e.learner.c_str(), o.jobs);
   std::string header = "update,match";
   for (const std::string& n : learner->metric_names()) header += "," + n;
   header += "\n";
