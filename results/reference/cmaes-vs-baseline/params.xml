@@ -4,15 +4,15 @@
   <bounds charge="-5e+01 5e+01" agent_charge="0.05 1e+01" risk="0 1e+01"/>
   <agent charge="1"/>
   <arpl tangent="0.26" farthest="2e+01"/>
-  <psi kick_ratio="1.2341988376226816" cone_half_angle="1" cone_clearance="1.4159006880359166" kick_full="0.10000000000000009" speed_saturation="3.5199752296646896" aim_tolerance="0.5"/>
-  <strategy name="Attack" move="5.065830672604835" kick="0"/>
+  <psi kick_ratio="0.1" cone_half_angle="8.716798796444417" cone_clearance="3.8468062254879865" kick_full="0.10000000000000009" speed_saturation="0.6337990294735225" aim_tolerance="40.45757744599692"/>
+  <strategy name="Attack" move="2.314606429082593" kick="4.6183318933037985"/>
   <strategy name="Defend" move="1.2" kick="0.8"/>
-  <strategy name="CounterAttack" move="0" kick="6.134298619198291"/>
+  <strategy name="CounterAttack" move="4.091794333654887" kick="3.8399446671923236"/>
   <strategy name="OwnSetPiece" move="1" kick="1"/>
   <strategy name="TheirSetPiece" move="1" kick="0.5"/>
   <strategy name="Stopped" move="1" kick="0"/>
   <local name="GotoBall">
-    <move Ball="-32.215576213576966" Teammate="0.6" Opponent="0.6" OwnGoalLine="0.3" OppGoalLine="0.3" LeftLine="0.3" RightLine="0.3" Obstacle="0.6"/>
+    <move Ball="-39.05220603303169" Teammate="0.6" Opponent="0.6" OwnGoalLine="0.3" OppGoalLine="0.3" LeftLine="0.3" RightLine="0.3" Obstacle="0.6"/>
     <kick Opponent="1" OppGoal="-6"/>
   </local>
   <local name="LocalAttack">
@@ -20,7 +20,7 @@
     <kick Opponent="0.6" OppGoal="-6"/>
   </local>
   <local name="GotoGoal">
-    <move Teammate="0.5" Opponent="0.8" OppGoal="-37.16576834157705" LeftLine="0.4" RightLine="0.4"/>
+    <move Teammate="0.5" Opponent="0.8" OppGoal="-10.917251668469696" LeftLine="0.4" RightLine="0.4"/>
     <kick Opponent="1" OppGoal="-2e+01"/>
   </local>
   <local name="Shoot">
@@ -32,8 +32,8 @@
     <kick Teammate="-8" Opponent="1.5"/>
   </local>
   <local name="Dribble">
-    <move Teammate="-15.500134878429837" Opponent="16.52508981397493" OppGoal="-5e+01" LeftLine="-5e+01" RightLine="-5e+01"/>
-    <kick Opponent="-5e+01" OppGoal="25.863095793613013"/>
+    <move Teammate="-7.499774477441017" Opponent="-21.650452743169662" OppGoal="5e+01" LeftLine="-8.109728330328226" RightLine="-5e+01"/>
+    <kick Opponent="-26.954465068334585" OppGoal="-31.689499598659584"/>
   </local>
   <local name="Intercept">
     <move Ball="-8" Opponent="0.3" LeftLine="0.3" RightLine="0.3"/>

@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<!-- Critic-based delayed reinforcement (thesis §4.2, fig. 4.2): a LibTorch critic turns goals,
+     possession and ball progress into a TD error that drives an exploring actor over the
+     attacking charges and ψ, against the baseline.
+     short: about 2 minutes on these machines (100 one-minute matches); long: 1000 matches. -->
+<coulomb-experiment format="1" name="actor-critic-vs-baseline">
+  <learner name="actor-critic" period="1" gamma="0.95" lambda="0.8" critic_rate="0.05" actor_rate="0.02" sigma="0.3" hidden="16" seed="13"/>
+  <team file="../teams/baseline.xml"/>
+  <opponent file="../teams/baseline.xml"/>
+  <scene file="../scenes/msl.xml"/>
+  <tune parameters="charge.GotoBall.move.Ball"/>
+  <tune parameters="charge.Dribble.*"/>
+  <tune parameters="charge.Shoot.kick.OppGoal"/>
+  <tune parameters="risk.Attack.*"/>
+  <tune parameters="psi.*"/>
+  <matches minutes="1" seed="2000"/>
+  <budget name="short" matches="100"/>
+  <budget name="long" matches="1000"/>
+</coulomb-experiment>

@@ -1,0 +1,70 @@
+<?xml version="1.0"?>
+<coulomb-team format="1" name="baseline-actor-critic-vs-baseline" color="Magenta">
+  <tree file="../../../configs/trees/baseline.xml"/>
+  <bounds charge="-5e+01 5e+01" agent_charge="0.05 1e+01" risk="0 1e+01"/>
+  <agent charge="1"/>
+  <arpl tangent="0.26" farthest="2e+01"/>
+  <psi kick_ratio="0.8603387549733268" cone_half_angle="13.31156829957694" cone_clearance="2.429052304584482" kick_full="3.556794641065566" speed_saturation="1.647266024119575" aim_tolerance="6.380308292962047"/>
+  <strategy name="Attack" move="1.5086804325046983" kick="0.7799831061134083"/>
+  <strategy name="Defend" move="1.2" kick="0.8"/>
+  <strategy name="CounterAttack" move="1.3" kick="1.2"/>
+  <strategy name="OwnSetPiece" move="1" kick="1"/>
+  <strategy name="TheirSetPiece" move="1" kick="0.5"/>
+  <strategy name="Stopped" move="1" kick="0"/>
+  <local name="GotoBall">
+    <move Ball="-13.634993894113425" Teammate="0.6" Opponent="0.6" OwnGoalLine="0.3" OppGoalLine="0.3" LeftLine="0.3" RightLine="0.3" Obstacle="0.6"/>
+    <kick Opponent="1" OppGoal="-6"/>
+  </local>
+  <local name="LocalAttack">
+    <move Teammate="0.4" Opponent="0.8" OppGoal="-2e+01" LeftLine="0.3" RightLine="0.3"/>
+    <kick Opponent="0.6" OppGoal="-6"/>
+  </local>
+  <local name="GotoGoal">
+    <move Teammate="0.5" Opponent="0.8" OppGoal="-4e+01" LeftLine="0.4" RightLine="0.4"/>
+    <kick Opponent="1" OppGoal="-2e+01"/>
+  </local>
+  <local name="Shoot">
+    <move Opponent="0.8" OppGoal="-4e+01"/>
+    <kick Opponent="1.5" OppGoal="-26.103177110832256"/>
+  </local>
+  <local name="Pass">
+    <move Opponent="1" OppGoal="-2"/>
+    <kick Teammate="-8" Opponent="1.5"/>
+  </local>
+  <local name="Dribble">
+    <move Teammate="-0.6953906284081716" Opponent="1.0050659867029685" OppGoal="-43.59485402840068" LeftLine="-1.9201489381214705" RightLine="2.3713551548131777"/>
+    <kick Opponent="0.9255059862132263" OppGoal="-18.619869333068966"/>
+  </local>
+  <local name="Intercept">
+    <move Ball="-8" Opponent="0.3" LeftLine="0.3" RightLine="0.3"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="MarkOpponent">
+    <move Teammate="1" Opponent="-2" OwnGoal="-1"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="BlockShot">
+    <move Teammate="0.5" Opponent="0.4" VirtualPoint="-1e+01"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="KeepGoal">
+    <move Ball="-1" OwnGoalLine="0.2" VirtualPoint="-12"/>
+    <kick Opponent="1" OppGoal="-6"/>
+  </local>
+  <local name="Support">
+    <move Ball="-1.5" Teammate="2" Opponent="1" OppGoal="-1e+01" LeftLine="0.4" RightLine="0.4"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="ReturnHome">
+    <move Teammate="1" Opponent="0.6" LeftLine="0.3" RightLine="0.3" VirtualPoint="-8"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="KeepDistance">
+    <move Ball="4" Teammate="0.5" VirtualPoint="-8"/>
+    <kick/>
+  </local>
+  <local name="Wait">
+    <move Ball="-1"/>
+    <kick/>
+  </local>
+</coulomb-team>
