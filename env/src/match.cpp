@@ -12,8 +12,6 @@
 namespace coulomb {
 namespace {
 
-int team_of(int robot) { return robot / kPlayersPerTeam; }
-
 std::uint64_t splitmix(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;

@@ -5,7 +5,6 @@
 namespace coulomb {
 namespace {
 
-int team_of(int robot) { return robot / kPlayersPerTeam; }
 
 // True when a robot other than `self` and `target` stands between the camera and `p`.
 bool occluded(const Simulation& sim, const TeamFrame& frame, int self, int target, const Pose2& me, const Vec2& p,

@@ -99,13 +99,11 @@ std::string read_text(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::string plot_curve(const std::string& dir, const std::string& csv, int x, int y, const std::string& xlabel,
-                       const std::string& ylabel, const std::string& extra) {
-  // The learning curve; gnuplot is a plotting tool, not a dependency of the result.
-  const std::string plot = "gnuplot -e \"set terminal svg size 800,450 noenhanced; set output '" + dir +
-                           "/learning-curve.svg'; set datafile separator ','; set key autotitle columnhead; "
-                           "set xlabel '" + xlabel + "'; set ylabel '" + ylabel + "'; plot '" + dir + "/" + csv + "' using " +
-                           std::to_string(x) + ":" + std::to_string(y) + " with points pt 7 ps 0.5" + extra + "\" 2>/dev/null";
+// Writes dir/learning-curve.svg with gnuplot `commands`; returns what to list in the summary.
+// gnuplot is a plotting tool, not a dependency of the result.
+std::string plot_learning_curve(const std::string& dir, int height, const std::string& commands) {
+  const std::string plot = "gnuplot -e \"set terminal svg size 800," + std::to_string(height) + " noenhanced; set output '" + dir +
+                           "/learning-curve.svg'; set datafile separator ','; " + commands + "\" 2>/dev/null";
   return std::system(plot.c_str()) == 0 ? ", learning-curve.svg" : "; gnuplot missing: no plot";
 }
 
@@ -177,7 +175,8 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   }
 
   const int generations = budget_generations;
-  const int total = (generations + 1) * e.population;  // the first population, then each generation
+  const int population = static_cast<int>(e.option("population"));
+  const int total = (generations + 1) * population;  // the first population, then each generation
   int fresh = 0;
   double best = std::numeric_limits<double>::infinity();
   const auto started = std::chrono::steady_clock::now();
@@ -241,7 +240,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   summary["experiment"] = e.name;
   summary["experiment_file"] = o.experiment;
   summary["learner"] = e.learner;
-  summary["budget"] = {{"name", o.budget}, {"generations", generations}, {"population", e.population}};
+  summary["budget"] = {{"name", o.budget}, {"generations", generations}, {"population", population}};
   summary["evaluations"] = result.evaluations;
   summary["matches_per_evaluation"] = e.matches * static_cast<int>(opponents.size());
   summary["minutes_per_match"] = e.minutes;
@@ -258,7 +257,10 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   summary["changed_parameters"] = tuned_params;
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
 
-  const std::string plotted = plot_curve(dir, "metrics.csv", 1, 4, "evaluation", "mean goal difference", ", '' using 1:5 with lines lw 2");
+  const std::string plotted = plot_learning_curve(dir, 450,
+                                                  "set key autotitle columnhead; set xlabel 'evaluation'; "
+                                                  "set ylabel 'mean goal difference'; plot '" + dir +
+                                                      "/metrics.csv' using 1:4 with points pt 7 ps 0.5, '' using 1:5 with lines lw 2");
 
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
@@ -326,10 +328,8 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
     keep("matches.csv", matches_header, 0);
   }
 
-  // Each learner's own signal, shown while it runs and plotted at the end: the TD error, the
-  // coach's error, the mean reward per decision.
   const std::vector<std::string> names = learner->metric_names();
-  const std::size_t signal = e.learner == "actor-critic" ? 3 : 2;
+  const std::size_t signal = learner->signal_metric();
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const auto started = std::chrono::steady_clock::now();
   int fresh = 0;
@@ -421,15 +421,14 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
 
   // Two panels: the learner's own signal per update, and the training matches' goal difference.
-  const std::string plot = "gnuplot -e \"set terminal svg size 800,700 noenhanced; set output '" + dir +
-                           "/learning-curve.svg'; set datafile separator ','; set multiplot layout 2,1; "
-                           "set xlabel 'update'; set ylabel '" + names[signal] + "'; plot '" + dir + "/metrics.csv' using 1:" +
-                           std::to_string(signal + 3) + " with points pt 7 ps 0.3 title '" + names[signal] + "', '' using 1:" +
-                           std::to_string(signal + 3) + " smooth bezier lw 2 title 'trend'; "
-                           "set xlabel 'training match'; set ylabel 'goals for - against'; plot '" + dir +
-                           "/matches.csv' using 1:(column(5)-column(6)) with impulses title 'goal difference', '' using 1:(column(5)-column(6)) "
-                           "smooth bezier lw 2 title 'trend'; unset multiplot\" 2>/dev/null";
-  const std::string plotted = std::system(plot.c_str()) == 0 ? ", learning-curve.svg" : "; gnuplot missing: no plot";
+  const std::string column = std::to_string(signal + 3);  // after update, match
+  const std::string plotted = plot_learning_curve(
+      dir, 700,
+      "set multiplot layout 2,1; set xlabel 'update'; set ylabel '" + names[signal] + "'; plot '" + dir + "/metrics.csv' using 1:" +
+          column + " with points pt 7 ps 0.3 title '" + names[signal] + "', '' using 1:" + column +
+          " smooth bezier lw 2 title 'trend'; set xlabel 'training match'; set ylabel 'goals for - against'; plot '" + dir +
+          "/matches.csv' using 1:(column(5)-column(6)) with impulses title 'goal difference', '' using 1:(column(5)-column(6)) "
+          "smooth bezier lw 2 title 'trend'; unset multiplot");
 
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << (e.method.empty() ? "" : " " + e.method) << ", budget " << o.budget

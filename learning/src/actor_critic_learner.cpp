@@ -31,6 +31,7 @@ class ActorCriticLearner final : public OnlineLearner {
   std::vector<std::string> metric_names() const override {
     return {"seconds", "reward", "value", "td_error", "mean_shift"};
   }
+  std::size_t signal_metric() const override { return 3; }  // the critic's TD error
 
   void begin_match(Match& match, int team) override {
     team_ = team;

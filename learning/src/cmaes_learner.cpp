@@ -59,7 +59,9 @@ CmaesResult run_cmaes(const ExperimentConfig& e, const Theta& start, int generat
   udp.evaluate = &fitness;
   udp.replay = &replay;
   udp.observer = &observer;
-  udp.population = e.population;
+  const int population = static_cast<int>(e.option("population"));
+  const double sigma = e.option("sigma");  // initial step, in units of each parameter's scale
+  udp.population = population;
   auto count = udp.count;
   auto best = udp.best;
   auto best_z = udp.best_z;
@@ -67,9 +69,9 @@ CmaesResult run_cmaes(const ExperimentConfig& e, const Theta& start, int generat
   // The first population: the starting θ itself, and the rest drawn around it.
   pagmo::population pop(problem, 0u, static_cast<unsigned>(e.seed));
   std::mt19937_64 rng(e.seed);
-  std::normal_distribution<double> gauss(0.0, e.sigma);
+  std::normal_distribution<double> gauss(0.0, sigma);
   const auto [lo, hi] = space.bounds();
-  for (int i = 0; i < e.population; ++i) {
+  for (int i = 0; i < population; ++i) {
     std::vector<double> z(space.size(), 0.0);
     if (i > 0)
       for (std::size_t k = 0; k < z.size(); ++k) z[k] = std::clamp(gauss(rng), lo[k], hi[k]);
@@ -77,7 +79,7 @@ CmaesResult run_cmaes(const ExperimentConfig& e, const Theta& start, int generat
   }
   // memory=true: each evolve() call continues the adaptation; one generation per call.
   // ftol = xtol = 0: noisy match fitness is often flat; the budget, not a tolerance, ends the run.
-  pagmo::cmaes algorithm(1u, -1, -1, -1, -1, e.sigma, 0.0, 0.0, true, true, static_cast<unsigned>(e.seed));
+  pagmo::cmaes algorithm(1u, -1, -1, -1, -1, sigma, 0.0, 0.0, true, true, static_cast<unsigned>(e.seed));
   for (int g = 0; g < generations; ++g) pop = algorithm.evolve(pop);
   CmaesResult r;
   r.best = space.to_theta(*best_z);

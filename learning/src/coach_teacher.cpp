@@ -15,7 +15,7 @@ TeacherIntent intent_of_local(const std::string& local) {
 
 std::optional<TeacherTarget> coach_target(const Match& match, int robot, TeacherIntent intent, double speed_saturation) {
   if (intent == TeacherIntent::None || robot % kPlayersPerTeam == 0 || !match.referee().playing()) return std::nullopt;
-  const int team = team_of_robot(robot);
+  const int team = team_of(robot);
   const Simulation& sim = match.simulation();
   const TeamFrame frame = match.referee().frame(team);
   const FieldSpec& field = sim.scene().field;

@@ -28,6 +28,7 @@ class ErrorCorrectionLearner final : public OnlineLearner {
   }
 
   std::vector<std::string> metric_names() const override { return {"seconds", "examples", "mean_squared_error", "gradient_norm"}; }
+  std::size_t signal_metric() const override { return 2; }  // the coach's error
 
   void begin_match(Match& match, int team) override {
     team_ = team;

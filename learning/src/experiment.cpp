@@ -93,10 +93,6 @@ ExperimentConfig load_experiment(const std::string& path) {
         if (std::find(kind->methods.begin(), kind->methods.end(), c.method) == kind->methods.end())
           f.fail(*e, "unknown method '" + c.method + "' for learner " + c.learner);
       }
-      if (c.learner == "cmaes") {
-        c.population = static_cast<int>(c.option("population"));
-        c.sigma = c.option("sigma");
-      }
       if (e->Attribute("seed") != nullptr) c.seed = static_cast<std::uint64_t>(f.integer(*e, "seed"));
     } else if (tag == "team") {
       f.only_attrs(*e, {"file"});

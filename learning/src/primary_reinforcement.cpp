@@ -5,15 +5,13 @@
 
 namespace coulomb {
 
-int team_of_robot(int robot) { return robot / kPlayersPerTeam; }
-
 int team_holder(const Match& match, int team) {
   const int h = match.holder();
-  return h >= 0 && team_of_robot(h) == team ? h : -1;
+  return h >= 0 && team_of(h) == team ? h : -1;
 }
 
 namespace {
-int holder_team(const Match& match) { return match.holder() < 0 ? -1 : team_of_robot(match.holder()); }
+int holder_team(const Match& match) { return match.holder() < 0 ? -1 : team_of(match.holder()); }
 double ball_x_team(const Match& match, int team) {
   return match.referee().frame(team).to_team(match.simulation().ball_position()).x();
 }
@@ -71,7 +69,7 @@ TeamFeatures team_features(const Match& match, int team) {
   for (int r = 0; r < kRobots; ++r) {
     const Pose2 p = sim.robot_pose(r);
     const double d = (Vec2(p.x, p.y) - sim.ball_position()).norm();
-    double& n = nearest[team_of_robot(r) == team ? 0 : 1];
+    double& n = nearest[team_of(r) == team ? 0 : 1];
     n = std::min(n, d);
   }
   f[7] = std::min(nearest[0], 20.0) / 10.0;

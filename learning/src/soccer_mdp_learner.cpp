@@ -53,6 +53,7 @@ class SoccerMdpLearner final : public OnlineLearner {
   std::vector<std::string> metric_names() const override {
     return {"seconds", "decisions", "mean_reward", q_learning_ ? "mean_abs_td_error" : "visited_state_actions", "policy_states"};
   }
+  std::size_t signal_metric() const override { return 2; }  // the mean reward per decision
 
   void begin_match(Match& match, int team) override {
     team_ = team;

@@ -12,8 +12,7 @@ namespace {
 TEST(Cmaes, ImprovesASimpleFunctionOfTheta) {
   const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
   ExperimentConfig e;
-  e.population = 8;
-  e.sigma = 0.5;
+  e.options = {{"population", 8}, {"sigma", 0.5}};
   e.seed = 5;
   e.include = {"psi.kick_ratio", "psi.cone_half_angle"};
   // Minimum at kick_ratio 2.5, cone 20°: far from the baseline's 1.0 and 10°.
@@ -34,6 +33,7 @@ TEST(Cmaes, ImprovesASimpleFunctionOfTheta) {
 TEST(Cmaes, ANonFiniteFitnessStopsTheRunNamingTheEvaluation) {
   const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
   ExperimentConfig e;
+  e.options = {{"population", 8}, {"sigma", 0.5}};
   e.include = {"psi.kick_ratio"};
   int calls = 0;
   const FitnessFunction f = [&](const Theta&) { return ++calls == 3 ? std::nan("") : 1.0; };

@@ -35,6 +35,8 @@ class SimError : public std::runtime_error {
 ModelPtr compile_mjcf(const std::string& xml, const std::string& name);
 
 constexpr int kRobots = 2 * kPlayersPerTeam;
+// Robots 0..4 play for team 0 (Magenta), 5..9 for team 1; the first of each is the goalie.
+constexpr int team_of(int robot) { return robot / kPlayersPerTeam; }
 
 struct Pose2 {
   double x{0.0}, y{0.0}, yaw{0.0};  // field frame, radians

@@ -36,8 +36,6 @@ struct ExperimentConfig {
   std::vector<std::string> opponents;  // fitness: mean goal difference against each, averaged
   std::string scene;
   std::vector<std::string> include;    // θ names to tune: exact names or prefixes ending in '*'
-  int population{8};
-  double sigma{0.5};                   // initial step, in units of each parameter's scale
   std::uint64_t seed{1};               // the learner's own generator
   int matches{4};                      // per fitness evaluation and opponent (even: sides swapped)
   double minutes{1.0};

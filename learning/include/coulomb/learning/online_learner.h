@@ -20,6 +20,8 @@ class OnlineLearner {
  public:
   virtual ~OnlineLearner() = default;
   virtual std::vector<std::string> metric_names() const = 0;
+  // The column of metric_names() that shows learning: shown while it runs, plotted at the end.
+  virtual std::size_t signal_metric() const = 0;
   // Before the first cycle of a training match in which the learner plays `team` (0 Magenta).
   virtual void begin_match(Match& match, int team) = 0;
   // After each cycle; appends a row per update it made.

@@ -36,7 +36,6 @@ constexpr int kTeamFeatureCount = 9;
 using TeamFeatures = std::array<double, kTeamFeatureCount>;
 TeamFeatures team_features(const Match& match, int team);
 
-int team_of_robot(int robot);
 // The team's holder of the ball (-1 if the ball is free or the other team's).
 int team_holder(const Match& match, int team);
 
