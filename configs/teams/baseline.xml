@@ -73,7 +73,7 @@
     <kick OppGoal="-4"/>
   </local>
   <local name="KeepDistance">
-    <move VirtualPoint="-10" Ball="8" Teammate="0.5"/>
+    <move VirtualPoint="-10" Ball="2" Teammate="0.5" LeftLine="0.3" RightLine="0.3" OwnGoalLine="0.3" OppGoalLine="0.3"/>
     <kick/>
   </local>
   <local name="TakeRestart">

@@ -128,7 +128,8 @@
   <!-- Their restart: everybody outside the rules' distance (3 m from the ball), between the
        ball and the own goal; in the own half at a kick-off. -->
   <strategy name="TheirSetPiece">
-    <if test="role == Goalie"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.4"/></if>
+    <if test="role == Goalie and setpiece == Penalty"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.3"/></if>
+    <if test="role == Goalie"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.4" ball_clearance="3.6"/></if>
     <if test="setpiece == KickOff">
       <if test="player == 2"><local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="3.0"/></if>
       <if test="player == 3"><local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="-3.0"/></if>
@@ -136,15 +137,15 @@
       <local name="ReturnHome" anchor="own_goal" toward="center" offset="3.5" lateral="-1.5"/>
     </if>
     <if test="own_goal.to_ball &lt; 6.5">
-      <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="2.0"/></if>
-      <if test="player == 3"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="-2.0"/></if>
-      <if test="player == 4"><local name="KeepDistance" anchor="own_goal" toward="ball" offset="2.0" lateral="1.2"/></if>
-      <local name="KeepDistance" anchor="own_goal" toward="ball" offset="2.0" lateral="-1.2"/>
+      <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="2.0" ball_clearance="3.6"/></if>
+      <if test="player == 3"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="-2.0" ball_clearance="3.6"/></if>
+      <if test="player == 4"><local name="KeepDistance" anchor="own_goal" toward="ball" offset="2.0" lateral="1.2" ball_clearance="3.6"/></if>
+      <local name="KeepDistance" anchor="own_goal" toward="ball" offset="2.0" lateral="-1.2" ball_clearance="3.6"/>
     </if>
-    <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.8" lateral="2.0"/></if>
-    <if test="player == 3"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.8" lateral="-2.0"/></if>
-    <if test="player == 4"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.7" lateral="0.8"/></if>
-    <local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.7" lateral="-0.8"/>
+    <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.8" lateral="2.0" ball_clearance="3.6"/></if>
+    <if test="player == 3"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.8" lateral="-2.0" ball_clearance="3.6"/></if>
+    <if test="player == 4"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.7" lateral="0.8" ball_clearance="3.6"/></if>
+    <local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.7" lateral="-0.8" ball_clearance="3.6"/>
   </strategy>
 
   <strategy name="Stopped">

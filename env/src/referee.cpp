@@ -9,6 +9,9 @@ namespace {
 constexpr double kFoulSpeedRatio = 2.0;   // the charger drives at least this much faster into the other
 constexpr double kPushingSpeed = 0.3;     // m/s toward the other: still pushing
 constexpr double kClearance = 0.05;       // m between bodies when the referee places something
+// m beyond the rules' distance before Start: a referee waits until every robot is clearly out,
+// not on the circle's edge where a twitch takes it back in.
+constexpr double kStartMargin = 0.2;
 
 }  // namespace
 
@@ -67,10 +70,10 @@ int Referee::nearest_robot(const Simulation& sim, int team, const Vec2& point) c
   return best;
 }
 
-bool Referee::robot_legal(const Simulation& sim, int r) const {
+bool Referee::robot_legal(const Simulation& sim, int r, double margin) const {
   const Pose2 pose = sim.robot_pose(r);
   const Vec2 p(pose.x, pose.y);
-  const double body = (p - spot_).norm() - scene_.robot.radius;
+  const double body = (p - spot_).norm() - scene_.robot.radius - margin;
   const int team = team_of(r);
   switch (piece_) {
     case SetPiece::None: return true;
@@ -92,15 +95,16 @@ bool Referee::robot_legal(const Simulation& sim, int r) const {
 
 bool Referee::positions_legal(const Simulation& sim) const {
   for (int r = 0; r < kRobots; ++r)
-    if (!robot_legal(sim, r)) return false;
+    if (!robot_legal(sim, r, kStartMargin)) return false;
   return true;
 }
 
 void Referee::move_out_of_the_way(Simulation& sim, RefereeCalls& calls) {
   const double L = scene_.field.length / 2, W = scene_.field.width / 2, R = scene_.robot.radius;
-  const double x_limit = L + scene_.field.border * 0.5 - R, y_limit = W + scene_.field.border * 0.5 - R;
+  // Placed inside the lines: a robot put behind a goal line or in a corner's border stays out of play.
+  const double x_limit = L - R, y_limit = W - R;
   for (int r = 0; r < kRobots; ++r) {
-    if (robot_legal(sim, r)) continue;
+    if (robot_legal(sim, r, kStartMargin)) continue;
     const Pose2 pose = sim.robot_pose(r);
     const Vec2 p(pose.x, pose.y);
     const TeamFrame f = frame(team_of(r));
@@ -109,10 +113,10 @@ void Referee::move_out_of_the_way(Simulation& sim, RefereeCalls& calls) {
     Vec2 away = p - spot_;
     if (away.norm() < 1e-6) away = f.to_field({-1.0, 0.0});
     const double distance = piece_ == SetPiece::DroppedBall ? scene_.drop_ball_distance : scene_.min_distance;
-    Vec2 wanted = spot_ + away.normalized() * (distance + R + 0.15);
+    Vec2 wanted = spot_ + away.normalized() * (distance + R + kStartMargin + 0.1);
     if (piece_ == SetPiece::KickOff && f.to_team(wanted).x() > -R) {
       const Vec2 t = f.to_team(wanted);
-      wanted = f.to_field({-R - 0.15 - std::max(0.0, distance + R + 0.15 - std::abs(t.y())), t.y()});
+      wanted = f.to_field({-R - 0.15 - std::max(0.0, distance + R + kStartMargin + 0.1 - std::abs(t.y())), t.y()});
     }
     if (piece_ == SetPiece::Penalty && r % kPlayersPerTeam == 0 && team_of(r) != piece_team_)
       wanted = f.to_field({-L + 0.3, std::clamp(f.to_team(p).y(), -0.8, 0.8)});
@@ -134,7 +138,7 @@ void Referee::move_out_of_the_way(Simulation& sim, RefereeCalls& calls) {
         }
         if (!free) continue;
         sim.set_robot_pose(r, {c.x(), c.y(), pose.yaw});
-        if (!robot_legal(sim, r)) {
+        if (!robot_legal(sim, r, kStartMargin)) {
           sim.set_robot_pose(r, pose);
           continue;
         }

@@ -132,6 +132,19 @@ TEST(Referee, ARobotStillInTheWayWhenTheSetUpTimeIsOutIsMovedOutOfItNeverIntoAnO
   EXPECT_EQ(rig.referee.stats().repositioned, 1);
 }
 
+TEST(Referee, ARobotMovedOutOfTheWayIsPlacedInsideTheLinesNotBehindThem) {
+  Rig rig;
+  rig.sim.set_robot_pose(7, {8.9, 4.5, 0.0});  // a Cyan robot by the corner, inside the distance
+  rig.ball_at({9.4, 4.0}, 1);                  // Cyan touched last: Magenta's corner
+  rig.advance(rig.sim.scene().setup_seconds + 0.2, -1);
+  const Pose2 p = rig.sim.robot_pose(7);
+  const double R = rig.sim.scene().robot.radius;
+  const Vec2 spot = rig.sim.ball_position();
+  EXPECT_GE(std::hypot(p.x - spot.x(), p.y - spot.y()) - R, rig.sim.scene().min_distance);
+  EXPECT_LE(std::abs(p.x), rig.sim.scene().field.length / 2 - R + 1e-9);
+  EXPECT_LE(std::abs(p.y), rig.sim.scene().field.width / 2 - R + 1e-9);
+}
+
 TEST(Referee, PlayStartsAsSoonAsEveryRobotStandsLegally) {
   Rig rig;
   for (int r = 0; r < kRobots; ++r) rig.sim.set_robot_pose(r, {-8.0 + 1.6 * r, -5.0, 0.0});

@@ -40,12 +40,6 @@ MetricRows play(OnlineLearner& learner, std::uint64_t seed, double minutes, int 
   return rows;
 }
 
-double mean(const MetricRows& rows, std::size_t column, std::size_t from, std::size_t to) {
-  double s = 0.0;
-  for (std::size_t i = from; i < to; ++i) s += rows[i][column];
-  return s / static_cast<double>(to - from);
-}
-
 TEST(ErrorCorrection, EveryStepLowersTheCoachsErrorOnWhatItWasTaught) {
   // Whether that carries over to the next situations is a question of the game, measured by
   // coulomb train (metrics.csv), not a property of the learner.

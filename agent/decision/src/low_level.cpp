@@ -1,9 +1,47 @@
 #include "coulomb/decision/low_level.h"
 
+#include "coulomb/world/field_side.h"
+#include "coulomb/world/own_goal_guard.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace coulomb {
+namespace {
+
+// The robot pushing a loose ball straight on would put it where it must not go: into the own
+// goal, or over a line within `model.out_guard` (a throw-in to the other team, or a corner).
+bool push_loses_ball(const Vec2& at, double direction_deg, const ArplWorld& world, const LowLevelModel& model) {
+  if (path_enters_own_goal(world, at, direction_deg)) return true;
+  const Vec2 d = polar_to_vec(1.0, direction_deg);
+  for (ObjectKind kind : {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine, ObjectKind::LeftLine, ObjectKind::RightLine}) {
+    const std::optional<FieldHalfPlane> side = field_side(world, kind);
+    if (!side) continue;
+    const double along = side->normal.dot(d);
+    if (along <= 1e-9) continue;
+    if ((side->offset - side->normal.dot(at)) / along < model.out_guard) return true;
+  }
+  return false;
+}
+
+// Such a ball is not run into: the robot heads for a point beside it (the side away from the
+// own goal, with more room) until pushing it no longer loses it.
+Vec2 round_ball(const Vec2& velocity, const ArplObject& ball, const ArplWorld& world, const LowLevelModel& model) {
+  const Vec2 at = polar_to_vec(ball.distance, ball.angle);
+  const double speed = velocity.norm();
+  if (speed == 0.0 || velocity.dot(at) <= 0.0 || !push_loses_ball(at, ball.angle, world, model)) return velocity;
+  const Vec2 side = Vec2(-at.y(), at.x()).normalized() * model.round_distance;
+  const Vec2 left = at + side, right = at - side;
+  Vec2 waypoint = left;
+  const ArplObject& own_goal = world.object(ObjectKind::OwnGoal);
+  if (own_goal.known()) {
+    const Vec2 goal = polar_to_vec(own_goal.distance, own_goal.angle);
+    if ((right - goal).squaredNorm() > (left - goal).squaredNorm()) waypoint = right;
+  }
+  return waypoint.normalized() * speed;
+}
+
+}  // namespace
 
 MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const ArplWorld& world, const Theta& theta,
                           const LowLevelModel& model) {
@@ -36,6 +74,8 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
     if (magnitude > 0.0) heading = vec_angle_deg(psi.decision_vector);
   }
   Vec2 velocity = magnitude > 0.0 ? Vec2(psi.decision_vector / magnitude * speed) : Vec2(0.0, 0.0);
+  if (!world.status.ball_in_handler && ball.known() && ball.distance < model.round_range)
+    velocity = round_ball(velocity, ball, world, model);
   for (ObjectKind kind : {ObjectKind::Teammate, ObjectKind::Opponent, ObjectKind::Obstacle}) {
     for (int i = 0; i < slot_count(kind); ++i) {
       const ArplObject& o = world.object(kind, i);

@@ -12,6 +12,7 @@ namespace {
 constexpr double kPassAimAngle = 12.0;       // degrees: a kick this near the virtual point is a pass
 constexpr double kClearanceRange = 3.0;      // m from the own goal ...
 constexpr double kClearanceBehind = 110.0;   // ... with it this far behind: clear straight ahead
+constexpr double kWideStep = 5.0;            // degrees between the directions tried for a wide clearance
 
 int cone_blocker(const ArplWorld& world, double direction_deg, double half_angle, double clearance) {
   for (ObjectKind kind : {ObjectKind::Opponent, ObjectKind::Obstacle}) {
@@ -36,6 +37,17 @@ std::optional<LobShot> lob_over(const ArplWorld& world, double direction_deg, in
   g.blocker_distance = world.objects[static_cast<std::size_t>(blocker)].distance;
   g.target_distance = goal.distance;
   return plan_lob(g, limits);
+}
+
+// The direction nearest `direction_deg` (either way, in 5° steps) that does not play toward the
+// own goal; none if every direction does.
+std::optional<double> nearest_safe_direction(const ArplWorld& world, double direction_deg) {
+  for (double turn = kWideStep; turn <= 180.0; turn += kWideStep)
+    for (double sign : {1.0, -1.0}) {
+      const double candidate = normalize_deg(direction_deg + sign * turn);
+      if (!toward_own_goal(world, candidate)) return candidate;
+    }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -74,8 +86,10 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
   // Near the own goal with the goal behind: clear at once, straight ahead and hard. Turning
   // with the ball there to aim sweeps it into the own net.
   const ArplObject& own_goal = world.object(ObjectKind::OwnGoal);
+  const ArplObject& ball = world.object(ObjectKind::Ball);
+  const Vec2 ball_at = ball.known() ? polar_to_vec(ball.distance, ball.angle) : Vec2(0.0, 0.0);
   if (atomic == AtomicDecision::Kick && own_goal.known() && own_goal.distance < kClearanceRange &&
-      std::abs(own_goal.angle) > kClearanceBehind) {
+      std::abs(own_goal.angle) > kClearanceBehind && !path_enters_own_goal(world, ball_at, 0.0)) {
     r.chosen = VectorType::Kick;
     r.decision_vector = Vec2(std::max(kick.norm(), 1.0), 0.0);
     r.kick_power = 1.0;
@@ -84,7 +98,17 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
     return r;
   }
   if (toward_own_goal(world, direction)) {
-    r.reason = PsiReason::TowardOwnGoal;
+    // Cleared to the side instead: turning with the ball to the nearest safe direction.
+    const std::optional<double> wide = nearest_safe_direction(world, direction);
+    if (!wide) {
+      r.reason = PsiReason::TowardOwnGoal;
+      return r;
+    }
+    r.chosen = VectorType::Kick;
+    r.decision_vector = polar_to_vec(std::max(kick.norm(), 1.0), *wide);
+    r.kick_power = std::min(1.0, std::max(kick.norm(), 1.0) / theta.psi(PsiParam::KickFull));
+    r.kick = std::abs(*wide) <= theta.psi(PsiParam::AimTolerance);
+    r.reason = r.kick ? PsiReason::ClearedWide : PsiReason::Aiming;
     return r;
   }
   r.blocking_slot = cone_blocker(world, direction, theta.psi(PsiParam::ConeHalfAngle), theta.psi(PsiParam::ConeClearance));

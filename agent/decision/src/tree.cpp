@@ -2,9 +2,11 @@
 
 #include "coulomb/world/field_side.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <sstream>
@@ -114,14 +116,14 @@ class TreeBuilder {
       }
     } else if (section == Section::Strategy) {
       if (tag != "local") f_.fail(e, "a <strategy> block decides with <local name=\"...\"/>, not <" + tag + ">");
-      f_.only_attrs(e, {"name", "anchor", "toward", "offset", "lateral"});
+      f_.only_attrs(e, {"name", "anchor", "toward", "offset", "lateral", "ball_clearance"});
       const std::string name = f_.attr(e, "name");
       n.target = theta_.local_index(name);
       if (n.target < 0) f_.fail(e, "unknown local decision '" + name + "': the team file defines " + join(theta_.locals()));
       n.type = TreeNodeType::Local;
       used_locals_.emplace_back(n.target, n.line);
       if (e.Attribute("anchor") != nullptr || e.Attribute("toward") != nullptr || e.Attribute("offset") != nullptr ||
-          e.Attribute("lateral") != nullptr) {
+          e.Attribute("lateral") != nullptr || e.Attribute("ball_clearance") != nullptr) {
         n.virtual_point.active = true;
         n.virtual_point.anchor = object_attr(e, "anchor");
         n.virtual_point.toward = object_attr(e, "toward");
@@ -129,6 +131,9 @@ class TreeBuilder {
         n.virtual_point.lateral = f_.optional_number(e, "lateral").value_or(0.0);
         if (std::abs(n.virtual_point.offset) > 40.0 || std::abs(n.virtual_point.lateral) > 40.0)
           f_.fail(e, "a virtual point's offset and lateral must be within 40 m");
+        n.virtual_point.ball_clearance = f_.optional_number(e, "ball_clearance").value_or(0.0);
+        if (n.virtual_point.ball_clearance < 0.0 || n.virtual_point.ball_clearance > 10.0)
+          f_.fail(e, "a virtual point's ball_clearance must be within 0 .. 10 m");
       }
     } else {
       if (tag != "atomic") f_.fail(e, "a <local> block decides with <atomic name=\"...\"/>, not <" + tag + ">");
@@ -276,6 +281,7 @@ std::size_t DecisionTree::atomic_decision_count() const {
 
 namespace {
 constexpr double kVirtualPointMargin = 0.7;  // m inside every line
+constexpr int kClearanceSamples = 72;        // points tried on the ball's circle, 5° apart
 }  // namespace
 
 std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const ArplWorld& world) {
@@ -292,11 +298,41 @@ std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const Arp
   const Vec2 d = direction.normalized();
   Vec2 p = a + spec.offset * d + spec.lateral * Vec2(-d.y(), d.x());
   // A point the tree places lies on the field, clear of every line (field_side.h).
-  for (ObjectKind kind : {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine, ObjectKind::LeftLine, ObjectKind::RightLine}) {
-    const std::optional<FieldHalfPlane> side = field_side(world, kind);
-    if (!side) continue;
-    const double excess = p.dot(side->normal) - (side->offset - kVirtualPointMargin);
-    if (excess > 0.0) p -= excess * side->normal;
+  std::array<std::optional<FieldHalfPlane>, 4> sides;
+  int n = 0;
+  for (ObjectKind kind : {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine, ObjectKind::LeftLine, ObjectKind::RightLine})
+    sides[static_cast<std::size_t>(n++)] = field_side(world, kind);
+  auto inside = [&](Vec2 q) {
+    for (const auto& side : sides) {
+      if (!side) continue;
+      const double excess = q.dot(side->normal) - (side->offset - kVirtualPointMargin);
+      if (excess > 0.0) q -= excess * side->normal;
+    }
+    return q;
+  };
+  p = inside(p);
+  const ArplObject& ball = world.object(ObjectKind::Ball);
+  if (spec.ball_clearance > 0.0 && ball.known()) {
+    // Kept out of the circle round the ball (the restart distance): the nearest point on its
+    // edge that is also on the field, else the field point farthest from the ball.
+    const Vec2 b = polar_to_vec(ball.distance, ball.angle);
+    if ((p - b).norm() < spec.ball_clearance) {
+      Vec2 best = p;
+      double best_cost = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < kClearanceSamples; ++k) {
+        const double angle = 2.0 * kPi * k / kClearanceSamples;
+        const Vec2 edge = b + spec.ball_clearance * Vec2(std::cos(angle), std::sin(angle));
+        const Vec2 q = inside(edge);
+        // Off the field (clamped back in) costs what it is short of the clearance, heavily.
+        const double short_of = std::max(0.0, spec.ball_clearance - (q - b).norm());
+        const double cost = (q - p).norm() + 100.0 * short_of;
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = q;
+        }
+      }
+      p = best;
+    }
   }
   return Polar{p.norm(), vec_angle_deg(p)};
 }

@@ -80,7 +80,7 @@ constexpr std::array<const char*, kAtomicDecisionCount> kAtomicNames{"Move", "Mo
 constexpr std::array<const char*, kPsiReasonCount> kPsiNames{"AtomicMovesOnly", "BallNotHeld", "MoveDominates",
                                                              "ConeBlocked",     "Aiming",      "KickChosen",
                                                              "Stopped",         "LobChosen",   "TowardOwnGoal",
-                                                             "Clearance"};
+                                                             "Clearance",       "ClearedWide"};
 constexpr std::array<const char*, kLayerCount> kLayerNames{"Gate", "Transfer", "Predict", "WorldModel", "Decision"};
 constexpr std::array<const char*, 7> kChannelNames{"None", "Vision", "Encoders", "Referee",
                                                    "Intranet", "Motors", "Kicker"};

@@ -18,7 +18,8 @@ void compute_fields(const ArplWorld& world, const ChargeSet& charges, const Fiel
       const double qi = q[static_cast<int>(kind_of_slot(slot))];
       if (qi == 0.0) continue;
       const double measured = model.distance == FieldDistance::Fuzzy ? scale.to_real(o.fuzzy) : o.distance;
-      const double r = std::max(measured, model.min_distance);
+      double r = std::max(measured, model.min_distance);
+      if (kind_of_slot(slot) == ObjectKind::VirtualPoint) r = std::min(r, model.virtual_point_reach);
       const double magnitude = charges.agent * qi / (r * r);
       // A line the agent has crossed acts from the field's side: its push brings the agent back.
       const double angle = o.beyond ? normalize_deg(o.angle + 180.0) : o.angle;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace coulomb {
 
@@ -51,6 +52,34 @@ std::int8_t choose_pass_target(const ArplWorld& w, std::int8_t previous) {
     }
   }
   return best;
+}
+
+// The field is symmetric about its centre mark: a goal or line the agent has lost (out of
+// sight for longer than a landmark lives) is the mirror image of its counterpart, when that and
+// the centre are known. A robot deep in the other half still knows where home is.
+struct MirrorPair {
+  ObjectKind lost, known;
+};
+constexpr MirrorPair kMirrorPairs[] = {
+    {ObjectKind::OwnGoal, ObjectKind::OppGoal},         {ObjectKind::OppGoal, ObjectKind::OwnGoal},
+    {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine}, {ObjectKind::OppGoalLine, ObjectKind::OwnGoalLine},
+    {ObjectKind::LeftLine, ObjectKind::RightLine},      {ObjectKind::RightLine, ObjectKind::LeftLine},
+};
+
+std::optional<Polar> mirrored(const ArplWorld& w, ObjectKind kind) {
+  const ArplObject& centre = w.object(ObjectKind::CenterMark);
+  const ArplObject& other = w.object(kind);
+  if (!centre.known() || !other.known()) return std::nullopt;
+  const Vec2 c = polar_to_vec(centre.distance, centre.angle);
+  if (!is_line(kind)) {
+    const Vec2 p = 2.0 * c - polar_to_vec(other.distance, other.angle);
+    return Polar{p.norm(), vec_angle_deg(p)};
+  }
+  // The line {x : n·x = d} mirrors to {x : n·x = 2 n·c - d}; its nearest point follows.
+  const Vec2 n = polar_to_vec(1.0, other.angle);
+  const double offset = 2.0 * n.dot(c) - other.distance;
+  const Vec2 p = offset * n;
+  return Polar{std::abs(offset), vec_angle_deg(p)};
 }
 
 }  // namespace
@@ -109,6 +138,11 @@ const ArplWorld& WorldModelLayer::update(const Observation& obs, const Predictio
     }
     const bool seen = t.source == TrackSource::Measured || t.source == TrackSource::Replaced;
     fill(o, t.now, t.ahead, seen, seen ? ObjectSource::Vision : ObjectSource::Predicted);
+  }
+  for (const MirrorPair& pair : kMirrorPairs) {
+    ArplObject& lost = w.objects[slot_of(pair.lost, 0)];
+    if (lost.known()) continue;
+    if (const std::optional<Polar> p = mirrored(w, pair.known)) fill(lost, *p, *p, false, ObjectSource::Predicted);
   }
   // The coach's fused ball stands in when this agent has no idea where the ball is.
   ArplObject& ball = w.objects[slot_of(ObjectKind::Ball, 0)];

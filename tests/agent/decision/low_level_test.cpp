@@ -72,3 +72,38 @@ TEST(LowLevel, KicksOnlyWithAReadyKickerAndReleasesTheBall) {
 
 }  // namespace
 }  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+double heading_off_ball(const MotionCommand& m, const ArplWorld& w) {
+  return std::abs(normalize_deg(vec_angle_deg(m.velocity) - w.object(ObjectKind::Ball).angle));
+}
+
+TEST(LowLevel, ALooseBallBetweenTheRobotAndItsOwnGoalIsGoneRoundNotPushedIn) {
+  const test::FieldPose me{-6.0, 0.2, 180.0};
+  ArplWorld w = test::on_field(me);
+  test::place_at(w, ObjectKind::Ball, 0, me, -7.5, 0.1);
+  const Vec2 at_ball = polar_to_vec(1.0, w.object(ObjectKind::Ball).angle) * 3.0;
+  const MotionCommand m = make_motion(AtomicDecision::MoveNHandleOn, moving(at_ball), w, test::small_theta(), {});
+  EXPECT_GT(heading_off_ball(m, w), 20.0);
+  EXPECT_GT(m.velocity.dot(at_ball), 0.0);  // still closing in, past its side
+}
+
+TEST(LowLevel, ALooseBallByATouchLineIsGoneRoundNotPushedOut) {
+  const test::FieldPose me{0.0, 4.4, 90.0};
+  ArplWorld w = test::on_field(me);
+  test::place_at(w, ObjectKind::Ball, 0, me, 0.0, 5.6);
+  const Vec2 at_ball(3.0, 0.0);
+  const MotionCommand m = make_motion(AtomicDecision::MoveNHandleOn, moving(at_ball), w, test::small_theta(), {});
+  EXPECT_GT(heading_off_ball(m, w), 20.0);
+  // In midfield the same approach goes straight at it.
+  const test::FieldPose mid{0.0, -1.2, 90.0};
+  ArplWorld v = test::on_field(mid);
+  test::place_at(v, ObjectKind::Ball, 0, mid, 0.0, 0.0);
+  const MotionCommand straight = make_motion(AtomicDecision::MoveNHandleOn, moving(at_ball), v, test::small_theta(), {});
+  EXPECT_LT(heading_off_ball(straight, v), 1e-6);
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "coulomb/world/own_goal_guard.h"
 #include "test_world.h"
 
 namespace coulomb {
@@ -101,9 +102,55 @@ TEST(Psi, NearTheOwnGoalWithTheGoalBehindTheBallIsClearedAtOnceStraightAhead) {
   EXPECT_TRUE(r.kick);  // no turning to aim
   EXPECT_EQ(r.kick_power, 1.0);
   EXPECT_NEAR(vec_angle_deg(r.decision_vector), 0.0, 1e-9);
-  // With the goal beside the robot it aims as usual, and never toward the goal.
+  // With the goal beside the robot it never kicks toward it: it turns to clear wide instead.
   test::place(w, ObjectKind::OwnGoal, 0, 1.0, 80.0);
-  EXPECT_EQ(select_vector(AtomicDecision::Kick, f, w, theta).reason, PsiReason::TowardOwnGoal);
+  const PsiResult wide = select_vector(AtomicDecision::Kick, f, w, theta);
+  EXPECT_EQ(wide.reason, PsiReason::Aiming);
+  EXPECT_FALSE(wide.kick);
+  EXPECT_GE(std::abs(normalize_deg(vec_angle_deg(wide.decision_vector) - 80.0)), 35.0);
+}
+
+TEST(Psi, AKickWhosePathEntersTheOwnGoalIsRefusedEvenOutsideTheGoalsCone) {
+  const Theta theta = test::small_theta();
+  // Beside the own goal, facing up-left: the goal's centre is 66° off, but the ball's path
+  // crosses the goal line 1.1 m from the centre, inside the mouth.
+  const test::FieldPose me{-8.2, 0.3, 135.0};
+  ArplWorld w = test::on_field(me);
+  w.owner = BallOwner::Me;
+  test::place_at(w, ObjectKind::Ball, 0, me, -8.45, 0.55);
+  ASSERT_GT(std::abs(w.object(ObjectKind::OwnGoal).angle), 35.0);
+  FieldSet f;
+  f[static_cast<int>(VectorType::Kick)].vector = {3.0, 0.0};  // straight ahead
+  const PsiResult r = select_vector(AtomicDecision::Kick, f, w, theta);
+  EXPECT_FALSE(r.kick);
+  EXPECT_EQ(r.reason, PsiReason::Aiming);  // turning to the nearest direction that clears wide
+  EXPECT_FALSE(toward_own_goal(w, vec_angle_deg(r.decision_vector)));
+  // Turned to face along the goal line (up the field's left side), it clears at once.
+  const test::FieldPose turned{-8.2, 0.3, 90.0};
+  ArplWorld v = test::on_field(turned);
+  v.owner = BallOwner::Me;
+  test::place_at(v, ObjectKind::Ball, 0, turned, -8.2, 0.65);
+  const PsiResult cleared = select_vector(AtomicDecision::Kick, f, v, theta);
+  EXPECT_TRUE(cleared.kick);
+  EXPECT_NEAR(vec_angle_deg(cleared.decision_vector), 0.0, theta.psi(PsiParam::AimTolerance));
+}
+
+TEST(Psi, ABallOnTheOwnGoalLineIsNotClearedStraightAheadWhenThatIsIntoTheGoal) {
+  const Theta theta = test::small_theta();
+  // The keeper stands beside its goal's centre, which is 146° behind it, facing up-left; the
+  // ball lies on the goal line: straight ahead has a component into the net.
+  const test::FieldPose me{-8.86, 0.66, 112.0};
+  ArplWorld w = test::on_field(me);
+  w.owner = BallOwner::Me;
+  test::place_at(w, ObjectKind::Ball, 0, me, -9.13, 0.89);
+  ASSERT_GT(std::abs(w.object(ObjectKind::OwnGoal).angle), 110.0);
+  FieldSet f;
+  f[static_cast<int>(VectorType::Kick)].vector = {3.0, 0.0};
+  const PsiResult r = select_vector(AtomicDecision::Kick, f, w, theta);
+  EXPECT_EQ(r.reason, PsiReason::Aiming);
+  EXPECT_FALSE(r.kick);
+  // It turns until the kick points out of the goal (up the field, x growing).
+  EXPECT_LE(me.yaw_deg + vec_angle_deg(r.decision_vector), 90.0 + 1e-9);
 }
 
 }  // namespace

@@ -240,6 +240,47 @@ TEST(VirtualPoint, APointBeyondALineIsPulledBackOntoTheField) {
 namespace coulomb {
 namespace {
 
+TEST(VirtualPoint, BallClearanceKeepsThePointOutOfTheRestartCircleAndOnTheField) {
+  // Their free kick 2.5 m from my goal line; my place is 2 m out from the goal toward the ball.
+  const test::FieldPose me{-5.0, 1.0, 0.0};
+  ArplWorld w = test::on_field(me);
+  test::place_at(w, ObjectKind::Ball, 0, me, -6.5, 1.5);
+  VirtualPointSpec spec;
+  spec.active = true;
+  parse_object_ref("own_goal", spec.anchor);
+  parse_object_ref("ball", spec.toward);
+  spec.offset = 2.0;
+  auto field_point = [&] {
+    const auto p = place_virtual_point(spec, w);
+    const Vec2 v = polar_to_vec(p->distance, p->angle);  // agent frame, yaw 0: field axes
+    return Vec2(me.x + v.x(), me.y + v.y());
+  };
+  const Vec2 ball(-6.5, 1.5);
+  ASSERT_LT((field_point() - ball).norm(), 3.0);  // without a clearance: inside the circle
+  spec.ball_clearance = 3.6;
+  const Vec2 p = field_point();
+  EXPECT_GE((p - ball).norm(), 3.6 - 1e-9);
+  EXPECT_LE(p.x(), 9.0 - 0.7 + 1e-9);
+  EXPECT_GE(p.x(), -9.0 + 0.7 - 1e-9);  // not behind the own goal line
+  EXPECT_LE(std::abs(p.y()), 6.0 - 0.7 + 1e-9);
+}
+
+TEST(VirtualPoint, BallClearanceIsReadFromTheTreeAndBounded) {
+  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  auto tree_with = [&](const std::string& clearance) {
+    return "<coulomb-tree format=\"1\" name=\"t\"><strategic><strategy name=\"Attack\"/></strategic>"
+           "<strategy name=\"Attack\"><local name=\"KeepGoal\" anchor=\"own_goal\" toward=\"ball\" offset=\"1\" "
+           "ball_clearance=\"" + clearance + "\"/></strategy>"
+           "<strategy name=\"Defend\"><local name=\"Wait\"/></strategy><strategy name=\"CounterAttack\"><local name=\"Wait\"/></strategy>"
+           "<strategy name=\"OwnSetPiece\"><local name=\"Wait\"/></strategy><strategy name=\"TheirSetPiece\"><local name=\"Wait\"/></strategy>"
+           "<strategy name=\"Stopped\"><local name=\"Wait\"/></strategy>"
+           "<local name=\"KeepGoal\"><atomic name=\"Move\"/></local><local name=\"Wait\"><atomic name=\"Stop\"/></local></coulomb-tree>";
+  };
+  EXPECT_NO_THROW(parse_tree(tree_with("3.6"), "t.xml", team.theta));
+  EXPECT_THROW(parse_tree(tree_with("-1"), "t.xml", team.theta), ConfigError);
+  EXPECT_THROW(parse_tree(tree_with("11"), "t.xml", team.theta), ConfigError);
+}
+
 TEST(VirtualPoint, AheadTakesTheObjectWherePredictExpectsIt) {
   ArplWorld w;
   test::place(w, ObjectKind::OwnGoal, 0, 1.0, 180.0);

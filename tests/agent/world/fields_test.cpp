@@ -95,6 +95,24 @@ TEST(Fields, DistanceIsClampedAwayFromZero) {
   EXPECT_DOUBLE_EQ(f[kMove].terms[0].r, 0.5);
 }
 
+TEST(Fields, AFarVirtualPointPullsAsFromItsReachWhileABallStillFallsOffWithDistance) {
+  ArplWorld w;
+  test::place(w, ObjectKind::VirtualPoint, 0, 10.0, 0.0);
+  test::place(w, ObjectKind::Ball, 0, 10.0, 90.0);
+  ChargeSet c = charges(1.0, 1.0, 1.0);
+  c.object[kMove][static_cast<int>(ObjectKind::VirtualPoint)] = -10.0;
+  c.object[kMove][static_cast<int>(ObjectKind::Ball)] = -10.0;
+  FieldModel model;
+  model.virtual_point_reach = 2.5;
+  FieldSet f;
+  compute_fields(w, c, model, ArplScale(0.26, 20.0), f);
+  EXPECT_NEAR(f[kMove].vector.x(), 10.0 / (2.5 * 2.5), 1e-12);  // the point: as from 2.5 m
+  EXPECT_NEAR(f[kMove].vector.y(), 10.0 / 100.0, 1e-12);        // the ball: from 10 m
+  test::place(w, ObjectKind::VirtualPoint, 0, 1.0, 0.0);        // nearer than the reach: 1/r²
+  compute_fields(w, c, model, ArplScale(0.26, 20.0), f);
+  EXPECT_NEAR(f[kMove].vector.x(), 10.0, 1e-12);
+}
+
 TEST(Fields, FuzzyModeUsesTheClassRepresentativeDistance) {
   const ArplScale scale(0.26, 20.0);
   ArplWorld w;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "test_world.h"
 
 namespace coulomb {
@@ -31,6 +33,28 @@ TEST(WorldModelLayer, BallRankCountsTheTeammatesNearerTheBall) {
   EXPECT_EQ(rig.cycle(1.0).ball_rank, 0);
   rig.track(ObjectKind::Teammate, 1, 2.0, 20.0);  // 1.3 m from the ball
   EXPECT_EQ(rig.cycle(1.1).ball_rank, 1);
+}
+
+TEST(WorldModelLayer, ALostGoalAndLineAreTheMirrorImagesOfTheirCounterpartsThroughTheCentre) {
+  Rig rig;
+  // Deep in the other half at (6, 2), facing the opponent goal: the own goal is out of sight.
+  rig.track(ObjectKind::OppGoal, 0, std::hypot(3.0, 2.0), rad_to_deg(std::atan2(-2.0, 3.0)));
+  rig.track(ObjectKind::OppGoalLine, 0, 3.0, 0.0);
+  rig.track(ObjectKind::CenterMark, 0, std::hypot(6.0, 2.0), rad_to_deg(std::atan2(-2.0, -6.0)));
+  const ArplWorld& w = rig.cycle(1.0);
+  const ArplObject& own = w.object(ObjectKind::OwnGoal);
+  ASSERT_TRUE(own.known());
+  EXPECT_FALSE(own.visible);
+  const Vec2 goal = polar_to_vec(own.distance, own.angle);  // (-9, 0) seen from (6, 2)
+  EXPECT_NEAR(goal.x(), -15.0, 1e-9);
+  EXPECT_NEAR(goal.y(), -2.0, 1e-9);
+  const ArplObject& line = w.object(ObjectKind::OwnGoalLine);
+  ASSERT_TRUE(line.known());
+  EXPECT_NEAR(line.distance, 15.0, 1e-9);
+  EXPECT_NEAR(std::abs(line.angle), 180.0, 1e-9);
+  // Seen, a landmark is taken as seen.
+  rig.track(ObjectKind::OwnGoal, 0, 14.0, 170.0);
+  EXPECT_NEAR(rig.cycle(1.1).object(ObjectKind::OwnGoal).distance, 14.0, 1e-12);
 }
 
 TEST(WorldModelLayer, ThePassTargetIsTheMostForwardTeammateWithAFreeLane) {

@@ -65,7 +65,7 @@ class Referee {
              bool line_up = false);
   void kickoff_formation(int kicking_team, Simulation& sim) const;
   bool positions_legal(const Simulation& sim) const;
-  bool robot_legal(const Simulation& sim, int robot) const;
+  bool robot_legal(const Simulation& sim, int robot, double margin = 0.0) const;
   void move_out_of_the_way(Simulation& sim, RefereeCalls& calls);
   void start_play(Simulation& sim, RefereeCommands& issued);
   bool call_fouls(Simulation& sim, const RefereeInput& input, RefereeCommands& issued, RefereeCalls& calls);

@@ -28,6 +28,12 @@ struct LowLevelModel {
   double mouth_distance{0.4};
   double arrive_speed{1.0};
   double arrive_deceleration{2.5};
+  // A loose ball nearer than `round_range` that a straight approach would push into the own
+  // goal, or over a line within `out_guard`, is gone round, through a point `round_distance`
+  // beside it.
+  double round_range{3.0};
+  double out_guard{1.0};
+  double round_distance{0.7};
   KickerModel lob() const { return {kick_max_speed, max_lob_deg, 9.81, 0.4, 1.5}; }
 };
 

@@ -32,6 +32,7 @@ struct VirtualPointSpec {
   ObjectRef toward;
   double offset{0.0};
   double lateral{0.0};
+  double ball_clearance{0.0};  // m: the point stays at least this far from the ball (0: anywhere)
 };
 
 struct TreeNode {

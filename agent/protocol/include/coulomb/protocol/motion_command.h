@@ -28,6 +28,7 @@ enum class PsiReason : std::uint8_t {
   LobChosen,        // the cone is blocked, and a lob clears the blocker under the bar
   TowardOwnGoal,    // the kick would go toward the own goal: never
   Clearance,        // near the own goal, which is behind: kicked at once, straight ahead
+  ClearedWide,      // F_kick went toward the own goal: kicked at the nearest direction that does not
   Count
 };
 constexpr int kPsiReasonCount = static_cast<int>(PsiReason::Count);

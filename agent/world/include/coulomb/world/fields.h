@@ -27,6 +27,9 @@ enum class FieldDistance : std::uint8_t {
 
 struct FieldModel {
   double min_distance{0.2};  // r_i is clamped to this so an object at the agent cannot blow up
+  // A virtual point is a place to be, not a body: it pulls from afar as from this distance
+  // (a 1/r² pull from 10 m would walk there at a few cm/s, steered by whatever is near).
+  double virtual_point_reach{2.5};
   FieldDistance distance{FieldDistance::Metric};
 };
 
