@@ -69,7 +69,7 @@
     <kick OppGoal="-4"/>
   </local>
   <local name="ReturnHome">
-    <move VirtualPoint="-10" Teammate="1" Opponent="0.6" Ball="1" LeftLine="0.3" RightLine="0.3"/>
+    <move VirtualPoint="-14" Teammate="1" Opponent="0.6" Ball="1" LeftLine="0.3" RightLine="0.3"/>
     <kick OppGoal="-4"/>
   </local>
   <local name="KeepDistance">

@@ -22,7 +22,7 @@
     <if test="role == Goalie">
       <if test="owner == Me and ball.abs_angle &lt; 30"><local name="Clear"/></if>
       <if test="owner == Me"><local name="GotoBall"/></if>
-      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.6"/>
+      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="1.0"/>
     </if>
     <if test="owner == Me">
       <if test="carried &gt; 2.3 and pass_target.known"><local name="Pass" anchor="pass_target" toward="opp_goal" offset="0.3"/></if>
@@ -48,7 +48,7 @@
     <if test="role == Goalie">
       <if test="owner == Me and ball.abs_angle &lt; 30"><local name="Clear"/></if>
       <if test="owner == Me"><local name="GotoBall"/></if>
-      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.6"/>
+      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="1.0"/>
     </if>
     <if test="owner == Me">
       <if test="carried &gt; 2.3 and pass_target.known"><local name="Pass" anchor="pass_target" toward="opp_goal" offset="0.3"/></if>
@@ -105,7 +105,7 @@
       <if test="owner == Me"><local name="GotoBall"/></if>
         <local name="GotoBall"/>
       </if>
-      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.6"/>
+      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="1.0"/>
     </if>
     <if test="ball_rank == 0">
       <if test="play == Stopped"><local name="TakeRestart" anchor="ball" toward="opp_goal" offset="-0.8"/></if>
@@ -114,10 +114,10 @@
       <local name="GotoBall"/>
     </if>
     <if test="setpiece == KickOff">
-      <if test="player == 2"><local name="ReturnHome" anchor="own_goal" toward="center" offset="6.5" lateral="3.0"/></if>
-      <if test="player == 3"><local name="ReturnHome" anchor="own_goal" toward="center" offset="6.5" lateral="-3.0"/></if>
-      <if test="player == 4"><local name="ReturnHome" anchor="own_goal" toward="center" offset="4.0" lateral="1.5"/></if>
-      <local name="ReturnHome" anchor="own_goal" toward="center" offset="4.0" lateral="-1.5"/>
+      <if test="player == 2"><local name="ReturnHome" anchor="own_goal" toward="center" offset="8.0" lateral="3.0"/></if>
+      <if test="player == 3"><local name="ReturnHome" anchor="own_goal" toward="center" offset="8.0" lateral="-3.0"/></if>
+      <if test="player == 4"><local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="1.5"/></if>
+      <local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="-1.5"/>
     </if>
     <if test="player == 2"><local name="Support" anchor="ball" toward="opp_goal" offset="3.0" lateral="2.5"/></if>
     <if test="player == 3"><local name="Support" anchor="ball" toward="opp_goal" offset="3.0" lateral="-2.5"/></if>
@@ -131,10 +131,10 @@
     <if test="role == Goalie and setpiece == Penalty"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.3"/></if>
     <if test="role == Goalie"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.4" ball_clearance="3.6"/></if>
     <if test="setpiece == KickOff">
-      <if test="player == 2"><local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="3.0"/></if>
-      <if test="player == 3"><local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="-3.0"/></if>
-      <if test="player == 4"><local name="ReturnHome" anchor="own_goal" toward="center" offset="3.5" lateral="1.5"/></if>
-      <local name="ReturnHome" anchor="own_goal" toward="center" offset="3.5" lateral="-1.5"/>
+      <if test="player == 2"><local name="ReturnHome" anchor="own_goal" toward="center" offset="7.5" lateral="3.6" ball_clearance="3.6"/></if>
+      <if test="player == 3"><local name="ReturnHome" anchor="own_goal" toward="center" offset="7.5" lateral="-3.6" ball_clearance="3.6"/></if>
+      <if test="player == 4"><local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="1.5" ball_clearance="3.6"/></if>
+      <local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="-1.5" ball_clearance="3.6"/>
     </if>
     <if test="own_goal.to_ball &lt; 6.5">
       <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="2.0" ball_clearance="3.6"/></if>

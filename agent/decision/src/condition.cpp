@@ -117,6 +117,8 @@ class ConditionParser {
   explicit ConditionParser(const std::string& text) : text_(text) {}
 
   Condition parse() {
+    if (text_.size() > kMaxConditionLength)
+      throw ConditionError("a test is at most " + std::to_string(kMaxConditionLength) + " characters long", kMaxConditionLength);
     Condition c;
     c.text_ = text_;
     out_ = &c;
@@ -182,14 +184,26 @@ class ConditionParser {
     }
     return left;
   }
+  // Nesting ('not', parentheses) is bounded: parsing and evaluating recurse, and a file, even
+  // one hot-reloaded into a running robot, must not overflow the stack.
+  struct Nested {
+    explicit Nested(ConditionParser& p) : parser(p) {
+      if (++parser.depth_ > kMaxConditionNesting)
+        parser.fail("nested deeper than " + std::to_string(kMaxConditionNesting) + " levels of 'not' and parentheses");
+    }
+    ~Nested() { --parser.depth_; }
+    ConditionParser& parser;
+  };
   int parse_unary() {
     if (accept("not")) {
+      const Nested nested(*this);
       Node n;
       n.op = Op::Not;
       n.a = parse_unary();
       return add(n);
     }
     if (accept("(")) {
+      const Nested nested(*this);
       const int inner = parse_or();
       if (!accept(")")) fail("expected ')'");
       return inner;
@@ -341,6 +355,7 @@ class ConditionParser {
 
   const std::string& text_;
   std::size_t pos_{0};
+  int depth_{0};
   Condition* out_{nullptr};
 };
 

@@ -9,6 +9,14 @@
 namespace coulomb {
 namespace {
 
+constexpr double kOpponentMouthHalf = 0.85;  // m: the MSL mouth's half-width less the ball's radius
+
+// A point on the opponent goal line between its posts: a ball pushed there is a goal.
+bool into_opponent_goal(const Vec2& crossing, const ArplWorld& world) {
+  const ArplObject& goal = world.object(ObjectKind::OppGoal);
+  return goal.known() && (crossing - polar_to_vec(goal.distance, goal.angle)).norm() < kOpponentMouthHalf;
+}
+
 // The robot pushing a loose ball straight on would put it where it must not go: into the own
 // goal, or over a line within `model.out_guard` (a throw-in to the other team, or a corner).
 bool push_loses_ball(const Vec2& at, double direction_deg, const ArplWorld& world, const LowLevelModel& model) {
@@ -19,7 +27,10 @@ bool push_loses_ball(const Vec2& at, double direction_deg, const ArplWorld& worl
     if (!side) continue;
     const double along = side->normal.dot(d);
     if (along <= 1e-9) continue;
-    if ((side->offset - side->normal.dot(at)) / along < model.out_guard) return true;
+    const double to_line = (side->offset - side->normal.dot(at)) / along;
+    if (to_line >= model.out_guard) continue;
+    if (kind == ObjectKind::OppGoalLine && into_opponent_goal(at + std::max(0.0, to_line) * d, world)) continue;
+    return true;
   }
   return false;
 }
@@ -69,11 +80,18 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
 
   // Rotating, or turning with the ball to aim a kick: on the spot (driving along F_kick while
   // turning pushes the ball away before it is kicked).
-  if (atomic == AtomicDecision::Rotate || (psi.chosen == VectorType::Kick && !psi.kick)) {
-    speed = 0.0;
+  // A ball that is mine but not yet in the handler is collected first, facing it: turning on
+  // the spot beside it swats it away.
+  const bool aiming = psi.chosen == VectorType::Kick && !psi.kick;
+  const bool collecting = aiming && !world.status.ball_in_handler && ball.known();
+  Vec2 velocity = magnitude > 0.0 ? Vec2(psi.decision_vector / magnitude * speed) : Vec2(0.0, 0.0);
+  if (collecting) {
+    heading = ball.angle;
+    velocity = polar_to_vec(model.arrive_speed, ball.angle);
+  } else if (atomic == AtomicDecision::Rotate || aiming) {
+    velocity.setZero();
     if (magnitude > 0.0) heading = vec_angle_deg(psi.decision_vector);
   }
-  Vec2 velocity = magnitude > 0.0 ? Vec2(psi.decision_vector / magnitude * speed) : Vec2(0.0, 0.0);
   if (!world.status.ball_in_handler && ball.known() && ball.distance < model.round_range)
     velocity = round_ball(velocity, ball, world, model);
   for (ObjectKind kind : {ObjectKind::Teammate, ObjectKind::Opponent, ObjectKind::Obstacle}) {

@@ -152,7 +152,10 @@ class TreeBuilder {
   }
 
   // A block of children; a top-level block must always decide, so it must end in a leaf.
-  std::vector<int> block(const XMLElement& parent, Section section, bool top_level = true) {
+  std::vector<int> block(const XMLElement& parent, Section section, bool top_level = true, int depth = 0) {
+    // Walking and deciding recurse through nested <if>s: bounded, like a test's own nesting.
+    if (depth > kMaxTreeNesting)
+      f_.fail(parent, "<if> nested deeper than " + std::to_string(kMaxTreeNesting) + " levels");
     std::vector<int> children;
     const XMLElement* terminal = nullptr;
     for (const XMLElement* c = parent.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
@@ -167,11 +170,13 @@ class TreeBuilder {
         try {
           t_->conditions_.push_back(Condition::compile(test));
         } catch (const ConditionError& err) {
-          f_.fail(*c, "test \"" + test + "\": " + err.what());
+          // The test is quoted only as far as a line can hold: a hostile one may be huge.
+          const std::string shown = test.size() > 60 ? test.substr(0, 60) + "..." : test;
+          f_.fail(*c, "test \"" + shown + "\": " + err.what());
         }
         n.condition = static_cast<int>(t_->conditions_.size()) - 1;
         const int id = add(std::move(n));
-        std::vector<int> inner = block(*c, section, false);
+        std::vector<int> inner = block(*c, section, false, depth + 1);
         if (inner.empty()) f_.fail(*c, "<if> has nothing inside it");
         t_->nodes_[static_cast<std::size_t>(id)].children = std::move(inner);
         children.push_back(id);

@@ -20,6 +20,16 @@ namespace {
 constexpr double kPassTargetStickiness = 1.0;  // score bonus of the receiver chosen last cycle
 constexpr double kPassMinGain = 0.5;           // m nearer the opponent goal at least
 
+constexpr double kPassLineMargin = 1.5;  // m: receivers nearer a line than this are not passed to
+
+bool near_a_line(const ArplWorld& w, const Vec2& p) {
+  for (ObjectKind kind : {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine, ObjectKind::LeftLine, ObjectKind::RightLine}) {
+    const std::optional<FieldHalfPlane> side = field_side(w, kind);
+    if (side && side->offset - side->normal.dot(p) < kPassLineMargin) return true;
+  }
+  return false;
+}
+
 // The receiver whose lane no known opponent comes near (half a metre, widening with distance),
 // scored by how much nearer the opponent goal the ball gets and how free the lane is; never
 // toward the own goal. The previous receiver keeps the ball's promise unless another is
@@ -33,6 +43,7 @@ std::int8_t choose_pass_target(const ArplWorld& w, std::int8_t previous) {
     const ArplObject& mate = w.object(ObjectKind::Teammate, i);
     if (!mate.known() || mate.distance < 1.5 || mate.distance > 10.0 || toward_own_goal(w, mate.angle)) continue;
     const Vec2 t = polar_to_vec(mate.distance, mate.angle), dir = t / mate.distance;
+    if (near_a_line(w, t)) continue;  // a pass he misses there goes out
     double margin = 2.0;
     for (int k = 0; k < slot_count(ObjectKind::Opponent); ++k) {
       const ArplObject& o = w.object(ObjectKind::Opponent, k);

@@ -61,6 +61,23 @@ TEST(Condition, CombinesWithAndOrNotAndParentheses) {
   EXPECT_FALSE(holds("handler", w));
 }
 
+TEST(Condition, NestingAndLengthAreBoundedSoAHostileTestCannotOverflowTheStack) {
+  const ArplWorld w = attack_world();
+  const int deepest = kMaxConditionNesting;
+  EXPECT_TRUE(holds(std::string(deepest, '(') + "ball <= Near" + std::string(deepest, ')'), w));
+  EXPECT_THROW(Condition::compile(std::string(deepest + 1, '(') + "ball <= Near" + std::string(deepest + 1, ')')),
+               ConditionError);
+  // What crashed the parser before the limit: 20 000 parentheses, 100 000 'not's.
+  EXPECT_THROW(Condition::compile(std::string(20000, '(') + "handler" + std::string(20000, ')')), ConditionError);
+  std::string nots;
+  for (int i = 0; i < 100000; ++i) nots += "not ";
+  EXPECT_THROW(Condition::compile(nots + "handler"), ConditionError);
+  // A long chain of 'and's evaluates by recursion too: the length bounds it.
+  std::string chain = "handler";
+  while (chain.size() <= kMaxConditionLength) chain += " and handler";
+  EXPECT_THROW(Condition::compile(chain), ConditionError);
+}
+
 TEST(Condition, ReportsTheColumnOfTheFirstDefect) {
   auto column_of = [](const std::string& text) {
     try {

@@ -107,3 +107,17 @@ TEST(LowLevel, ALooseBallByATouchLineIsGoneRoundNotPushedOut) {
 
 }  // namespace
 }  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+TEST(LowLevel, ALooseBallInFrontOfTheOpponentGoalIsPushedStraightIn) {
+  const test::FieldPose me{7.6, 0.2, 0.0};
+  ArplWorld w = test::on_field(me);
+  test::place_at(w, ObjectKind::Ball, 0, me, 8.6, 0.2);
+  const MotionCommand m = make_motion(AtomicDecision::MoveNHandleOn, moving({3.0, 0.0}), w, test::small_theta(), {});
+  EXPECT_LT(std::abs(normalize_deg(vec_angle_deg(m.velocity) - w.object(ObjectKind::Ball).angle)), 1e-6);
+}
+
+}  // namespace
+}  // namespace coulomb

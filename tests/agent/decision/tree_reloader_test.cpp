@@ -73,6 +73,37 @@ TEST_F(TreeReloaderTest, ABrokenFileIsRejectedWithItsLineAndTheLastGoodTreeStays
   EXPECT_EQ(decide(*r.tree()), AtomicDecision::Rotate);
 }
 
+TEST_F(TreeReloaderTest, AHostilelyDeepFileIsRejectedAndTheRunningTreeStays) {
+  write(tree_text("Move"));
+  TreeReloader r(path_, 1);
+  r.load_initial(theta_);
+  std::string deep = tree_text("Move");
+  deep.replace(deep.find("<local name=\"GotoBall\"/></strategy>"), std::string("<local name=\"GotoBall\"/>").size(),
+               "<if test=\"" + std::string(20000, '(') + "handler" + std::string(20000, ')') + "\"><local name=\"GotoBall\"/></if>"
+               "<local name=\"GotoBall\"/>");
+  write(deep);
+  EXPECT_EQ(r.poll(theta_), TreeReloader::Outcome::Rejected);
+  EXPECT_NE(r.last_error().find("at most 1000 characters"), std::string::npos) << r.last_error();
+  EXPECT_LT(r.last_error().size(), 300u);  // one readable line, not the file echoed back
+  EXPECT_EQ(decide(*r.tree()), AtomicDecision::Move);
+  // And <if> inside <if>: 70 deep is past the tree's limit, 200 past tinyxml2's own.
+  for (int depth : {70, 200}) {
+    std::string ifs;
+    for (int i = 0; i < depth; ++i) ifs += "<if test=\"handler\">";
+    ifs += "<local name=\"GotoBall\"/>";
+    for (int i = 0; i < depth; ++i) ifs += "</if>";
+    std::string nested = tree_text("Move");
+    nested.replace(nested.find("<local name=\"GotoBall\"/></strategy>"), std::string("<local name=\"GotoBall\"/>").size(),
+                   ifs + "<local name=\"GotoBall\"/>");
+    write(nested);
+    EXPECT_EQ(r.poll(theta_), TreeReloader::Outcome::Rejected) << depth;
+    if (depth == 70) {
+      EXPECT_NE(r.last_error().find("nested deeper than 64"), std::string::npos) << r.last_error();
+    }
+    EXPECT_EQ(decide(*r.tree()), AtomicDecision::Move);
+  }
+}
+
 TEST_F(TreeReloaderTest, PollsOnlyEveryNCycles) {
   write(tree_text("Move"));
   TreeReloader r(path_, 3);

@@ -16,6 +16,11 @@
 
 namespace coulomb {
 
+// Bounds on one test: parsing and evaluation recurse, so a hostile file must not be able to
+// nest (or chain) its way into a stack overflow.
+constexpr std::size_t kMaxConditionLength = 1000;  // characters
+constexpr int kMaxConditionNesting = 32;            // levels of 'not' and parentheses
+
 class ConditionError : public std::runtime_error {
  public:
   ConditionError(const std::string& message, std::size_t column)

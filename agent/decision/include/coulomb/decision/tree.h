@@ -19,6 +19,7 @@
 namespace coulomb {
 
 constexpr int kTreeFormatVersion = 1;
+constexpr int kMaxTreeNesting = 64;  // levels of <if> inside <if>
 
 enum class TreeNodeType : std::uint8_t { If, Strategy, CoachStrategy, Local, Atomic };
 
