@@ -3,10 +3,11 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp src/bench_match.cpp src/replay_log.cpp src/replay_html.cpp
   src/render_command.cpp src/mdp_command.cpp src/evaluate_command.cpp src/train_command.cpp
-  src/stats_command.cpp src/run_program.cpp)
+  src/stats_command.cpp src/run_program.cpp src/run_lock.cpp)
 target_include_directories(coulomb_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(coulomb_experiments PUBLIC coulomb_agent_stack coulomb_env coulomb_env_render coulomb_learning_mdp
   coulomb_learning_evaluation coulomb_learning_cmaes coulomb_learning_online nlohmann_json::nlohmann_json)
 
 add_executable(coulomb src/main.cpp)
 target_link_libraries(coulomb PRIVATE coulomb_experiments CLI11::CLI11)
+target_compile_definitions(coulomb PRIVATE COULOMB_VERSION="${PROJECT_VERSION}")

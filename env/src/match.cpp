@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coulomb/core/atomic_write.h"
 #include "coulomb/protocol/names.h"
 
 namespace coulomb {
@@ -135,8 +136,12 @@ Match::Match(MatchConfig config)
   }
   exception_armed_.assign(config_.faults.size(), true);
   if (!config_.log_path.empty()) {
-    log_tmp_ = config_.log_path + ".partial";
-    log_.open(log_tmp_, std::ios::binary | std::ios::trunc);
+    // A regular file (or none) is written beside and renamed into place; a FIFO or a device
+    // is written through, never replaced (coulomb/core/atomic_write.h).
+    const OutputPath out = resolve_output_path(config_.log_path);
+    log_file_ = out.file;
+    log_tmp_ = out.atomic ? out.file + ".partial" : std::string();
+    log_.open(out.atomic ? log_tmp_ : log_file_, std::ios::binary | std::ios::trunc);
     if (!log_) throw std::runtime_error(config_.log_path + ": cannot create the replay log");
     write_log_header();
   }
@@ -145,7 +150,7 @@ Match::Match(MatchConfig config)
 Match::~Match() {
   if (log_.is_open()) {  // a match that did not finish leaves no half-written log
     log_.close();
-    std::remove(log_tmp_.c_str());
+    if (!log_tmp_.empty()) std::remove(log_tmp_.c_str());
   }
 }
 
@@ -272,7 +277,7 @@ bool Match::step() {
     write_log_cycle();
     if (log_.is_open()) {
       log_.close();
-      if (!log_ || std::rename(log_tmp_.c_str(), config_.log_path.c_str()) != 0)
+      if (!log_ || (!log_tmp_.empty() && std::rename(log_tmp_.c_str(), log_file_.c_str()) != 0))
         throw std::runtime_error(config_.log_path + ": cannot write the replay log");
     }
     return false;

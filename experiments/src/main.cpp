@@ -1,6 +1,9 @@
 // The coulomb command line. Every command writes its whole output only once it has
 // succeeded; bad input gets one line naming file and line, and a non-zero exit.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -19,9 +22,37 @@
 #include "mdp_command.h"
 #include "stats_command.h"
 
+namespace {
+
+// CLI11's PositiveNumber lets NaN through (every comparison with it is false).
+const CLI::Validator kFinitePositive(
+    [](std::string& text) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
+        return std::string("must be a finite number above 0, not '") + text + "'";
+      return std::string();
+    },
+    "POSITIVE");
+
+// A seed is 0 .. 2^64-1 written in decimal: "-1" would wrap, and larger values saturate.
+const CLI::Validator kSeed(
+    [](std::string& text) {
+      const bool digits = !text.empty() && text.size() <= 20 &&
+                          std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+      if (!digits || (text.size() == 20 && text > "18446744073709551615"))
+        return std::string("a seed is a whole number from 0 to 18446744073709551615, not '") + text + "'";
+      return std::string();
+    },
+    "SEED");
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"coulomb: layered multi-agent robot soccer (RoboCup MSL) research platform"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("coulomb ") + COULOMB_VERSION);
+  app.option_defaults()->always_capture_default();  // --help shows every default
 
   coulomb::ExplainOptions explain;
   CLI::App* explain_cmd = app.add_subcommand("explain", "Run one agent cycle on a snapshot and show every step");
@@ -44,9 +75,9 @@ int main(int argc, char** argv) {
   match_cmd->add_option("--home", match.home, "Home team file (plays Magenta)")->required();
   match_cmd->add_option("--away", match.away, "Away team file (plays Cyan)")->required();
   match_cmd->add_option("--scene", match.scene, "Scene file");
-  match_cmd->add_option("--seed", match.seed, "Seed of every random draw");
+  match_cmd->add_option("--seed", match.seed, "Seed of every random draw")->check(kSeed);
   match_cmd->add_option("--minutes", match.minutes, "Match length (both halves); default two scene halves")
-      ->check(CLI::PositiveNumber);
+      ->check(kFinitePositive);
   match_cmd->add_option("--log", match.log, "Replay log to write (JSON lines)");
   match_cmd->add_flag("--quiet", match.quiet, "Print only the score line");
   match_cmd->add_option("--fault", match.faults,
@@ -84,8 +115,8 @@ int main(int argc, char** argv) {
   mdp_solve_cmd->add_option("--gamma", mdp.gamma, "Discount, 0 < gamma < 1 (default: the file's)");
   mdp_solve_cmd->add_option("--policy", mdp.policy, "For policy-evaluation: uniform or a policy file");
   mdp_solve_cmd->add_option("--episodes", mdp.episodes, "Q-learning episodes")->check(CLI::PositiveNumber);
-  mdp_solve_cmd->add_option("--seed", mdp.seed, "Q-learning seed");
-  mdp_solve_cmd->add_option("--tolerance", mdp.tolerance, "Stop when a sweep changes no value by more")->check(CLI::PositiveNumber);
+  mdp_solve_cmd->add_option("--seed", mdp.seed, "Q-learning seed")->check(kSeed);
+  mdp_solve_cmd->add_option("--tolerance", mdp.tolerance, "Stop when a sweep changes no value by more")->check(kFinitePositive);
   mdp_solve_cmd->add_flag("--json", mdp.json, "Print V, Q and pi as one JSON document");
 
   coulomb::EvaluateOptions evaluation;
@@ -95,8 +126,8 @@ int main(int argc, char** argv) {
   evaluate_cmd->add_option("--league", evaluation.league, "Several team files: round robin with Bradley-Terry ratings");
   evaluate_cmd->add_option("--matches", evaluation.matches, "Matches per pairing (even: each seed twice, sides swapped)");
   evaluate_cmd->add_option("--jobs", evaluation.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));
-  evaluate_cmd->add_option("--seed", evaluation.seed, "First seed (keep evaluation seeds apart from training seeds)");
-  evaluate_cmd->add_option("--minutes", evaluation.minutes, "Length of each match")->check(CLI::PositiveNumber);
+  evaluate_cmd->add_option("--seed", evaluation.seed, "First seed (keep evaluation seeds apart from training seeds)")->check(kSeed);
+  evaluate_cmd->add_option("--minutes", evaluation.minutes, "Length of each match")->check(kFinitePositive);
   evaluate_cmd->add_option("--scene", evaluation.scene, "Scene file");
   evaluate_cmd->add_option("--csv", evaluation.csv, "Write one CSV row per match");
 
@@ -116,11 +147,19 @@ int main(int argc, char** argv) {
   bench_match_cmd->add_option("--home", bench.home, "Home team file");
   bench_match_cmd->add_option("--away", bench.away, "Away team file");
   bench_match_cmd->add_option("--scene", bench.scene, "Scene file");
-  bench_match_cmd->add_option("--minutes", bench.minutes, "Simulated minutes per match")->check(CLI::PositiveNumber);
+  bench_match_cmd->add_option("--minutes", bench.minutes, "Simulated minutes per match")->check(kFinitePositive);
   bench_match_cmd->add_option("--jobs", bench.jobs, "Independent matches in parallel")->check(CLI::Range(1, 64));
-  bench_match_cmd->add_option("--seed", bench.seed, "Seed");
+  bench_match_cmd->add_option("--seed", bench.seed, "Seed")->check(kSeed);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line and exit 2, like every other bad input (CLI11's own codes are 100 and up).
+    std::cerr << "coulomb: error: " << e.what() << "\n";
+    return 2;
+  }
   try {
     std::string output;
     if (*explain_cmd) {

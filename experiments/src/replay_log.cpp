@@ -1,12 +1,30 @@
 #include "replay_log.h"
 
+#include <cmath>
 #include <fstream>
 
 #include "coulomb/core/errors.h"
+#include "coulomb/env/play_frame.h"
 
 namespace coulomb {
 
 using nlohmann::json;
+
+namespace {
+
+// What the viewer and the renderer read from the header: the field and the cycle.
+void check_header(const json& header, const std::string& log_path) {
+  auto positive = [&](const json& parent, const char* key) {
+    if (!parent.is_object() || !parent.contains(key) || !parent[key].is_number() || !(parent[key].get<double>() > 0.0) ||
+        !std::isfinite(parent[key].get<double>()))
+      throw ConfigError(log_path, 1, std::string("the header's ") + key + " must be a positive number");
+  };
+  if (!header.contains("field")) throw ConfigError(log_path, 1, "the header has no field");
+  for (const char* key : {"length", "width"}) positive(header["field"], key);
+  positive(header, "control_period");
+}
+
+}  // namespace
 
 ReplayLog read_replay_log(const std::string& log_path) {
   std::ifstream in(log_path);
@@ -26,10 +44,14 @@ ReplayLog read_replay_log(const std::string& log_path) {
     if (line_number == 1) {
       if (!record.contains("coulomb_replay") || record["coulomb_replay"] != 1)
         throw ConfigError(log_path, 1, "not a coulomb replay log (no coulomb_replay: 1 header)");
+      check_header(record, log_path);
       header = record;
       continue;
     }
     try {
+      // The log's own reader checks the whole record (sizes, ranges, finite numbers) before
+      // anything indexes into it.
+      (void)parse_frame_json(record);
       json f;
       f["t"] = record.at("t");
       f["b"] = record.at("ball");
@@ -47,7 +69,7 @@ ReplayLog read_replay_log(const std::string& log_path) {
       }
       f["r"] = robots;
       frames.push_back(f);
-    } catch (const json::exception& e) {
+    } catch (const std::exception& e) {  // json::exception, or the reader's invalid_argument
       throw ConfigError(log_path, line_number, std::string("malformed replay record: ") + e.what());
     }
   }

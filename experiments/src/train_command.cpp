@@ -1,5 +1,6 @@
 #include "train_command.h"
 
+#include "run_lock.h"
 #include "run_program.h"
 
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <optional>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -114,6 +116,13 @@ std::string new_results_dir(const TrainOptions& o, const ExperimentConfig& e) {
   return dir;
 }
 
+// The folder `--resume` names, once it is one: a run folder this program wrote.
+const std::string& resumable_folder(const std::string& dir) {
+  if (!fs::is_directory(dir) || !fs::is_regular_file(dir + "/experiment.xml"))
+    throw std::invalid_argument(dir + ": not a run folder to resume (no experiment.xml in it)");
+  return dir;
+}
+
 void check_resumable(const TrainOptions& o, const std::string& dir) {
   // The record is only valid for the very experiment that produced it.
   if (read_text(o.experiment) != read_text(dir + "/experiment.xml"))
@@ -148,11 +157,14 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   std::string dir = o.resume;
   std::vector<EvaluationRecord> replay;
   const std::string metrics_header = "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
+  std::optional<RunFolderLock> lock;
   if (o.resume.empty()) {
     dir = new_results_dir(o, e);
+    lock.emplace(dir);
     write_file_atomically(dir + "/checkpoint.csv", "index,generation,fitness,z\n");
     write_file_atomically(dir + "/metrics.csv", metrics_header);
   } else {
+    lock.emplace(resumable_folder(dir));
     check_resumable(o, dir);
     bool torn = false;
     replay = read_checkpoint(dir + "/checkpoint.csv", torn);
@@ -285,11 +297,14 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
   std::string dir = o.resume;
   int done = 0;
   long updates = 0;
+  std::optional<RunFolderLock> lock;
   if (o.resume.empty()) {
     dir = new_results_dir(o, e);
+    lock.emplace(dir);
     write_file_atomically(dir + "/metrics.csv", header);
     write_file_atomically(dir + "/matches.csv", matches_header);
   } else {
+    lock.emplace(resumable_folder(dir));
     check_resumable(o, dir);
     const std::string checkpoint_path = dir + "/learner-checkpoint.txt";
     if (fs::exists(checkpoint_path)) {

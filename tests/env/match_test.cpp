@@ -47,6 +47,21 @@ TEST(Match, OneSeedGivesAByteIdenticalReplayLog) {
   EXPECT_NE(logs[0], logs[2]);
 }
 
+TEST(Match, ALogWrittenToASymlinkOrADeviceLeavesItWhatItWas) {
+  MatchConfig c = config("chaser", 7, 0.1);
+  const std::string real = temp("real.jsonl"), link = temp("link.jsonl");
+  std::filesystem::create_symlink(real, link);
+  c.log_path = link;
+  Match(c).run();
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_GT(read(real).size(), 1000u);
+  std::filesystem::remove(link);
+  std::filesystem::remove(real);
+  c.log_path = "/dev/null";
+  Match(c).run();
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+}
+
 TEST(Match, TheStatisticsOfItsLogAreTheStatisticsItReports) {
   MatchConfig c = config("chaser", 3, 1.0);
   c.log_path = temp("stats.jsonl");

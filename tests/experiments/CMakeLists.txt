@@ -1,5 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
-coulomb_test(experiments_tests SOURCES explain_test.cpp train_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
+coulomb_test(experiments_tests SOURCES explain_test.cpp replay_log_test.cpp train_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
 
 # The command line itself: exit codes and the one-line error for bad input.
 set(coulomb_cli $<TARGET_FILE:coulomb>)
@@ -26,7 +26,7 @@ set_tests_properties(cli_broken_scene_fails_with_file_and_line PROPERTIES
 add_test(NAME cli_unknown_team_file_fails_with_its_name
   COMMAND sh -c "${coulomb_cli} match --home ${configs}/teams/nosuch.xml --away ${configs}/teams/chaser.xml; echo exit=$?")
 set_tests_properties(cli_unknown_team_file_fails_with_its_name PROPERTIES
-  PASS_REGULAR_EXPRESSION "nosuch.xml:0: malformed XML: cannot open file.*exit=2")
+  PASS_REGULAR_EXPRESSION "nosuch.xml: cannot open: No such file or directory.*exit=2")
 add_test(NAME cli_mdp_solve_json COMMAND ${coulomb_cli} mdp solve ${configs}/mdps/corridor.xml --json)
 set_tests_properties(cli_mdp_solve_json PROPERTIES PASS_REGULAR_EXPRESSION "\"pi\": \\{[^}]*\"s0\": \"forward\"")
 add_test(NAME cli_mdp_bad_probabilities_fail_with_file_and_line
@@ -45,3 +45,12 @@ set_tests_properties(cli_evaluate_league PROPERTIES PASS_REGULAR_EXPRESSION "lea
 add_test(NAME cli_evaluate_odd_matches_is_refused
   COMMAND sh -c "${coulomb_cli} evaluate --candidate ${configs}/teams/baseline.xml --baseline ${configs}/teams/chaser.xml --matches 3; echo exit=$?")
 set_tests_properties(cli_evaluate_odd_matches_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "must be even.*exit=2")
+
+# Command-line errors: one line, exit 2, whatever the kind (CLI11's own codes are 100 and up).
+add_test(NAME cli_version COMMAND ${coulomb_cli} --version)
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "^coulomb [0-9]+\\.[0-9]+\\.[0-9]+")
+add_test(NAME cli_bad_arguments_exit_2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh ${coulomb_cli} ${configs})
+set_tests_properties(cli_bad_arguments_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "all 7 bad calls: exit 2, one line"
+  FAIL_REGULAR_EXPRESSION "BAD:")
+add_test(NAME cli_help_shows_defaults COMMAND ${coulomb_cli} evaluate --help)
+set_tests_properties(cli_help_shows_defaults PROPERTIES PASS_REGULAR_EXPRESSION "--jobs[^\n]*=[0-9]|--jobs[^\n]*default")

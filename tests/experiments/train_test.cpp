@@ -1,5 +1,7 @@
 #include "train_command.h"
 
+#include "run_lock.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -127,6 +129,22 @@ TEST_F(TrainTest, AnOnlineLearnerResumesToTheSameThetaAndRecord) {
 
 namespace coulomb {
 namespace {
+
+TEST_F(TrainTest, ARunFolderInUseIsNotResumedASecondTime) {
+  run("busy", "", 3);
+  const std::string dir = only_run_in(root_ / "busy");
+  {
+    const RunFolderLock another_process_resuming(dir);  // flock is per open file: as another process
+    try {
+      run("busy", dir);
+      FAIL() << "a second resume of a locked folder ran";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("another coulomb is running on this run folder"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(run("busy", dir));  // released: it resumes
+  EXPECT_THROW(run("busy", (root_ / "busy" / "nosuch").string()), std::invalid_argument);
+}
 
 TEST_F(TrainTest, NoPathOrNameReachesAShell) {
   // A results folder with shell and gnuplot metacharacters: nothing runs, the plot is drawn.

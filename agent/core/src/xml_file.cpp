@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <sys/stat.h>
+
 namespace coulomb {
 namespace {
 
@@ -13,7 +15,7 @@ namespace {
                                     tinyxml2::XMLError err) {
   if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED ||
       err == tinyxml2::XML_ERROR_FILE_READ_ERROR)
-    throw ConfigError(name, 0, "malformed XML: cannot open file");
+    throw ConfigError(name, 0, std::string("cannot read: ") + std::strerror(errno));
   // "XML_ERROR_MISMATCHED_ELEMENT" -> "mismatched element", plus tinyxml2's detail.
   std::string what = tinyxml2::XMLDocument::ErrorIDToName(err);
   if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
@@ -43,6 +45,13 @@ std::string xml_escape(const std::string& text) {
 }
 
 XmlFile XmlFile::load(const std::string& path) {
+  // Only a regular file of sane size is read: a FIFO would block the reader forever, a
+  // directory or a device is not a config.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw ConfigError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw ConfigError(path, 0, "not a regular file");
+  if (st.st_size > kMaxXmlFileBytes)
+    throw ConfigError(path, 0, "larger than " + std::to_string(kMaxXmlFileBytes >> 20) + " MiB: not a config file");
   auto doc = std::make_unique<tinyxml2::XMLDocument>();
   const auto err = doc->LoadFile(path.c_str());
   if (err != tinyxml2::XML_SUCCESS) throw_parse_error(path, *doc, err);

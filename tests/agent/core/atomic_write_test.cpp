@@ -1,10 +1,12 @@
 #include "coulomb/core/atomic_write.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace coulomb {
 namespace {
@@ -20,6 +22,63 @@ TEST(AtomicWrite, ReplacesTheFileWholeAndLeavesNoTempFile) {
   EXPECT_EQ(text, "second, longer");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);
   std::filesystem::remove_all(dir);
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+struct TempDir {
+  TempDir() : path(std::filesystem::temp_directory_path() / ("coulomb-aw-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  std::string operator/(const char* name) const { return (path / name).string(); }
+  std::filesystem::path path;
+};
+
+TEST(AtomicWrite, ASymlinkIsFollowedAndStaysALink) {
+  TempDir dir;
+  write_file_atomically(dir / "real.txt", "old");
+  std::filesystem::create_symlink("real.txt", dir / "link.txt");
+  write_file_atomically(dir / "link.txt", "new");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.txt"));
+  EXPECT_EQ(read_all(dir / "real.txt"), "new");
+  // A dangling link gets its target created.
+  std::filesystem::create_symlink("later.txt", dir / "dangling.txt");
+  write_file_atomically(dir / "dangling.txt", "made");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "dangling.txt"));
+  EXPECT_EQ(read_all(dir / "later.txt"), "made");
+}
+
+TEST(AtomicWrite, AFifoIsWrittenThroughNotReplacedByAFile) {
+  TempDir dir;
+  const std::string fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = read_all(fifo); });
+  write_file_atomically(fifo, "through the pipe");
+  reader.join();
+  EXPECT_EQ(received, "through the pipe");
+  struct stat st {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+}
+
+TEST(AtomicWrite, ADeviceIsWrittenThroughAndADirectoryRefused) {
+  write_file_atomically("/dev/null", "discarded");
+  struct stat st {};
+  ASSERT_EQ(::lstat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));  // still the device
+  EXPECT_FALSE(resolve_output_path("/dev/null").atomic);
+  TempDir dir;
+  try {
+    write_file_atomically(dir.path.string(), "data");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
 }
 
 TEST(AtomicWrite, FailsClearlyWhenTheFolderIsMissing) {

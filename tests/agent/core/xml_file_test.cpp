@@ -2,6 +2,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace coulomb {
 namespace {
@@ -19,8 +21,17 @@ std::string error_of(const std::function<void()>& f) {
 
 TEST(XmlFile, MalformedXmlNamesFileAndLine) {
   EXPECT_THAT(error_of([] { XmlFile::parse("<a format=\"1\">\n<b>\n</a>", "x.xml"); }), HasSubstr("x.xml:2: malformed XML: mismatched element"));
-  EXPECT_THAT(error_of([] { XmlFile::load("/nonexistent/file.xml"); }),
-              HasSubstr("/nonexistent/file.xml:0: malformed XML: cannot open file"));
+}
+
+TEST(XmlFile, AFileThatCannotBeReadIsNamedWithWhyNotCalledMalformed) {
+  EXPECT_EQ(error_of([] { XmlFile::load("/nonexistent/file.xml"); }),
+            "/nonexistent/file.xml: cannot open: No such file or directory");
+  EXPECT_EQ(error_of([] { XmlFile::load("/tmp"); }), "/tmp: not a regular file");
+  // A FIFO is refused at once instead of blocking the reader until someone writes to it.
+  const std::string fifo = "/tmp/coulomb-xml-fifo-" + std::to_string(::getpid());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(error_of([&] { XmlFile::load(fifo); }), fifo + ": not a regular file");
+  ::unlink(fifo.c_str());
 }
 
 TEST(XmlFile, RootMustCarryASupportedFormatVersion) {

@@ -127,7 +127,8 @@ class Match {
   std::int64_t cycles_{0};
   std::array<double, 2> possession_{};
   std::array<int, 2> kicks_{}, shots_{};
-  std::string log_tmp_;
+  std::string log_file_;  // where the log ends up (a symlink followed)
+  std::string log_tmp_;   // written here first, renamed at the end; empty: written through
   std::ofstream log_;
   std::string line_;
 };

@@ -14,8 +14,9 @@ class ConfigError : public std::runtime_error {
   int line() const { return line_; }
 
  private:
+  // Line 0: the file as a whole (it cannot be opened, it is not a file): no line to name.
   static std::string format(const std::string& file, int line, const std::string& message) {
-    return file + ":" + std::to_string(line) + ": " + message;
+    return file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message;
   }
   std::string file_;
   int line_;

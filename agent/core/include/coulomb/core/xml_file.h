@@ -12,6 +12,9 @@
 
 namespace coulomb {
 
+// Configs are small: a larger file is refused before it is read.
+constexpr long kMaxXmlFileBytes = 64L << 20;
+
 // Escapes text for an XML attribute value or element body.
 std::string xml_escape(const std::string& text);
 
