@@ -7,6 +7,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <sstream>
@@ -84,11 +85,18 @@ class TreeBuilder {
   ObjectRef object_attr(const XMLElement& e, const char* name) {
     const std::string text = f_.attr(e, name);
     ObjectRef ref;
-    // "ball.ahead": the object where Predict expects it n cycles on (a keeper meets the shot).
-    const bool ahead = text.size() > 6 && text.compare(text.size() - 6, 6, ".ahead") == 0;
-    if (!parse_object_ref(ahead ? text.substr(0, text.size() - 6) : text, ref))
-      f_.fail(e, std::string("'") + name + "' names no object: '" + text + "'");
+    // "ball.ahead": the object where Predict expects it n cycles on; "ball.path": where its
+    // path (now toward ahead) meets the point's circle round the anchor (a keeper meets the shot).
+    auto ends_with = [&](const char* suffix) {
+      const std::size_t n = std::strlen(suffix);
+      return text.size() > n && text.compare(text.size() - n, n, suffix) == 0;
+    };
+    const bool ahead = ends_with(".ahead"), path = ends_with(".path");
+    const std::string base = ahead ? text.substr(0, text.size() - 6) : path ? text.substr(0, text.size() - 5) : text;
+    if (!parse_object_ref(base, ref)) f_.fail(e, std::string("'") + name + "' names no object: '" + text + "'");
+    if (path && std::strcmp(name, "toward") != 0) f_.fail(e, "only 'toward' can follow an object's path (.path)");
     ref.ahead = ahead;
+    ref.path = path;
     return ref;
   }
 
@@ -287,7 +295,22 @@ std::size_t DecisionTree::atomic_decision_count() const {
 namespace {
 constexpr double kVirtualPointMargin = 0.7;  // m inside every line
 constexpr int kClearanceSamples = 72;        // points tried on the ball's circle, 5° apart
+constexpr double kPathMinTravel = 0.3;       // m between now and ahead: below it, no path
 }  // namespace
+
+// The first point where the path from `now` through `ahead` enters the circle of `radius`
+// round `centre`; none when the object barely moves (a still ball's noise must not swing a
+// keeper about), moves away, passes wide, or is inside the circle already.
+std::optional<Vec2> path_meets_circle(const Vec2& now, const Vec2& ahead, const Vec2& centre, double radius) {
+  const Vec2 v = ahead - now, d = now - centre;
+  if (v.norm() < kPathMinTravel || d.norm() <= radius) return std::nullopt;
+  const double a = v.squaredNorm(), b = 2.0 * d.dot(v), c = d.squaredNorm() - radius * radius;
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < 0.0) return std::nullopt;
+  const double s = (-b - std::sqrt(disc)) / (2.0 * a);
+  if (s < 0.0) return std::nullopt;
+  return now + s * v;
+}
 
 std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const ArplWorld& world) {
   auto where = [](const ArplObject& o, bool ahead) {
@@ -298,6 +321,12 @@ std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const Arp
   const Vec2 a = where(anchor, spec.anchor.ahead);
   const ArplObject& toward = resolve(spec.toward, world);
   Vec2 direction = toward.known() ? Vec2(where(toward, spec.toward.ahead) - a) : Vec2(-a);
+  if (toward.known() && spec.toward.path) {
+    if (const std::optional<Vec2> crossing = path_meets_circle(where(toward, false), where(toward, true), a, std::abs(spec.offset)))
+      direction = *crossing - a;
+    else
+      direction = where(toward, true) - a;  // not coming this way: where it will be
+  }
   if (direction.norm() < 1e-9) direction = -a;
   if (direction.norm() < 1e-9) return Polar{0.0, 0.0};
   const Vec2 d = direction.normalized();

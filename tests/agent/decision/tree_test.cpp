@@ -265,6 +265,45 @@ TEST(VirtualPoint, BallClearanceKeepsThePointOutOfTheRestartCircleAndOnTheField)
   EXPECT_LE(std::abs(p.y()), 6.0 - 0.7 + 1e-9);
 }
 
+TEST(VirtualPoint, TowardAnObjectsPathMeetsItWhereItCrossesThePointsCircle) {
+  // The own goal 5 m behind me; a shot from 4 m in front of it and 2 m to the side, aimed at
+  // the near post, is expected 2.6 m on after n cycles.
+  ArplWorld w;
+  test::place(w, ObjectKind::OwnGoal, 0, 5.0, 180.0);
+  const Vec2 goal(-5.0, 0.0), now = goal + Vec2(4.0, 2.0), toward_post = Vec2(-4.0, -1.1).normalized();
+  ArplObject& ball = w.objects[slot_of(ObjectKind::Ball, 0)];
+  ball = test::seen(now.norm(), vec_angle_deg(now));
+  const Vec2 ahead = now + 2.6 * toward_post;
+  ball.ahead_distance = ahead.norm();
+  ball.ahead_angle = vec_angle_deg(ahead);
+  VirtualPointSpec spec;
+  spec.active = true;
+  parse_object_ref("own_goal", spec.anchor);
+  parse_object_ref("ball", spec.toward);
+  spec.toward.path = true;
+  spec.offset = 1.0;
+  auto placed = [&] {
+    const auto p = place_virtual_point(spec, w);
+    return Vec2(polar_to_vec(p->distance, p->angle));
+  };
+  const Vec2 p = placed();
+  EXPECT_NEAR((p - goal).norm(), 1.0, 1e-9);  // on the keeper's circle ...
+  const Vec2 off_path = (p - now) - (p - now).dot(toward_post) * toward_post;
+  EXPECT_NEAR(off_path.norm(), 0.0, 1e-9);  // ... and on the shot's path
+  // Toward where the ball will be (.ahead) the keeper would stand half a metre off the path.
+  spec.toward.path = false;
+  spec.toward.ahead = true;
+  const Vec2 q = placed();
+  EXPECT_GT(((q - now) - (q - now).dot(toward_post) * toward_post).norm(), 0.3);
+  // A still ball has no path: the point is toward where it is.
+  ball.ahead_distance = ball.distance;
+  ball.ahead_angle = ball.angle;
+  spec.toward.path = true;
+  spec.toward.ahead = false;
+  const Vec2 still = placed();
+  EXPECT_NEAR(std::abs(normalize_deg(vec_angle_deg(still - goal) - vec_angle_deg(now - goal))), 0.0, 1e-9);
+}
+
 TEST(VirtualPoint, BallClearanceIsReadFromTheTreeAndBounded) {
   const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
   auto tree_with = [&](const std::string& clearance) {

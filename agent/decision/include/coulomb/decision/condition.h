@@ -37,6 +37,7 @@ struct ObjectRef {
   bool nearest{false};
   bool pass_target{false};  // the World Model's choice of receiver (ArplWorld::pass_target)
   bool ahead{false};        // virtual points only: where Predict puts the object n cycles ahead
+  bool path{false};         // virtual points' `toward` only: where its path meets the point's circle
 };
 const ArplObject& resolve(const ObjectRef& ref, const ArplWorld& world);
 // Parses "ball", "opp_goal", "opponent" (nearest), ...; false for anything else.
