@@ -8,8 +8,10 @@
 //   - then F_T = F_kick; the kicker fires once the robot faces it within aim_tolerance, with
 //     power |F_kick| / kick_full, capped at 1;
 //   - Kick within 3 m of the own goal with the goal more than 110° behind: a clearance, at
-//     once, straight ahead, full power;
-//   - never toward the own goal (within 35° of it, nearer than 9 m);
+//     once, straight ahead, full power (unless straight ahead runs the ball into the goal);
+//   - never toward the own goal (within 35° of it, nearer than 9 m, or along a path from the
+//     ball that enters its mouth: own_goal_guard.h): the robot turns with the ball to the
+//     nearest direction that does not, and clears there (ClearedWide);
 //   - a kick within 12° of the tree's virtual point is a pass: at least the power that brings
 //     the ball there at the kicker model's arrival speed;
 //   - a cone closed by an opponent on a shot at the opponent goal is lobbed over when a
