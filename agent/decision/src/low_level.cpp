@@ -22,14 +22,15 @@ bool into_opponent_goal(const Vec2& crossing, const ArplWorld& world) {
 bool push_loses_ball(const Vec2& at, double direction_deg, const ArplWorld& world, const LowLevelModel& model) {
   if (path_enters_own_goal(world, at, direction_deg)) return true;
   const Vec2 d = polar_to_vec(1.0, direction_deg);
-  for (ObjectKind kind : {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine, ObjectKind::LeftLine, ObjectKind::RightLine}) {
-    const std::optional<FieldHalfPlane> side = field_side(world, kind);
+  const FieldBounds bounds = field_bounds(world);
+  for (std::size_t i = 0; i < kFieldLines.size(); ++i) {
+    const std::optional<FieldHalfPlane>& side = bounds[i];
     if (!side) continue;
     const double along = side->normal.dot(d);
     if (along <= 1e-9) continue;
     const double to_line = (side->offset - side->normal.dot(at)) / along;
     if (to_line >= model.out_guard) continue;
-    if (kind == ObjectKind::OppGoalLine && into_opponent_goal(at + std::max(0.0, to_line) * d, world)) continue;
+    if (kFieldLines[i] == ObjectKind::OppGoalLine && into_opponent_goal(at + std::max(0.0, to_line) * d, world)) continue;
     return true;
   }
   return false;

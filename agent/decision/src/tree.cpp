@@ -332,10 +332,7 @@ std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const Arp
   const Vec2 d = direction.normalized();
   Vec2 p = a + spec.offset * d + spec.lateral * Vec2(-d.y(), d.x());
   // A point the tree places lies on the field, clear of every line (field_side.h).
-  std::array<std::optional<FieldHalfPlane>, 4> sides;
-  int n = 0;
-  for (ObjectKind kind : {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine, ObjectKind::LeftLine, ObjectKind::RightLine})
-    sides[static_cast<std::size_t>(n++)] = field_side(world, kind);
+  const FieldBounds sides = field_bounds(world);
   auto inside = [&](Vec2 q) {
     for (const auto& side : sides) {
       if (!side) continue;

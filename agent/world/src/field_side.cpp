@@ -26,4 +26,10 @@ std::optional<FieldHalfPlane> field_side(const ArplWorld& world, ObjectKind kind
   return h;
 }
 
+FieldBounds field_bounds(const ArplWorld& world) {
+  FieldBounds bounds;
+  for (std::size_t i = 0; i < kFieldLines.size(); ++i) bounds[i] = field_side(world, kFieldLines[i]);
+  return bounds;
+}
+
 }  // namespace coulomb

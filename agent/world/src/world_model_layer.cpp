@@ -22,11 +22,9 @@ constexpr double kPassMinGain = 0.5;           // m nearer the opponent goal at 
 
 constexpr double kPassLineMargin = 1.5;  // m: receivers nearer a line than this are not passed to
 
-bool near_a_line(const ArplWorld& w, const Vec2& p) {
-  for (ObjectKind kind : {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine, ObjectKind::LeftLine, ObjectKind::RightLine}) {
-    const std::optional<FieldHalfPlane> side = field_side(w, kind);
+bool near_a_line(const FieldBounds& bounds, const Vec2& p) {
+  for (const std::optional<FieldHalfPlane>& side : bounds)
     if (side && side->offset - side->normal.dot(p) < kPassLineMargin) return true;
-  }
   return false;
 }
 
@@ -34,7 +32,7 @@ bool near_a_line(const ArplWorld& w, const Vec2& p) {
 // scored by how much nearer the opponent goal the ball gets and how free the lane is; never
 // toward the own goal. The previous receiver keeps the ball's promise unless another is
 // clearly better, so the passer is not turned back and forth between two.
-std::int8_t choose_pass_target(const ArplWorld& w, std::int8_t previous) {
+std::int8_t choose_pass_target(const ArplWorld& w, const FieldBounds& bounds, std::int8_t previous) {
   const ArplObject& goal = w.object(ObjectKind::OppGoal);
   const Vec2 g = goal.known() ? polar_to_vec(goal.distance, goal.angle) : Vec2(0.0, 0.0);
   std::int8_t best = -1;
@@ -43,7 +41,7 @@ std::int8_t choose_pass_target(const ArplWorld& w, std::int8_t previous) {
     const ArplObject& mate = w.object(ObjectKind::Teammate, i);
     if (!mate.known() || mate.distance < 1.5 || mate.distance > 10.0 || toward_own_goal(w, mate.angle)) continue;
     const Vec2 t = polar_to_vec(mate.distance, mate.angle), dir = t / mate.distance;
-    if (near_a_line(w, t)) continue;  // a pass he misses there goes out
+    if (near_a_line(bounds, t)) continue;  // a pass he misses there goes out
     double margin = 2.0;
     for (int k = 0; k < slot_count(ObjectKind::Opponent); ++k) {
       const ArplObject& o = w.object(ObjectKind::Opponent, k);
@@ -196,11 +194,10 @@ const ArplWorld& WorldModelLayer::update(const Observation& obs, const Predictio
       if (d2 < ball.distance * ball.distance) ++w.ball_rank;
     }
   }
-  w.pass_target = choose_pass_target(w, w.pass_target);
-  for (ObjectKind kind : {ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine, ObjectKind::LeftLine, ObjectKind::RightLine}) {
-    const std::optional<FieldHalfPlane> side = field_side(w, kind);
-    w.objects[slot_of(kind, 0)].beyond = side && side->beyond;
-  }
+  const FieldBounds bounds = field_bounds(w);
+  w.pass_target = choose_pass_target(w, bounds, w.pass_target);
+  for (std::size_t i = 0; i < kFieldLines.size(); ++i)
+    w.objects[slot_of(kFieldLines[i], 0)].beyond = bounds[i] && bounds[i]->beyond;
   if (w.game.play == PlayState::Running && w.game.side != SetPieceSide::None) {
     if (!restart_running_) {
       restart_running_ = true;

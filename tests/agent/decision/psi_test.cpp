@@ -21,6 +21,17 @@ ArplWorld holding_ball() {
   return w;
 }
 
+// On the field at `me`, the ball mine and lying at (ball_x, ball_y).
+ArplWorld holding_ball_at(test::FieldPose me, double ball_x, double ball_y) {
+  ArplWorld w = test::on_field(me);
+  w.owner = BallOwner::Me;
+  test::place_at(w, ObjectKind::Ball, 0, me, ball_x, ball_y);
+  return w;
+}
+
+// F_kick straight ahead.
+FieldSet kick_ahead() { return fields({0.0, 0.0}, {3.0, 0.0}); }
+
 TEST(Psi, AtomicDecisionsThatNeverKickTakeTheMoveVector) {
   const Theta theta = test::small_theta();
   for (AtomicDecision a : {AtomicDecision::Move, AtomicDecision::MoveNHandleOn, AtomicDecision::Rotate}) {
@@ -114,23 +125,15 @@ TEST(Psi, AKickWhosePathEntersTheOwnGoalIsRefusedEvenOutsideTheGoalsCone) {
   const Theta theta = test::small_theta();
   // Beside the own goal, facing up-left: the goal's centre is 66° off, but the ball's path
   // crosses the goal line 1.1 m from the centre, inside the mouth.
-  const test::FieldPose me{-8.2, 0.3, 135.0};
-  ArplWorld w = test::on_field(me);
-  w.owner = BallOwner::Me;
-  test::place_at(w, ObjectKind::Ball, 0, me, -8.45, 0.55);
+  const ArplWorld w = holding_ball_at({-8.2, 0.3, 135.0}, -8.45, 0.55);
   ASSERT_GT(std::abs(w.object(ObjectKind::OwnGoal).angle), 35.0);
-  FieldSet f;
-  f[static_cast<int>(VectorType::Kick)].vector = {3.0, 0.0};  // straight ahead
-  const PsiResult r = select_vector(AtomicDecision::Kick, f, w, theta);
+  const PsiResult r = select_vector(AtomicDecision::Kick, kick_ahead(), w, theta);
   EXPECT_FALSE(r.kick);
   EXPECT_EQ(r.reason, PsiReason::Aiming);  // turning to the nearest direction that clears wide
   EXPECT_FALSE(toward_own_goal(w, vec_angle_deg(r.decision_vector)));
   // Turned to face along the goal line (up the field's left side), it clears at once.
-  const test::FieldPose turned{-8.2, 0.3, 90.0};
-  ArplWorld v = test::on_field(turned);
-  v.owner = BallOwner::Me;
-  test::place_at(v, ObjectKind::Ball, 0, turned, -8.2, 0.65);
-  const PsiResult cleared = select_vector(AtomicDecision::Kick, f, v, theta);
+  const PsiResult cleared =
+      select_vector(AtomicDecision::Kick, kick_ahead(), holding_ball_at({-8.2, 0.3, 90.0}, -8.2, 0.65), theta);
   EXPECT_TRUE(cleared.kick);
   EXPECT_NEAR(vec_angle_deg(cleared.decision_vector), 0.0, theta.psi(PsiParam::AimTolerance));
 }
@@ -140,13 +143,9 @@ TEST(Psi, ABallOnTheOwnGoalLineIsNotClearedStraightAheadWhenThatIsIntoTheGoal) {
   // The keeper stands beside its goal's centre, which is 146° behind it, facing up-left; the
   // ball lies on the goal line: straight ahead has a component into the net.
   const test::FieldPose me{-8.86, 0.66, 112.0};
-  ArplWorld w = test::on_field(me);
-  w.owner = BallOwner::Me;
-  test::place_at(w, ObjectKind::Ball, 0, me, -9.13, 0.89);
+  const ArplWorld w = holding_ball_at(me, -9.13, 0.89);
   ASSERT_GT(std::abs(w.object(ObjectKind::OwnGoal).angle), 110.0);
-  FieldSet f;
-  f[static_cast<int>(VectorType::Kick)].vector = {3.0, 0.0};
-  const PsiResult r = select_vector(AtomicDecision::Kick, f, w, theta);
+  const PsiResult r = select_vector(AtomicDecision::Kick, kick_ahead(), w, theta);
   EXPECT_EQ(r.reason, PsiReason::Aiming);
   EXPECT_FALSE(r.kick);
   // It turns until the kick points out of the goal (up the field, x growing).

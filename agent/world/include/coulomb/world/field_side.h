@@ -2,6 +2,7 @@
 // Which side of a field line is the field, from the agent's own ARPL world: the side the
 // centre mark is on or, the centre unseen, the far goal (for a goal line) or either goal (for
 // a touch line). A robot pushed or run outside must be drawn back in, not further out.
+#include <array>
 #include <optional>
 
 #include "coulomb/core/angle.h"
@@ -18,5 +19,11 @@ struct FieldHalfPlane {
 
 // nullopt when the line or every reference is unknown.
 std::optional<FieldHalfPlane> field_side(const ArplWorld& world, ObjectKind line);
+
+// The four lines that bound the field, and their half-planes (in this order) for one world.
+constexpr std::array<ObjectKind, 4> kFieldLines{ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine,
+                                                ObjectKind::LeftLine, ObjectKind::RightLine};
+using FieldBounds = std::array<std::optional<FieldHalfPlane>, kFieldLines.size()>;
+FieldBounds field_bounds(const ArplWorld& world);
 
 }  // namespace coulomb
