@@ -6,9 +6,9 @@
   <field length="18" width="12" border="1.0" goal_width="2" goal_height="1" goal_depth="0.6"
          center_circle_radius="2" penalty_area_width="6.5" penalty_area_depth="2.25"
          goal_area_width="3.5" goal_area_depth="0.75" line_width="0.125"/>
-  <ball radius="0.11" mass="0.43" rolling_friction="0.005"/>
+  <ball radius="0.11" mass="0.43" rolling_friction="0.008"/>
   <robot radius="0.25" height="0.8" mass="30" wheel_distance="0.2" max_wheel_speed="3.6"
-         acceleration="3.5" deceleration="4.5" emergency_deceleration="9"
+         acceleration="3.5" deceleration="4.0" emergency_deceleration="9"
          top_speed="4" dribble_speed="2.5" max_omega="6" dribble_omega="3"
          kick_max_speed="8" max_lob="50" mouth_depth="0.40" mouth_half_angle="25" handler_max_turn_rate="4"
          handler_steal_distance="0.5"/>

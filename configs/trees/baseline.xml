@@ -137,15 +137,15 @@
       <local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0" lateral="-1.5" ball_clearance="3.6"/>
     </if>
     <if test="own_goal.to_ball &lt; 6.5">
-      <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="2.0" ball_clearance="3.6"/></if>
-      <if test="player == 3"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="-2.0" ball_clearance="3.6"/></if>
-      <if test="player == 4"><local name="KeepDistance" anchor="own_goal" toward="ball" offset="2.0" lateral="1.2" ball_clearance="3.6"/></if>
-      <local name="KeepDistance" anchor="own_goal" toward="ball" offset="2.0" lateral="-1.2" ball_clearance="3.6"/>
+      <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="2.0" ball_clearance="3.9"/></if>
+      <if test="player == 3"><local name="KeepDistance" anchor="ball" toward="center" offset="3.8" lateral="-2.0" ball_clearance="3.9"/></if>
+      <if test="player == 4"><local name="KeepDistance" anchor="own_goal" toward="ball" offset="2.0" lateral="1.2" ball_clearance="3.9"/></if>
+      <local name="KeepDistance" anchor="own_goal" toward="ball" offset="2.0" lateral="-1.2" ball_clearance="3.9"/>
     </if>
-    <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.8" lateral="2.0" ball_clearance="3.6"/></if>
-    <if test="player == 3"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.8" lateral="-2.0" ball_clearance="3.6"/></if>
-    <if test="player == 4"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.7" lateral="0.8" ball_clearance="3.6"/></if>
-    <local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.7" lateral="-0.8" ball_clearance="3.6"/>
+    <if test="player == 2"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.8" lateral="2.0" ball_clearance="3.9"/></if>
+    <if test="player == 3"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.8" lateral="-2.0" ball_clearance="3.9"/></if>
+    <if test="player == 4"><local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.7" lateral="0.8" ball_clearance="3.9"/></if>
+    <local name="KeepDistance" anchor="ball" toward="own_goal" offset="3.7" lateral="-0.8" ball_clearance="3.9"/>
   </strategy>
 
   <strategy name="Stopped">

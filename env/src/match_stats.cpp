@@ -207,13 +207,17 @@ void StatsAccumulator::on_goal(const PlayFrame& f, int scorer) {
 void StatsAccumulator::on_start(const PlayFrame& f) {
   if (pending_piece_ == SetPiece::None) return;
   if (pending_piece_ != SetPiece::DroppedBall) {
+    // The distance is to the restart spot: this frame already holds a cycle of play, in which
+    // the taker may have kicked the ball toward an opponent.
+    const double spot_x = has_previous_ && !previous_.playing ? previous_.ball[0] : f.ball[0];
+    const double spot_y = has_previous_ && !previous_.playing ? previous_.ball[1] : f.ball[1];
     bool encroached = false;
     for (int r = 0; r < kFrameRobots; ++r) {
       if (team_of_robot(r) == pending_team_) continue;
       if (pending_piece_ == SetPiece::Penalty && is_goalie(r)) continue;  // the keeper defends it
       const RobotFrame& robot = f.robots[static_cast<std::size_t>(r)];
       // The rule's distance is to the robot's body, not its centre.
-      if (hypot2(robot.x - f.ball[0], robot.y - f.ball[1]) - rules_.robot_radius < rules_.restart_distance - 1e-9)
+      if (hypot2(robot.x - spot_x, robot.y - spot_y) - rules_.robot_radius < rules_.restart_distance - 1e-9)
         encroached = true;
     }
     if (encroached) ++s_.restarts_encroached;

@@ -151,6 +151,19 @@ TEST(MatchStats, ARestartWithAnOpponentInsideTheDistanceAtStartIsAnEncroachment)
   EXPECT_EQ(m.teams[0].restarts[static_cast<std::size_t>(SetPiece::FreeKick)], 1);
 }
 
+TEST(MatchStats, TheDistanceAtStartIsToTheRestartSpotNotToABallAlreadyKicked) {
+  Script s;
+  s.next.playing = false;
+  s.next.issued.push_back(RefereeCommand::GoalKickMagenta);
+  s.cycle(-8.0, 0.0);
+  for (int r = 5; r < kFrameRobots; ++r) s.next.robots[static_cast<std::size_t>(r)] = {-4.6, -2.0 + r - 5, 0.0, 0.0, 0.0, 0.0};
+  s.next.robots[7] = {-4.6, 0.0, 0.0, 0.0, 0.0, 0.0};  // body 3.15 m from the spot
+  s.next.issued.push_back(RefereeCommand::Start);
+  s.next.playing = true;
+  s.cycle(-7.7, 0.0, 0);  // the keeper kicked within the Start cycle: the ball is 2.85 m from the body
+  EXPECT_EQ(s.stats().restarts_encroached, 0);
+}
+
 TEST(MatchStats, StuckRobotsContactsAndRobotsBehindTheGoalLine) {
   Script s;
   s.next.robots[2] = {9.3, 0.2, 0.0, 0.0, 0.0, 2.0};  // in the goal, wanting 2 m/s, not moving

@@ -9,12 +9,10 @@
 namespace coulomb {
 namespace {
 
-constexpr double kOpponentMouthHalf = 0.85;  // m: the MSL mouth's half-width less the ball's radius
-
 // A point on the opponent goal line between its posts: a ball pushed there is a goal.
 bool into_opponent_goal(const Vec2& crossing, const ArplWorld& world) {
   const ArplObject& goal = world.object(ObjectKind::OppGoal);
-  return goal.known() && (crossing - polar_to_vec(goal.distance, goal.angle)).norm() < kOpponentMouthHalf;
+  return goal.known() && (crossing - polar_to_vec(goal.distance, goal.angle)).norm() < kGoalMouthHalf;
 }
 
 // The robot pushing a loose ball straight on would put it where it must not go: into the own
@@ -53,10 +51,46 @@ Vec2 round_ball(const Vec2& velocity, const ArplObject& ball, const ArplWorld& w
   return waypoint.normalized() * speed;
 }
 
+// The ball is kept on the field: the velocity toward each line (but the opponent goal's mouth)
+// is cut so the robot can stop before the ball comes within the margin; aiming, the robot
+// steps back from a line the ball is already that near.
+Vec2 keep_ball_in(Vec2 velocity, const Vec2& ball_at, bool aiming, const ArplWorld& world, const LowLevelModel& model) {
+  const FieldBounds bounds = field_bounds(world);
+  for (std::size_t i = 0; i < kFieldLines.size(); ++i) {
+    const std::optional<FieldHalfPlane>& side = bounds[i];
+    if (!side) continue;
+    const double room = side->offset - side->normal.dot(ball_at) - model.line_margin;
+    if (kFieldLines[i] == ObjectKind::OppGoalLine &&
+        into_opponent_goal(ball_at + std::max(0.0, room + model.line_margin) * side->normal, world))
+      continue;
+    if (aiming && room < 0.0) velocity -= model.step_in_speed * side->normal;
+    const double closing = velocity.dot(side->normal);
+    const double allowed = std::sqrt(2.0 * model.line_deceleration * std::max(0.0, room));
+    if (closing > allowed) velocity -= (closing - allowed) * side->normal;
+  }
+  return velocity;
+}
+
+// Cuts the velocity's component along `toward` (a unit vector) to `allowed`.
+void limit_closing(Vec2& velocity, const Vec2& toward, double allowed) {
+  const double closing = velocity.dot(toward);
+  if (closing > allowed) velocity -= (closing - allowed) * toward;
+}
+
 }  // namespace
 
+std::optional<Vec2> place_to_arrive_at(const Field& move, const ArplWorld& world) {
+  for (const FieldTerm& term : move.terms) {
+    if (kind_of_slot(term.slot) != ObjectKind::VirtualPoint) continue;
+    const Vec2 toward = polar_to_vec(1.0, term.angle);
+    if (term.force.dot(toward) <= 0.0) return std::nullopt;  // pushed away: not a place to be
+    return polar_to_vec(world.objects[static_cast<std::size_t>(term.slot)].distance, term.angle);
+  }
+  return std::nullopt;
+}
+
 MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const ArplWorld& world, const Theta& theta,
-                          const LowLevelModel& model) {
+                          const LowLevelModel& model, const std::optional<Vec2>& place) {
   MotionCommand m;
   m.stamp = world.stamp;
   m.atomic = atomic;
@@ -95,25 +129,36 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
   }
   if (!world.status.ball_in_handler && ball.known() && ball.distance < model.round_range)
     velocity = round_ball(velocity, ball, world, model);
+  if (ball.known()) {
+    const Vec2 ball_at = polar_to_vec(ball.distance, ball.angle);
+    const bool with_ball = world.status.ball_in_handler || world.owner == BallOwner::Me;
+    if (with_ball || (ball.distance < model.round_range && velocity.dot(ball_at) > 0.0))
+      velocity = keep_ball_in(velocity, ball_at, aiming && with_ball, world, model);
+  }
+  const bool penalty_keeper = world.role == Role::Goalie && world.game.set_piece == SetPiece::Penalty;
+  if (world.game.play == PlayState::Stopped && world.game.side == SetPieceSide::Theirs && ball.known() && !penalty_keeper) {
+    const double room = ball.distance - model.restart_keep_out;
+    // Inside, the way out is straight away from the ball; round it only from outside.
+    limit_closing(velocity, polar_to_vec(1.0, ball.angle),
+                  room > 0.0 ? std::sqrt(2.0 * model.place_deceleration * room) : -model.leave_speed);
+  }
+  if (place && psi.chosen == VectorType::Move && place->norm() > 0.0)
+    limit_closing(velocity, place->normalized(), std::sqrt(2.0 * model.place_deceleration * place->norm()));
   for (ObjectKind kind : {ObjectKind::Teammate, ObjectKind::Opponent, ObjectKind::Obstacle}) {
     for (int i = 0; i < slot_count(kind); ++i) {
       const ArplObject& o = world.object(kind, i);
       if (!o.known() || o.distance >= model.avoid_range) continue;
-      const Vec2 toward = polar_to_vec(1.0, o.angle);
-      const double closing = velocity.dot(toward);
       const double room = std::max(0.0, o.distance - model.contact_distance);
-      const double allowed = model.contact_speed + std::sqrt(2.0 * model.avoid_deceleration * room);
-      if (closing > allowed) velocity -= (closing - allowed) * toward;
+      limit_closing(velocity, polar_to_vec(1.0, o.angle),
+                    model.contact_speed + std::sqrt(2.0 * model.avoid_deceleration * room));
     }
   }
   const bool receiving = (atomic == AtomicDecision::MoveNHandleOn || atomic == AtomicDecision::MoveNKick) &&
                          world.owner != BallOwner::Me && ball.known() && ball.distance < model.avoid_range;
   if (receiving) {
-    const Vec2 toward = polar_to_vec(1.0, ball.angle);
-    const double closing = velocity.dot(toward);
     const double room = std::max(0.0, ball.distance - model.mouth_distance);
-    const double allowed = model.arrive_speed + std::sqrt(2.0 * model.arrive_deceleration * room);
-    if (closing > allowed) velocity -= (closing - allowed) * toward;
+    limit_closing(velocity, polar_to_vec(1.0, ball.angle),
+                  model.arrive_speed + std::sqrt(2.0 * model.arrive_deceleration * room));
   }
   m.speed = velocity.norm();
   m.velocity = velocity;

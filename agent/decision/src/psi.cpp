@@ -1,5 +1,6 @@
 #include "coulomb/decision/psi.h"
 
+#include "coulomb/world/field_side.h"
 #include "coulomb/world/own_goal_guard.h"
 
 #include <algorithm>
@@ -133,11 +134,20 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
   r.chosen = VectorType::Kick;
   r.decision_vector = kick;
   r.kick_power = std::min(1.0, kick.norm() / theta.psi(PsiParam::KickFull));
-  // A kick at the tree's virtual point (a pass) is strong enough to arrive there: the field's
-  // 1/r² would make the longest passes the weakest.
+  // A kick at the tree's virtual point (a pass) arrives there at the receiving speed: the
+  // field's 1/r² would make the longest passes the weakest, and the point's saturated pull
+  // (FieldModel::virtual_point_reach) kicked every pass at 6 m/s, past its receiver.
   const ArplObject& point = world.object(ObjectKind::VirtualPoint);
   if (point.known() && std::abs(normalize_deg(direction - point.angle)) < kPassAimAngle) {
     const double v0 = std::sqrt(lob.pass_arrival_speed * lob.pass_arrival_speed + 2.0 * lob.ball_deceleration * point.distance);
+    r.kick_power = std::min(1.0, v0 / lob.max_speed);
+  }
+  // A kick into the goal mouth (a shot) arrives at the line hard enough to beat a keeper: with
+  // power from 1/r², the farther the shot, the softer it was (1-3 m/s from 5-9 m).
+  const ArplObject& goal = world.object(ObjectKind::OppGoal);
+  if (goal.known() && goal.distance > 0.0 &&
+      std::abs(normalize_deg(direction - goal.angle)) < rad_to_deg(std::atan(kGoalMouthHalf / goal.distance))) {
+    const double v0 = std::sqrt(lob.shot_arrival_speed * lob.shot_arrival_speed + 2.0 * lob.ball_deceleration * goal.distance);
     r.kick_power = std::min(1.0, std::max(r.kick_power, v0 / lob.max_speed));
   }
   // The kicker points straight ahead (angle 0): fire only once the robot faces F_kick.

@@ -121,3 +121,90 @@ TEST(LowLevel, ALooseBallInFrontOfTheOpponentGoalIsPushedStraightIn) {
 
 }  // namespace
 }  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+TEST(LowLevel, ARobotSlowsOntoItsPlaceSoItCanStopThere) {
+  const LowLevelModel model;
+  const PsiResult pull = moving({300.0, 0.0});  // a 1/r² pull near its point: saturated
+  const MotionCommand far = make_motion(AtomicDecision::Move, pull, ArplWorld{}, test::small_theta(), model, Vec2(6.0, 0.0));
+  EXPECT_NEAR(far.speed, model.max_speed, 1e-6);
+  const MotionCommand near =
+      make_motion(AtomicDecision::Move, pull, ArplWorld{}, test::small_theta(), model, Vec2(0.3, 0.0));
+  EXPECT_NEAR(near.velocity.x(), std::sqrt(2.0 * model.place_deceleration * 0.3), 1e-9);
+  // Only the speed toward the place is cut: a push across it is left alone.
+  const MotionCommand across =
+      make_motion(AtomicDecision::Move, moving({0.0, 3.0}), ArplWorld{}, test::small_theta(), model, Vec2(0.3, 0.0));
+  EXPECT_NEAR(across.velocity.y(), model.max_speed * std::tanh(2.0), 1e-9);
+}
+
+TEST(LowLevel, ThePlaceIsTheVirtualPointAnAttractingMoveFieldPullsTo) {
+  ArplWorld w;
+  test::place(w, ObjectKind::VirtualPoint, 0, 1.5, 40.0);
+  test::place(w, ObjectKind::Ball, 0, 3.0, -20.0);
+  ChargeSet charges;
+  charges.risk.fill(1.0);
+  FieldSet fields;
+  auto field_with_point_charge = [&](double q) {
+    charges.object[static_cast<int>(VectorType::Move)][static_cast<int>(ObjectKind::VirtualPoint)] = q;
+    charges.object[static_cast<int>(VectorType::Move)][static_cast<int>(ObjectKind::Ball)] = -1.0;
+    compute_fields(w, charges, FieldModel{}, ArplScale(0.26, 20.0), fields);
+    return place_to_arrive_at(fields[static_cast<int>(VectorType::Move)], w);
+  };
+  const std::optional<Vec2> place = field_with_point_charge(-10.0);
+  ASSERT_TRUE(place.has_value());
+  EXPECT_NEAR((*place - polar_to_vec(1.5, 40.0)).norm(), 0.0, 1e-9);
+  EXPECT_FALSE(field_with_point_charge(10.0).has_value());  // pushed away from it: no place
+  EXPECT_FALSE(field_with_point_charge(0.0).has_value());   // the ball alone is not a place
+}
+
+}  // namespace
+}  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+TEST(LowLevel, WithTheBallByATouchLineTheRobotCannotDriveItOver) {
+  // Facing the left touch line (y = 6) with the ball held 0.35 m from it.
+  const test::FieldPose me{0.0, 5.3, 90.0};
+  ArplWorld w = test::on_field(me);
+  w.owner = BallOwner::Me;
+  w.status.ball_in_handler = true;
+  test::place_at(w, ObjectKind::Ball, 0, me, 0.0, 5.65);
+  PsiResult dribble;
+  dribble.chosen = VectorType::Move;
+  dribble.decision_vector = {3.0, 0.0};  // straight at the line
+  const LowLevelModel model;
+  const MotionCommand m = make_motion(AtomicDecision::MoveNHandleOn, dribble, w, test::small_theta(), model);
+  EXPECT_NEAR(m.velocity.x(), std::sqrt(2.0 * model.line_deceleration * (0.35 - model.line_margin)), 1e-6);
+  // Aiming with the ball nearer the line than the margin, the robot steps back in.
+  test::place_at(w, ObjectKind::Ball, 0, me, 0.0, 5.85);
+  PsiResult aiming;
+  aiming.chosen = VectorType::Kick;
+  aiming.decision_vector = {0.0, 3.0};
+  const MotionCommand turning = make_motion(AtomicDecision::Kick, aiming, w, test::small_theta(), model);
+  EXPECT_NEAR(turning.velocity.x(), -model.step_in_speed, 1e-6);
+}
+
+TEST(LowLevel, AtTheirRestartNoRobotClosesOnTheBallInsideTheRulesDistance) {
+  ArplWorld w;
+  w.game.play = PlayState::Stopped;
+  w.game.side = SetPieceSide::Theirs;
+  w.game.set_piece = SetPiece::FreeKick;
+  const LowLevelModel model;
+  const PsiResult through_the_ball = moving({3.0, 0.0});
+  test::place(w, ObjectKind::Ball, 0, model.restart_keep_out + 0.5, 0.0);
+  const MotionCommand outside = make_motion(AtomicDecision::Move, through_the_ball, w, test::small_theta(), model);
+  EXPECT_NEAR(outside.velocity.x(), std::sqrt(2.0 * model.place_deceleration * 0.5), 1e-9);
+  test::place(w, ObjectKind::Ball, 0, 2.0, 0.0);
+  const MotionCommand inside = make_motion(AtomicDecision::Move, through_the_ball, w, test::small_theta(), model);
+  EXPECT_NEAR(inside.velocity.x(), -model.leave_speed, 1e-9);  // out, straight away from the ball
+  // At our own restart the taker walks up to the ball.
+  w.game.side = SetPieceSide::Ours;
+  const MotionCommand ours = make_motion(AtomicDecision::Move, through_the_ball, w, test::small_theta(), model);
+  EXPECT_GT(ours.velocity.x(), 1.0);
+}
+
+}  // namespace
+}  // namespace coulomb

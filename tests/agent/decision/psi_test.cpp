@@ -154,3 +154,39 @@ TEST(Psi, ABallOnTheOwnGoalLineIsNotClearedStraightAheadWhenThatIsIntoTheGoal) {
 
 }  // namespace
 }  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+TEST(Psi, APassArrivesAtItsReceiverAtTheReceivingSpeedHoweverStrongThePull) {
+  const Theta theta = test::small_theta();
+  const KickerModel kicker;
+  ArplWorld w;
+  w.owner = BallOwner::Me;
+  test::place(w, ObjectKind::VirtualPoint, 0, 6.0, 0.0);
+  const double v0 = std::sqrt(kicker.pass_arrival_speed * kicker.pass_arrival_speed + 2.0 * kicker.ball_deceleration * 6.0);
+  for (double pull : {0.2, 3.0, 30.0}) {
+    const PsiResult r = select_vector(AtomicDecision::Kick, fields({0.0, 0.0}, {pull, 0.0}), w, theta, kicker);
+    EXPECT_TRUE(r.kick);
+    EXPECT_NEAR(r.kick_power, v0 / kicker.max_speed, 1e-12) << pull;
+  }
+}
+
+TEST(Psi, AShotIntoTheMouthStillHasShotSpeedAtTheGoalLine) {
+  const Theta theta = test::small_theta();
+  const KickerModel kicker;
+  ArplWorld w;
+  w.owner = BallOwner::Me;
+  test::place(w, ObjectKind::OppGoal, 0, 7.0, 3.0);  // 0.37 m off the centre: inside the mouth
+  const double v0 = std::sqrt(kicker.shot_arrival_speed * kicker.shot_arrival_speed + 2.0 * kicker.ball_deceleration * 7.0);
+  const PsiResult shot = select_vector(AtomicDecision::Kick, fields({0.0, 0.0}, {0.5, 0.0}), w, theta, kicker);
+  EXPECT_TRUE(shot.kick);
+  EXPECT_NEAR(shot.kick_power, v0 / kicker.max_speed, 1e-12);
+  // Wide of the post it is no shot: the field's power stands.
+  test::place(w, ObjectKind::OppGoal, 0, 7.0, 12.0);
+  const PsiResult wide = select_vector(AtomicDecision::Kick, fields({0.0, 0.0}, {0.5, 0.0}), w, theta, kicker);
+  EXPECT_NEAR(wide.kick_power, 0.5 / theta.psi(PsiParam::KickFull), 1e-12);
+}
+
+}  // namespace
+}  // namespace coulomb

@@ -19,7 +19,7 @@ struct FieldSpec {
 };
 
 struct BallSpec {
-  double radius{0.11}, mass{0.43}, rolling_friction{0.005};
+  double radius{0.11}, mass{0.43}, rolling_friction{0.008};  // 0.008: a rolling ball slows at ~0.4 m/s², as ψ plans with (KickerModel)
 };
 
 // The body the scene simulates; `drive` is the one spec the simulated drive and the agent's

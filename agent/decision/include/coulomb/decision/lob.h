@@ -26,7 +26,8 @@ struct KickerModel {
   double max_elevation_deg{50.0};
   double gravity{9.81};
   double ball_deceleration{0.4};   // m/s^2 of a rolling size-5 ball on the carpet
-  double pass_arrival_speed{1.5};  // m/s a pass still has at its receiver
+  double pass_arrival_speed{3.0};  // m/s a pass still has at its receiver
+  double shot_arrival_speed{6.0};  // m/s a shot still has at the goal line
 };
 
 // The flattest feasible lob (the shortest flight, least time for a keeper), or none.

@@ -2,6 +2,8 @@
 // The low-level decision (thesis §2.3): the atomic decision, ψ's vector and the world become
 // one motion command — velocity along F_T with speed from |F_T|, a heading to face, the
 // kicker and the ball handler.
+#include <optional>
+
 #include "coulomb/decision/psi.h"
 #include "coulomb/protocol/motion_command.h"
 
@@ -34,12 +36,41 @@ struct LowLevelModel {
   double round_range{3.0};
   double out_guard{1.0};
   double round_distance{0.7};
-  KickerModel lob() const { return {kick_max_speed, max_lob_deg, 9.81, 0.4, 1.5}; }
+  // Keeping the ball in: with the ball held or just ahead, the speed toward a line is cut so
+  // the robot could stop before the ball is within `line_margin` of it (momentum after a
+  // touch, or a turn while aiming, carried balls over the touch line into throw-ins); a
+  // robot aiming with the ball nearer than that steps back in at `step_in_speed`.
+  double line_margin{0.25};
+  double line_deceleration{2.5};
+  double step_in_speed{0.4};
+  // Their restart (MSL Law 13: opponents at 3 m until the ball is in play): no robot closes
+  // on the ball nearer than `restart_keep_out` (centre to ball: 3 m to the body, the radius,
+  // a margin). A robot inside leaves it straight away from the ball; one beyond it whose
+  // place lies across the circle goes round, or waits at its edge, instead of walking
+  // through and holding the restart up.
+  double restart_keep_out{3.6};
+  double leave_speed{1.5};  // m/s away from the ball at least, for a robot inside that circle
+  // Arriving: toward the virtual point the move field pulls to (a place to be), the speed is
+  // cut so the robot could stop on it with `place_deceleration`. The 1/r² pull saturates the
+  // speed right up to the point, so without it a robot ran through its place at full speed
+  // and swung about it by a metre or more.
+  double place_deceleration{3.0};
+  KickerModel lob() const {
+    KickerModel kicker;  // the ball and the pass and shot speeds as KickerModel has them
+    kicker.max_speed = kick_max_speed;
+    kicker.max_elevation_deg = max_lob_deg;
+    return kicker;
+  }
 };
 
+// The virtual point an attracting move field pulls toward, in the agent frame; none when the
+// field has no attracting virtual point.
+std::optional<Vec2> place_to_arrive_at(const Field& move, const ArplWorld& world);
+
 // speed = max_speed * tanh(|F_T| / speed_saturation), capped at dribble_speed with the ball,
-// then each robot ahead limits the speed toward it (collision avoidance above).
+// then each robot ahead limits the speed toward it (collision avoidance above), and, moving
+// along F_move, the speed toward `place` so the robot can stop on it.
 MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const ArplWorld& world, const Theta& theta,
-                          const LowLevelModel& model);
+                          const LowLevelModel& model, const std::optional<Vec2>& place = std::nullopt);
 
 }  // namespace coulomb

@@ -9,9 +9,10 @@ namespace coulomb {
 
 struct DriveSpec {
   OmniGeometry geometry;
-  // Wheel rim limits: a 3.5 m/s rim speed gives 3.5-4.0 m/s body speed (by direction), and
-  // 3.5 / 4.5 m/s^2 rim ramps keep the body within the 3-5 m/s^2 MSL robots reach.
-  MotorProfile motors{3.5, 3.5, 4.5, 9.0};
+  // Wheel rim limits: a 3.5 m/s rim speed gives 3.5-4.0 m/s body speed (by direction); a rim
+  // ramp a gives the body up to a / cos 30° (1.15 a), so 3.5 / 4.0 m/s^2 keep it within the
+  // 3-5 m/s^2 MSL robots reach (4.5 let braking reach 5.2).
+  MotorProfile motors{3.5, 3.5, 4.0, 9.0};
   double top_speed{4.0};       // m/s the low level commands at most
   double dribble_speed{2.5};   // m/s with the ball in the handler
   double max_omega{6.0};       // rad/s

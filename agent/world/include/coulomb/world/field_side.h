@@ -10,6 +10,10 @@
 
 namespace coulomb {
 
+// m either side of a goal's centre that a ball crossing its line goes in: the MSL mouth's
+// half-width (1 m) less the ball's radius.
+constexpr double kGoalMouthHalf = 0.85;
+
 // A line as a half-plane in the agent frame: the field is {x : x·normal <= offset}.
 struct FieldHalfPlane {
   Vec2 normal{1.0, 0.0};
