@@ -38,6 +38,7 @@
       <if test="owner == Opponent"><local name="Intercept"/></if>
       <local name="GotoBall"/>
     </if>
+    <if test="ball_rank == 1 and owner == Free and ball.distance &lt; 7 and ball.ahead_distance &lt; ball.distance"><local name="Intercept"/></if>
     <if test="player == 2"><local name="Support" anchor="opp_goal" toward="ball" offset="4.0" lateral="2.5"/></if>
     <if test="player == 3"><local name="Support" anchor="opp_goal" toward="ball" offset="4.0" lateral="-2.5"/></if>
     <if test="player == 4"><local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="1.5"/></if>
@@ -64,6 +65,7 @@
       <if test="owner == Opponent"><local name="Intercept"/></if>
       <local name="GotoBall"/>
     </if>
+    <if test="ball_rank == 1 and owner == Free and ball.distance &lt; 7 and ball.ahead_distance &lt; ball.distance"><local name="Intercept"/></if>
     <if test="ball_rank == 1 and owner == Opponent"><local name="BlockShot" anchor="ball" toward="own_goal" offset="1.2"/></if>
     <if test="player == 2 and opponent.known"><local name="MarkOpponent" anchor="opponent" toward="own_goal" offset="1.0"/></if>
     <if test="player == 2"><local name="Cover" anchor="own_goal" toward="ball" offset="7.0" lateral="2.5"/></if>
@@ -89,6 +91,7 @@
     </if>
     <if test="not ball.known"><local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0"/></if>
     <if test="ball_rank == 0"><local name="GotoBall"/></if>
+    <if test="ball_rank == 1 and owner == Free and ball.distance &lt; 7 and ball.ahead_distance &lt; ball.distance"><local name="Intercept"/></if>
     <if test="player == 2"><local name="Support" anchor="opp_goal" toward="ball" offset="5.0" lateral="3.0"/></if>
     <if test="player == 3"><local name="Support" anchor="opp_goal" toward="ball" offset="5.0" lateral="-3.0"/></if>
     <if test="player == 4"><local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="1.5"/></if>
