@@ -7,6 +7,18 @@
 #include "coulomb/core/xml_file.h"
 
 namespace coulomb {
+namespace {
+
+constexpr double kMaxMatchMinutes = 600.0;  // a match that never ends is a typo, not a study
+
+// A seed is a non-negative integer: -1 would wrap to 2^64 - 1.
+std::uint64_t seed_of(const XmlFile& f, const tinyxml2::XMLElement& e) {
+  const int seed = f.integer(e, "seed");
+  if (seed < 0) f.fail(e, "seed must not be negative, got " + std::to_string(seed));
+  return static_cast<std::uint64_t>(seed);
+}
+
+}  // namespace
 
 const std::vector<LearnerKind>& learner_kinds() {
   static const std::vector<LearnerKind> kinds = {
@@ -101,7 +113,7 @@ ExperimentConfig load_experiment(const std::string& path) {
         if (std::find(kind->methods.begin(), kind->methods.end(), c.method) == kind->methods.end())
           f.fail(*e, "unknown method '" + c.method + "' for learner " + c.learner);
       }
-      if (e->Attribute("seed") != nullptr) c.seed = static_cast<std::uint64_t>(f.integer(*e, "seed"));
+      if (e->Attribute("seed") != nullptr) c.seed = seed_of(f, *e);
     } else if (tag == "team") {
       f.only_attrs(*e, {"file"});
       c.team = resolve(f.attr(*e, "file"));
@@ -122,8 +134,9 @@ ExperimentConfig load_experiment(const std::string& path) {
         if (c.matches < 2 || c.matches % 2 != 0) f.fail(*e, "per_evaluation must be even (each seed twice, sides swapped)");
       }
       c.minutes = f.number(*e, "minutes");
-      if (!(c.minutes > 0.0)) f.fail(*e, "minutes must be positive");
-      c.training_seed = static_cast<std::uint64_t>(f.integer(*e, "seed"));
+      if (!(c.minutes > 0.0) || c.minutes > kMaxMatchMinutes)
+        f.fail(*e, "minutes must be in (0, " + exact_number_text(kMaxMatchMinutes) + "]");
+      c.training_seed = seed_of(f, *e);
     } else if (tag == "budget") {
       if (learner == nullptr) f.fail(*e, "<budget> before <learner>: the learner says what a budget counts");
       const char* unit = c.budget_unit == BudgetUnit::Generations ? "generations" : "matches";

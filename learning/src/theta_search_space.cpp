@@ -9,6 +9,14 @@
 namespace coulomb {
 
 ThetaSearchSpace::ThetaSearchSpace(const Theta& start, const std::vector<std::string>& patterns) : start_(start) {
+  // A pattern that names nothing is a typo: the learner would silently tune less than asked.
+  for (const std::string& pattern : patterns) {
+    bool names_something = false;
+    for (std::size_t i = 0; i < start.size() && !names_something; ++i)
+      names_something = start.info(i).learnable && selected(start.info(i).name, {pattern});
+    if (!names_something)
+      throw std::invalid_argument("the <tune> pattern '" + pattern + "' matches no learnable θ entry of the team");
+  }
   for (std::size_t i = 0; i < start.size(); ++i) {
     const ParameterInfo& p = start.info(i);
     if (!p.learnable || !selected(p.name, patterns)) continue;

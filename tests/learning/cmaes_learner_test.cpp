@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
+#include "coulomb/learning/experiment.h"
 #include "coulomb/params/team_file.h"
 
 namespace coulomb {
@@ -45,6 +47,13 @@ TEST(Cmaes, ANonFiniteFitnessStopsTheRunNamingTheEvaluation) {
   }
 }
 
+TEST(ThetaSearchSpace, EveryShippedExperimentTunesWhatItNames) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(COULOMB_SOURCE_DIR) + "/configs/experiments")) {
+    const ExperimentConfig e = load_experiment(entry.path().string());
+    EXPECT_NO_THROW(ThetaSearchSpace(load_team_file(e.team).theta, e.include)) << entry.path();
+  }
+}
+
 TEST(ThetaSearchSpace, SelectsLearnableNonZeroEntriesAndRespectsBounds) {
   const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
   const ThetaSearchSpace space(team.theta, {"charge.GotoBall.move.*"});
@@ -52,6 +61,13 @@ TEST(ThetaSearchSpace, SelectsLearnableNonZeroEntriesAndRespectsBounds) {
   const Theta far = space.to_theta(std::vector<double>(space.size(), 1e6));
   for (std::size_t i : space.indices()) EXPECT_EQ(far.value(i), far.info(i).bounds.upper);
   EXPECT_THROW(ThetaSearchSpace(team.theta, {"charge.Nothing.*"}), std::invalid_argument);
+  // One pattern that names nothing is a typo, even beside one that does.
+  try {
+    ThetaSearchSpace(team.theta, {"charge.GotoBall.move.*", "psi.kick_ratoi"});
+    ADD_FAILURE() << "a pattern matching nothing was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'psi.kick_ratoi' matches no learnable"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -66,5 +66,13 @@ TEST(Experiment, BadFilesNameTheLine) {
               HasSubstr(":7: CMA-ES needs per_evaluation"));
 }
 
+TEST(Experiment, SeedsAreNotNegativeAndMatchesEnd) {
+  const std::string learner = "<learner name=\"error-correction\"/>\n" + kRest;
+  EXPECT_THAT(error_of(learner + "<matches minutes=\"1\" seed=\"-1\"/>\n"), HasSubstr(":7: seed must not be negative"));
+  EXPECT_THAT(error_of("<learner name=\"actor-critic\" seed=\"-3\"/>\n"), HasSubstr(":2: seed must not be negative"));
+  EXPECT_THAT(error_of(learner + "<matches minutes=\"1e308\" seed=\"1\"/>\n"), HasSubstr(":7: minutes must be in (0, 600]"));
+  EXPECT_THAT(error_of(learner + "<matches minutes=\" \" seed=\"1\"/>\n"), HasSubstr(":7: 'minutes' is not a number"));
+}
+
 }  // namespace
 }  // namespace coulomb

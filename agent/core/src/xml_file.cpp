@@ -74,6 +74,9 @@ const tinyxml2::XMLElement& XmlFile::root(const char* tag, int max_version) cons
   if (r == nullptr) throw ConfigError(name_, 1, std::string("empty document, expected <") + tag + ">");
   if (std::strcmp(r->Name(), tag) != 0)
     fail(*r, std::string("root element is <") + r->Name() + ">, expected <" + tag + ">");
+  // tinyxml2 reads a second top-level element too; XML allows one, and it would be ignored.
+  if (const tinyxml2::XMLElement* second = r->NextSiblingElement())
+    fail(*second, std::string("a second root element <") + second->Name() + ">: the file holds one <" + tag + ">");
   if (r->Attribute("format") == nullptr) fail(*r, std::string("<") + tag + "> has no format=\"N\" version");
   const int version = integer(*r, "format");
   if (version < 1 || version > max_version)
@@ -95,12 +98,16 @@ std::optional<std::string> XmlFile::optional_attr(const tinyxml2::XMLElement& e,
 }
 
 double XmlFile::parse_number(const tinyxml2::XMLElement& e, const char* what, const std::string& text) const {
+  // Decimal notation only: strtod also reads hexadecimal ("0x10").
+  if (text.find_first_of("xX") != std::string::npos)
+    fail(e, std::string("'") + what + "' is not a number: \"" + text + "\"");
   const char* begin = text.c_str();
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
+  const bool converted = end != begin;  // a blank value is not 0
   while (end != nullptr && *end == ' ') ++end;
-  if (end == begin || *end != '\0' || errno == ERANGE)
+  if (!converted || *end != '\0' || errno == ERANGE)
     fail(e, std::string("'") + what + "' is not a number: \"" + text + "\"");
   if (!std::isfinite(v)) fail(e, std::string("'") + what + "' must be finite, got \"" + text + "\"");
   return v;

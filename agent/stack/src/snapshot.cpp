@@ -4,6 +4,7 @@
 #include <sstream>
 #include <vector>
 
+#include "coulomb/core/number_text.h"
 #include "coulomb/core/xml_file.h"
 #include "coulomb/protocol/names.h"
 #include "coulomb/transfer/intranet.h"
@@ -79,12 +80,16 @@ Snapshot parse(const XmlFile& f) {
       }
       const auto bm = f.optional_number(*e, "bravity_move");
       const auto bk = f.optional_number(*e, "bravity_kick");
+      for (const auto& [name, value] : {std::pair{"bravity_move", bm}, std::pair{"bravity_kick", bk}})
+        if (value && (*value < 0.0 || *value > kMaxBravityCoeff))
+          f.fail(*e, std::string(name) + " must be in [0, " + exact_number_text(kMaxBravityCoeff) + "] (what a coach can send)");
       if (bm || bk) s.bravity = BravityCoeffData{bm.value_or(1.0), bk.value_or(1.0)};
       const auto vd = f.optional_number(*e, "virtual_distance");
       const auto va = f.optional_number(*e, "virtual_angle");
       if (vd.has_value() != va.has_value()) f.fail(*e, "a virtual point needs both virtual_distance and virtual_angle");
       if (vd) {
-        if (*vd < 0.0) f.fail(*e, "virtual_distance must not be negative");
+        if (*vd < 0.0 || *vd > kMaxCoachDistance)
+          f.fail(*e, "virtual_distance must be in [0, " + exact_number_text(kMaxCoachDistance) + "] m");
         s.virtual_point = VirtualPointData{true, {*vd, *va}};
       }
     } else if (tag == "vision") {

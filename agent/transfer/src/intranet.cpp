@@ -11,8 +11,8 @@ namespace {
 
 constexpr std::uint8_t kMagic = 'C';
 constexpr std::size_t kHeader = 5;
-constexpr double kMaxDistance = 30.0;  // m: more than any hall's diagonal
-constexpr double kMaxBravity = 10.0;   // the risk coefficients' own upper bound
+constexpr double kMaxDistance = kMaxCoachDistance;
+constexpr double kMaxBravity = kMaxBravityCoeff;
 
 // CRC-16/CCITT-FALSE, table-driven. (Fletcher-16 was tried first: it cannot tell 0x00 from 0xff.)
 constexpr std::array<std::uint16_t, 256> kCrcTable = [] {

@@ -56,6 +56,21 @@ TEST(XmlFile, NumbersMustBeFiniteNumbers) {
   EXPECT_FALSE(f.optional_number(e, "z").has_value());
 }
 
+TEST(XmlFile, OnlyDecimalNumbersInRangeAreNumbers) {
+  const XmlFile f = XmlFile::parse("<r format=\"1\"><e a=\" \" b=\"0x10\" c=\"1e-400\" d=\"1e308\" g=\" -2.5e1 \"/></r>", "n.xml");
+  const auto& e = *f.root("r", 1).FirstChildElement();
+  EXPECT_THAT(error_of([&] { f.number(e, "a"); }), HasSubstr("'a' is not a number"));  // blank is not 0
+  EXPECT_THAT(error_of([&] { f.number(e, "b"); }), HasSubstr("'b' is not a number: \"0x10\""));
+  EXPECT_THAT(error_of([&] { f.number(e, "c"); }), HasSubstr("'c' is not a number"));  // underflows to 0
+  EXPECT_EQ(f.number(e, "d"), 1e308);
+  EXPECT_EQ(f.number(e, "g"), -25.0);
+}
+
+TEST(XmlFile, ASecondRootElementIsRejectedNotIgnored) {
+  EXPECT_THAT(error_of([] { XmlFile::parse("<team format=\"1\"/>\n<team format=\"1\"/>", "t.xml").root("team", 1); }),
+              HasSubstr("t.xml:2: a second root element <team>"));
+}
+
 TEST(XmlFile, UnknownAttributesAreRejected) {
   const XmlFile f = XmlFile::parse("<r format=\"1\" nmae=\"x\"/>", "u.xml");
   EXPECT_THAT(error_of([&] { f.only_attrs(f.root("r", 1), {"format", "name"}); }),

@@ -131,6 +131,19 @@ TEST(Snapshot, BadInputNamesFileAndLine) {
               HasSubstr("s.xml:1: snapshot has no <agent"));
 }
 
+TEST(Snapshot, CoachValuesMustBeWhatACoachCanSend) {
+  const std::string head =
+      "<coulomb-snapshot format=\"1\" name=\"x\"><agent number=\"2\" role=\"Player\"/>\n"
+      "<game referee=\"Start\" strategy=\"Attack\"/><vision/>\n";
+  EXPECT_THAT(error_of(head + "<coach bravity_move=\"1e308\"/></coulomb-snapshot>"),
+              HasSubstr("s.xml:3: bravity_move must be in [0, 10]"));
+  EXPECT_THAT(error_of(head + "<coach bravity_kick=\"-5\"/></coulomb-snapshot>"),
+              HasSubstr("s.xml:3: bravity_kick must be in [0, 10]"));
+  EXPECT_THAT(error_of(head + "<coach virtual_distance=\"1e308\" virtual_angle=\"0\"/></coulomb-snapshot>"),
+              HasSubstr("s.xml:3: virtual_distance must be in [0, 30] m"));
+  EXPECT_EQ(error_of(head + "<coach bravity_move=\"2\" bravity_kick=\"0\"/></coulomb-snapshot>"), "");
+}
+
 TEST(Snapshot, AStrategyTheTeamDoesNotHaveIsAnError) {
   const TeamFile team = load_team_file(kConfigs + "teams/baseline.xml");
   const Snapshot s = parse_snapshot(

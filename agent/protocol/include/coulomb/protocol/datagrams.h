@@ -53,6 +53,9 @@ struct CoachWorldData {
   Polar ball{};  // relative to the target player
   BallOwner owner{BallOwner::Invisible};
 };
+// What a coach may send: the risk coefficients' own bounds, and a point within any hall.
+constexpr double kMaxBravityCoeff = 10.0;
+constexpr double kMaxCoachDistance = 30.0;  // m: more than any hall's diagonal
 struct BravityCoeffData {
   double move{1.0};
   double kick{1.0};
