@@ -10,6 +10,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <cerrno>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -36,6 +37,25 @@ namespace fs = std::filesystem;
 
 struct StopRequested {};
 
+constexpr const char* kCheckpointHeader = "index,generation,fitness,z\n";
+
+// A field of a hostile file as an error can show it: control bytes escaped, at most 40 chars.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < 40; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (text.size() > 40) out += "...";
+  return out;
+}
+
 std::string stamp() {
   const std::time_t now = std::time(nullptr);
   char buf[32];
@@ -50,11 +70,23 @@ std::string git_commit() {
 }
 
 
+// A finite decimal number, the whole text: strtod alone also takes "0x10", stops at a NUL
+// byte, and reads "1e-400" as 0.
 double parse_exact(const std::string& text, const std::string& path, int line) {
   char* end = nullptr;
+  errno = 0;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw ConfigError(path, line, "malformed number '" + text + "' in checkpoint");
+  if (text.empty() || end != text.c_str() + text.size() || text.find_first_of("xX") != std::string::npos ||
+      errno == ERANGE || !std::isfinite(v))
+    throw ConfigError(path, line, "malformed number '" + printable(text) + "' in checkpoint");
   return v;
+}
+
+// A count (a row index, a generation, matches played): digits only.
+int parse_count(const std::string& text, const std::string& path, int line) {
+  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw ConfigError(path, line, "'" + printable(text) + "' is not a count in checkpoint");
+  return std::stoi(text);
 }
 
 // checkpoint.csv: index,generation,fitness,z0;z1;... with every double at full precision.
@@ -64,7 +96,9 @@ std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& tor
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "cannot open the checkpoint of the run to resume");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  torn = !text.empty() && text.back() != '\n';
+  if (text.rfind(kCheckpointHeader, 0) != 0)
+    throw ConfigError(path, 1, std::string("not a checkpoint (expected the header '") + kCheckpointHeader + "')");
+  torn = text.back() != '\n';
   std::vector<EvaluationRecord> records;
   std::stringstream lines(text);
   std::string line;
@@ -80,8 +114,8 @@ std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& tor
         !std::getline(row, z))
       throw ConfigError(path, number, "malformed checkpoint row");
     EvaluationRecord r;
-    r.index = static_cast<int>(parse_exact(index, path, number));
-    r.generation = static_cast<int>(parse_exact(generation, path, number));
+    r.index = parse_count(index, path, number);
+    r.generation = parse_count(generation, path, number);
     r.fitness = parse_exact(fitness, path, number);
     std::stringstream zs(z);
     for (std::string v; std::getline(zs, v, ';');) r.z.push_back(parse_exact(v, path, number));
@@ -161,7 +195,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   if (o.resume.empty()) {
     dir = new_results_dir(o, e);
     lock.emplace(dir);
-    write_file_atomically(dir + "/checkpoint.csv", "index,generation,fitness,z\n");
+    write_file_atomically(dir + "/checkpoint.csv", kCheckpointHeader);
     write_file_atomically(dir + "/metrics.csv", metrics_header);
   } else {
     lock.emplace(resumable_folder(dir));
@@ -170,7 +204,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
     replay = read_checkpoint(dir + "/checkpoint.csv", torn);
     if (torn) {
       // Rewrite the record without its torn tail, whole or not at all; metrics follow it.
-      std::string checkpoint = "index,generation,fitness,z\n", metrics = metrics_header;
+      std::string checkpoint = kCheckpointHeader, metrics = metrics_header;
       double best_so_far = std::numeric_limits<double>::infinity();
       for (const EvaluationRecord& r : replay) {
         checkpoint += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + exact_number_text(r.fitness) + ",";
@@ -314,7 +348,7 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
       const auto budget_at = first.find(" budget ");
       if (first.rfind("match ", 0) != 0 || newline == std::string::npos || budget_at == std::string::npos)
         throw ConfigError(checkpoint_path, 1, "not a learner checkpoint (expected 'match N budget NAME')");
-      done = static_cast<int>(parse_exact(first.substr(6, budget_at - 6), checkpoint_path, 1));
+      done = parse_count(first.substr(6, budget_at - 6), checkpoint_path, 1);
       const std::string started_with = first.substr(budget_at + 8);
       if (started_with != o.budget)
         throw std::invalid_argument(dir + " was started with budget '" + started_with + "': resume it with --budget " + started_with);

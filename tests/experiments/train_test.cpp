@@ -130,6 +130,36 @@ TEST_F(TrainTest, AnOnlineLearnerResumesToTheSameThetaAndRecord) {
 namespace coulomb {
 namespace {
 
+TEST_F(TrainTest, ACorruptCheckpointIsRefusedWithItsLine) {
+  run("bad", "", 3);
+  const std::string dir = only_run_in(root_ / "bad");
+  const std::string path = dir + "/checkpoint.csv";
+  std::ifstream in(path, std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t row = good.find('\n') + 1, comma = good.find(',', good.find(',', row) + 1);  // row 2's fitness
+  auto error_after = [&](const std::string& text) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+    try {
+      run("bad", dir);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto with_fitness = [&](const std::string& v) {
+    const std::size_t end = good.find(',', comma + 1);
+    return good.substr(0, comma + 1) + v + good.substr(end);
+  };
+  EXPECT_NE(error_after("").find(":1: not a checkpoint"), std::string::npos);
+  EXPECT_NE(error_after(with_fitness("0x10")).find(":2: malformed number '0x10'"), std::string::npos);
+  EXPECT_NE(error_after(with_fitness("1e-400")).find(":2: malformed number '1e-400'"), std::string::npos);
+  EXPECT_NE(error_after(with_fitness(std::string("1\0002", 3))).find(":2: malformed number '1\\x002'"), std::string::npos);
+  EXPECT_NE(error_after(good.substr(0, row) + "0.5" + good.substr(good.find(',', row))).find(":2: '0.5' is not a count"),
+            std::string::npos);
+  EXPECT_EQ(error_after(good), "no error");  // the untouched checkpoint still resumes
+}
+
 TEST_F(TrainTest, ARunFolderInUseIsNotResumedASecondTime) {
   run("busy", "", 3);
   const std::string dir = only_run_in(root_ / "busy");
