@@ -134,7 +134,7 @@ Match::Match(MatchConfig config)
     stacks_.push_back(std::make_unique<AgentStack>(agent, team_of(r) == 0 ? config_.home : config_.away, std::move(gate)));
     sensor_rng_.emplace_back(splitmix(config_.seed * 1000003ULL + static_cast<std::uint64_t>(r)));
   }
-  exception_armed_.assign(config_.faults.size(), true);
+  exception_fired_.assign(config_.faults.size(), 0);
   if (!config_.log_path.empty()) {
     // A regular file (or none) is written beside and renamed into place; a FIFO or a device
     // is written through, never replaced (coulomb/core/atomic_write.h).
@@ -306,10 +306,13 @@ bool Match::step() {
       if (m.robot == r && m.deliver_at <= t + 1e-9) p.datagrams.push_back(m.datagram);
     for (std::size_t i = 0; i < config_.faults.size(); ++i) {
       const FaultWindow& f = config_.faults[i];
-      if (f.type == FaultType::LayerException && exception_armed_[i] && (f.robot < 0 || f.robot == r) && t >= f.from &&
-          t < f.to) {
+      // An exception window throws once in each robot it names, `all` as much as `m1`: a
+      // layer that keeps failing is written as several windows.
+      const std::uint16_t bit = static_cast<std::uint16_t>(1u << r);
+      if (f.type == FaultType::LayerException && (exception_fired_[i] & bit) == 0 && (f.robot < 0 || f.robot == r) &&
+          t >= f.from && t < f.to) {
         stacks_[static_cast<std::size_t>(r)]->inject_exception(f.layer, 1);
-        if (f.robot >= 0) exception_armed_[i] = false;
+        exception_fired_[i] |= bit;
       }
     }
     const CycleTrace& trace = stacks_[static_cast<std::size_t>(r)]->cycle(now);

@@ -144,6 +144,17 @@ TEST(Match, AnExceptionInjectedIntoOneLayerRestartsThatLayerOnly) {
   EXPECT_EQ(c3.supervisor().restarts(LayerId::Decision), 0u);
 }
 
+TEST(Match, AnExceptionWindowThrowsOnceInEachRobotItNamesAllAsMuchAsOne) {
+  MatchConfig c = config("chaser", 4, 0.5);
+  c.faults.push_back(parse_fault("exception:all:Decision:5-8"));
+  Match m(c);
+  m.run();
+  for (int r = 0; r < kRobots; ++r) {
+    EXPECT_EQ(m.agent(r).events().count(EventKind::Exception, LayerId::Decision), 1u) << r;
+    EXPECT_EQ(m.agent(r).supervisor().restarts(LayerId::Decision), 1u) << r;
+  }
+}
+
 TEST(Match, FaultSpecificationsAreParsedOrRejected) {
   const FaultWindow f = parse_fault("motor-fault:c5:1.5-3");
   EXPECT_EQ(f.type, FaultType::MotorFault);

@@ -116,7 +116,7 @@ class Match {
   };
   std::deque<Pending> intranet_;
   std::vector<CoachMessage> outbox_;
-  std::vector<bool> exception_armed_;
+  std::vector<std::uint16_t> exception_fired_;  // per exception window: the robots it has hit (bit r)
   std::array<std::vector<RefereeCommand>, kRobots> pending_referee_{};
   int last_touch_team_{-1};
   int holder_{-1};
