@@ -38,6 +38,15 @@ constexpr std::array<std::pair<VisionId, const char*>, 28> kVisionNames{{
     {VisionId::Unknown, "Unknown"},
 }};
 
+// A table sized by its enum's Count with a name left out would hold a null pointer: every
+// table is checked at compile time instead.
+template <std::size_t N>
+constexpr bool every_value_named(const std::array<const char*, N>& names) {
+  for (const char* n : names)
+    if (n == nullptr || n[0] == '\0') return false;
+  return true;
+}
+
 template <typename E, std::size_t N>
 const char* lookup(const std::array<const char*, N>& names, E value) {
   const auto i = static_cast<std::size_t>(value);
@@ -88,6 +97,25 @@ constexpr std::array<const char*, 10> kFaultNames{"NotANumber",      "Infinite",
                                                   "ImpossibleJump",  "PredictionDiscrepancy",
                                                   "CorruptDatagram", "CorruptCommand",  "Overflow",
                                                   "Exception",       "MissedHeartbeat"};
+
+static_assert(every_value_named(kKindNames), "kKindNames: an enum value has no name");
+static_assert(every_value_named(kRefereeNames), "kRefereeNames: an enum value has no name");
+static_assert(every_value_named(kColorNames), "kColorNames: an enum value has no name");
+static_assert(every_value_named(kPlayNames), "kPlayNames: an enum value has no name");
+static_assert(every_value_named(kSetPieceNames), "kSetPieceNames: an enum value has no name");
+static_assert(every_value_named(kSideNames), "kSideNames: an enum value has no name");
+static_assert(every_value_named(kHalfNames), "kHalfNames: an enum value has no name");
+static_assert(every_value_named(kOwnerNames), "kOwnerNames: an enum value has no name");
+static_assert(every_value_named(kFuzzyNames), "kFuzzyNames: an enum value has no name");
+static_assert(every_value_named(kSourceNames), "kSourceNames: an enum value has no name");
+static_assert(every_value_named(kTrackNames), "kTrackNames: an enum value has no name");
+static_assert(every_value_named(kRoleNames), "kRoleNames: an enum value has no name");
+static_assert(every_value_named(kVectorNames), "kVectorNames: an enum value has no name");
+static_assert(every_value_named(kAtomicNames), "kAtomicNames: an enum value has no name");
+static_assert(every_value_named(kPsiNames), "kPsiNames: an enum value has no name");
+static_assert(every_value_named(kLayerNames), "kLayerNames: an enum value has no name");
+static_assert(every_value_named(kChannelNames), "kChannelNames: an enum value has no name");
+static_assert(every_value_named(kFaultNames), "kFaultNames: an enum value has no name");
 
 }  // namespace
 
