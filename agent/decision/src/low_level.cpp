@@ -51,6 +51,12 @@ Vec2 round_ball(const Vec2& velocity, const ArplObject& ball, const ArplWorld& w
   return waypoint.normalized() * speed;
 }
 
+// Cuts the velocity's component along `toward` (a unit vector) to `allowed`.
+void limit_closing(Vec2& velocity, const Vec2& toward, double allowed) {
+  const double closing = velocity.dot(toward);
+  if (closing > allowed) velocity -= (closing - allowed) * toward;
+}
+
 // The ball is kept on the field: the velocity toward each line (but the opponent goal's mouth)
 // is cut so the robot can stop before the ball comes within the margin; aiming, the robot
 // steps back from a line the ball is already that near.
@@ -64,17 +70,9 @@ Vec2 keep_ball_in(Vec2 velocity, const Vec2& ball_at, bool aiming, const ArplWor
         into_opponent_goal(ball_at + std::max(0.0, room + model.line_margin) * side->normal, world))
       continue;
     if (aiming && room < 0.0) velocity -= model.step_in_speed * side->normal;
-    const double closing = velocity.dot(side->normal);
-    const double allowed = std::sqrt(2.0 * model.line_deceleration * std::max(0.0, room));
-    if (closing > allowed) velocity -= (closing - allowed) * side->normal;
+    limit_closing(velocity, side->normal, std::sqrt(2.0 * model.line_deceleration * std::max(0.0, room)));
   }
   return velocity;
-}
-
-// Cuts the velocity's component along `toward` (a unit vector) to `allowed`.
-void limit_closing(Vec2& velocity, const Vec2& toward, double allowed) {
-  const double closing = velocity.dot(toward);
-  if (closing > allowed) velocity -= (closing - allowed) * toward;
 }
 
 }  // namespace
