@@ -17,16 +17,16 @@ bool into_opponent_goal(const Vec2& crossing, const ArplWorld& world) {
 
 // The robot pushing a loose ball straight on would put it where it must not go: into the own
 // goal, or over a line within `model.out_guard` (a throw-in to the other team, or a corner).
-bool push_loses_ball(const Vec2& at, double direction_deg, const ArplWorld& world, const LowLevelModel& model) {
+bool push_loses_ball(const Vec2& at, double direction_deg, const ArplWorld& world, const FieldBounds& bounds,
+                     const LowLevelModel& model) {
   if (path_enters_own_goal(world, at, direction_deg)) return true;
   const Vec2 d = polar_to_vec(1.0, direction_deg);
-  const FieldBounds bounds = field_bounds(world);
   for (std::size_t i = 0; i < kFieldLines.size(); ++i) {
     const std::optional<FieldHalfPlane>& side = bounds[i];
     if (!side) continue;
     const double along = side->normal.dot(d);
     if (along <= 1e-9) continue;
-    const double to_line = (side->offset - side->normal.dot(at)) / along;
+    const double to_line = side->inside_by(at) / along;
     if (to_line >= model.out_guard) continue;
     if (kFieldLines[i] == ObjectKind::OppGoalLine && into_opponent_goal(at + std::max(0.0, to_line) * d, world)) continue;
     return true;
@@ -36,10 +36,11 @@ bool push_loses_ball(const Vec2& at, double direction_deg, const ArplWorld& worl
 
 // Such a ball is not run into: the robot heads for a point beside it (the side away from the
 // own goal, with more room) until pushing it no longer loses it.
-Vec2 round_ball(const Vec2& velocity, const ArplObject& ball, const ArplWorld& world, const LowLevelModel& model) {
+Vec2 round_ball(const Vec2& velocity, const ArplObject& ball, const ArplWorld& world, const FieldBounds& bounds,
+                const LowLevelModel& model) {
   const Vec2 at = polar_to_vec(ball.distance, ball.angle);
   const double speed = velocity.norm();
-  if (speed == 0.0 || velocity.dot(at) <= 0.0 || !push_loses_ball(at, ball.angle, world, model)) return velocity;
+  if (speed == 0.0 || velocity.dot(at) <= 0.0 || !push_loses_ball(at, ball.angle, world, bounds, model)) return velocity;
   const Vec2 side = Vec2(-at.y(), at.x()).normalized() * model.round_distance;
   const Vec2 left = at + side, right = at - side;
   Vec2 waypoint = left;
@@ -60,12 +61,12 @@ void limit_closing(Vec2& velocity, const Vec2& toward, double allowed) {
 // The ball is kept on the field: the velocity toward each line (but the opponent goal's mouth)
 // is cut so the robot can stop before the ball comes within the margin; aiming, the robot
 // steps back from a line the ball is already that near.
-Vec2 keep_ball_in(Vec2 velocity, const Vec2& ball_at, bool aiming, const ArplWorld& world, const LowLevelModel& model) {
-  const FieldBounds bounds = field_bounds(world);
+Vec2 keep_ball_in(Vec2 velocity, const Vec2& ball_at, bool aiming, const ArplWorld& world, const FieldBounds& bounds,
+                  const LowLevelModel& model) {
   for (std::size_t i = 0; i < kFieldLines.size(); ++i) {
     const std::optional<FieldHalfPlane>& side = bounds[i];
     if (!side) continue;
-    const double room = side->offset - side->normal.dot(ball_at) - model.line_margin;
+    const double room = side->inside_by(ball_at) - model.line_margin;
     if (kFieldLines[i] == ObjectKind::OppGoalLine &&
         into_opponent_goal(ball_at + std::max(0.0, room + model.line_margin) * side->normal, world))
       continue;
@@ -125,13 +126,19 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
     velocity.setZero();
     if (magnitude > 0.0) heading = vec_angle_deg(psi.decision_vector);
   }
-  if (!world.status.ball_in_handler && ball.known() && ball.distance < model.round_range)
-    velocity = round_ball(velocity, ball, world, model);
   if (ball.known()) {
+    // The lines are found once per cycle, and only near the ball, where they matter.
+    std::optional<FieldBounds> bounds;
+    auto lines = [&]() -> const FieldBounds& {
+      if (!bounds) bounds = field_bounds(world);
+      return *bounds;
+    };
+    if (!world.status.ball_in_handler && ball.distance < model.round_range)
+      velocity = round_ball(velocity, ball, world, lines(), model);
     const Vec2 ball_at = polar_to_vec(ball.distance, ball.angle);
     const bool with_ball = world.status.ball_in_handler || world.owner == BallOwner::Me;
     if (with_ball || (ball.distance < model.round_range && velocity.dot(ball_at) > 0.0))
-      velocity = keep_ball_in(velocity, ball_at, aiming && with_ball, world, model);
+      velocity = keep_ball_in(velocity, ball_at, aiming && with_ball, world, lines(), model);
   }
   const bool penalty_keeper = world.role == Role::Goalie && world.game.set_piece == SetPiece::Penalty;
   if (world.game.play == PlayState::Stopped && world.game.side == SetPieceSide::Theirs && ball.known() && !penalty_keeper) {

@@ -15,6 +15,11 @@ constexpr double kClearanceRange = 3.0;      // m from the own goal ...
 constexpr double kClearanceBehind = 110.0;   // ... with it this far behind: clear straight ahead
 constexpr double kWideStep = 5.0;            // degrees between the directions tried for a wide clearance
 
+// Kick power whose rolling ball still has `speed` after `distance` metres.
+double power_to_arrive(double speed, double distance, const KickerModel& lob) {
+  return std::min(1.0, std::sqrt(speed * speed + 2.0 * lob.ball_deceleration * distance) / lob.max_speed);
+}
+
 int cone_blocker(const ArplWorld& world, double direction_deg, double half_angle, double clearance) {
   for (ObjectKind kind : {ObjectKind::Opponent, ObjectKind::Obstacle}) {
     for (int i = 0; i < slot_count(kind); ++i) {
@@ -139,16 +144,14 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
   // (FieldModel::virtual_point_reach) kicked every pass at 6 m/s, past its receiver.
   const ArplObject& point = world.object(ObjectKind::VirtualPoint);
   if (point.known() && std::abs(normalize_deg(direction - point.angle)) < kPassAimAngle) {
-    const double v0 = std::sqrt(lob.pass_arrival_speed * lob.pass_arrival_speed + 2.0 * lob.ball_deceleration * point.distance);
-    r.kick_power = std::min(1.0, v0 / lob.max_speed);
+    r.kick_power = power_to_arrive(lob.pass_arrival_speed, point.distance, lob);
   }
   // A kick into the goal mouth (a shot) arrives at the line hard enough to beat a keeper: with
   // power from 1/r², the farther the shot, the softer it was (1-3 m/s from 5-9 m).
   const ArplObject& goal = world.object(ObjectKind::OppGoal);
   if (goal.known() && goal.distance > 0.0 &&
       std::abs(normalize_deg(direction - goal.angle)) < rad_to_deg(std::atan(kGoalMouthHalf / goal.distance))) {
-    const double v0 = std::sqrt(lob.shot_arrival_speed * lob.shot_arrival_speed + 2.0 * lob.ball_deceleration * goal.distance);
-    r.kick_power = std::min(1.0, std::max(r.kick_power, v0 / lob.max_speed));
+    r.kick_power = std::max(r.kick_power, power_to_arrive(lob.shot_arrival_speed, goal.distance, lob));
   }
   // The kicker points straight ahead (angle 0): fire only once the robot faces F_kick.
   r.kick = std::abs(direction) <= theta.psi(PsiParam::AimTolerance);

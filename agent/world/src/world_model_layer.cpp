@@ -24,7 +24,7 @@ constexpr double kPassLineMargin = 1.5;  // m: receivers nearer a line than this
 
 bool near_a_line(const FieldBounds& bounds, const Vec2& p) {
   for (const std::optional<FieldHalfPlane>& side : bounds)
-    if (side && side->offset - side->normal.dot(p) < kPassLineMargin) return true;
+    if (side && side->inside_by(p) < kPassLineMargin) return true;
   return false;
 }
 

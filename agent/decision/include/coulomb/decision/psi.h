@@ -12,8 +12,9 @@
 //   - never toward the own goal (within 35° of it, nearer than 9 m, or along a path from the
 //     ball that enters its mouth: own_goal_guard.h): the robot turns with the ball to the
 //     nearest direction that does not, and clears there (ClearedWide);
-//   - a kick within 12° of the tree's virtual point is a pass: at least the power that brings
-//     the ball there at the kicker model's arrival speed;
+//   - a kick within 12° of the tree's virtual point is a pass: the power that brings the ball
+//     there at the kicker model's pass arrival speed; a kick into the opponent goal's mouth is
+//     a shot: at least the power that reaches the line at its shot arrival speed;
 //   - a cone closed by an opponent on a shot at the opponent goal is lobbed over when a
 //     ballistic flight clears that opponent and comes down under the bar (lob.h).
 #include "coulomb/decision/lob.h"

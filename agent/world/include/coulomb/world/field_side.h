@@ -19,6 +19,8 @@ struct FieldHalfPlane {
   Vec2 normal{1.0, 0.0};
   double offset{0.0};
   bool beyond{false};  // the agent itself stands outside it
+  // How far inside the field point p lies from this line (negative: beyond it).
+  double inside_by(const Vec2& p) const { return offset - normal.dot(p); }
 };
 
 // nullopt when the line or every reference is unknown.
