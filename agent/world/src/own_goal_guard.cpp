@@ -11,10 +11,18 @@ bool path_enters_own_goal(const ArplWorld& world, const Vec2& from, double direc
   const ArplObject& own_goal = world.object(ObjectKind::OwnGoal);
   if (!own_goal.known() || own_goal.distance >= kOwnGoalGuardRange) return false;
   const Vec2 goal = polar_to_vec(own_goal.distance, own_goal.angle);
-  const std::optional<FieldHalfPlane> line = field_side(world, ObjectKind::OwnGoalLine);
-  // Without the line, the direction to the goal's centre stands in for the line's normal.
-  const Vec2 normal = line ? line->normal : Vec2(goal.normalized());
-  const double offset = line ? line->offset : normal.dot(goal);
+  // The goal line is perpendicular to the field's axis through the goal's centre. The axis
+  // from the centre mark (or the opponent goal) gives its normal to a degree even beside the
+  // line, where the line's own nearest point is noise: at 0.2 m, 5 cm of noise turn its normal
+  // 15° (seen: a clearance along the "line" went 17° into the net). Without either, the line's
+  // nearest point, and without that the direction to the goal's centre.
+  const ArplObject& centre = world.object(ObjectKind::CenterMark);
+  const ArplObject& opp_goal = world.object(ObjectKind::OppGoal);
+  Vec2 normal = goal.normalized();
+  if (centre.known()) normal = (goal - polar_to_vec(centre.distance, centre.angle)).normalized();
+  else if (opp_goal.known()) normal = (goal - polar_to_vec(opp_goal.distance, opp_goal.angle)).normalized();
+  else if (const std::optional<FieldHalfPlane> line = field_side(world, ObjectKind::OwnGoalLine)) normal = line->normal;
+  const double offset = normal.dot(goal);
   const Vec2 d = polar_to_vec(1.0, direction_deg);
   const double along = normal.dot(d);
   if (along <= 1e-9) return false;  // away from the line, or along it

@@ -190,3 +190,26 @@ TEST(Psi, AShotIntoTheMouthStillHasShotSpeedAtTheGoalLine) {
 
 }  // namespace
 }  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+TEST(Psi, ADefenderBesideItsGoalLineDoesNotClearAlongTheSeenLineIntoTheNet) {
+  const Theta theta = test::small_theta();
+  // Seed 2, 114 s: a defender ran down its own goal line to the ball, 0.14 m in front of the
+  // line inside the mouth, and cleared straight ahead, 17° into the goal. It saw the line's
+  // nearest point 0.19 m away but 16° off (at that range a few cm of noise do that), so
+  // straight ahead looked like along the line.
+  const test::FieldPose me{-8.85, -0.21, -106.3};
+  ArplWorld w = holding_ball_at(me, -8.86, -0.50);
+  ArplObject& line = w.objects[slot_of(ObjectKind::OwnGoalLine, 0)];
+  line.angle = normalize_deg(line.angle - 16.0);
+  const PsiResult r = select_vector(AtomicDecision::Kick, kick_ahead(), w, theta);
+  EXPECT_NE(r.reason, PsiReason::Clearance);
+  EXPECT_FALSE(r.kick);
+  const ArplObject& ball = w.object(ObjectKind::Ball);
+  EXPECT_TRUE(path_enters_own_goal(w, polar_to_vec(ball.distance, ball.angle), 0.0));
+}
+
+}  // namespace
+}  // namespace coulomb
