@@ -167,7 +167,8 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
   }
   m.speed = velocity.norm();
   m.velocity = velocity;
-  const double max_omega = world.owner == BallOwner::Me ? model.dribble_omega : model.max_omega;
+  double max_omega = world.owner == BallOwner::Me ? model.dribble_omega : model.max_omega;
+  if (m.speed > 0.0) max_omega = std::min(max_omega, std::max(model.min_turn_omega, model.turn_acceleration / m.speed));
   m.omega = std::clamp(model.heading_gain * deg_to_rad(normalize_deg(heading)), -max_omega, max_omega);
   m.handler_on = atomic == AtomicDecision::MoveNHandleOn || atomic == AtomicDecision::MoveNKick ||
                  atomic == AtomicDecision::Kick;

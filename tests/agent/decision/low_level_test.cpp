@@ -31,8 +31,32 @@ TEST(LowLevel, FacesTheBallWhileGoingForIt) {
   test::place(w, ObjectKind::Ball, 0, 2.0, 30.0);
   const LowLevelModel model;
   const MotionCommand m = make_motion(AtomicDecision::MoveNHandleOn, moving({1, 0}), w, test::small_theta(), model);
-  EXPECT_NEAR(m.omega, std::min(model.max_omega, model.heading_gain * deg_to_rad(30.0)), 1e-12);
+  const double turn_cap = std::max(model.min_turn_omega, model.turn_acceleration / m.speed);
+  EXPECT_NEAR(m.omega, std::min({model.max_omega, turn_cap, model.heading_gain * deg_to_rad(30.0)}), 1e-12);
   EXPECT_TRUE(m.handler_on);
+}
+
+TEST(LowLevel, ADrivingRobotTurnsOnlyAsFastAsItsWheelsKeepThePathStraight) {
+  // The ball 90° to the left: standing, the robot turns at full rate; driving at speed v,
+  // at most turn_acceleration / v, so ω·v stays within what the drive's ramp follows.
+  ArplWorld w;
+  test::place(w, ObjectKind::Ball, 0, 5.0, 90.0);
+  const LowLevelModel model;
+  const Theta theta = test::small_theta();
+  const MotionCommand standing = make_motion(AtomicDecision::Rotate, moving({0.0, 1.0}), w, theta, model);
+  EXPECT_EQ(standing.speed, 0.0);
+  EXPECT_NEAR(standing.omega, model.max_omega, 1e-12);
+  for (double pull : {0.5, 1.5, 6.0}) {
+    const MotionCommand driving = make_motion(AtomicDecision::Move, moving({pull, 0.0}), w, theta, model);
+    ASSERT_GT(driving.speed, 0.0);
+    EXPECT_GT(driving.omega, 0.0);  // still toward the ball
+    EXPECT_LE(driving.omega, std::max(model.min_turn_omega, model.turn_acceleration / driving.speed) + 1e-12);
+    EXPECT_GE(driving.omega, model.min_turn_omega - 1e-12);
+  }
+  // At 2 m/s the cap is the drive's; nearer top speed the floor keeps the robot turning.
+  const MotionCommand brisk = make_motion(AtomicDecision::Move, moving({1.5 * std::atanh(2.0 / 4.0), 0.0}), w, theta, model);
+  EXPECT_NEAR(brisk.speed, 2.0, 1e-9);
+  EXPECT_NEAR(brisk.omega * brisk.speed, model.turn_acceleration, 1e-9);
 }
 
 TEST(LowLevel, RotateTurnsOnTheSpot) {

@@ -55,6 +55,13 @@ struct LowLevelModel {
   // speed right up to the point, so without it a robot ran through its place at full speed
   // and swung about it by a metre or more.
   double place_deceleration{3.0};
+  // Turning while driving: a body turning at ω keeps its path straight only if its wheels
+  // change the body-frame velocity by ω·|v| per second. The drive ramps slower than that at
+  // speed, so a fast turn swept the robot round in an arc (seen: a keeper walking to take a
+  // goal kick circled its place and came in on the field side of the ball). The turn rate is
+  // capped at `turn_acceleration / |v|`, never below `min_turn_omega`.
+  double turn_acceleration{2.5};  // m/s^2 of the rim ramp spent on turning
+  double min_turn_omega{1.0};     // rad/s
   KickerModel lob() const {
     KickerModel kicker;  // the ball and the pass and shot speeds as KickerModel has them
     kicker.max_speed = kick_max_speed;
