@@ -14,6 +14,7 @@ constexpr double kPassAimAngle = 12.0;       // degrees: a kick this near the vi
 constexpr double kClearanceRange = 3.0;      // m from the own goal ...
 constexpr double kClearanceBehind = 110.0;   // ... with it this far behind: clear straight ahead
 constexpr double kWideStep = 5.0;            // degrees between the directions tried for a wide clearance
+constexpr double kSweepGuardRange = 4.0;     // m from the own goal within which a turn with the ball is checked
 
 // Kick power whose rolling ball still has `speed` after `distance` metres.
 double power_to_arrive(double speed, double distance, const KickerModel& lob) {
@@ -45,15 +46,27 @@ std::optional<LobShot> lob_over(const ArplWorld& world, double direction_deg, in
   return plan_lob(g, limits);
 }
 
-// The direction nearest `direction_deg` (either way, in 5° steps) that does not play toward the
-// own goal; none if every direction does.
-std::optional<double> nearest_safe_direction(const ArplWorld& world, double direction_deg) {
+// The direction nearest `direction_deg` (either way, in 5° steps, or only turning the way
+// `only_sign` says) that does not play toward the own goal; none if every direction does.
+std::optional<double> nearest_safe_direction(const ArplWorld& world, double direction_deg, double only_sign = 0.0) {
   for (double turn = kWideStep; turn <= 180.0; turn += kWideStep)
     for (double sign : {1.0, -1.0}) {
+      if (only_sign * sign < 0.0) continue;
       const double candidate = normalize_deg(direction_deg + sign * turn);
       if (!toward_own_goal(world, candidate)) return candidate;
     }
   return std::nullopt;
+}
+
+// Turning with the ball from straight ahead to `direction_deg` (the short way) points it, on
+// the way, toward the own goal: a robot turning with the ball in front of its goal swept it in.
+bool turn_sweeps_own_goal(const ArplWorld& world, double direction_deg) {
+  const ArplObject& own_goal = world.object(ObjectKind::OwnGoal);
+  if (!own_goal.known() || own_goal.distance >= kSweepGuardRange) return false;
+  const double sign = direction_deg < 0.0 ? -1.0 : 1.0;
+  for (double turn = kWideStep; turn < std::abs(direction_deg); turn += kWideStep)
+    if (toward_own_goal(world, sign * turn)) return true;
+  return false;
 }
 
 }  // namespace
@@ -115,6 +128,26 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
     r.kick_power = std::min(1.0, std::max(kick.norm(), 1.0) / theta.psi(PsiParam::KickFull));
     r.kick = std::abs(*wide) <= theta.psi(PsiParam::AimTolerance);
     r.reason = r.kick ? PsiReason::ClearedWide : PsiReason::Aiming;
+    return r;
+  }
+  if (std::abs(direction) > theta.psi(PsiParam::AimTolerance) && turn_sweeps_own_goal(world, direction)) {
+    // Near the own goal the ball is not turned past it: cleared straight ahead if that is safe,
+    // else turned the other way, away from the goal, to the nearest safe direction.
+    r.chosen = VectorType::Kick;
+    r.kick_power = 1.0;
+    if (!toward_own_goal(world, 0.0)) {
+      r.decision_vector = Vec2(std::max(kick.norm(), 1.0), 0.0);
+      r.kick = true;
+      r.reason = PsiReason::Clearance;
+      return r;
+    }
+    const std::optional<double> away = nearest_safe_direction(world, 0.0, direction < 0.0 ? 1.0 : -1.0);
+    if (!away) {
+      r.reason = PsiReason::TowardOwnGoal;
+      return r;
+    }
+    r.decision_vector = polar_to_vec(std::max(kick.norm(), 1.0), *away);
+    r.reason = PsiReason::Aiming;
     return r;
   }
   r.blocking_slot = cone_blocker(world, direction, theta.psi(PsiParam::ConeHalfAngle), theta.psi(PsiParam::ConeClearance));

@@ -213,3 +213,29 @@ TEST(Psi, ADefenderBesideItsGoalLineDoesNotClearAlongTheSeenLineIntoTheNet) {
 
 }  // namespace
 }  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+TEST(Psi, NearItsGoalARobotNeverTurnsTheBallPastIt) {
+  const Theta theta = test::small_theta();
+  // Seed 6, 314 s: a defender had the ball in front of its own goal, 41° to the robot's
+  // left, and turned left toward a pass along the goal line, sweeping the ball into the net.
+  const test::FieldPose me{-7.85, -0.06, 136.0};
+  const ArplWorld w = holding_ball_at(me, -8.07, 0.15);
+  ASSERT_NEAR(w.object(ObjectKind::OwnGoal).angle, 41.0, 3.0);
+  const PsiResult r = select_vector(AtomicDecision::Kick, fields({0.0, 0.0}, polar_to_vec(3.0, 130.0)), w, theta);
+  const double aim = vec_angle_deg(r.decision_vector);
+  // Either cleared at once straight ahead, or turned right, away from the goal.
+  EXPECT_TRUE(r.reason == PsiReason::Clearance || aim < 0.0) << to_string(r.reason) << " at " << aim;
+  EXPECT_FALSE(toward_own_goal(w, aim));
+  if (r.kick) EXPECT_NEAR(aim, 0.0, 1e-9);
+  // Far from the own goal the same turn is made the short way, toward the pass.
+  const PsiResult far = select_vector(AtomicDecision::Kick, fields({0.0, 0.0}, polar_to_vec(3.0, 130.0)),
+                                      holding_ball_at({0.0, 0.0, 136.0}, -0.22, 0.21), theta);
+  EXPECT_EQ(far.reason, PsiReason::Aiming);
+  EXPECT_NEAR(vec_angle_deg(far.decision_vector), 130.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace coulomb

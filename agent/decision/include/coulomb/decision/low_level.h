@@ -59,8 +59,9 @@ struct LowLevelModel {
   // change the body-frame velocity by ω·|v| per second. The drive ramps slower than that at
   // speed, so a fast turn swept the robot round in an arc (seen: a keeper walking to take a
   // goal kick circled its place and came in on the field side of the ball). The turn rate is
-  // capped at `turn_acceleration / |v|`, never below `min_turn_omega`.
-  double turn_acceleration{2.5};  // m/s^2 of the rim ramp spent on turning
+  // capped at `turn_acceleration / |v|` (the drive's rim ramp: DriveSpec sets it), never
+  // below `min_turn_omega`.
+  double turn_acceleration{3.5};  // m/s^2
   double min_turn_omega{1.0};     // rad/s
   KickerModel lob() const {
     KickerModel kicker;  // the ball and the pass and shot speeds as KickerModel has them

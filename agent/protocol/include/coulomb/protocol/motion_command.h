@@ -27,7 +27,7 @@ enum class PsiReason : std::uint8_t {
   Stopped,
   LobChosen,        // the cone is blocked, and a lob clears the blocker under the bar
   TowardOwnGoal,    // the kick would go toward the own goal: never
-  Clearance,        // near the own goal, which is behind: kicked at once, straight ahead
+  Clearance,        // near the own goal, behind or to be turned past: kicked at once, straight ahead
   ClearedWide,      // F_kick went toward the own goal: kicked at the nearest direction that does not
   Count
 };

@@ -21,7 +21,7 @@ struct DriveSpec {
   double max_lob_deg{50.0};    // steepest elevation the lob lever reaches
 };
 
-// The low-level limits a drive spec implies; heading_gain stays the model's own.
+// The low-level limits a drive spec implies; heading_gain and min_turn_omega stay the model's own.
 inline LowLevelModel low_level_for(const DriveSpec& d, LowLevelModel model = {}) {
   model.max_speed = d.top_speed;
   model.dribble_speed = d.dribble_speed;
@@ -29,6 +29,7 @@ inline LowLevelModel low_level_for(const DriveSpec& d, LowLevelModel model = {})
   model.dribble_omega = d.dribble_omega;
   model.kick_max_speed = d.kick_max_speed;
   model.max_lob_deg = d.max_lob_deg;
+  model.turn_acceleration = d.motors.acceleration;
   return model;
 }
 
