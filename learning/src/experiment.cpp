@@ -60,9 +60,10 @@ bool selected(const std::string& name, const std::vector<std::string>& patterns)
   return false;
 }
 
-ExperimentConfig load_experiment(const std::string& path) {
+namespace {
+
+ExperimentConfig experiment_from(const XmlFile& f, const std::string& path) {
   using tinyxml2::XMLElement;
-  const XmlFile f = XmlFile::load(path);
   const XMLElement& root = f.root("coulomb-experiment", kExperimentFormatVersion);
   f.only_attrs(root, {"format", "name"});
   const auto slash = path.find_last_of('/');
@@ -162,6 +163,14 @@ ExperimentConfig load_experiment(const std::string& path) {
   if (c.include.empty()) f.fail(root, "experiment tunes nothing: add <tune parameters=\"...\"/>");
   if (c.budgets.count("short") == 0) f.fail(root, "experiment needs a <budget name=\"short\" .../>");
   return c;
+}
+
+}  // namespace
+
+ExperimentConfig load_experiment(const std::string& path) { return experiment_from(XmlFile::load(path), path); }
+
+ExperimentConfig parse_experiment(const std::string& text, const std::string& path) {
+  return experiment_from(XmlFile::parse(text, path), path);
 }
 
 }  // namespace coulomb

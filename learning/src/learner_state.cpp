@@ -1,5 +1,6 @@
 #include "coulomb/learning/learner_state.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -38,34 +39,47 @@ LearnerState LearnerState::parse(const std::string& text, const std::string& sou
     const std::string key = line.substr(0, space);
     if (key.empty() || !s.lines_.emplace(key, space == std::string::npos ? "" : line.substr(space + 1)).second)
       throw ConfigError(source, number, "malformed or repeated learner state line '" + key + "'");
+    s.line_of_[key] = number;
+    s.line_count_ = number;
   }
   return s;
 }
 
+int LearnerState::line_of(const std::string& key) const {
+  const auto it = line_of_.find(key);
+  // A missing entry is reported at the end of the text, where it would have been.
+  return it != line_of_.end() ? it->second : line_count_ + 1;
+}
+
 std::vector<double> LearnerState::get(const std::string& key, long expected) const {
   const auto it = lines_.find(key);
-  if (it == lines_.end()) throw ConfigError(source_, 0, "learner state has no '" + key + "'");
+  if (it == lines_.end()) throw ConfigError(source_, line_of(key), "learner state has no '" + key + "'");
   std::vector<double> values;
   std::istringstream in(it->second);
   for (std::string word; in >> word;) {
+    // Decimal notation only, as written: strtod also reads "0x10", and "1e-400" underflows to
+    // 0 (a subnormal such as 5e-324, which coulomb can write, reads back exactly).
     char* end = nullptr;
+    errno = 0;
     const double v = std::strtod(word.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v))
-      throw ConfigError(source_, 0, "malformed or non-finite number '" + word + "' in learner state '" + key + "'");
+    const bool lost = errno == ERANGE && (v == 0.0 || !std::isfinite(v));
+    if (*end != '\0' || lost || word.find_first_of("xX") != std::string::npos || !std::isfinite(v))
+      throw ConfigError(source_, line_of(key), "malformed or non-finite number '" + word + "' in learner state '" + key + "'");
     values.push_back(v);
   }
   if (expected >= 0 && static_cast<long>(values.size()) != expected)
-    throw ConfigError(source_, 0, "learner state '" + key + "' has " + std::to_string(values.size()) + " values, expected " +
-                                      std::to_string(expected));
+    throw ConfigError(source_, line_of(key), "learner state '" + key + "' has " + std::to_string(values.size()) +
+                                                 " values, expected " + std::to_string(expected));
   return values;
 }
 
 void LearnerState::get(const std::string& key, std::mt19937_64& rng) const {
   const auto it = lines_.find(key);
-  if (it == lines_.end() || it->second.rfind("rng ", 0) != 0) throw ConfigError(source_, 0, "learner state has no generator '" + key + "'");
+  if (it == lines_.end() || it->second.rfind("rng ", 0) != 0)
+    throw ConfigError(source_, line_of(key), "learner state has no generator '" + key + "'");
   std::istringstream in(it->second.substr(4));
   in >> rng;
-  if (in.fail()) throw ConfigError(source_, 0, "malformed generator state '" + key + "'");
+  if (in.fail()) throw ConfigError(source_, line_of(key), "malformed generator state '" + key + "'");
 }
 
 }  // namespace coulomb

@@ -8,3 +8,19 @@ foreach(target team_file tree snapshot condition datagram checkpoint)
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
   set_target_properties(${target}_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
 endforeach()
+
+# Parsers of the platform's own files whose code needs neither MuJoCo nor LibTorch: their
+# sources are compiled in here, so the fuzz build stays the robot build.
+set(fuzz_scene_sources ${PROJECT_SOURCE_DIR}/env/src/scene_config.cpp)
+set(fuzz_experiment_sources ${PROJECT_SOURCE_DIR}/learning/src/experiment.cpp)
+set(fuzz_mdp_sources ${PROJECT_SOURCE_DIR}/learning/src/mdp.cpp)
+set(fuzz_learner_state_sources ${PROJECT_SOURCE_DIR}/learning/src/learner_state.cpp)
+foreach(target scene experiment mdp learner_state)
+  add_executable(${target}_fuzz ${target}_fuzz.cpp ${fuzz_${target}_sources})
+  target_link_libraries(${target}_fuzz PRIVATE coulomb_agent_stack)
+  target_include_directories(${target}_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/env/include
+                                                    ${PROJECT_SOURCE_DIR}/learning/include)
+  target_compile_definitions(${target}_fuzz PRIVATE COULOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  set_target_properties(${target}_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endforeach()

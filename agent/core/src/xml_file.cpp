@@ -107,7 +107,10 @@ double XmlFile::parse_number(const tinyxml2::XMLElement& e, const char* what, co
   const double v = std::strtod(begin, &end);
   const bool converted = end != begin;  // a blank value is not 0
   while (end != nullptr && *end == ' ') ++end;
-  if (!converted || *end != '\0' || errno == ERANGE)
+  // Out of range is an overflow or an underflow to 0 ("1e-400"); a subnormal that coulomb
+  // wrote itself (5e-324) reads back exactly.
+  const bool lost = errno == ERANGE && (v == 0.0 || !std::isfinite(v));
+  if (!converted || *end != '\0' || lost)
     fail(e, std::string("'") + what + "' is not a number: \"" + text + "\"");
   if (!std::isfinite(v)) fail(e, std::string("'") + what + "' must be finite, got \"" + text + "\"");
   return v;

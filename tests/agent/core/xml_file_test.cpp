@@ -2,6 +2,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -57,13 +59,14 @@ TEST(XmlFile, NumbersMustBeFiniteNumbers) {
 }
 
 TEST(XmlFile, OnlyDecimalNumbersInRangeAreNumbers) {
-  const XmlFile f = XmlFile::parse("<r format=\"1\"><e a=\" \" b=\"0x10\" c=\"1e-400\" d=\"1e308\" g=\" -2.5e1 \"/></r>", "n.xml");
+  const XmlFile f = XmlFile::parse("<r format=\"1\"><e a=\" \" b=\"0x10\" c=\"1e-400\" d=\"1e308\" g=\" -2.5e1 \" s=\"5e-324\"/></r>", "n.xml");
   const auto& e = *f.root("r", 1).FirstChildElement();
   EXPECT_THAT(error_of([&] { f.number(e, "a"); }), HasSubstr("'a' is not a number"));  // blank is not 0
   EXPECT_THAT(error_of([&] { f.number(e, "b"); }), HasSubstr("'b' is not a number: \"0x10\""));
   EXPECT_THAT(error_of([&] { f.number(e, "c"); }), HasSubstr("'c' is not a number"));  // underflows to 0
   EXPECT_EQ(f.number(e, "d"), 1e308);
   EXPECT_EQ(f.number(e, "g"), -25.0);
+  EXPECT_EQ(f.number(e, "s"), std::numeric_limits<double>::denorm_min());  // subnormal, written exactly
 }
 
 TEST(XmlFile, ASecondRootElementIsRejectedNotIgnored) {

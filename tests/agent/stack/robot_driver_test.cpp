@@ -11,12 +11,14 @@
 namespace coulomb {
 namespace {
 
-// A camera whose driver hangs once, on its 10th read, for far longer than the watchdog allows.
+// A camera whose driver hangs once, on its 10th read, for far longer than the watchdog allows:
+// 1.5 s against a 0.3 s timeout, so that no ordinary cycle (under sanitizers, on two busy
+// cores) comes near tripping it and the hang cannot slip under it.
 class HangingCamera : public InputChannel {
  public:
   std::string name() const override { return "hanging"; }
   void read(Stamp, RawPercepts& into) override {
-    if (++reads_ == 10) std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    if (++reads_ == 10) std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     into.vision_fresh = true;
     into.vision.push_back({VisionId::Ball, 2.0, 0.0});
   }
@@ -45,13 +47,13 @@ TEST(RobotDriver, AHungLayerTripsTheWatchdogAndIsRestartedWhenItReturns) {
 
   std::atomic<int> trips{0};
   std::atomic<int> hung_layer{-1};
-  RobotDriver driver(stack, {0.01, 0.1}, [&](std::optional<LayerId> layer) {
+  RobotDriver driver(stack, {0.01, 0.3}, [&](std::optional<LayerId> layer) {
     hung_layer = layer ? static_cast<int>(*layer) : -2;
     ++trips;
   });
   driver.start();
-  // Bounded wait for the hang and a few cycles after it; the loop never waits past 5 s.
-  for (int i = 0; i < 500 && (trips == 0 || driver.cycles() < 20); ++i)
+  // Bounded wait for the hang and a few cycles after it; the loop never waits past 8 s.
+  for (int i = 0; i < 800 && (trips == 0 || driver.cycles() < 20); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   driver.stop();
 

@@ -47,6 +47,8 @@ struct ExperimentConfig {
 
 // Paths in the file are resolved against its folder. Throws ConfigError (file:line).
 ExperimentConfig load_experiment(const std::string& path);
+// The same from text read elsewhere; `path` names it in errors and anchors its relative paths.
+ExperimentConfig parse_experiment(const std::string& text, const std::string& path);
 
 // True when θ entry `name` is selected by `patterns`.
 bool selected(const std::string& name, const std::vector<std::string>& patterns);

@@ -17,14 +17,19 @@ class LearnerState {
 
   // Throws ConfigError(source, line) for a malformed line.
   static LearnerState parse(const std::string& text, const std::string& source);
-  // Throws ConfigError naming the key when it is missing or has another length (-1: any).
+  // Throws ConfigError naming the key, at its line (a missing key: after the last line), when
+  // it is missing, malformed or has another length (-1: any).
   std::vector<double> get(const std::string& key, long expected = -1) const;
   double get_one(const std::string& key) const { return get(key, 1)[0]; }
   void get(const std::string& key, std::mt19937_64& rng) const;
 
  private:
+  int line_of(const std::string& key) const;
+
   std::string source_;
   std::map<std::string, std::string> lines_;
+  std::map<std::string, int> line_of_;  // where each key was read, for errors
+  int line_count_{0};
 };
 
 }  // namespace coulomb
