@@ -25,7 +25,8 @@ RefereeCommand command_for(SetPiece piece, int team) {
     case SetPiece::Corner: return m ? RefereeCommand::CornerMagenta : RefereeCommand::CornerCyan;
     case SetPiece::Penalty: return m ? RefereeCommand::PenaltyMagenta : RefereeCommand::PenaltyCyan;
     case SetPiece::DroppedBall:
-    case SetPiece::None: break;
+    case SetPiece::None:
+    case SetPiece::Count: break;
   }
   return RefereeCommand::DroppedBall;
 }

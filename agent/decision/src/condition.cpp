@@ -287,7 +287,7 @@ class ConditionParser {
       case G::Role: v = as_int(from_string<Role>(w)); break;
       case G::Referee: v = as_int(from_string<RefereeCommand>(w)); break;
       case G::Half: {
-        for (int h = 0; h <= static_cast<int>(Half::Over); ++h)
+        for (int h = 0; h < kHalfCount; ++h)
           if (w == to_string(static_cast<Half>(h))) v = h;
         break;
       }

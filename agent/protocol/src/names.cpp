@@ -71,18 +71,18 @@ constexpr std::array<const char*, static_cast<int>(RefereeCommand::Count)> kRefe
     "KickOffCyan",    "FreeKickMagenta", "FreeKickCyan",  "GoalKickMagenta", "GoalKickCyan",
     "ThrowinMagenta", "ThrowinCyan",    "CornerMagenta",  "CornerCyan",      "PenaltyMagenta",
     "PenaltyCyan",    "DroppedBall",    "Dummy"};
-constexpr std::array<const char*, 2> kColorNames{"Magenta", "Cyan"};
-constexpr std::array<const char*, 4> kPlayNames{"Halted", "Stopped", "Running", "Ended"};
-constexpr std::array<const char*, 8> kSetPieceNames{"None",   "KickOff", "FreeKick", "GoalKick",
+constexpr std::array<const char*, kTeamColorCount> kColorNames{"Magenta", "Cyan"};
+constexpr std::array<const char*, kPlayStateCount> kPlayNames{"Halted", "Stopped", "Running", "Ended"};
+constexpr std::array<const char*, kSetPieceCount> kSetPieceNames{"None",   "KickOff", "FreeKick", "GoalKick",
                                                     "ThrowIn", "Corner", "Penalty",  "DroppedBall"};
-constexpr std::array<const char*, 3> kSideNames{"None", "Ours", "Theirs"};
-constexpr std::array<const char*, 5> kHalfNames{"PreGame", "First", "HalfTime", "Second", "Over"};
-constexpr std::array<const char*, 5> kOwnerNames{"Me", "Teammate", "Opponent", "Invisible", "Free"};
+constexpr std::array<const char*, kSetPieceSideCount> kSideNames{"None", "Ours", "Theirs"};
+constexpr std::array<const char*, kHalfCount> kHalfNames{"PreGame", "First", "HalfTime", "Second", "Over"};
+constexpr std::array<const char*, kBallOwnerCount> kOwnerNames{"Me", "Teammate", "Opponent", "Invisible", "Free"};
 constexpr std::array<const char*, kFuzzyClassCount> kFuzzyNames{
     "Close", "TooNear", "SoNear", "Near", "Middle", "SoFar", "Far", "TooFar", "Infinite"};
-constexpr std::array<const char*, 6> kSourceNames{"None", "Vision", "Predicted", "Intranet", "Coach", "Tree"};
-constexpr std::array<const char*, 4> kTrackNames{"None", "Measured", "Replaced", "Predicted"};
-constexpr std::array<const char*, 2> kRoleNames{"Player", "Goalie"};
+constexpr std::array<const char*, kObjectSourceCount> kSourceNames{"None", "Vision", "Predicted", "Intranet", "Coach", "Tree"};
+constexpr std::array<const char*, kTrackSourceCount> kTrackNames{"None", "Measured", "Replaced", "Predicted"};
+constexpr std::array<const char*, kRoleCount> kRoleNames{"Player", "Goalie"};
 constexpr std::array<const char*, kVectorTypeCount> kVectorNames{"move", "kick"};
 constexpr std::array<const char*, kAtomicDecisionCount> kAtomicNames{"Move", "MoveNKick", "MoveNHandleOn",
                                                                      "Stop", "Rotate",    "Kick"};
@@ -91,9 +91,9 @@ constexpr std::array<const char*, kPsiReasonCount> kPsiNames{"AtomicMovesOnly", 
                                                              "Stopped",         "LobChosen",   "TowardOwnGoal",
                                                              "Clearance",       "ClearedWide"};
 constexpr std::array<const char*, kLayerCount> kLayerNames{"Gate", "Transfer", "Predict", "WorldModel", "Decision"};
-constexpr std::array<const char*, 7> kChannelNames{"None", "Vision", "Encoders", "Referee",
+constexpr std::array<const char*, kChannelCount> kChannelNames{"None", "Vision", "Encoders", "Referee",
                                                    "Intranet", "Motors", "Kicker"};
-constexpr std::array<const char*, 10> kFaultNames{"NotANumber",      "Infinite",        "OutOfRange",
+constexpr std::array<const char*, kFaultKindCount> kFaultNames{"NotANumber",      "Infinite",        "OutOfRange",
                                                   "ImpossibleJump",  "PredictionDiscrepancy",
                                                   "CorruptDatagram", "CorruptCommand",  "Overflow",
                                                   "Exception",       "MissedHeartbeat"};

@@ -89,9 +89,9 @@ std::optional<AgentCheckpoint> decode_checkpoint(const std::string& text, std::s
       if (token.find_first_not_of("0123456789+-.eE") != std::string::npos && token != "inf" && token != "nan")
         return refuse(std::string("field '") + key + "' is not numeric");
   }
-  if (cmd < 0 || cmd >= static_cast<int>(RefereeCommand::Count) || play < 0 || play > static_cast<int>(PlayState::Ended) ||
-      piece < 0 || piece > static_cast<int>(SetPiece::DroppedBall) || side < 0 || side > static_cast<int>(SetPieceSide::Theirs) ||
-      half < 0 || half > static_cast<int>(Half::Over) || coach < 0 || coach > 255 || atomic < 0 ||
+  if (cmd < 0 || cmd >= static_cast<int>(RefereeCommand::Count) || play < 0 || play >= kPlayStateCount ||
+      piece < 0 || piece >= kSetPieceCount || side < 0 || side >= kSetPieceSideCount ||
+      half < 0 || half >= kHalfCount || coach < 0 || coach > 255 || atomic < 0 ||
       atomic >= kAtomicDecisionCount)
     return refuse("a field is out of range");
   c.game.last_command = static_cast<RefereeCommand>(cmd);

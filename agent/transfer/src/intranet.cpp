@@ -211,7 +211,7 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
         p.ball_seen = r.boolean();
         p.ball = r.polar();
         const std::uint8_t owner = r.u8();
-        if (owner > static_cast<std::uint8_t>(BallOwner::Free)) return refuse("unknown ball owner");
+        if (owner >= kBallOwnerCount) return refuse("unknown ball owner");
         p.owner = static_cast<BallOwner>(owner);
         d.payload = p;
         break;

@@ -229,7 +229,9 @@ TEST(Psi, NearItsGoalARobotNeverTurnsTheBallPastIt) {
   // Either cleared at once straight ahead, or turned right, away from the goal.
   EXPECT_TRUE(r.reason == PsiReason::Clearance || aim < 0.0) << to_string(r.reason) << " at " << aim;
   EXPECT_FALSE(toward_own_goal(w, aim));
-  if (r.kick) EXPECT_NEAR(aim, 0.0, 1e-9);
+  if (r.kick) {
+    EXPECT_NEAR(aim, 0.0, 1e-9);
+  }
   // Far from the own goal the same turn is made the short way, toward the pass.
   const PsiResult far = select_vector(AtomicDecision::Kick, fields({0.0, 0.0}, polar_to_vec(3.0, 130.0)),
                                       holding_ball_at({0.0, 0.0, 136.0}, -0.22, 0.21), theta);

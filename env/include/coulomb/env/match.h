@@ -51,7 +51,7 @@ struct TeamStats {
   double possession{0.0};  // seconds
   int kicks{0};
   int shots{0};  // kicks heading into the opponent goal mouth
-  std::array<int, 8> set_pieces{};
+  std::array<int, kSetPieceCount> set_pieces{};
   std::size_t faults{0};
   std::size_t restarts{0};
   std::size_t escalations{0};

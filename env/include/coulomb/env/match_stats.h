@@ -36,7 +36,7 @@ struct TeamPlayStats {
   double possession_seconds{0.0};
   int carries_over_limit{0}, carries_over_limit_uncalled{0};
   std::array<int, kFoulCount> fouls{};
-  std::array<int, 8> restarts{};  // by SetPiece, awarded to this team
+  std::array<int, kSetPieceCount> restarts{};  // by SetPiece, awarded to this team
 };
 
 struct MatchStatistics {

@@ -21,7 +21,7 @@ using RefereeCalls = BoundedVector<RefereeCall, 4>;
 
 struct RefereeStats {
   std::array<int, 2> goals{};
-  std::array<std::array<int, 8>, 2> set_pieces{};  // [team][SetPiece] awarded to the team
+  std::array<std::array<int, kSetPieceCount>, 2> set_pieces{};  // [team][SetPiece] awarded to the team
   int dropped_balls{0};
   std::array<std::array<int, kFoulCount>, 2> fouls{};  // [offending team][Foul]
   int repositioned{0};  // robots the referee moved out of the way at the end of a set-up

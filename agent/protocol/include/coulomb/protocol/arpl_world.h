@@ -16,7 +16,8 @@ namespace coulomb {
 enum class FuzzyDistance : std::uint8_t { Close, TooNear, SoNear, Near, Middle, SoFar, Far, TooFar, Infinite, Count };
 constexpr int kFuzzyClassCount = static_cast<int>(FuzzyDistance::Count);
 
-enum class ObjectSource : std::uint8_t { None, Vision, Predicted, Intranet, Coach, Tree };
+enum class ObjectSource : std::uint8_t { None, Vision, Predicted, Intranet, Coach, Tree, Count };
+constexpr int kObjectSourceCount = static_cast<int>(ObjectSource::Count);
 
 struct ArplObject {
   FuzzyDistance fuzzy{FuzzyDistance::Infinite};
@@ -32,7 +33,8 @@ struct ArplObject {
   bool known() const { return source != ObjectSource::None; }
 };
 
-enum class Role : std::uint8_t { Player, Goalie };
+enum class Role : std::uint8_t { Player, Goalie, Count };
+constexpr int kRoleCount = static_cast<int>(Role::Count);
 
 struct ArplWorld {
   std::uint16_t version{kProtocolVersion};

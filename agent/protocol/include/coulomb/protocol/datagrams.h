@@ -22,7 +22,8 @@ enum class CoachDataType : std::uint8_t {
   HalfTimeColor,
   ManualControlCommand
 };
-enum class BallOwner : std::uint8_t { Me, Teammate, Opponent, Invisible, Free };
+enum class BallOwner : std::uint8_t { Me, Teammate, Opponent, Invisible, Free, Count };
+constexpr int kBallOwnerCount = static_cast<int>(BallOwner::Count);
 
 // Player -> team.
 struct PlayerWorldData {

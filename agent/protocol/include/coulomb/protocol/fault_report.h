@@ -11,7 +11,8 @@ namespace coulomb {
 enum class LayerId : std::uint8_t { Gate, Transfer, Predict, WorldModel, Decision, Count };
 constexpr int kLayerCount = static_cast<int>(LayerId::Count);
 
-enum class Channel : std::uint8_t { None, Vision, Encoders, Referee, Intranet, Motors, Kicker };
+enum class Channel : std::uint8_t { None, Vision, Encoders, Referee, Intranet, Motors, Kicker, Count };
+constexpr int kChannelCount = static_cast<int>(Channel::Count);
 
 enum class FaultKind : std::uint8_t {
   NotANumber,
@@ -24,7 +25,9 @@ enum class FaultKind : std::uint8_t {
   Overflow,
   Exception,
   MissedHeartbeat,
+  Count
 };
+constexpr int kFaultKindCount = static_cast<int>(FaultKind::Count);
 
 struct FaultReport {
   Stamp stamp{};

@@ -15,7 +15,9 @@ enum class TrackSource : std::uint8_t {
   Measured,   // this cycle's measurement, accepted
   Replaced,   // this cycle's measurement was rejected: mean of last valid and predicted
   Predicted,  // not seen this cycle: coasting on the filter
+  Count
 };
+constexpr int kTrackSourceCount = static_cast<int>(TrackSource::Count);
 
 struct TrackedObject {
   TrackSource source{TrackSource::None};

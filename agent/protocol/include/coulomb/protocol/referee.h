@@ -37,12 +37,19 @@ enum class RefereeCommand : std::uint8_t {
   Count
 };
 
-enum class TeamColor : std::uint8_t { Magenta, Cyan };
+// Every enum ends in Count, which sizes its name table (names.cpp): a value added without a
+// name is a compile error there, not a null pointer at run time.
+enum class TeamColor : std::uint8_t { Magenta, Cyan, Count };
+constexpr int kTeamColorCount = static_cast<int>(TeamColor::Count);
 
-enum class PlayState : std::uint8_t { Halted, Stopped, Running, Ended };
-enum class SetPiece : std::uint8_t { None, KickOff, FreeKick, GoalKick, ThrowIn, Corner, Penalty, DroppedBall };
-enum class SetPieceSide : std::uint8_t { None, Ours, Theirs };
-enum class Half : std::uint8_t { PreGame, First, HalfTime, Second, Over };
+enum class PlayState : std::uint8_t { Halted, Stopped, Running, Ended, Count };
+constexpr int kPlayStateCount = static_cast<int>(PlayState::Count);
+enum class SetPiece : std::uint8_t { None, KickOff, FreeKick, GoalKick, ThrowIn, Corner, Penalty, DroppedBall, Count };
+constexpr int kSetPieceCount = static_cast<int>(SetPiece::Count);
+enum class SetPieceSide : std::uint8_t { None, Ours, Theirs, Count };
+constexpr int kSetPieceSideCount = static_cast<int>(SetPieceSide::Count);
+enum class Half : std::uint8_t { PreGame, First, HalfTime, Second, Over, Count };
+constexpr int kHalfCount = static_cast<int>(Half::Count);
 
 struct GameState {
   RefereeCommand last_command{RefereeCommand::Stop};
