@@ -21,6 +21,7 @@
 #include "train_command.h"
 #include "mdp_command.h"
 #include "stats_command.h"
+#include "data_path.h"
 
 namespace {
 
@@ -65,12 +66,15 @@ int main(int argc, char** argv) {
   CLI::App* tree_cmd = app.add_subcommand("tree", "Print a team's decision tree as a Graphviz DOT graph");
   tree_cmd->add_option("--team", tree_team, "Team file")->required();
 
-  std::string scene_path = "configs/scenes/msl.xml", scene_out;
+  // The shipped scene, found from any folder (data_path.h) when --scene is not given.
+  const std::string default_scene = coulomb::default_data_file("configs/scenes/msl.xml");
+  std::string scene_path = default_scene, scene_out;
   CLI::App* scene_cmd = app.add_subcommand("scene", "Write the generated MuJoCo model (MJCF) of a scene");
   scene_cmd->add_option("--scene", scene_path, "Scene file");
   scene_cmd->add_option("--out", scene_out, "MJCF file to write")->required();
 
   coulomb::MatchOptions match;
+  match.scene = default_scene;
   CLI::App* match_cmd = app.add_subcommand("match", "Play a headless match and print the score and statistics");
   match_cmd->add_option("--home", match.home, "Home team file (plays Magenta)")->required();
   match_cmd->add_option("--away", match.away, "Away team file (plays Cyan)")->required();
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("--html", replay_out, "HTML file to write")->required();
 
   coulomb::RenderCommandOptions render;
+  render.scene = default_scene;
   CLI::App* render_cmd = app.add_subcommand("render", "Render a replay log to video (OSMesa offscreen + ffmpeg)");
   render_cmd->add_option("log", render.log, "Replay log")->required();
   auto* render_out = render_cmd->add_option("--out", render.out, "MP4 file to write");
@@ -120,6 +125,7 @@ int main(int argc, char** argv) {
   mdp_solve_cmd->add_flag("--json", mdp.json, "Print V, Q and pi as one JSON document");
 
   coulomb::EvaluateOptions evaluation;
+  evaluation.scene = default_scene;
   CLI::App* evaluate_cmd = app.add_subcommand("evaluate", "Candidate vs baseline over paired seeds, or a league table");
   evaluate_cmd->add_option("--candidate", evaluation.candidate, "Team file under test");
   evaluate_cmd->add_option("--baseline", evaluation.baseline, "Team file to compare with");
@@ -141,6 +147,7 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--stop-after", training.stop_after, "Stop after this many new evaluations (CMA-ES) or training matches (online learners); resumable");
 
   coulomb::BenchMatchOptions bench;
+  bench.scene = default_scene;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_match_cmd = bench_cmd->add_subcommand("match", "Simulated seconds per wall second vs bare mj_step; --jobs");
   bench_cmd->require_subcommand(1);

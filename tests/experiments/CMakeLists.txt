@@ -54,3 +54,5 @@ set_tests_properties(cli_bad_arguments_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION
   FAIL_REGULAR_EXPRESSION "BAD:")
 add_test(NAME cli_help_shows_defaults COMMAND ${coulomb_cli} evaluate --help)
 set_tests_properties(cli_help_shows_defaults PROPERTIES PASS_REGULAR_EXPRESSION "--jobs[^\n]*=[0-9]|--jobs[^\n]*default")
+add_test(NAME cli_default_paths_from_any_folder
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_paths.sh ${CMAKE_BINARY_DIR} ${coulomb_cli} ${configs})

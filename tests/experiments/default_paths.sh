@@ -1,0 +1,22 @@
+#!/bin/sh
+# Defaults are found from any folder: the build tree's binary finds its checkout; an installed
+# binary finds <prefix>/share/coulomb first; $COULOMB_DATA comes before both.
+# usage: default_paths.sh BUILD_DIR COULOMB_CLI CONFIGS_DIR
+set -eu
+build=$1; cli=$2; team=$3/teams/baseline.xml
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+cd "$work"
+"$cli" match --home "$team" --away "$team" --minutes 0.05 --quiet | grep -q "baseline 0 : 0 baseline"
+echo "build tree: ok"
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+# A broken installed scene proves the installed binary reads the installed data first.
+printf '<coulomb-scene format="1">\n<nonsense/>\n</coulomb-scene>\n' > "$work/prefix/share/coulomb/configs/scenes/msl.xml"
+if "$work/prefix/bin/coulomb" match --home "$team" --away "$team" --minutes 0.05 --quiet 2>err.txt; then
+  echo "the installed binary did not read the installed scene"; exit 1
+fi
+grep -q "coulomb: error: $work/prefix/share/coulomb/configs/scenes/msl.xml:" err.txt || { cat err.txt; exit 1; }
+echo "installed: ok"
+mkdir -p data/configs/scenes && cp "$work/prefix/share/coulomb/configs/scenes/msl.xml" data/configs/scenes/msl.xml
+COULOMB_DATA="$work/data" "$cli" match --home "$team" --away "$team" --minutes 0.05 --quiet 2>err.txt && exit 1
+grep -q "coulomb: error: $work/data/configs/scenes/msl.xml:" err.txt || { cat err.txt; exit 1; }
+echo "COULOMB_DATA: ok"
