@@ -1,5 +1,6 @@
 #include "train_command.h"
 
+#include "cmaes_rows.h"
 #include "run_lock.h"
 #include "run_program.h"
 
@@ -207,12 +208,9 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
       std::string checkpoint = kCheckpointHeader, metrics = metrics_header;
       double best_so_far = std::numeric_limits<double>::infinity();
       for (const EvaluationRecord& r : replay) {
-        checkpoint += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + exact_number_text(r.fitness) + ",";
-        for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint += (k ? ";" : "") + exact_number_text(r.z[k]);
-        checkpoint += "\n";
+        checkpoint += checkpoint_row(r);
         best_so_far = std::min(best_so_far, r.fitness);
-        metrics += std::to_string(r.index) + "," + std::to_string(r.generation) + "," + exact_number_text(r.fitness) + "," +
-                   exact_number_text(-r.fitness) + "," + exact_number_text(-best_so_far) + "\n";
+        metrics += metrics_row(r, best_so_far);
       }
       write_file_atomically(dir + "/checkpoint.csv", checkpoint);
       write_file_atomically(dir + "/metrics.csv", metrics);
@@ -249,13 +247,8 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   const EvaluationObserver observer = [&](const EvaluationRecord& r, bool replayed) {
     best = std::min(best, r.fitness);
     if (replayed) return;  // already in the record
-    std::ofstream checkpoint(dir + "/checkpoint.csv", std::ios::app);
-    checkpoint << r.index << "," << r.generation << "," << exact_number_text(r.fitness) << ",";
-    for (std::size_t k = 0; k < r.z.size(); ++k) checkpoint << (k ? ";" : "") << exact_number_text(r.z[k]);
-    checkpoint << "\n";
-    checkpoint.flush();
-    std::ofstream(dir + "/metrics.csv", std::ios::app)
-        << r.index << "," << r.generation << "," << exact_number_text(r.fitness) << "," << -r.fitness << "," << -best << "\n";
+    std::ofstream(dir + "/checkpoint.csv", std::ios::app) << checkpoint_row(r) << std::flush;
+    std::ofstream(dir + "/metrics.csv", std::ios::app) << metrics_row(r, best) << std::flush;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const double eta = fresh > 0 ? elapsed / fresh * (total - r.index - 1) : 0.0;
     char line[200];

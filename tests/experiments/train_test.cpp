@@ -1,4 +1,5 @@
 #include "train_command.h"
+#include "cmaes_rows.h"
 
 #include "run_lock.h"
 
@@ -90,6 +91,39 @@ TEST_F(TrainTest, AResumedRunEndsWithTheSameThetaAsAnUninterruptedOne) {
   const std::string a = read(only_run_in(root_ / "whole") + "/checkpoint.csv"), b = read(dir + "/checkpoint.csv");
   EXPECT_EQ(a, b);
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 15);
+}
+
+TEST(CmaesRows, EveryNumberIsWrittenAtFullPrecision) {
+  // Fitness is a mean over matches: thirds and sixths need every digit (the live metrics rows
+  // once had six, the rows a resume rewrote all of them).
+  EvaluationRecord r;
+  r.index = 7;
+  r.generation = 1;
+  r.fitness = -1.0 / 3.0;
+  r.z = {0.1, -2.0 / 3.0};
+  EXPECT_EQ(checkpoint_row(r), "7,1,-0.3333333333333333,0.1;-0.6666666666666666\n");
+  EXPECT_EQ(metrics_row(r, -5.0 / 6.0), "7,1,-0.3333333333333333,0.3333333333333333,0.8333333333333334\n");
+}
+
+TEST_F(TrainTest, AResumeAfterATornLastRowWritesTheRecordAnUninterruptedRunWrites) {
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  run("whole");
+  const std::string whole = only_run_in(root_ / "whole");
+  run("parts", "", 3);
+  const std::string dir = only_run_in(root_ / "parts");
+  // Killed in the middle of writing the third row: half of it, no newline.
+  std::string checkpoint = read(dir + "/checkpoint.csv");
+  ASSERT_EQ(checkpoint.back(), '\n');
+  checkpoint.pop_back();
+  checkpoint.erase(checkpoint.size() - (checkpoint.size() - checkpoint.find_last_of('\n')) / 2);
+  std::ofstream(dir + "/checkpoint.csv", std::ios::trunc) << checkpoint;
+  run("parts", dir);
+  // Rows rewritten on resume and rows written live come from one writer: the same bytes.
+  EXPECT_EQ(read(dir + "/checkpoint.csv"), read(whole + "/checkpoint.csv"));
+  EXPECT_EQ(read(dir + "/metrics.csv"), read(whole + "/metrics.csv"));
 }
 
 TEST_F(TrainTest, AnOnlineLearnerResumesToTheSameThetaAndRecord) {
