@@ -44,6 +44,18 @@ std::string xml_escape(const std::string& text) {
   return out;
 }
 
+namespace {
+
+// tinyxml2 skips a DOCTYPE and leaves its entities unexpanded, so a file with one would mean
+// something else to every other XML reader: coulomb's files are plain XML 1.0, without DTDs.
+void refuse_doctype(const std::string& name, const tinyxml2::XMLDocument& doc) {
+  for (const tinyxml2::XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling())
+    if (const tinyxml2::XMLUnknown* u = n->ToUnknown(); u != nullptr && std::strncmp(u->Value(), "DOCTYPE", 7) == 0)
+      throw ConfigError(name, u->GetLineNum(), "a DOCTYPE (DTD) is not allowed: coulomb files are plain XML 1.0");
+}
+
+}  // namespace
+
 XmlFile XmlFile::load(const std::string& path) {
   // Only a regular file of sane size is read: a FIFO would block the reader forever, a
   // directory or a device is not a config.
@@ -55,6 +67,7 @@ XmlFile XmlFile::load(const std::string& path) {
   auto doc = std::make_unique<tinyxml2::XMLDocument>();
   const auto err = doc->LoadFile(path.c_str());
   if (err != tinyxml2::XML_SUCCESS) throw_parse_error(path, *doc, err);
+  refuse_doctype(path, *doc);
   return XmlFile(path, std::move(doc));
 }
 
@@ -62,6 +75,7 @@ XmlFile XmlFile::parse(const std::string& text, const std::string& name) {
   auto doc = std::make_unique<tinyxml2::XMLDocument>();
   const auto err = doc->Parse(text.c_str(), text.size());
   if (err != tinyxml2::XML_SUCCESS) throw_parse_error(name, *doc, err);
+  refuse_doctype(name, *doc);
   return XmlFile(name, std::move(doc));
 }
 

@@ -69,6 +69,12 @@ TEST(XmlFile, OnlyDecimalNumbersInRangeAreNumbers) {
   EXPECT_EQ(f.number(e, "s"), std::numeric_limits<double>::denorm_min());  // subnormal, written exactly
 }
 
+TEST(XmlFile, ADocumentTypeDeclarationIsRefused) {
+  // tinyxml2 would skip it and leave "&b;" as text: the file would read differently elsewhere.
+  const std::string laughs = "<?xml version=\"1.0\"?>\n<!DOCTYPE r [<!ENTITY a \"aaaa\"><!ENTITY b \"&a;&a;\">]>\n<r format=\"1\">&b;</r>";
+  EXPECT_THAT(error_of([&] { XmlFile::parse(laughs, "d.xml"); }), HasSubstr("d.xml:2: a DOCTYPE (DTD) is not allowed"));
+}
+
 TEST(XmlFile, ASecondRootElementIsRejectedNotIgnored) {
   EXPECT_THAT(error_of([] { XmlFile::parse("<team format=\"1\"/>\n<team format=\"1\"/>", "t.xml").root("team", 1); }),
               HasSubstr("t.xml:2: a second root element <team>"));
