@@ -52,6 +52,9 @@ std::string json_escape(const std::string& text) {
   return quoted.substr(1, quoted.size() - 2);
 }
 
+// printf writes a NaN as "nan", which is not JSON: every logged value is a JSON number.
+double json_finite(double v) { return std::isfinite(v) ? v : 0.0; }
+
 // A held ball this far from the mouth is blocked by another body: the handler has lost it.
 constexpr double kBlockedBallGap = 0.12;
 
@@ -277,8 +280,9 @@ bool Match::step() {
     write_log_cycle();
     if (log_.is_open()) {
       log_.close();
-      if (!log_ || (!log_tmp_.empty() && std::rename(log_tmp_.c_str(), log_file_.c_str()) != 0))
-        throw std::runtime_error(config_.log_path + ": cannot write the replay log");
+      if (!log_) throw std::runtime_error(config_.log_path + ": cannot write the replay log");
+      // Committed like every other file coulomb writes: fsync, rename, fsync of the folder.
+      if (!log_tmp_.empty()) commit_streamed_file(log_tmp_, log_file_);
     }
     return false;
   }
@@ -445,8 +449,9 @@ void Match::write_log_cycle() {
     append_robot_json(frame_.robots[static_cast<std::size_t>(r)], line_);
     append(line_, ",\"s\":%d,\"l\":%d,\"a\":\"%s\",\"psi\":\"%s\",", t.decision.strategy, t.decision.local,
            to_string(t.decision.atomic), to_string(t.psi.reason));
-    append(line_, "\"fm\":[%.3f,%.3f],\"fk\":[%.3f,%.3f],\"ft\":[%.3f,%.3f],\"kick\":%d,\"faults\":%zu,\"path\":[", m.x(),
-           m.y(), k.x(), k.y(), ft.x(), ft.y(), t.actuators.kick ? 1 : 0, t.faults.size());
+    append(line_, "\"fm\":[%.3f,%.3f],\"fk\":[%.3f,%.3f],\"ft\":[%.3f,%.3f],\"kick\":%d,\"faults\":%zu,\"path\":[",
+           json_finite(m.x()), json_finite(m.y()), json_finite(k.x()), json_finite(k.y()), json_finite(ft.x()),
+           json_finite(ft.y()), t.actuators.kick ? 1 : 0, t.faults.size());
     for (std::size_t i = 0; i < t.decision.path.size(); ++i) append(line_, "%s%d", i ? "," : "", t.decision.path[i]);
     line_ += "]";
     if (!t.faults.empty()) {

@@ -57,6 +57,26 @@ OutputPath resolve_output_path(const std::string& path) {
   throw std::runtime_error(path + ": too many levels of symlinks");
 }
 
+namespace {
+
+// The temp file takes the target's place; then the folder is synced so the rename survives a
+// crash too. On failure the temp file is removed.
+void rename_and_sync_folder(const std::string& tmp, const std::string& file, const std::string& path) {
+  if (::rename(tmp.c_str(), file.c_str()) != 0) {
+    ::unlink(tmp.c_str());
+    fail(path, "rename failed");
+  }
+  std::string dir = std::filesystem::path(file).parent_path().string();
+  if (dir.empty()) dir = ".";
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);  // best effort: the rename is already visible
+    ::close(dfd);
+  }
+}
+
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::string& contents) {
   const OutputPath out = resolve_output_path(path);
   if (!out.atomic) {
@@ -75,17 +95,18 @@ void write_file_atomically(const std::string& path, const std::string& contents)
     ::unlink(tmp.c_str());
     fail(path, "fsync failed");
   }
-  if (::rename(tmp.c_str(), out.file.c_str()) != 0) {
-    ::unlink(tmp.c_str());
-    fail(path, "rename failed");
+  rename_and_sync_folder(tmp, out.file, path);
+}
+
+void commit_streamed_file(const std::string& temp, const std::string& target) {
+  const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    if (fd >= 0) ::close(fd);
+    ::unlink(temp.c_str());
+    fail(target, "fsync failed");
   }
-  std::string dir = std::filesystem::path(out.file).parent_path().string();
-  if (dir.empty()) dir = ".";
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);  // best effort: the rename is already visible
-    ::close(dfd);
-  }
+  ::close(fd);
+  rename_and_sync_folder(temp, target, target);
 }
 
 }  // namespace coulomb

@@ -81,6 +81,24 @@ TEST(AtomicWrite, ADeviceIsWrittenThroughAndADirectoryRefused) {
   }
 }
 
+TEST(AtomicWrite, AStreamedFileIsCommittedOverTheTargetWhole) {
+  const TempDir dir;
+  const std::string target = dir / "log.jsonl", temp = dir / "log.jsonl.partial";
+  write_file_atomically(target, "the old log\n");
+  std::ofstream(temp) << "line 1\nline 2\n";
+  commit_streamed_file(temp, target);
+  EXPECT_EQ(read_all(target), "line 1\nline 2\n");
+  EXPECT_FALSE(std::filesystem::exists(temp));
+  // A temp file that is not there: the error names the target, which keeps what it had.
+  try {
+    commit_streamed_file(temp, target);
+    ADD_FAILURE() << "committed a missing file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(target), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_all(target), "line 1\nline 2\n");
+}
+
 TEST(AtomicWrite, FailsClearlyWhenTheFolderIsMissing) {
   try {
     write_file_atomically("/nonexistent-dir/x.txt", "data");

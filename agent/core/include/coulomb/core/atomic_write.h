@@ -19,4 +19,9 @@ OutputPath resolve_output_path(const std::string& path);
 // naming the path on failure and leaves no temp file behind.
 void write_file_atomically(const std::string& path, const std::string& contents);
 
+// For a file streamed to `temp` (closed, beside `target`, which resolve_output_path called
+// atomic): fsync, rename over `target`, fsync of the folder, as write_file_atomically does.
+// Throws std::runtime_error naming `target` on failure and removes `temp`.
+void commit_streamed_file(const std::string& temp, const std::string& target);
+
 }  // namespace coulomb
