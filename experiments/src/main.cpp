@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
     } else if (*stats_cmd) {
       output = coulomb::stats_command(stats);
     } else if (*replay_cmd) {
-      coulomb::write_file_atomically(replay_out, coulomb::replay_html(replay_log));
+      coulomb::write_replay_html(replay_log, replay_out);
       output = "wrote " + replay_out + "\n";
     } else if (*bench_match_cmd) {
       output = coulomb::bench_match(bench);

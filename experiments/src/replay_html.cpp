@@ -2,7 +2,14 @@
 
 #include "replay_log.h"
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "coulomb/core/atomic_write.h"
 
 
 namespace coulomb {
@@ -160,16 +167,57 @@ document.body.dataset.view = 'time=' + F[frame].t.toFixed(2) + ' sel=' + robotNa
 
 }  // namespace
 
-std::string replay_html(const std::string& log_path) {
-  const ReplayLog log = read_replay_log(log_path);
-  json data = {{"header", log.header}, {"frames", log.frames}};
-  std::string payload = data.dump();
-  // Inside <script> no '<' may stand as it is (it could end the block): in JSON it only occurs
-  // inside strings, where \u003c reads back the same.
-  for (std::size_t p = payload.find('<'); p != std::string::npos; p = payload.find('<', p + 6)) payload.replace(p, 1, "\\u003c");
-  std::string page = kPage;
-  page.replace(page.find("@DATA@"), 6, payload);
-  return page;
+namespace {
+
+// Inside <script> no '<' may stand as it is (it could end the block): in JSON it only occurs
+// inside strings, where \u003c reads back the same.
+void write_script_json(std::ostream& out, const json& value) {
+  const std::string text = value.dump();
+  std::size_t from = 0;
+  for (std::size_t p = text.find('<'); p != std::string::npos; p = text.find('<', from)) {
+    out.write(text.data() + from, static_cast<std::streamsize>(p - from));
+    out << "\\u003c";
+    from = p + 1;
+  }
+  out.write(text.data() + from, static_cast<std::streamsize>(text.size() - from));
+}
+
+}  // namespace
+
+void write_replay_html(const std::string& log_path, const std::string& html_path) {
+  const std::string page = kPage;
+  const std::size_t data_at = page.find("@DATA@");
+  const OutputPath target = resolve_output_path(html_path);
+  const std::string written = target.atomic ? target.file + ".partial." + std::to_string(::getpid()) : target.file;
+  std::ofstream out(written, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error(html_path + ": cannot create");
+  try {
+    // The log is read a record at a time and each frame written as it comes: memory stays
+    // that of one frame however long the match.
+    out.write(page.data(), static_cast<std::streamsize>(data_at));
+    bool first = true;
+    for_each_replay_frame(
+        log_path,
+        [&](const json& header) {
+          out << "{\"header\":";
+          write_script_json(out, header);
+          out << ",\"frames\":[";
+        },
+        [&](const json& frame) {
+          if (!first) out << ',';
+          first = false;
+          write_script_json(out, frame);
+        });
+    out << "]}";
+    out.write(page.data() + data_at + 6, static_cast<std::streamsize>(page.size() - data_at - 6));
+    out.close();
+    if (!out) throw std::runtime_error(html_path + ": cannot write");
+  } catch (...) {
+    out.close();
+    if (target.atomic) std::remove(written.c_str());  // nothing half-written is left
+    throw;
+  }
+  if (target.atomic) commit_streamed_file(written, target.file);
 }
 
 }  // namespace coulomb

@@ -4,8 +4,9 @@
 
 namespace coulomb {
 
-// Reads a replay log and returns the page; throws ConfigError naming the log and line of any
-// line that is not a replay record.
-std::string replay_html(const std::string& log_path);
+// Reads a replay log and writes the page to `html_path` as it reads (a long match is never
+// held whole), committed atomically over a regular file: a bad record (ConfigError naming the
+// log and line) or a failed write leaves nothing half-written.
+void write_replay_html(const std::string& log_path, const std::string& html_path);
 
 }  // namespace coulomb

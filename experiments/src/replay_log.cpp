@@ -26,13 +26,12 @@ void check_header(const json& header, const std::string& log_path) {
 
 }  // namespace
 
-ReplayLog read_replay_log(const std::string& log_path) {
+void for_each_replay_frame(const std::string& log_path, const std::function<void(const json&)>& on_header,
+                           const std::function<void(const json&)>& on_frame) {
   std::ifstream in(log_path);
   if (!in) throw ConfigError(log_path, 0, "cannot open replay log");
   std::string text;
   int line_number = 0;
-  json header;
-  json frames = json::array();
   while (std::getline(in, text)) {
     ++line_number;
     json record;
@@ -42,17 +41,17 @@ ReplayLog read_replay_log(const std::string& log_path) {
       throw ConfigError(log_path, line_number, std::string("not a JSON record: ") + e.what());
     }
     if (line_number == 1) {
-      if (!record.contains("coulomb_replay") || record["coulomb_replay"] != 1)
+      if (!record.is_object() || !record.contains("coulomb_replay") || record["coulomb_replay"] != 1)
         throw ConfigError(log_path, 1, "not a coulomb replay log (no coulomb_replay: 1 header)");
       check_header(record, log_path);
-      header = record;
+      on_header(record);
       continue;
     }
+    json f;
     try {
       // The log's own reader checks the whole record (sizes, ranges, finite numbers) before
       // anything indexes into it.
       (void)parse_frame_json(record);
-      json f;
       f["t"] = record.at("t");
       f["b"] = record.at("ball");
       f["s"] = record.at("score");
@@ -68,13 +67,20 @@ ReplayLog read_replay_log(const std::string& log_path) {
                           r.at("faults"), r.at("path"), faults});
       }
       f["r"] = robots;
-      frames.push_back(f);
     } catch (const std::exception& e) {  // json::exception, or the reader's invalid_argument
       throw ConfigError(log_path, line_number, std::string("malformed replay record: ") + e.what());
     }
+    on_frame(f);
   }
-  if (header.is_null()) throw ConfigError(log_path, 1, "empty replay log");
-  return {header, frames};
+  if (line_number == 0) throw ConfigError(log_path, 1, "empty replay log");
+}
+
+ReplayLog read_replay_log(const std::string& log_path) {
+  ReplayLog log;
+  log.frames = json::array();
+  for_each_replay_frame(
+      log_path, [&](const json& header) { log.header = header; }, [&](const json& frame) { log.frames.push_back(frame); });
+  return log;
 }
 
 }  // namespace coulomb

@@ -1,4 +1,5 @@
 #include "replay_log.h"
+#include "replay_html.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -75,6 +76,34 @@ TEST_F(ReplayLogTest, AHeaderWithoutAUsableFieldOrPeriodIsRejectedOnLineOne) {
   EXPECT_EQ(error_line(replaced(header_, "\"control_period\":", "\"control_period\":\"fast\",\"p\":"), record_), 1);
   EXPECT_EQ(error_line(replaced(header_, "\"length\":", "\"length\":-18,\"l\":"), record_), 1);
   EXPECT_EQ(error_line(replaced(header_, "\"field\":", "\"pitch\":"), record_), 1);
+}
+
+TEST_F(ReplayLogTest, TheViewerIsWrittenAsTheLogIsReadAndNothingOfItStaysOnABadRecord) {
+  const std::filesystem::path dir = path("viewer");
+  std::filesystem::create_directories(dir);
+  const std::string log = (dir / "match.jsonl").string(), page = (dir / "match.html").string();
+  std::ofstream(log) << header_ << "\n" << record_ << "\n" << record_ << "\n";
+  write_replay_html(log, page);
+  std::ifstream in(page);
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t data = html.find("{\"header\":");
+  ASSERT_NE(data, std::string::npos);
+  const nlohmann::json d = nlohmann::json::parse(html.substr(data, html.find("</script>", data) - data));
+  EXPECT_EQ(d["frames"].size(), 2u);
+  EXPECT_EQ(d["header"]["seed"], nlohmann::json::parse(header_)["seed"]);
+  // A record that breaks after the viewer began: the error names its line, and neither the
+  // page nor a partial file is left (the old page is kept).
+  std::ofstream(log, std::ios::app) << record_.substr(0, record_.size() / 2) << "\n";
+  try {
+    write_replay_html(log, page);
+    ADD_FAILURE() << "a torn record was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.line(), 4);
+  }
+  std::ifstream again(page);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()), html);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 2);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
