@@ -22,6 +22,7 @@
 #include "mdp_command.h"
 #include "stats_command.h"
 #include "data_path.h"
+#include "check_command.h"
 
 namespace {
 
@@ -146,6 +147,12 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--results", training.results, "Folder for new runs (default results)");
   train_cmd->add_option("--stop-after", training.stop_after, "Stop after this many new evaluations (CMA-ES) or training matches (online learners); resumable");
 
+  coulomb::CheckOptions check;
+  CLI::App* check_cmd = app.add_subcommand("check", "Validate coulomb XML files: their schema, then coulomb's reader");
+  check_cmd->add_option("files", check.files, "Team, tree, snapshot, scene, experiment, MDP or policy files")->required();
+  check_cmd->add_option("--team", check.team, "Check trees against this team's names");
+  check_cmd->add_option("--mdp", check.mdp, "Check policies against this MDP");
+
   coulomb::BenchMatchOptions bench;
   bench.scene = default_scene;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
@@ -169,6 +176,10 @@ int main(int argc, char** argv) {
   }
   try {
     std::string output;
+    if (*check_cmd) {
+      // Every problem of every file, one line each; exit 2 if any file has one.
+      return coulomb::check_files(check, std::cout, std::cerr) == 0 ? 0 : 2;
+    }
     if (*explain_cmd) {
       output = coulomb::explain(explain);
     } else if (*tree_cmd) {
@@ -177,7 +188,7 @@ int main(int argc, char** argv) {
     } else if (*scene_cmd) {
       // MuJoCo itself must accept the model before anything is written.
       const coulomb::SceneConfig scene = coulomb::load_scene_config(scene_path);
-      coulomb::Simulation check(scene);
+      coulomb::Simulation accepted(scene);
       coulomb::write_file_atomically(scene_out, coulomb::build_mjcf(scene));
       output = "wrote " + scene_out + "\n";
     } else if (*train_cmd) {

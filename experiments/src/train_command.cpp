@@ -1,6 +1,6 @@
 #include "train_command.h"
 
-#include "cmaes_rows.h"
+#include "run_records.h"
 #include "run_lock.h"
 #include "run_program.h"
 
@@ -38,24 +38,7 @@ namespace fs = std::filesystem;
 
 struct StopRequested {};
 
-constexpr const char* kCheckpointHeader = "index,generation,fitness,z\n";
 
-// A field of a hostile file as an error can show it: control bytes escaped, at most 40 chars.
-std::string printable(const std::string& text) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size() && i < 40; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c < 0x20 || c == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (text.size() > 40) out += "...";
-  return out;
-}
 
 std::string stamp() {
   const std::time_t now = std::time(nullptr);
@@ -71,62 +54,8 @@ std::string git_commit() {
 }
 
 
-// A finite decimal number, the whole text: strtod alone also takes "0x10", stops at a NUL
-// byte, and reads "1e-400" as 0.
-double parse_exact(const std::string& text, const std::string& path, int line) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || text.find_first_of("xX") != std::string::npos ||
-      errno == ERANGE || !std::isfinite(v))
-    throw ConfigError(path, line, "malformed number '" + printable(text) + "' in checkpoint");
-  return v;
-}
 
-// A count (a row index, a generation, matches played): digits only.
-int parse_count(const std::string& text, const std::string& path, int line) {
-  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
-    throw ConfigError(path, line, "'" + printable(text) + "' is not a count in checkpoint");
-  return std::stoi(text);
-}
 
-// checkpoint.csv: index,generation,fitness,z0;z1;... with every double at full precision.
-// A run killed mid-write leaves at most a torn last line (no newline): it is dropped and that
-// evaluation is played again. `torn` says whether that happened.
-std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& torn) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, "cannot open the checkpoint of the run to resume");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.rfind(kCheckpointHeader, 0) != 0)
-    throw ConfigError(path, 1, std::string("not a checkpoint (expected the header '") + kCheckpointHeader + "')");
-  torn = text.back() != '\n';
-  std::vector<EvaluationRecord> records;
-  std::stringstream lines(text);
-  std::string line;
-  int number = 0;
-  const std::size_t complete = torn ? std::count(text.begin(), text.end(), '\n') : static_cast<std::size_t>(-1);
-  while (std::getline(lines, line)) {
-    ++number;
-    if (static_cast<std::size_t>(number) > complete) break;  // the torn tail
-    if (number == 1) continue;                                // header
-    std::stringstream row(line);
-    std::string index, generation, fitness, z;
-    if (!std::getline(row, index, ',') || !std::getline(row, generation, ',') || !std::getline(row, fitness, ',') ||
-        !std::getline(row, z))
-      throw ConfigError(path, number, "malformed checkpoint row");
-    EvaluationRecord r;
-    r.index = parse_count(index, path, number);
-    r.generation = parse_count(generation, path, number);
-    r.fitness = parse_exact(fitness, path, number);
-    std::stringstream zs(z);
-    for (std::string v; std::getline(zs, v, ';');) r.z.push_back(parse_exact(v, path, number));
-    if (r.index != static_cast<int>(records.size())) throw ConfigError(path, number, "checkpoint rows out of order");
-    if (!records.empty() && r.z.size() != records.front().z.size())
-      throw ConfigError(path, number, "checkpoint row has another number of coordinates");
-    records.push_back(std::move(r));
-  }
-  return records;
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -60,3 +60,16 @@ add_test(NAME cli_default_paths_from_any_folder
 # naming the file, nothing on stdout, nothing written.
 add_test(NAME bad_input_campaign
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_campaign.py ${coulomb_cli} ${configs})
+# Every shipped and reference XML file validates against its schema (xmllint), and the
+# schemas reject broken copies of them.
+add_test(NAME schemas_validate_every_shipped_file
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/schemas.sh ${configs} ${PROJECT_SOURCE_DIR}/results/reference)
+# coulomb check: every shipped file is ok; a bad one gets every schema problem, one line each.
+add_test(NAME cli_check_shipped_files
+  COMMAND ${coulomb_cli} check ${configs}/teams/baseline.xml ${configs}/teams/chaser.xml ${configs}/trees/baseline.xml
+          ${configs}/snapshots/ball-held-shot.xml ${configs}/scenes/msl.xml ${configs}/experiments/cmaes-vs-baseline.xml
+          ${configs}/mdps/corridor.xml --team ${configs}/teams/baseline.xml)
+add_test(NAME cli_check_reports_every_problem
+  COMMAND sh -c "sed -e 's|<coulomb-team format=\"1\"|<coulomb-team format=\"1\" colour=\"x\"|' -e 's|<psi |<bogus/><psi |' ${configs}/teams/baseline.xml > check-bad-team.xml; ${coulomb_cli} check check-bad-team.xml ${configs}/scenes/msl.xml; echo exit=$?")
+set_tests_properties(cli_check_reports_every_problem PROPERTIES
+  PASS_REGULAR_EXPRESSION "coulomb: error: check-bad-team.xml:[0-9]+: [^\n]*'colour'[^\n]*\ncoulomb: error: check-bad-team.xml:[0-9]+: [^\n]*'bogus'.*msl.xml: ok \\(scene\\)\nexit=2")

@@ -1,5 +1,5 @@
 #include "train_command.h"
-#include "cmaes_rows.h"
+#include "run_records.h"
 
 #include "run_lock.h"
 
@@ -93,7 +93,7 @@ TEST_F(TrainTest, AResumedRunEndsWithTheSameThetaAsAnUninterruptedOne) {
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 15);
 }
 
-TEST(CmaesRows, EveryNumberIsWrittenAtFullPrecision) {
+TEST(RunRecords, EveryNumberIsWrittenAtFullPrecision) {
   // Fitness is a mean over matches: thirds and sixths need every digit (the live metrics rows
   // once had six, the rows a resume rewrote all of them).
   EvaluationRecord r;

@@ -79,6 +79,11 @@ XmlFile XmlFile::parse(const std::string& text, const std::string& name) {
   return XmlFile(name, std::move(doc));
 }
 
+std::string XmlFile::root_name() const {
+  const tinyxml2::XMLElement* r = doc_->RootElement();
+  return r != nullptr ? r->Name() : "";
+}
+
 void XmlFile::fail(const tinyxml2::XMLElement& at, const std::string& message) const {
   throw ConfigError(name_, at.GetLineNum(), message);
 }

@@ -24,6 +24,8 @@ class XmlFile {
   static XmlFile parse(const std::string& text, const std::string& name);
 
   const std::string& name() const { return name_; }
+  // The root element's name ("" for a document without one): what kind of file this is.
+  std::string root_name() const;
   // The root element, checked for its tag and a format="N" attribute with 1 <= N <= max_version.
   const tinyxml2::XMLElement& root(const char* tag, int max_version) const;
 

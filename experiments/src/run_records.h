@@ -1,0 +1,32 @@
+#pragma once
+// The records of a run folder: CMA-ES's checkpoint.csv (index,generation,fitness,z0;z1;...)
+// and metrics.csv (index,generation,fitness,goal_difference,best_goal_difference), written
+// and read here only. Live rows and rows rewritten on resume come from one writer, so a
+// repaired record is byte for byte what an uninterrupted run writes; every number at full
+// precision (exact_number_text) and read back strictly.
+#include <string>
+#include <vector>
+
+#include "coulomb/learning/cmaes_learner.h"
+
+namespace coulomb {
+
+constexpr const char* kCheckpointHeader = "index,generation,fitness,z\n";
+
+std::string checkpoint_row(const EvaluationRecord& r);
+std::string metrics_row(const EvaluationRecord& r, double best_fitness_so_far);
+
+// checkpoint.csv's text (`path` names it in errors). A run killed mid-write leaves at most a
+// torn last line (no newline): it is dropped, `torn` says so, and that evaluation is played
+// again. Throws ConfigError(path, line) for anything else that is not a checkpoint.
+std::vector<EvaluationRecord> parse_checkpoint(const std::string& text, const std::string& path, bool& torn);
+std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& torn);
+
+// A field of a hostile file as an error can show it: control bytes escaped, at most 40 chars.
+std::string printable(const std::string& text);
+// A finite decimal number, the whole field; throws ConfigError(path, line) otherwise.
+double parse_exact(const std::string& text, const std::string& path, int line);
+// A count (a row index, a generation, matches played): digits only.
+int parse_count(const std::string& text, const std::string& path, int line);
+
+}  // namespace coulomb
