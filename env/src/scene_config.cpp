@@ -1,6 +1,8 @@
 #include "coulomb/env/scene_config.h"
 
 #include <functional>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "coulomb/core/xml_file.h"
@@ -36,8 +38,11 @@ SceneConfig parse(const XmlFile& f) {
   s.name = f.attr(root, "name");
   double control_steps = s.physics.control_steps;
   const XMLElement* robot_element = nullptr;
+  std::set<std::string> seen;
   for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
+    // Each section once: a second one would silently override the first.
+    if (!seen.insert(tag).second) f.fail(*e, "<" + tag + "> given twice");
     if (tag == "field") {
       FieldSpec& x = s.field;
       read_fields(f, *e, {{"length", &x.length, 4, 60},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "coulomb/core/number_text.h"
 #include "coulomb/core/xml_file.h"
@@ -82,6 +83,7 @@ ExperimentConfig experiment_from(const XmlFile& f, const std::string& path) {
     f.fail(root, "experiment name '" + c.name + "' must be 1-100 letters, digits, '-', '_' or '.' (not first): it names the results folder");
   const XMLElement* learner = nullptr;
   const XMLElement* matches = nullptr;
+  std::set<std::string> once;  // <team>, <scene>, <matches>: a second would silently win
   for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     if (tag == "learner") {
@@ -116,18 +118,21 @@ ExperimentConfig experiment_from(const XmlFile& f, const std::string& path) {
       }
       if (e->Attribute("seed") != nullptr) c.seed = seed_of(f, *e);
     } else if (tag == "team") {
+      if (!once.insert(tag).second) f.fail(*e, "<team> given twice");
       f.only_attrs(*e, {"file"});
       c.team = resolve(f.attr(*e, "file"));
     } else if (tag == "opponent") {
       f.only_attrs(*e, {"file"});
       c.opponents.push_back(resolve(f.attr(*e, "file")));
     } else if (tag == "scene") {
+      if (!once.insert(tag).second) f.fail(*e, "<scene> given twice");
       f.only_attrs(*e, {"file"});
       c.scene = resolve(f.attr(*e, "file"));
     } else if (tag == "tune") {
       f.only_attrs(*e, {"parameters"});
       c.include.push_back(f.attr(*e, "parameters"));
     } else if (tag == "matches") {
+      if (!once.insert(tag).second) f.fail(*e, "<matches> given twice");
       f.only_attrs(*e, {"per_evaluation", "minutes", "seed"});
       matches = e;
       if (e->Attribute("per_evaluation") != nullptr) {

@@ -42,6 +42,8 @@ TEST(SceneConfig, ImpossibleValuesNameFileAndLine) {
   EXPECT_THAT(error_of("<robot colour=\"red\"/>"), HasSubstr("scene.xml:2: <robot> has unknown attribute 'colour'"));
   EXPECT_THAT(error_of("<stadium/>"), HasSubstr("scene.xml:2: unknown element <stadium>"));
   EXPECT_THAT(error_of("<physics control_steps=\"2.5\"/>"), HasSubstr("control_steps must be an integer"));
+  // A second section would silently override the first.
+  EXPECT_THAT(error_of("<ball radius=\"0.11\"/>\n<ball radius=\"0.2\"/>"), HasSubstr("scene.xml:3: <ball> given twice"));
 }
 
 }  // namespace

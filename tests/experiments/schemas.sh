@@ -227,7 +227,7 @@ reject scene-fractional-control-steps "$scene" 's/control_steps="16"/control_ste
 reject scene-bad-boolean "$scene" 's/occlusion="true"/occlusion="yes"/'
 reject scene-no-name "$scene" 's/ name="msl"//'
 accept scene-defaults "$scene" '/<field /,/goal_area_width/d; /<robot /,/handler_steal_distance/d'
-accept scene-element-twice "$scene" 's|<odometry |<ball mass="0.45"/><odometry |'
+reject scene-element-twice "$scene" 's|<odometry |<ball mass="0.45"/><odometry |'
 accept scene-control-steps-spelling "$scene" 's/control_steps="16"/control_steps="16.0"/'
 
 exp="$configs/experiments/cmaes-vs-baseline.xml"

@@ -64,6 +64,10 @@ TEST(Experiment, BadFilesNameTheLine) {
               HasSubstr(":8: <budget> has unknown attribute 'generations'"));
   EXPECT_THAT(error_of("<learner name=\"cmaes\"/>\n" + kRest + "<matches minutes=\"1\" seed=\"1\"/>\n<budget name=\"short\" generations=\"3\"/>\n"),
               HasSubstr(":7: CMA-ES needs per_evaluation"));
+  // A second <team>, <scene> or <matches> would silently win over the first.
+  for (const char* twice : {"<team file=\"u.xml\"/>\n", "<scene file=\"u.xml\"/>\n", "<matches minutes=\"2\" seed=\"1\"/>\n"})
+    EXPECT_THAT(error_of("<learner name=\"error-correction\"/>\n" + kRest + "<matches minutes=\"1\" seed=\"1\"/>\n" + twice),
+                HasSubstr(":8: <" + std::string(twice).substr(1, std::string(twice).find(' ') - 1) + "> given twice"));
 }
 
 TEST(Experiment, SeedsAreNotNegativeAndMatchesEnd) {
