@@ -42,13 +42,9 @@ std::string printable(const std::string& text) {
 }
 
 double parse_exact(const std::string& text, const std::string& path, int line) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || text.find_first_of("xX") != std::string::npos ||
-      (errno == ERANGE && (v == 0.0 || !std::isfinite(v))) || !std::isfinite(v))
-    throw ConfigError(path, line, "malformed number '" + printable(text) + "' in checkpoint");
-  return v;
+  const std::optional<double> v = strict_decimal(text);
+  if (!v) throw ConfigError(path, line, "malformed number '" + printable(text) + "' in checkpoint");
+  return *v;
 }
 
 int parse_count(const std::string& text, const std::string& path, int line) {

@@ -57,15 +57,10 @@ std::vector<double> LearnerState::get(const std::string& key, long expected) con
   std::vector<double> values;
   std::istringstream in(it->second);
   for (std::string word; in >> word;) {
-    // Decimal notation only, as written: strtod also reads "0x10", and "1e-400" underflows to
-    // 0 (a subnormal such as 5e-324, which coulomb can write, reads back exactly).
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(word.c_str(), &end);
-    const bool lost = errno == ERANGE && (v == 0.0 || !std::isfinite(v));
-    if (*end != '\0' || lost || word.find_first_of("xX") != std::string::npos || !std::isfinite(v))
+    const std::optional<double> v = strict_decimal(word);
+    if (!v)
       throw ConfigError(source_, line_of(key), "malformed or non-finite number '" + word + "' in learner state '" + key + "'");
-    values.push_back(v);
+    values.push_back(*v);
   }
   if (expected >= 0 && static_cast<long>(values.size()) != expected)
     throw ConfigError(source_, line_of(key), "learner state '" + key + "' has " + std::to_string(values.size()) +

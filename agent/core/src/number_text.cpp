@@ -1,5 +1,9 @@
 #include "coulomb/core/number_text.h"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +26,16 @@ std::string exact_number_text(double v) {
     if (std::strtod(buf, nullptr) == v) break;
   }
   return buf;
+}
+
+std::optional<double> strict_decimal(const std::string& text) {
+  if (text.empty() || text.find_first_of("xX") != std::string::npos) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  const bool lost = errno == ERANGE && (v == 0.0 || !std::isfinite(v));
+  if (end != text.c_str() + text.size() || lost || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 }  // namespace coulomb

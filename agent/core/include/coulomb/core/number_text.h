@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 
 namespace coulomb {
@@ -6,4 +7,9 @@ namespace coulomb {
 // "0.26") for magnitudes 1e-4 .. 1e15, %g notation beyond. What every file coulomb writes and
 // reads again uses, so round trips are exact.
 std::string exact_number_text(double v);
+
+// The whole of `text` as a finite decimal number, as those files hold it: none for a blank,
+// hexadecimal ("0x10"), trailing or embedded bytes, a value lost to range ("1e-400" -> 0,
+// "1e999"), NaN or Inf. A subnormal (5e-324) reads back exactly.
+std::optional<double> strict_decimal(const std::string& text);
 }  // namespace coulomb
