@@ -21,6 +21,5 @@ coulomb_test(agent_stack_allocation_tests SOURCES stack/allocation_test.cpp LIBS
 
 # The robot build must not pull in the simulator or the learning libraries.
 add_test(NAME robot_build_links_no_mujoco_or_libtorch
-  COMMAND sh -c "for b in $<TARGET_FILE:agent_stack_tests> $<TARGET_FILE:agent_stack_allocation_tests>; do \
-    libs=$(ldd $b) || exit 1; echo \"$libs\" | grep -q libtinyxml2 || exit 1; \
-    echo \"$libs\" | grep -Eiq 'mujoco|torch|c10|pagmo' && exit 1; done; exit 0")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/links_only_robot_libraries.sh
+    $<TARGET_FILE:agent_stack_tests> $<TARGET_FILE:agent_stack_allocation_tests>)
