@@ -1,14 +1,17 @@
 #include "coulomb/env/sim_gate.h"
 
+#include <array>
 #include <cmath>
 
 namespace coulomb {
 namespace {
 
 
+// Every robot's centre in the team frame, found once per camera frame.
+using RobotCentres = std::array<Vec2, kRobots>;
+
 // True when a robot other than `self` and `target` stands between the camera and `p`.
-bool occluded(const Simulation& sim, const TeamFrame& frame, int self, int target, const Pose2& me, const Vec2& p,
-              double radius) {
+bool occluded(const RobotCentres& centres, int self, int target, const Pose2& me, const Vec2& p, double radius) {
   const Vec2 origin(me.x, me.y);
   const Vec2 ray = p - origin;
   const double length = ray.norm();
@@ -16,8 +19,7 @@ bool occluded(const Simulation& sim, const TeamFrame& frame, int self, int targe
   const Vec2 dir = ray / length;
   for (int r = 0; r < kRobots; ++r) {
     if (r == self || r == target) continue;
-    const Pose2 q = frame.to_team(sim.robot_pose(r));
-    const Vec2 c = Vec2(q.x, q.y) - origin;
+    const Vec2 c = centres[static_cast<std::size_t>(r)] - origin;
     const double along = c.dot(dir);
     if (along <= 0.0 || along >= length) continue;
     if ((c - along * dir).norm() < radius) return true;
@@ -31,6 +33,11 @@ void sense_vision(const Simulation& sim, const SceneConfig& scene, const TeamFra
                   std::mt19937_64& rng, RawPercepts& out) {
   const VisionSpec& v = scene.vision;
   const Pose2 me = frame.to_team(sim.robot_pose(self));
+  RobotCentres centres;
+  for (int r = 0; r < kRobots; ++r) {
+    const Pose2 q = frame.to_team(sim.robot_pose(r));
+    centres[static_cast<std::size_t>(r)] = Vec2(q.x, q.y);
+  }
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
   out.vision_fresh = true;
@@ -39,7 +46,7 @@ void sense_vision(const Simulation& sim, const SceneConfig& scene, const TeamFra
     const Polar rel = relative(me, p);
     if (rel.distance > range) return;
     if (unit(rng) < v.dropout) return;
-    if (can_be_occluded && v.occlusion && occluded(sim, frame, self, target, me, p, scene.robot.radius)) return;
+    if (can_be_occluded && v.occlusion && occluded(centres, self, target, me, p, scene.robot.radius)) return;
     const double sigma = v.distance_noise + v.distance_noise_per_m * rel.distance;
     const double d = std::max(0.0, rel.distance + sigma * gauss(rng));
     const double a = normalize_deg(rel.angle + v.angle_noise * gauss(rng));
@@ -49,8 +56,8 @@ void sense_vision(const Simulation& sim, const SceneConfig& scene, const TeamFra
   see(VisionId::Ball, frame.to_team(sim.ball_position()), v.range, -1, true);
   for (int r = 0; r < kRobots; ++r) {
     if (r == self) continue;
-    const Pose2 q = frame.to_team(sim.robot_pose(r));
-    see(team_of(r) == team_of(self) ? VisionId::TmPlayer : VisionId::OpPlayer, {q.x, q.y}, v.range, r, true);
+    see(team_of(r) == team_of(self) ? VisionId::TmPlayer : VisionId::OpPlayer, centres[static_cast<std::size_t>(r)], v.range,
+        r, true);
   }
   // Landmarks are large and coloured: seen to 1.5x the range, and not hidden by robots.
   const FieldSpec& f = scene.field;

@@ -1,5 +1,6 @@
 #include "bench_match.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
@@ -58,8 +59,7 @@ std::string bench_match(const BenchMatchOptions& o) {
   const double simulated = o.minutes * 60.0;
 
   // 1. The match: ten agent stacks, sensing, referee, coaches and physics. The physics
-  // script is recorded in a second, untimed run (recording copies state every held step).
-  const double match_wall = time_match(base);
+  // script is recorded in a separate, untimed run (recording copies state every held step).
   PhysicsScript script;
   time_match(base, &script);
   const long steps = static_cast<long>(simulated / base.scene.physics.timestep + 0.5);
@@ -67,8 +67,14 @@ std::string bench_match(const BenchMatchOptions& o) {
   // 2. Bare physics on the same generated model, timestep and contacts, mj_step alone: with
   // the match's own controls and hand-set states replayed (the same motion and contacts),
   // and standing still, as mujoco-testspeed runs a model.
-  const double replay_wall = time_physics(base.scene, steps, &script);
-  const double still_wall = time_physics(base.scene, steps, nullptr);
+  double match_wall = 1e300, replay_wall = 1e300, still_wall = 1e300, slowest_match = 0.0;
+  for (int r = 0; r < std::max(1, o.repeats); ++r) {
+    const double m = time_match(base);
+    match_wall = std::min(match_wall, m);
+    slowest_match = std::max(slowest_match, m);
+    replay_wall = std::min(replay_wall, time_physics(base.scene, steps, &script));
+    still_wall = std::min(still_wall, time_physics(base.scene, steps, nullptr));
+  }
 
   char buf[1024];
   std::string out;
@@ -78,9 +84,10 @@ std::string bench_match(const BenchMatchOptions& o) {
                 "5v5 match            %.0f simulated s in %6.2f wall s: %6.1f simulated s per wall s\n"
                 "bare mj_step, replay %.0f simulated s in %6.2f wall s: %6.1f  (the match's motion and contacts)\n"
                 "bare mj_step, still  %.0f simulated s in %6.2f wall s: %6.1f  (robots and ball at rest)\n"
-                "ratio to the replayed bare physics %.3f (budget >= 0.85); to the still scene %.3f\n",
+                "ratio to the replayed bare physics %.3f (budget >= 0.85); to the still scene %.3f\n"
+                "fastest of %d timings each; the slowest match took %.2f wall s\n",
                 simulated, match_wall, match_rate, simulated, replay_wall, replay_rate, simulated, still_wall, still_rate,
-                match_rate / replay_rate, match_rate / still_rate);
+                match_rate / replay_rate, match_rate / still_rate, std::max(1, o.repeats), slowest_match);
   out += buf;
 
   // 3. Independent matches in parallel: matches per hour with `jobs` threads vs one.

@@ -10,6 +10,10 @@ struct BenchMatchOptions {
   std::string scene{"configs/scenes/msl.xml"};
   double minutes{2.0};
   int jobs{1};
+  // Each timing is repeated and its fastest kept: on a shared machine a single run picks up
+  // whatever else ran (one-run ratios spread 0.81-0.86 here), and the fastest run is the one
+  // least disturbed. Match and bare physics alternate so both see the same machine.
+  int repeats{3};
   std::uint64_t seed{1};
 };
 

@@ -164,6 +164,8 @@ int main(int argc, char** argv) {
   bench_match_cmd->add_option("--minutes", bench.minutes, "Simulated minutes per match")->check(kFinitePositive);
   bench_match_cmd->add_option("--jobs", bench.jobs, "Independent matches in parallel")->check(CLI::Range(1, 64));
   bench_match_cmd->add_option("--seed", bench.seed, "Seed")->check(kSeed);
+  bench_match_cmd->add_option("--repeats", bench.repeats, "Timings of each kind; the fastest is reported")
+      ->check(CLI::Range(1, 100));
 
   try {
     app.parse(argc, argv);

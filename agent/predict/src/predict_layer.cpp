@@ -52,6 +52,7 @@ const Prediction& PredictLayer::update(const Observation& obs, FaultReports& fau
   out.stamp = obs.stamp;
   out.steps_ahead = config_.steps_ahead;
   const double horizon = config_.steps_ahead * config_.cycle_period;
+  const EgoMotion ego = EgoMotion::over(dt, obs.odometry);
   const Vec2 own_velocity = obs.odometry.valid ? Vec2(obs.odometry.vx, obs.odometry.vy) : Vec2(0.0, 0.0);
   // The agent was moved (Transfer saw every landmark jump): nothing predicted still holds.
   if (obs.relocated)
@@ -66,11 +67,11 @@ const Prediction& PredictLayer::update(const Observation& obs, FaultReports& fau
     const ObservedObject& seen = obs.objects[slot];
 
     if (s.track.active()) {
-      s.track.predict(dt, obs.odometry, model);
-      s.last_valid = ego_transform(s.last_valid, dt, obs.odometry);
+      s.track.predict(dt, ego, model);
+      s.last_valid = ego.apply(s.last_valid);
     }
     if (seen.seen) {
-      const Vec2 z = polar_to_vec(seen.polar.distance, seen.polar.angle);
+      const Vec2& z = seen.point;
       if (!s.track.active()) {
         s.track.start(z, model, seen.polar.distance);
         s.last_valid = z;

@@ -10,12 +10,15 @@ double sigma(const TrackModel& m, double distance) {
 }
 }  // namespace
 
-Vec2 ego_transform(const Vec2& p, double dt, const Odometry& odo) {
-  if (!odo.valid || dt <= 0.0) return p;
+EgoMotion EgoMotion::over(double dt, const Odometry& odo) {
+  EgoMotion e;
+  if (!odo.valid || dt <= 0.0) return e;
+  e.moved = true;
+  e.shift = Vec2(odo.vx * dt, odo.vy * dt);
   const double turn = -odo.omega * dt;
-  const double c = std::cos(turn), s = std::sin(turn);
-  const Vec2 q = p - Vec2(odo.vx * dt, odo.vy * dt);
-  return {c * q.x() - s * q.y(), s * q.x() + c * q.y()};
+  e.cos_turn = std::cos(turn);
+  e.sin_turn = std::sin(turn);
+  return e;
 }
 
 void Track::start(const Vec2& z, const TrackModel& m, double distance) {
@@ -27,7 +30,7 @@ void Track::start(const Vec2& z, const TrackModel& m, double distance) {
   P_(2, 2) = P_(3, 3) = m.initial_speed_sigma * m.initial_speed_sigma;
 }
 
-void Track::predict(double dt, const Odometry& odo, const TrackModel& m) {
+void Track::predict(double dt, const EgoMotion& ego, const TrackModel& m) {
   if (!active_ || dt <= 0.0) return;
   // F = [[I, dt I], [0, I]] and Q (white acceleration) in 2x2 blocks: P = [[A, B], [B^T, C]].
   // This runs for every track of every agent each cycle, hence the blocks instead of 4x4 products.
@@ -40,14 +43,12 @@ void Track::predict(double dt, const Odometry& odo, const TrackModel& m) {
   P_.topRightCorner<2, 2>() = B1;
   P_.bottomLeftCorner<2, 2>() = B1.transpose();
   P_.bottomRightCorner<2, 2>() = C + (q * dt) * I;
-  if (!odo.valid) return;
+  if (!ego.moved) return;
   // Into the new agent frame: positions shift and rotate, velocities only rotate.
-  const double turn = -odo.omega * dt;
-  const double c = std::cos(turn), s = std::sin(turn);
   Eigen::Matrix2d R;
-  R << c, -s, s, c;
-  x_(0) -= odo.vx * dt;
-  x_(1) -= odo.vy * dt;
+  R << ego.cos_turn, -ego.sin_turn, ego.sin_turn, ego.cos_turn;
+  x_(0) -= ego.shift.x();
+  x_(1) -= ego.shift.y();
   x_.head<2>() = R * x_.head<2>().eval();
   x_.tail<2>() = R * x_.tail<2>().eval();
   P_.topLeftCorner<2, 2>() = R * P_.topLeftCorner<2, 2>() * R.transpose();
@@ -64,7 +65,8 @@ void Track::update(const Vec2& z, const TrackModel& m, double distance, double n
   S(1, 1) += s * s;
   const Eigen::Matrix<double, 4, 2> K = P_.leftCols<2>() * S.inverse();
   x_ += K * y;
-  P_ = (Eigen::Matrix4d::Identity() - K * Eigen::Matrix<double, 2, 4>::Identity()) * P_;
+  // (I - K H) P with H = [I 0]: H P is P's top two rows, so the 4x4 product is not needed.
+  P_ -= K * P_.topRows<2>();
   P_ = 0.5 * (P_ + P_.transpose());  // keep it symmetric against rounding
 }
 

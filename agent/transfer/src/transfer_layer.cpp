@@ -62,8 +62,6 @@ Vec2 median3(const std::array<Vec2, 3>& h) {
   return {med(h[0].x(), h[1].x(), h[2].x()), med(h[0].y(), h[1].y(), h[2].y())};
 }
 
-Polar to_polar(const Vec2& p) { return {p.norm(), vec_angle_deg(p)}; }
-
 constexpr int kMaxMulti = 12;
 
 }  // namespace
@@ -275,7 +273,7 @@ void TransferLayer::accept_single(int slot, const Vec2& p, Stamp now, double max
     m.history[m.history_size++] = p;
   }
   const Vec2 filtered = window == 3 && m.history_size == 3 ? median3(m.history) : p;
-  observation_.objects[slot] = {true, to_polar(filtered)};
+  observation_.objects[slot] = ObservedObject::at(filtered);
 }
 
 void TransferLayer::associate(ObjectKind kind, const Vec2* detections, int count, Stamp now, FaultReports& faults) {
@@ -328,7 +326,7 @@ void TransferLayer::associate(ObjectKind kind, const Vec2* detections, int count
     m.last = detections[d];
     m.stamp = now;
     m.history_size = 0;
-    observation_.objects[s] = {true, to_polar(detections[d])};
+    observation_.objects[s] = ObservedObject::at(detections[d]);
   }
 }
 

@@ -12,7 +12,7 @@ Observation observe(int cycle, bool seen, double distance, double angle = 0.0) {
   Observation o;
   o.stamp = Stamp::from_seconds(cycle * kDt);
   o.odometry.valid = true;  // standing still
-  o.objects[kBall] = {seen, {distance, angle}};
+  if (seen) o.objects[kBall] = ObservedObject::at(Polar{distance, angle});
   return o;
 }
 

@@ -13,6 +13,8 @@ constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
 inline double normalize_deg(double deg) {
+  // Most angles are already in range; fmod would return them unchanged, only slower.
+  if (deg > -180.0 && deg <= 180.0) return deg;
   double a = std::fmod(deg, 360.0);
   if (a <= -180.0) a += 360.0;
   if (a > 180.0) a -= 360.0;

@@ -16,6 +16,27 @@ struct TrackModel {
   double initial_speed_sigma{2.0};  // m/s, velocity uncertainty of a new track
 };
 
+// The agent's own motion over one cycle, as it acts on agent-frame points: found once per
+// cycle, since every track and remembered point of the cycle moves by the same rotation.
+struct EgoMotion {
+  bool moved{false};
+  Vec2 shift{0.0, 0.0};  // the agent's displacement, old frame
+  double cos_turn{1.0}, sin_turn{0.0};
+  // The agent moved by odometry*dt and turned by omega*dt.
+  static EgoMotion over(double dt, const Odometry& odometry);
+  // A point of the old agent frame, in the new one.
+  Vec2 apply(const Vec2& p) const {
+    if (!moved) return p;
+    const Vec2 q = p - shift;
+    return {cos_turn * q.x() - sin_turn * q.y(), sin_turn * q.x() + cos_turn * q.y()};
+  }
+  // A free vector (a velocity): rotates, never shifts.
+  Vec2 rotate(const Vec2& v) const {
+    if (!moved) return v;
+    return {cos_turn * v.x() - sin_turn * v.y(), sin_turn * v.x() + cos_turn * v.y()};
+  }
+};
+
 class Track {
  public:
   bool active() const { return active_; }
@@ -24,8 +45,8 @@ class Track {
   Vec2 velocity() const { return x_.tail<2>(); }
 
   void start(const Vec2& measured, const TrackModel& model, double distance);
-  // Advances by dt, then moves into the agent's new frame (agent moved by odometry*dt).
-  void predict(double dt, const Odometry& odometry, const TrackModel& model);
+  // Advances by dt, then moves into the agent's new frame.
+  void predict(double dt, const EgoMotion& ego, const TrackModel& model);
   void update(const Vec2& measured, const TrackModel& model, double distance, double noise_scale);
   void clear() { active_ = false; }
 
@@ -34,8 +55,5 @@ class Track {
   Eigen::Vector4d x_{Eigen::Vector4d::Zero()};
   Eigen::Matrix4d P_{Eigen::Matrix4d::Identity()};
 };
-
-// Moves a point given in the old agent frame into the new one after the agent moved.
-Vec2 ego_transform(const Vec2& p, double dt, const Odometry& odometry);
 
 }  // namespace coulomb

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "coulomb/core/angle.h"
 #include "coulomb/core/stamp.h"
 #include "coulomb/protocol/datagrams.h"
 #include "coulomb/protocol/fault_report.h"
@@ -18,6 +19,9 @@ namespace coulomb {
 struct ObservedObject {
   bool seen{false};
   Polar polar{};
+  Vec2 point{0.0, 0.0};  // the same place in the agent frame: Transfer found it, Predict filters in it
+  static ObservedObject at(const Vec2& p) { return {true, {p.norm(), vec_angle_deg(p)}, p}; }
+  static ObservedObject at(const Polar& p) { return {true, p, polar_to_vec(p.distance, p.angle)}; }
 };
 
 // Ego-motion measured by the wheel encoders, body frame.
