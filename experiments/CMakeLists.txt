@@ -2,7 +2,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(LibXml2 REQUIRED)  # XML Schema validation for coulomb check
 
-add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp src/bench_match.cpp src/replay_log.cpp src/replay_html.cpp
+add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp src/bench_match.cpp src/replay_html.cpp
   src/render_command.cpp src/mdp_command.cpp src/evaluate_command.cpp src/train_command.cpp
   src/stats_command.cpp src/run_program.cpp src/run_lock.cpp src/data_path.cpp src/run_records.cpp src/check_command.cpp)
 target_include_directories(coulomb_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

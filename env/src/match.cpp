@@ -1,14 +1,13 @@
 #include "coulomb/env/match.h"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "coulomb/core/atomic_write.h"
+#include "coulomb/env/replay_log.h"
 #include "coulomb/protocol/names.h"
 
 namespace coulomb {
@@ -20,40 +19,6 @@ std::uint64_t splitmix(std::uint64_t x) {
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
 }
-
-void append(std::string& s, const char* format, ...) __attribute__((format(printf, 2, 3)));
-void append(std::string& s, const char* format, ...) {
-  va_list args;
-  va_start(args, format);
-  va_list again;
-  va_copy(again, args);
-  char buf[512];
-  const int n = std::vsnprintf(buf, sizeof buf, format, args);
-  va_end(args);
-  if (n < 0) {
-    va_end(again);
-    throw std::runtime_error("replay log: a record could not be formatted");
-  }
-  if (static_cast<std::size_t>(n) < sizeof buf) {
-    s.append(buf, static_cast<std::size_t>(n));
-  } else {  // long team names and tree labels are written whole, never cut
-    const std::size_t at = s.size();
-    s.resize(at + static_cast<std::size_t>(n) + 1);
-    std::vsnprintf(&s[at], static_cast<std::size_t>(n) + 1, format, again);
-    s.resize(at + static_cast<std::size_t>(n));
-  }
-  va_end(again);
-}
-
-// A JSON string body: quotes, control characters and invalid UTF-8 (replaced by U+FFFD) are
-// escaped by the JSON library, so the reader takes back whatever a team file named.
-std::string json_escape(const std::string& text) {
-  const std::string quoted = nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  return quoted.substr(1, quoted.size() - 2);
-}
-
-// printf writes a NaN as "nan", which is not JSON: every logged value is a JSON number.
-double json_finite(double v) { return std::isfinite(v) ? v : 0.0; }
 
 // A held ball this far from the mouth is blocked by another body: the handler has lost it.
 constexpr double kBlockedBallGap = 0.12;
@@ -377,33 +342,25 @@ MatchResult Match::result() const {
 }
 
 void Match::write_log_header() {
-  line_.clear();
-  append(line_, "{\"coulomb_replay\":1,\"scene\":\"%s\",\"seed\":%llu,\"seconds\":%.3f,\"control_period\":%.6f,",
-         json_escape(config_.scene.name).c_str(), static_cast<unsigned long long>(config_.seed), match_seconds_,
-         config_.scene.control_period());
-  const FieldSpec& f = config_.scene.field;
-  append(line_, "\"field\":{\"length\":%.17g,\"width\":%.17g,\"border\":%.17g,\"goal_width\":%.17g,\"goal_height\":%.17g,"
-                "\"goal_depth\":%.17g,\"center_circle_radius\":%.17g,\"penalty_area_width\":%.17g,\"penalty_area_depth\":%.17g,"
-                "\"goal_area_width\":%.17g,\"goal_area_depth\":%.17g},",
-         f.length, f.width, f.border, f.goal_width, f.goal_height, f.goal_depth, f.center_circle_radius, f.penalty_area_width,
-         f.penalty_area_depth, f.goal_area_width, f.goal_area_depth);
-  append(line_, "\"rules\":{\"restart_distance\":%.17g,\"carry_limit\":%.17g},", config_.scene.min_distance,
-         config_.scene.carry_limit);
-  append(line_, "\"robot_radius\":%.17g,\"ball_radius\":%.17g,\"teams\":[", config_.scene.robot.radius,
-         config_.scene.ball.radius);
+  ReplayHeader h;
+  h.scene = config_.scene.name;
+  h.seed = config_.seed;
+  h.seconds = match_seconds_;
+  h.control_period = config_.scene.control_period();
+  h.field = config_.scene.field;
+  h.restart_distance = config_.scene.min_distance;
+  h.carry_limit = config_.scene.carry_limit;
+  h.robot_radius = config_.scene.robot.radius;
+  h.ball_radius = config_.scene.ball.radius;
   for (int team = 0; team < 2; ++team) {
     const AgentStack& a = *stacks_[static_cast<std::size_t>(team * kPlayersPerTeam)];
-    append(line_, "%s{\"name\":\"%s\",\"color\":\"%s\",\"tree\":[", team ? "," : "", json_escape(a.team().name).c_str(),
-           team == 0 ? "Magenta" : "Cyan");
-    for (std::size_t n = 0; n < a.tree().nodes().size(); ++n)
-      append(line_, "%s\"%s\"", n ? "," : "", json_escape(a.tree().label(static_cast<int>(n))).c_str());
-    append(line_, "],\"locals\":[");
-    for (std::size_t l = 0; l < a.team().theta.locals().size(); ++l)
-      append(line_, "%s\"%s\"", l ? "," : "", json_escape(a.team().theta.locals()[l]).c_str());
-    append(line_, "]}");
+    ReplayTeam& t = h.teams[static_cast<std::size_t>(team)];
+    t.name = a.team().name;
+    t.color = team == 0 ? "Magenta" : "Cyan";
+    for (std::size_t n = 0; n < a.tree().nodes().size(); ++n) t.tree.push_back(a.tree().label(static_cast<int>(n)));
+    t.locals = a.team().theta.locals();
   }
-  line_ += "]}\n";
-  log_ << line_;
+  log_ << replay_header_line(h);
 }
 
 void Match::record_frame(const RefereeCommands& issued, const RefereeCalls& calls) {
@@ -434,47 +391,10 @@ void Match::record_frame(const RefereeCommands& issued, const RefereeCalls& call
 
 void Match::write_log_cycle() {
   if (!log_.is_open()) return;
+  std::array<const CycleTrace*, kFrameRobots> traces{};
+  for (int r = 0; r < kRobots; ++r) traces[static_cast<std::size_t>(r)] = &stacks_[static_cast<std::size_t>(r)]->trace();
   line_.clear();
-  line_ += '{';
-  append_frame_json(frame_, line_);
-  line_ += ",\"robots\":[";
-  for (int r = 0; r < kRobots; ++r) {
-    const Pose2 p = sim_.robot_pose(r);
-    const CycleTrace& t = stacks_[static_cast<std::size_t>(r)]->trace();
-    const Vec2& fm = t.fields[static_cast<int>(VectorType::Move)].vector;
-    const Vec2& fk = t.fields[static_cast<int>(VectorType::Kick)].vector;
-    // Field vectors are in the robot frame; the log gives them in the field frame to draw.
-    const Vec2 m = rotate(fm, p.yaw), k = rotate(fk, p.yaw), ft = rotate(t.motion.decision_vector, p.yaw);
-    line_ += r ? ",{" : "{";
-    append_robot_json(frame_.robots[static_cast<std::size_t>(r)], line_);
-    append(line_, ",\"s\":%d,\"l\":%d,\"a\":\"%s\",\"psi\":\"%s\",", t.decision.strategy, t.decision.local,
-           to_string(t.decision.atomic), to_string(t.psi.reason));
-    append(line_, "\"fm\":[%.3f,%.3f],\"fk\":[%.3f,%.3f],\"ft\":[%.3f,%.3f],\"kick\":%d,\"faults\":%zu,\"path\":[",
-           json_finite(m.x()), json_finite(m.y()), json_finite(k.x()), json_finite(k.y()), json_finite(ft.x()),
-           json_finite(ft.y()), t.actuators.kick ? 1 : 0, t.faults.size());
-    for (std::size_t i = 0; i < t.decision.path.size(); ++i) append(line_, "%s%d", i ? "," : "", t.decision.path[i]);
-    line_ += "]";
-    if (!t.faults.empty()) {
-      line_ += ",\"fault_list\":[";
-      for (std::size_t i = 0; i < t.faults.size(); ++i)
-        append(line_, "%s\"%s/%s\"", i ? "," : "", to_string(t.faults[i].kind), to_string(t.faults[i].channel));
-      line_ += "]";
-    }
-    bool any_down = false;
-    for (bool ok : t.layer_ok) any_down = any_down || !ok;
-    if (any_down) {
-      line_ += ",\"down\":[";
-      bool first = true;
-      for (int l = 0; l < kLayerCount; ++l)
-        if (!t.layer_ok[static_cast<std::size_t>(l)]) {
-          append(line_, "%s\"%s\"", first ? "" : ",", to_string(static_cast<LayerId>(l)));
-          first = false;
-        }
-      line_ += "]";
-    }
-    line_ += "}";
-  }
-  line_ += "]}\n";
+  append_replay_record(frame_, traces, line_);
   log_ << line_;
 }
 

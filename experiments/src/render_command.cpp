@@ -1,35 +1,43 @@
 #include "render_command.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "coulomb/core/errors.h"
 #include "coulomb/env/renderer.h"
-#include "replay_log.h"
+#include "coulomb/env/replay_log.h"
 
 namespace coulomb {
 
 std::string render_command(const RenderCommandOptions& o) {
-  const ReplayLog log = read_replay_log(o.log);
   const SceneConfig scene = load_scene_config(o.scene);
-  const auto& f = log.header.at("field");
-  if (f.at("length").get<double>() != scene.field.length || f.at("width").get<double>() != scene.field.width)
-    throw ConfigError(o.log, 1, "the log was recorded on another field than " + o.scene);
   if (!o.frames_dir.empty()) std::filesystem::create_directories(o.frames_dir);
   std::vector<RenderFrame> frames;
-  const int every = std::max(1, o.every);
-  for (std::size_t i = 0; i < log.frames.size(); i += static_cast<std::size_t>(every)) {
-    const auto& record = log.frames[i];
-    RenderFrame frame;
-    for (const auto& r : record.at("r")) frame.robots.push_back({r[0].get<double>(), r[1].get<double>(), r[2].get<double>()});
-    frame.ball_x = record.at("b")[0].get<double>();
-    frame.ball_y = record.at("b")[1].get<double>();
-    frame.ball_z = record.at("b")[2].get<double>();
-    frames.push_back(std::move(frame));
-  }
+  const long every = std::max(1, o.every);
+  long index = 0;
+  double control_period = 0.0;
+  read_replay_file(
+      o.log,
+      [&](const nlohmann::json& header) {
+        if (replay_header_number(header, "field", "length", o.log) != scene.field.length ||
+            replay_header_number(header, "field", "width", o.log) != scene.field.width)
+          throw ConfigError(o.log, 1, "the log was recorded on another field than " + o.scene);
+        control_period = replay_header_number(header, nullptr, "control_period", o.log);
+      },
+      [&](const PlayFrame& f, const nlohmann::json&) {
+        if (index++ % every != 0) return;
+        RenderFrame frame;
+        for (const RobotFrame& r : f.robots) frame.robots.push_back({r.x, r.y, r.yaw});
+        frame.ball_x = f.ball[0];
+        frame.ball_y = f.ball[1];
+        frame.ball_z = f.ball[2];
+        frames.push_back(std::move(frame));
+      });
   RenderOptions options;
   options.width = o.width;
   options.height = o.height;
-  options.fps = 1.0 / (log.header.at("control_period").get<double>() * every);
+  options.fps = 1.0 / (control_period * static_cast<double>(every));
   options.mp4 = o.out;
   options.frames_dir = o.frames_dir;
   render_frames(scene, frames, options);

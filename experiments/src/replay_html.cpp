@@ -1,7 +1,5 @@
 #include "replay_html.h"
 
-#include "replay_log.h"
-
 #include <unistd.h>
 
 #include <cstdio>
@@ -10,12 +8,36 @@
 #include <stdexcept>
 
 #include "coulomb/core/atomic_write.h"
+#include "coulomb/env/replay_log.h"
 
 
 namespace coulomb {
 namespace {
 
 using nlohmann::json;
+
+// The viewer's compact frame of one checked replay record (env/replay_log.h): {t, b: ball
+// [x, y, z, vx, vy, vz], s: score, h: half, ref, i: issued, c: calls, r: robots}, each robot
+// [x, y, yaw, local, atomic, psi, fm.x, fm.y, fk.x, fk.y, ft.x, ft.y, kick, faults, path,
+// fault names].
+json viewer_frame(const json& record) {
+  json f;
+  f["t"] = record["t"];
+  f["b"] = record["ball"];
+  f["s"] = record["score"];
+  f["h"] = record["half"];
+  f["ref"] = record["ref"];
+  f["i"] = record["issued"];
+  f["c"] = record["calls"];
+  json robots = json::array();
+  for (const json& r : record["robots"]) {
+    const json faults = r.contains("fault_list") ? r["fault_list"] : json::array();
+    robots.push_back({r["x"], r["y"], r["yaw"], r["l"], r["a"], r["psi"], r["fm"][0], r["fm"][1], r["fk"][0], r["fk"][1],
+                      r["ft"][0], r["ft"][1], r["kick"], r["faults"], r["path"], faults});
+  }
+  f["r"] = std::move(robots);
+  return f;
+}
 
 // The viewer: canvas field, robots, ball trail, timeline, and a panel for the selected robot
 // with its tree path and field vectors. Plain JS, no libraries, no network.
@@ -196,17 +218,17 @@ void write_replay_html(const std::string& log_path, const std::string& html_path
     // that of one frame however long the match.
     out.write(page.data(), static_cast<std::streamsize>(data_at));
     bool first = true;
-    for_each_replay_frame(
+    read_replay_file(
         log_path,
         [&](const json& header) {
           out << "{\"header\":";
           write_script_json(out, header);
           out << ",\"frames\":[";
         },
-        [&](const json& frame) {
+        [&](const PlayFrame&, const json& record) {
           if (!first) out << ',';
           first = false;
-          write_script_json(out, frame);
+          write_script_json(out, viewer_frame(record));
         });
     out << "]}";
     out.write(page.data() + data_at + 6, static_cast<std::streamsize>(page.size() - data_at - 6));

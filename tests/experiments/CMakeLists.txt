@@ -1,5 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
-coulomb_test(experiments_tests SOURCES explain_test.cpp replay_log_test.cpp train_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
+coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
 
 # The command line itself: exit codes and the one-line error for bad input.
 set(coulomb_cli $<TARGET_FILE:coulomb>)

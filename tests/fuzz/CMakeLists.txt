@@ -16,7 +16,9 @@ set(fuzz_experiment_sources ${PROJECT_SOURCE_DIR}/learning/src/experiment.cpp)
 set(fuzz_mdp_sources ${PROJECT_SOURCE_DIR}/learning/src/mdp.cpp)
 set(fuzz_learner_state_sources ${PROJECT_SOURCE_DIR}/learning/src/learner_state.cpp)
 set(fuzz_cmaes_checkpoint_sources ${PROJECT_SOURCE_DIR}/experiments/src/run_records.cpp)
-foreach(target scene experiment mdp learner_state cmaes_checkpoint)
+# The replay log's reader and the frame it reads use MuJoCo's headers only, never its library.
+set(fuzz_replay_log_sources ${PROJECT_SOURCE_DIR}/env/src/replay_log.cpp ${PROJECT_SOURCE_DIR}/env/src/play_frame.cpp)
+foreach(target scene experiment mdp learner_state cmaes_checkpoint replay_log)
   add_executable(${target}_fuzz ${target}_fuzz.cpp ${fuzz_${target}_sources})
   target_link_libraries(${target}_fuzz PRIVATE coulomb_agent_stack)
   target_include_directories(${target}_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/env/include

@@ -1,4 +1,3 @@
-#include "replay_log.h"
 #include "replay_html.h"
 
 #include <gtest/gtest.h>
@@ -6,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "coulomb/core/errors.h"
 #include "coulomb/env/match.h"
@@ -15,9 +15,8 @@
 namespace coulomb {
 namespace {
 
-// A real two-line log (header, one record) from a short match, then variants with one field
-// broken: each must be one ConfigError naming the line, never a crash or a raw json error.
-class ReplayLogTest : public ::testing::Test {
+// The viewer page of a real short match's log (header and one record).
+class ReplayHtmlTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const std::string configs = std::string(COULOMB_SOURCE_DIR) + "/configs/";
@@ -35,50 +34,11 @@ class ReplayLogTest : public ::testing::Test {
   static std::string path(const std::string& name) {
     return (std::filesystem::temp_directory_path() / ("coulomb-replay-" + std::to_string(::getpid()) + "-" + name)).string();
   }
-  static int error_line(const std::string& header, const std::string& record) {
-    const std::string p = path("bad.jsonl");
-    std::ofstream(p) << header << "\n" << record << "\n";
-    try {
-      read_replay_log(p);
-    } catch (const ConfigError& e) {
-      return e.line();
-    }
-    return -1;
-  }
-  static std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-  }
   static std::string header_, record_;
 };
-std::string ReplayLogTest::header_, ReplayLogTest::record_;
+std::string ReplayHtmlTest::header_, ReplayHtmlTest::record_;
 
-TEST_F(ReplayLogTest, AWellFormedLogReads) {
-  EXPECT_EQ(error_line(header_, record_), -1);
-}
-
-TEST_F(ReplayLogTest, EveryMalformedRecordIsOneErrorNamingItsLine) {
-  const std::size_t ball = record_.find("\"ball\":[");
-  ASSERT_NE(ball, std::string::npos);
-  const std::string ball_array = record_.substr(ball, record_.find(']', ball) - ball + 1);
-  EXPECT_EQ(error_line(header_, replaced(record_, ball_array, "\"ball\":[]")), 2);             // was a SIGSEGV
-  EXPECT_EQ(error_line(header_, replaced(record_, ball_array, "\"ball\":[1,2]")), 2);          // read past its end
-  EXPECT_EQ(error_line(header_, replaced(record_, ball_array, "\"ball\":\"x\"")), 2);
-  EXPECT_EQ(error_line(header_, replaced(record_, "\"robots\":[", "\"robots\":[],\"x\":[")), 2);  // no robots
-  EXPECT_EQ(error_line(header_, replaced(record_, "\"x\":", "\"x\":\"far\",\"q\":")), 2);
-  EXPECT_EQ(error_line(header_, replaced(record_, "\"t\":", "\"t\":1e999,\"u\":")), 2);
-  EXPECT_EQ(error_line(header_, record_.substr(0, record_.size() / 2)), 2);                   // torn
-}
-
-TEST_F(ReplayLogTest, AHeaderWithoutAUsableFieldOrPeriodIsRejectedOnLineOne) {
-  EXPECT_EQ(error_line(replaced(header_, "\"control_period\":", "\"control_period\":\"fast\",\"p\":"), record_), 1);
-  EXPECT_EQ(error_line(replaced(header_, "\"length\":", "\"length\":-18,\"l\":"), record_), 1);
-  EXPECT_EQ(error_line(replaced(header_, "\"field\":", "\"pitch\":"), record_), 1);
-}
-
-TEST_F(ReplayLogTest, TheViewerIsWrittenAsTheLogIsReadAndNothingOfItStaysOnABadRecord) {
+TEST_F(ReplayHtmlTest, TheViewerIsWrittenAsTheLogIsReadAndNothingOfItStaysOnABadRecord) {
   const std::filesystem::path dir = path("viewer");
   std::filesystem::create_directories(dir);
   const std::string log = (dir / "match.jsonl").string(), page = (dir / "match.html").string();
