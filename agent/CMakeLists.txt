@@ -1,4 +1,5 @@
-# The deployable agent stack: Eigen, tinyxml2 and the standard library only.
+# The deployable agent stack: Eigen, tinyxml2 and the standard library only (and libsodium
+# for the bundle manifest).
 # Layers in dependency order; each may use only the ones above it.
 add_subdirectory(core)        # clock, geometry, errors, XML reading, atomic files
 add_subdirectory(protocol)    # the value types layers exchange
@@ -10,3 +11,4 @@ add_subdirectory(world)       # World Model layer (ARPL, fields)
 add_subdirectory(decision)    # Decision layer (tree, ψ, low level)
 add_subdirectory(supervisor)  # Exception Handler
 add_subdirectory(stack)       # the control cycle wiring all of them
+add_subdirectory(bundle)      # the exported bundle a robot verifies before it runs (libsodium)

@@ -3,11 +3,13 @@
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 
+#include "coulomb/bundle/manifest.h"
 #include "coulomb/core/errors.h"
 #include "coulomb/core/xml_file.h"
 #include "coulomb/decision/tree.h"
@@ -100,6 +102,22 @@ int check_files(const CheckOptions& o, std::ostream& out, std::ostream& err) {
   xmlSetStructuredErrorFunc(nullptr, quiet_structured);
   int bad = 0;
   for (const std::string& file : o.files) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec)) {  // an exported bundle
+      try {
+        verify_bundle(file);
+      } catch (const ConfigError& e) {
+        err << "coulomb: error: " << e.what() << "\n";
+        ++bad;
+        continue;
+      }
+      out << file << ": ok (bundle: every file matches " << kManifestName << ")\n";
+      CheckOptions inside;
+      inside.files = {file + "/team.xml", file + "/tree.xml", file + "/scene.xml"};
+      inside.team = file + "/team.xml";
+      bad += check_files(inside, out, err) > 0 ? 1 : 0;
+      continue;
+    }
     std::vector<std::string> problems;
     std::string root, note;
     try {

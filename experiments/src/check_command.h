@@ -2,6 +2,7 @@
 // `coulomb check FILE...`: validates any of coulomb's XML files. Each file is checked against
 // the XML Schema for its root element (configs/schemas/, every problem with its line), then
 // read by coulomb's own reader for that kind (ranges, names, references: the first problem).
+// A folder is an exported bundle: its manifest is verified, then its team, tree and scene.
 #include <ostream>
 #include <string>
 #include <vector>

@@ -13,6 +13,7 @@
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/env/mjcf.h"
 #include "bench_match.h"
+#include "export_command.h"
 #include "render_command.h"
 #include "replay_html.h"
 #include "explain.h"
@@ -153,6 +154,12 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--team", check.team, "Check trees against this team's names");
   check_cmd->add_option("--mdp", check.mdp, "Check policies against this MDP");
 
+  coulomb::ExportOptions exporting;
+  CLI::App* export_cmd = app.add_subcommand("export", "Bundle a trained team for the robots: team, tree, scene, provenance, MANIFEST.sha256");
+  export_cmd->add_option("source", exporting.source, "A run folder (its params.xml) or a team file")->required();
+  export_cmd->add_option("--out", exporting.out, "The bundle folder to create (must not exist)")->required();
+  export_cmd->add_option("--scene", exporting.scene, "Scene the team plays in (default: the run's experiment's, else the MSL scene)");
+
   coulomb::BenchMatchOptions bench;
   bench.scene = default_scene;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
@@ -195,6 +202,8 @@ int main(int argc, char** argv) {
       output = "wrote " + scene_out + "\n";
     } else if (*train_cmd) {
       output = coulomb::train(training);
+    } else if (*export_cmd) {
+      output = coulomb::export_bundle(exporting);
     } else if (*evaluate_cmd) {
       output = coulomb::evaluate(evaluation);
     } else if (*mdp_solve_cmd) {

@@ -23,3 +23,4 @@ coulomb_test(agent_stack_allocation_tests SOURCES stack/allocation_test.cpp LIBS
 add_test(NAME robot_build_links_no_mujoco_or_libtorch
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/links_only_robot_libraries.sh
     $<TARGET_FILE:agent_stack_tests> $<TARGET_FILE:agent_stack_allocation_tests>)
+coulomb_test(agent_bundle_tests SOURCES bundle/manifest_test.cpp LIBS coulomb_agent_bundle)

@@ -1,5 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
-coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
+coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
 
 # The command line itself: exit codes and the one-line error for bad input.
 set(coulomb_cli $<TARGET_FILE:coulomb>)
@@ -50,7 +50,7 @@ set_tests_properties(cli_evaluate_odd_matches_is_refused PROPERTIES PASS_REGULAR
 add_test(NAME cli_version COMMAND ${coulomb_cli} --version)
 set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "^coulomb [0-9]+\\.[0-9]+\\.[0-9]+")
 add_test(NAME cli_bad_arguments_exit_2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh ${coulomb_cli} ${configs})
-set_tests_properties(cli_bad_arguments_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "all 7 bad calls: exit 2, one line"
+set_tests_properties(cli_bad_arguments_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "all 10 bad calls: exit 2, one line"
   FAIL_REGULAR_EXPRESSION "BAD:")
 add_test(NAME cli_help_shows_defaults COMMAND ${coulomb_cli} evaluate --help)
 set_tests_properties(cli_help_shows_defaults PROPERTIES PASS_REGULAR_EXPRESSION "--jobs[^\n]*=[0-9]|--jobs[^\n]*default")

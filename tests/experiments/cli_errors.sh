@@ -18,4 +18,8 @@ check match --home "$t/baseline.xml" --no-such-option
 check match --away "$t/chaser.xml"
 check no-such-command
 check evaluate --candidate "$t/baseline.xml" --baseline "$t/chaser.xml" --minutes -1
+mkdir "$dir/bundle"
+check export "$t/baseline.xml" --out "$dir/bundle"   # exists: never written into
+check export "$dir/no-such-run" --out "$dir/new"
+check check "$dir/bundle"                             # a folder without a manifest
 echo "all $n bad calls: exit 2, one line"
