@@ -174,18 +174,21 @@ PlayFrame parse_frame_json(const nlohmann::json& r) {
   f.half = r.at("half").get<int>();
   f.playing = r.at("play").get<int>() != 0;
   f.last_command = enum_named<RefereeCommand>(r.at("ref").get<std::string>(), "referee command");
+  if (!r.at("issued").is_array()) throw std::invalid_argument("issued must be an array");
   for (const nlohmann::json& c : r.at("issued"))
     if (!f.issued.push_back(enum_named<RefereeCommand>(c.get<std::string>(), "referee command")))
       throw std::invalid_argument("too many issued commands");
   f.holder = robot_index(r.at("holder"), true);
   f.touch = robot_index(r.at("touch"), true);
   f.kicker = robot_index(r.at("kicker"), true);
+  if (!r.at("contacts").is_array()) throw std::invalid_argument("contacts must be an array");
   for (const nlohmann::json& pair : r.at("contacts")) {
     if (!pair.is_array() || pair.size() != 2) throw std::invalid_argument("a contact is a pair of robots");
     const int a = robot_index(pair[0], false), b = robot_index(pair[1], false);
     if (a >= b) throw std::invalid_argument("a contact pair must be ordered");
     f.contacts |= std::uint64_t{1} << pair_index(a, b);
   }
+  if (!r.at("calls").is_array()) throw std::invalid_argument("calls must be an array");
   for (const nlohmann::json& c : r.at("calls")) {
     RefereeCall call;
     call.foul = foul_named(c.at("foul").get<std::string>());

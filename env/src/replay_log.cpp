@@ -178,9 +178,17 @@ void read_replay(std::istream& in, const std::string& name, const ReplayHeaderSi
       replay_header_number(record, nullptr, "control_period", name);
       if (!record.contains("teams") || !record["teams"].is_array() || record["teams"].size() != 2)
         throw ConfigError(name, 1, "the header needs two teams");
-      for (const json& team : record["teams"])
+      for (const json& team : record["teams"]) {
         if (!team.is_object() || !team.contains("name") || !team["name"].is_string())
           throw ConfigError(name, 1, "each team in the header needs a name");
+        // The viewer labels path nodes and decisions from these.
+        for (const char* key : {"tree", "locals"}) {
+          if (!team.contains(key) || !team[key].is_array())
+            throw ConfigError(name, 1, std::string("each team in the header needs its ") + key + " names");
+          for (const json& label : team[key])
+            if (!label.is_string()) throw ConfigError(name, 1, std::string("a team's ") + key + " holds names");
+        }
+      }
       on_header(record);
       continue;
     }

@@ -112,9 +112,11 @@ int check_files(const CheckOptions& o, std::ostream& out, std::ostream& err) {
         continue;
       }
       out << file << ": ok (bundle: every file matches " << kManifestName << ")\n";
+      // verify_bundle made sure the team's tree is a file of the bundle.
       CheckOptions inside;
-      inside.files = {file + "/team.xml", file + "/tree.xml", file + "/scene.xml"};
-      inside.team = file + "/team.xml";
+      inside.team = file + "/" + kBundleTeam;
+      inside.files = {inside.team, load_team_file(inside.team).tree_path};
+      if (std::filesystem::is_regular_file(file + "/scene.xml")) inside.files.push_back(file + "/scene.xml");
       bad += check_files(inside, out, err) > 0 ? 1 : 0;
       continue;
     }

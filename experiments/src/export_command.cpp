@@ -1,6 +1,11 @@
 #include "export_command.h"
 
+#include <fcntl.h>
+#include <stdio.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <filesystem>
 #include <fstream>
@@ -49,7 +54,11 @@ json run_provenance(const std::string& run_dir, std::string& experiment_scene) {
     // The experiment as the run copied it, its paths anchored where it was read from.
     const std::string copy = run_dir + "/experiment.xml";
     if (summary.contains("experiment_file") && summary["experiment_file"].is_string() && fs::is_regular_file(copy)) {
-      const ExperimentConfig e = parse_experiment(read_text(copy), summary["experiment_file"].get<std::string>());
+      // Training recorded the path as it was given, relative to where it ran: from elsewhere,
+      // the shipped experiments are found where coulomb finds its data.
+      std::string anchor = summary["experiment_file"].get<std::string>();
+      if (!fs::path(anchor).is_absolute() && !fs::exists(anchor)) anchor = default_data_file(anchor);
+      const ExperimentConfig e = parse_experiment(read_text(copy), anchor);
       if (fs::is_regular_file(e.scene)) experiment_scene = e.scene;
     }
   }
@@ -79,16 +88,25 @@ std::string export_bundle(const ExportOptions& o) {
   (void)load_tree(team.tree_path, team.theta);
 
   json provenance = {{"coulomb_provenance", kProvenanceFormat}, {"source", o.source}, {"team", team.name}};
-  std::string scene_path = o.scene;
+  std::string scene_path = o.scene, scene_from = "--scene";
   if (from_run) {
     std::string experiment_scene;
     json run = run_provenance(o.source, experiment_scene);
     for (auto it = run.begin(); it != run.end(); ++it) provenance[it.key()] = it.value();
-    if (scene_path.empty()) scene_path = experiment_scene;
+    if (scene_path.empty()) {
+      // The scene is the robot's body: a guess would ship the wrong kinematics as trained ones.
+      if (experiment_scene.empty())
+        throw ConfigError(o.source, 0, "cannot find the scene this run was trained in (its experiment's scene): give --scene");
+      scene_path = experiment_scene;
+      scene_from = "the run's experiment";
+    }
+  } else if (scene_path.empty()) {
+    scene_path = default_data_file("configs/scenes/msl.xml");
+    scene_from = "the shipped MSL scene (no --scene given)";
   }
-  if (scene_path.empty()) scene_path = default_data_file("configs/scenes/msl.xml");
   (void)load_scene_config(scene_path);  // a robot must never get a scene coulomb would refuse
   provenance["scene"] = scene_path;
+  provenance["scene_from"] = scene_from;
 
   // Built beside the target, then renamed into place: a reader sees the whole bundle or none.
   const fs::path target = fs::absolute(o.out);
@@ -109,7 +127,9 @@ std::string export_bundle(const ExportOptions& o) {
     write_file_atomically(dir + "/provenance.json", provenance.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
     write_manifest(dir, files);
     verify_bundle(dir);  // what the robot will check, checked before anyone can use it
-    fs::rename(building, target);
+    // Never over a folder that appeared since the check above (RENAME_NOREPLACE).
+    if (::renameat2(AT_FDCWD, building.c_str(), AT_FDCWD, target.c_str(), RENAME_NOREPLACE) != 0)
+      throw std::invalid_argument(o.out + ": cannot be created (" + std::strerror(errno) + ")");
   } catch (...) {
     fs::remove_all(building, ec);
     throw;

@@ -4,7 +4,8 @@
 # happened to contain "c10" once failed this test.
 status=0
 for binary in "$@"; do
-  names=$(ldd "$binary" | awk '{print $1}') || { echo "ldd failed on $binary"; exit 1; }
+  listing=$(ldd "$binary") || { echo "ldd failed on $binary"; exit 1; }
+  names=$(echo "$listing" | awk '{print $1}')
   echo "$names" | grep -q '^libtinyxml2' || { echo "$binary: no libtinyxml2"; status=1; }
   banned=$(echo "$names" | grep -Ei '^lib(mujoco|torch|c10|pagmo)') && {
     echo "$binary links $banned"; status=1; }

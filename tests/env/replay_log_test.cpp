@@ -97,6 +97,10 @@ TEST_F(ReplayLogTest, AMalformedFrameIsOneErrorNamingItsLine) {
   EXPECT_EQ(line_of(replaced(record_, "\"x\":", "\"x\":\"far\",\"q\":")), 2);
   EXPECT_EQ(line_of(replaced(record_, "\"t\":", "\"t\":1e999,\"u\":")), 2);
   EXPECT_EQ(line_of(record_.substr(0, record_.size() / 2)), 2);  // torn
+  // Lists the viewer iterates must be lists (a null "issued" blanked its page).
+  EXPECT_EQ(line_of(replaced(record_, "\"issued\":[", "\"issued\":null,\"was\":[")), 2);
+  EXPECT_EQ(line_of(replaced(record_, "\"calls\":[", "\"calls\":{},\"was\":[")), 2);
+  EXPECT_EQ(line_of(replaced(record_, "\"contacts\":[", "\"contacts\":\"x\",\"was\":[")), 2);
 }
 
 TEST_F(ReplayLogTest, AMalformedDecisionTraceIsOneErrorNamingItsLine) {
@@ -114,6 +118,8 @@ TEST_F(ReplayLogTest, AHeaderWithoutAUsableFieldPeriodOrTeamsIsRejectedOnLineOne
   EXPECT_EQ(line_of(replaced(header_, "\"length\":", "\"length\":-18,\"l\":")), 1);
   EXPECT_EQ(line_of(replaced(header_, "\"field\":", "\"pitch\":")), 1);
   EXPECT_EQ(line_of(replaced(header_, "\"teams\":", "\"squads\":")), 1);
+  EXPECT_EQ(line_of(replaced(header_, "\"locals\":[", "\"locals\":[7,")), 1);
+  EXPECT_EQ(line_of(replaced(header_, "\"tree\":[", "\"tree\":null,\"was\":[")), 1);
   EXPECT_EQ(error_line(""), 1);  // empty
 }
 

@@ -57,9 +57,20 @@ TEST_F(Export, ARunFolderBecomesAVerifiedBundleThatNeedsNothingOutsideIt) {
   std::ifstream in(moved / "provenance.json");
   const nlohmann::json p = nlohmann::json::parse(in);
   EXPECT_EQ(p["learner"], "cmaes");
+  EXPECT_EQ(p["scene_from"], "the run's experiment");
   EXPECT_TRUE(p["git_commit"].is_string());
   EXPECT_TRUE(p["training_seeds"].is_array());
   EXPECT_NE(p["evaluation"]["report"][2].get<std::string>().find("95% bootstrap interval"), std::string::npos);
+}
+
+TEST_F(Export, ARunWhoseTrainingSceneCannotBeFoundNeedsTheSceneNamed) {
+  const std::string run = make_run_folder(root_ / "run");
+  fs::remove(root_ / "run" / "experiment.xml");
+  EXPECT_THROW(export_bundle({run, (root_ / "robot").string(), ""}), ConfigError);
+  EXPECT_FALSE(fs::exists(root_ / "robot"));
+  export_bundle({run, (root_ / "robot").string(), source("configs/scenes/msl.xml")});
+  std::ifstream in(root_ / "robot" / "provenance.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["scene_from"], "--scene");
 }
 
 TEST_F(Export, AnExistingFolderIsNeverWrittenInto) {

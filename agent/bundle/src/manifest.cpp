@@ -1,6 +1,11 @@
 #include "coulomb/bundle/manifest.h"
 
+#include <fcntl.h>
 #include <sodium.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <cctype>
@@ -12,6 +17,7 @@
 
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/core/errors.h"
+#include "coulomb/params/team_file.h"
 
 namespace coulomb {
 namespace fs = std::filesystem;
@@ -48,19 +54,40 @@ std::string sha256_hex(const std::string& bytes) {
 
 namespace {
 
-// Why `path` cannot be read as a bundle file, or nullptr with its bytes in `bytes`.
+// Why `path` cannot be read as a bundle file, or nullptr with its bytes in `bytes`. The file
+// is opened without following a link (and without blocking on a FIFO), checked on the open
+// descriptor, and read to the bound only, so what is checked is what is read.
 const char* read_problem(const std::string& path, std::string& bytes) {
-  std::error_code ec;
-  const fs::file_status status = fs::symlink_status(path, ec);
-  if (ec || !fs::exists(status)) return "missing from the bundle";
-  if (!fs::is_regular_file(status)) return "not a regular file (a bundle holds files only, no links)";
-  const auto size = fs::file_size(path, ec);
-  if (ec || size > kMaxBundleFileBytes) return "larger than a bundle file may be (16 MiB)";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "cannot be opened";
-  bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return "cannot be read";
-  return nullptr;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return "missing from the bundle";
+    if (errno == ELOOP) return "not a regular file (a bundle holds files only, no links)";
+    return "cannot be opened";
+  }
+  struct ::stat st {};
+  const char* problem = nullptr;
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    problem = "not a regular file (a bundle holds files only, no links)";
+  } else {
+    bytes.clear();
+    char buf[65536];
+    for (;;) {
+      const ssize_t n = ::read(fd, buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        problem = "cannot be read";
+        break;
+      }
+      if (n == 0) break;
+      bytes.append(buf, static_cast<std::size_t>(n));
+      if (bytes.size() > kMaxBundleFileBytes) {
+        problem = "larger than a bundle file may be (16 MiB)";
+        break;
+      }
+    }
+  }
+  ::close(fd);
+  return problem;
 }
 
 }  // namespace
@@ -112,12 +139,23 @@ void verify_bundle(const std::string& dir) {
   std::size_t seen = 0;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (++seen > 4 * kMaxBundleFiles) throw ConfigError(dir, 0, "more entries than a bundle may hold");
-    if (it->is_directory() && !it->is_symlink()) continue;
-    const std::string relative = fs::relative(it->path(), dir).generic_string();
+    const std::string relative = it->path().lexically_relative(dir).generic_string();
+    // A link could stand for a listed file or lead out of the bundle: none is allowed.
+    if (it->is_symlink()) throw ConfigError(dir + "/" + relative, 0, "is a link; a bundle holds files only");
+    if (it->is_directory()) continue;
     if (relative != kManifestName && listed.count(relative) == 0)
       throw ConfigError(dir + "/" + relative, 0, "is in the bundle but not in its manifest");
   }
   if (ec) throw ConfigError(dir, 0, "cannot be listed: " + ec.message());
+
+  // The team must play the tree the bundle carries: a tree reference that leaves the bundle
+  // would have the robot load a file no manifest vouches for.
+  if (listed.count(kBundleTeam) == 0) throw ConfigError(manifest_path, 0, std::string("the bundle has no ") + kBundleTeam);
+  const TeamFile team = load_team_file(dir + "/" + kBundleTeam);
+  const std::string tree =
+      fs::path(team.tree_path).lexically_normal().lexically_relative(fs::path(dir).lexically_normal()).generic_string();
+  if (!safe_relative_path(tree) || listed.count(tree) == 0)
+    throw ConfigError(dir + "/" + kBundleTeam, 0, "its tree '" + team.tree_path + "' is not a file of the bundle");
 }
 
 }  // namespace coulomb

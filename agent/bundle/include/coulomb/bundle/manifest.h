@@ -10,6 +10,7 @@
 namespace coulomb {
 
 constexpr const char* kManifestName = "MANIFEST.sha256";
+constexpr const char* kBundleTeam = "team.xml";  // the team the robot plays; its tree is in the bundle too
 // Bounds on what a verifier reads: no file of a bundle is near these.
 constexpr std::size_t kMaxBundleFileBytes = std::size_t{16} << 20;
 constexpr std::size_t kMaxBundleFiles = 256;
@@ -25,7 +26,8 @@ std::string read_bundle_file(const std::string& path);
 void write_manifest(const std::string& dir, std::vector<std::string> files);
 
 // Throws ConfigError naming MANIFEST.sha256 and its line, or the unlisted file, when the
-// bundle in `dir` is not exactly what its manifest says.
+// bundle in `dir` is not exactly what its manifest says, and naming team.xml when it is not a
+// team whose tree is a file of the bundle.
 void verify_bundle(const std::string& dir);
 
 }  // namespace coulomb
