@@ -11,7 +11,7 @@
          acceleration="3.5" deceleration="4.0" emergency_deceleration="9"
          top_speed="4" dribble_speed="2.5" max_omega="6" dribble_omega="3"
          kick_max_speed="8" max_lob="50" mouth_depth="0.40" mouth_half_angle="25" handler_max_turn_rate="4"
-         handler_steal_distance="0.5"/>
+         handler_steal_distance="0.5" kick_direction_noise="2" kick_speed_noise="0.05"/>
   <physics timestep="0.0020833333333333333" control_steps="16"/>
   <vision range="9" distance_noise="0.02" distance_noise_per_m="0.03" angle_noise="1.0"
           dropout="0.03" false_positive="0.02" occlusion="true"/>

@@ -80,6 +80,7 @@ Match::Match(MatchConfig config)
       referee_(sim_.scene(), match_seconds_),
       coaches_{Coach(0, config_.home.theta), Coach(1, config_.away.theta)},
       intranet_rng_(splitmix(config_.seed ^ 0x1a7e)),
+      kicker_rng_(splitmix(config_.seed ^ 0x6b1c)),
       stats_(StatsRules::from(sim_.scene())) {
   config_.home.color = TeamColor::Magenta;
   config_.away.color = TeamColor::Cyan;
@@ -211,7 +212,7 @@ void Match::act(double dt) {
     if (fault_active(FaultType::MotorFault, r, t)) cmd.wheel_speeds = {};  // the driver is dead
     if (!referee_.playing()) cmd.kick = false;  // no kicking before Start
     body.apply(cmd, sim_, dt);
-    if (body.try_kick(cmd, sim_)) {
+    if (body.try_kick(cmd, sim_, kicker_rng_)) {
       if (holder_ == r) holder_ = -1;
       last_touch_team_ = team_of(r);
       cycle_kicker_ = r;

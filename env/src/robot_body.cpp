@@ -52,13 +52,16 @@ Vec2 RobotBody::mouth_point(const Simulation& sim) const {
   return Vec2(pose.x, pose.y) + reach * Vec2(std::cos(pose.yaw), std::sin(pose.yaw));
 }
 
-bool RobotBody::try_kick(const ActuatorCommand& command, Simulation& sim) {
+bool RobotBody::try_kick(const ActuatorCommand& command, Simulation& sim, std::mt19937_64& rng) {
   if (!command.kick || !kicker_ready(sim.time()) || !(holding_ || ball_in_mouth(sim))) return false;
   const Pose2 pose = sim.robot_pose(index_);
   const double power = std::clamp(command.kick_power, 0.0, 1.0);
-  const Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  std::normal_distribution<double> unit_normal(0.0, 1.0);
+  const double yaw = pose.yaw + deg_to_rad(scene_.robot.kick_direction_noise * unit_normal(rng));
+  const double spread = std::max(0.0, 1.0 + scene_.robot.kick_speed_noise * unit_normal(rng));
+  const Vec2 heading(std::cos(yaw), std::sin(yaw));
   const double elevation = deg_to_rad(std::clamp(command.kick_elevation_deg, 0.0, scene_.robot.drive.max_lob_deg));
-  const double speed = scene_.robot.drive.kick_max_speed * power;
+  const double speed = scene_.robot.drive.kick_max_speed * power * spread;
   holding_ = false;
   // The ball leaves from where it is (in the mouth), so it is never put inside another body.
   sim.kick_ball(sim.robot_velocity_world(index_) + heading * (speed * std::cos(elevation)), speed * std::sin(elevation));

@@ -85,7 +85,9 @@ SceneConfig parse(const XmlFile& f) {
                           {"mouth_depth", &r.mouth_depth, 0.05, 1},
                           {"mouth_half_angle", &r.mouth_half_angle, 1, 90},
                           {"handler_max_turn_rate", &r.handler_max_turn_rate, 0.1, 50},
-                          {"handler_steal_distance", &r.handler_steal_distance, 0.05, 2}});
+                          {"handler_steal_distance", &r.handler_steal_distance, 0.05, 2},
+                          {"kick_direction_noise", &r.kick_direction_noise, 0, 20},
+                          {"kick_speed_noise", &r.kick_speed_noise, 0, 0.5}});
       robot_element = e;
     } else if (tag == "physics") {
       read_fields(f, *e, {{"timestep", &s.physics.timestep, 1e-4, 0.02}, {"control_steps", &control_steps, 1, 200}});

@@ -160,7 +160,18 @@ TEST(LowLevel, ARobotSlowsOntoItsPlaceSoItCanStopThere) {
   // Only the speed toward the place is cut: a push across it is left alone.
   const MotionCommand across =
       make_motion(AtomicDecision::Move, moving({0.0, 3.0}), ArplWorld{}, test::small_theta(), model, Vec2(0.3, 0.0));
-  EXPECT_NEAR(across.velocity.y(), model.max_speed * std::tanh(2.0), 1e-9);
+  EXPECT_NEAR(across.velocity.y(), model.max_speed, 1e-9);
+}
+
+TEST(LowLevel, ARobotRunsFlatOutToAFarPlaceHoweverWeakItsPull) {
+  const LowLevelModel model;
+  const PsiResult weak = moving({0.3, 0.0});  // a far point's 1/r² pull
+  const MotionCommand placed =
+      make_motion(AtomicDecision::Move, weak, ArplWorld{}, test::small_theta(), model, Vec2(8.0, 0.0));
+  EXPECT_NEAR(placed.velocity.x(), model.max_speed, 1e-9);
+  // The same pull with no place to be keeps the tanh law.
+  const MotionCommand unplaced = make_motion(AtomicDecision::Move, weak, ArplWorld{}, test::small_theta(), model);
+  EXPECT_NEAR(unplaced.speed, model.max_speed * std::tanh(0.3 / 1.5), 1e-9);
 }
 
 TEST(LowLevel, ThePlaceIsTheVirtualPointAnAttractingMoveFieldPullsTo) {

@@ -109,6 +109,7 @@ class Match {
   std::vector<std::unique_ptr<AgentStack>> stacks_;
   std::vector<std::mt19937_64> sensor_rng_;
   std::mt19937_64 intranet_rng_;
+  std::mt19937_64 kicker_rng_;
   struct Pending {
     double deliver_at;
     int robot;

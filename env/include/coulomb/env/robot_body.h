@@ -27,8 +27,9 @@ class RobotBody {
   void grab() { holding_ = true; }
   bool handler_on() const { return handler_on_; }
   bool kicker_ready(double time) const { return time >= kicker_ready_at_; }
-  // Kicks if the command asks, the kicker is charged and the ball is in the mouth.
-  bool try_kick(const ActuatorCommand& command, Simulation& sim);
+  // Kicks if the command asks, the kicker is charged and the ball is in the mouth; the
+  // kicker's spread (RobotSpec) is drawn from `rng`.
+  bool try_kick(const ActuatorCommand& command, Simulation& sim, std::mt19937_64& rng);
   // Keeps a held ball in the mouth; called every physics step.
   void hold_ball(Simulation& sim) const;
   Vec2 mouth_point(const Simulation& sim) const;

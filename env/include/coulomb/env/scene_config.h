@@ -31,6 +31,11 @@ struct RobotSpec {
   double mouth_half_angle{25.0};        // ... and within this angle: in the mouth
   double handler_max_turn_rate{4.0};    // rad/s above which a held ball escapes
   double handler_steal_distance{0.5};   // an opponent this near a held ball can take it
+  // A real kicker's spread: the ball leaves off the robot's heading by a normal error of
+  // this sigma (degrees) and at a speed off the commanded one by this relative sigma.
+  // Without it every shot went where it was aimed (426 of 430 on target).
+  double kick_direction_noise{2.0};
+  double kick_speed_noise{0.05};
 };
 
 struct PhysicsSpec {

@@ -75,7 +75,8 @@ struct LowLevelModel {
 // field has no attracting virtual point.
 std::optional<Vec2> place_to_arrive_at(const Field& move, const ArplWorld& world);
 
-// speed = max_speed * tanh(|F_T| / speed_saturation), capped at dribble_speed with the ball,
+// speed = max_speed * tanh(|F_T| / speed_saturation), or max_speed moving toward a place,
+// capped at dribble_speed with the ball,
 // then each robot ahead limits the speed toward it (collision avoidance above), and, moving
 // along F_move, the speed toward `place` so the robot can stop on it.
 MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const ArplWorld& world, const Theta& theta,
