@@ -1,1 +1,2 @@
-coulomb_layer(coulomb_agent_gate SOURCES src/gate.cpp src/synthetic_camera.cpp PUBLIC coulomb_agent_protocol)
+coulomb_layer(coulomb_agent_gate SOURCES src/gate.cpp src/synthetic_camera.cpp src/device_wire.cpp src/udp_channels.cpp
+              PUBLIC coulomb_agent_protocol)

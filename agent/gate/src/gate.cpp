@@ -15,10 +15,10 @@ void Gate::open() {
   for (auto& c : outputs_) c->open();
 }
 
-void Gate::read(Stamp now, RawPercepts& into) {
+void Gate::read(Stamp now, RawPercepts& into, FaultReports& faults) {
   into = RawPercepts{};
   into.stamp = now;
-  for (auto& c : inputs_) c->read(now, into);
+  for (auto& c : inputs_) c->read(now, into, faults);
 }
 
 void Gate::write(const ActuatorCommand& command) {
@@ -32,7 +32,7 @@ std::vector<std::string> Gate::channel_names() const {
   return names;
 }
 
-void ScriptedInput::read(Stamp now, RawPercepts& into) {
+void ScriptedInput::read(Stamp now, RawPercepts& into, FaultReports&) {
   if (failures_ > 0) {
     --failures_;
     throw std::runtime_error("scripted input: device failure");

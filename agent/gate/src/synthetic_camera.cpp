@@ -6,7 +6,7 @@
 
 namespace coulomb {
 
-void SyntheticCamera::read(Stamp now, RawPercepts& into) {
+void SyntheticCamera::read(Stamp now, RawPercepts& into, FaultReports&) {
   const double t = now.seconds();
   into.vision_fresh = true;
   into.encoders.fresh = true;

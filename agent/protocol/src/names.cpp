@@ -96,7 +96,7 @@ constexpr std::array<const char*, kChannelCount> kChannelNames{"None", "Vision",
 constexpr std::array<const char*, kFaultKindCount> kFaultNames{"NotANumber",      "Infinite",        "OutOfRange",
                                                   "ImpossibleJump",  "PredictionDiscrepancy",
                                                   "CorruptDatagram", "CorruptCommand",  "Overflow",
-                                                  "Exception",       "MissedHeartbeat"};
+                                                  "Exception",       "MissedHeartbeat", "OutOfSequence"};
 
 static_assert(every_value_named(kKindNames), "kKindNames: an enum value has no name");
 static_assert(every_value_named(kRefereeNames), "kRefereeNames: an enum value has no name");
@@ -118,6 +118,12 @@ static_assert(every_value_named(kChannelNames), "kChannelNames: an enum value ha
 static_assert(every_value_named(kFaultNames), "kFaultNames: an enum value has no name");
 
 }  // namespace
+
+bool is_vision_id(std::int16_t raw) {
+  for (const auto& [v, n] : kVisionNames)
+    if (static_cast<std::int16_t>(v) == raw) return true;
+  return false;
+}
 
 const char* to_string(VisionId id) {
   for (const auto& [v, n] : kVisionNames)

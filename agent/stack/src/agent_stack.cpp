@@ -96,7 +96,7 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
   bool& gate_ok = t.layer_ok[static_cast<int>(LayerId::Gate)];
   gate_ok = supervisor_.run(LayerId::Gate, [&] {
     maybe_throw(LayerId::Gate);
-    gate_->read(now, percepts_);
+    gate_->read(now, percepts_, t.faults);
   });
   if (!gate_ok) {
     percepts_ = RawPercepts{};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "coulomb/core/byte_codec.h"
 #include "coulomb/protocol/version.h"
 
 namespace coulomb {
@@ -32,76 +33,32 @@ std::uint16_t crc16(const std::uint8_t* data, std::size_t n) {
   return crc;
 }
 
-class Writer {
+class Writer : public ByteWriter {
  public:
-  explicit Writer(RawDatagram& d) : d_(d) {}
-  void u8(std::uint8_t v) { d_.bytes[d_.size++] = v; }
-  void u16(std::uint16_t v) {
-    u8(static_cast<std::uint8_t>(v & 0xff));
-    u8(static_cast<std::uint8_t>(v >> 8));
-  }
-  void f64(double v) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    for (int i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>((bits >> (8 * i)) & 0xff));
-  }
+  explicit Writer(RawDatagram& d) : ByteWriter(d.bytes.data(), d.bytes.size()), d_(d) {}
   void polar(const Polar& p) {
     f64(p.distance);
     f64(p.angle);
   }
-  void finish() { u16(crc16(d_.bytes.data(), d_.size)); }
+  void finish() {
+    u16(crc16(d_.bytes.data(), size()));
+    d_.size = static_cast<std::uint16_t>(size());
+  }
 
  private:
   RawDatagram& d_;
 };
 
-class Reader {
+class Reader : public ByteReader {
  public:
-  Reader(const RawDatagram& d, std::size_t end) : d_(d), end_(end) {}
-  bool ok() const { return ok_; }
-  bool at_end() const { return pos_ == end_; }
-  std::uint8_t u8() {
-    if (pos_ >= end_) {
-      ok_ = false;
-      return 0;
-    }
-    return d_.bytes[pos_++];
-  }
-  std::uint16_t u16() {
-    const std::uint16_t lo = u8();
-    return static_cast<std::uint16_t>(lo | (u8() << 8));
-  }
-  double f64() {
-    std::uint64_t bits = 0;
-    for (int i = 0; i < 8; ++i) bits |= static_cast<std::uint64_t>(u8()) << (8 * i);
-    double v;
-    std::memcpy(&v, &bits, sizeof v);
-    if (!std::isfinite(v)) ok_ = false;
-    return v;
-  }
+  Reader(const RawDatagram& d, std::size_t end) : ByteReader(d.bytes.data(), kHeader, end) {}
   // A position on an MSL field: 0..kMaxDistance m, |angle| <= 360°.
   Polar polar() {
     const double d = f64();
     const double a = f64();
-    if (!(d >= 0.0 && d <= kMaxDistance && std::abs(a) <= 360.0)) ok_ = false;
+    if (!(d >= 0.0 && d <= kMaxDistance && std::abs(a) <= 360.0)) fail();
     return {d, a};
   }
-  double in_range(double lo, double hi) {
-    const double v = f64();
-    if (!(v >= lo && v <= hi)) ok_ = false;
-    return v;
-  }
-  bool boolean() {
-    const std::uint8_t v = u8();
-    if (v > 1) ok_ = false;
-    return v == 1;
-  }
-
- private:
-  const RawDatagram& d_;
-  std::size_t end_;
-  std::size_t pos_{kHeader};
-  bool ok_{true};
 };
 
 template <class... Ts>

@@ -16,13 +16,15 @@ TEST(ScriptedGate, PlaysBackFramesInOrderAndRecordsCommands) {
   a.vision.push_back({VisionId::Ball, 1.0, 0.0});
   g.input->push(a);
   RawPercepts out;
-  g.gate->read(Stamp::from_seconds(1.0), out);
+  FaultReports faults;
+  g.gate->read(Stamp::from_seconds(1.0), out, faults);
   EXPECT_TRUE(out.vision_fresh);
   EXPECT_EQ(out.vision.size(), 1u);
   EXPECT_EQ(out.stamp, Stamp::from_seconds(1.0));
-  g.gate->read(Stamp::from_seconds(2.0), out);  // nothing left: no fresh frame
+  g.gate->read(Stamp::from_seconds(2.0), out, faults);  // nothing left: no fresh frame
   EXPECT_FALSE(out.vision_fresh);
   EXPECT_TRUE(out.vision.empty());
+  EXPECT_TRUE(faults.empty());
   ActuatorCommand c;
   c.kick = true;
   g.gate->write(c);
@@ -35,10 +37,11 @@ TEST(ScriptedGate, AFailingDeviceThrowsAndReopensOnRestart) {
   g.gate->open();
   g.input->fail_next_reads(1);
   RawPercepts out;
-  EXPECT_THROW(g.gate->read(Stamp{}, out), std::runtime_error);
+  FaultReports faults;
+  EXPECT_THROW(g.gate->read(Stamp{}, out, faults), std::runtime_error);
   g.gate->restart();
   EXPECT_EQ(g.input->opens(), 2);
-  EXPECT_NO_THROW(g.gate->read(Stamp{}, out));
+  EXPECT_NO_THROW(g.gate->read(Stamp{}, out, faults));
 }
 
 TEST(GateRegistry, CreatesGatesByNameAndRejectsUnknownNames) {
@@ -65,8 +68,10 @@ TEST(SyntheticCamera, RendersAFullSceneEveryFrameAndStartsTheGameOnce) {
   datagrams.push_back(RawDatagram{});
   SyntheticCamera camera(datagrams);
   RawPercepts first, second;
-  camera.read(Stamp{0}, first);
-  camera.read(Stamp::from_seconds(0.5), second);
+  FaultReports faults;
+  camera.read(Stamp{0}, first, faults);
+  camera.read(Stamp::from_seconds(0.5), second, faults);
+  EXPECT_TRUE(faults.empty());
   EXPECT_TRUE(first.vision_fresh);
   EXPECT_EQ(first.vision.size(), 23u);
   EXPECT_EQ(first.referee.size(), 2u);

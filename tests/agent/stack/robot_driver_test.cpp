@@ -17,7 +17,7 @@ namespace {
 class HangingCamera : public InputChannel {
  public:
   std::string name() const override { return "hanging"; }
-  void read(Stamp, RawPercepts& into) override {
+  void read(Stamp, RawPercepts& into, FaultReports&) override {
     if (++reads_ == 10) std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     into.vision_fresh = true;
     into.vision.push_back({VisionId::Ball, 2.0, 0.0});

@@ -15,7 +15,7 @@ class SimInput : public InputChannel {
  public:
   std::string name() const override { return "sim-omnivision"; }
   void open() override { ++opens_; }
-  void read(Stamp now, RawPercepts& into) override {
+  void read(Stamp now, RawPercepts& into, FaultReports&) override {
     into = next_;
     into.stamp = now;
   }

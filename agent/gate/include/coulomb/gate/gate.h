@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coulomb/core/stamp.h"
+#include "coulomb/protocol/fault_report.h"
 #include "coulomb/protocol/motion_command.h"
 #include "coulomb/protocol/raw_percepts.h"
 
@@ -18,8 +19,9 @@ class InputChannel {
   virtual std::string name() const = 0;
   // (Re)connects the device; the supervisor calls it again when it restarts the gate.
   virtual void open() {}
-  // Adds what arrived since the last call; throws when the device has failed.
-  virtual void read(Stamp now, RawPercepts& into) = 0;
+  // Adds what arrived since the last call; a datagram it refuses is a FaultReport (reporter
+  // Gate) in `faults`. Throws when the device has failed.
+  virtual void read(Stamp now, RawPercepts& into, FaultReports& faults) = 0;
 };
 
 class OutputChannel {
@@ -37,7 +39,7 @@ class Gate {
 
   void open();
   // Clears `into`, stamps it and lets every input channel fill it.
-  void read(Stamp now, RawPercepts& into);
+  void read(Stamp now, RawPercepts& into, FaultReports& faults);
   void write(const ActuatorCommand& command);
   void restart() { open(); }
 

@@ -15,7 +15,7 @@ class ScriptedInput : public InputChannel {
   void open() override { ++opens_; }
   // Each read takes the next frame; with none left, the device delivers nothing (no fresh
   // frame), like a camera that stopped sending.
-  void read(Stamp now, RawPercepts& into) override;
+  void read(Stamp now, RawPercepts& into, FaultReports& faults) override;
 
   void push(const RawPercepts& frame) { frames_.push_back(frame); }
   // The next `count` reads throw, like a device whose driver lost its connection.

@@ -12,7 +12,7 @@ class SyntheticCamera : public InputChannel {
   explicit SyntheticCamera(BoundedVector<RawDatagram, 4> datagrams = {}) : datagrams_(datagrams) {}
   std::string name() const override { return "synthetic"; }
   void open() override { first_ = true; }
-  void read(Stamp now, RawPercepts& into) override;
+  void read(Stamp now, RawPercepts& into, FaultReports& faults) override;
 
  private:
   BoundedVector<RawDatagram, 4> datagrams_;

@@ -25,6 +25,7 @@ enum class FaultKind : std::uint8_t {
   Overflow,
   Exception,
   MissedHeartbeat,
+  OutOfSequence,  // a device datagram duplicated, overtaken on the way, or older than its deadline
   Count
 };
 constexpr int kFaultKindCount = static_cast<int>(FaultKind::Count);

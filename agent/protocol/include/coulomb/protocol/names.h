@@ -1,6 +1,7 @@
 #pragma once
 // The one place that spells every protocol enum: XML files, snapshots, JSON and logs all use
 // these names, so a file written by one tool is read by every other.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,6 +40,9 @@ const char* to_string(FaultKind kind);
 // Parses a name as spelt by to_string; nullopt for anything else.
 template <typename E>
 std::optional<E> from_string(std::string_view name);
+
+// True when `raw` is the number of a VisionTunnel id (program 5.5), as a wire may carry it.
+bool is_vision_id(std::int16_t raw);
 
 // VisionTunnel ids may be given by name ("Ball") or by the thesis's number ("100").
 std::optional<VisionId> vision_id_from_text(std::string_view text);

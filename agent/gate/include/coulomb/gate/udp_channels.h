@@ -1,0 +1,89 @@
+#pragma once
+// The robot's devices over UDP (device_wire.h): the camera and the wheel encoders send to
+// one port of the robot, the motor and kicker driver listens on another. On a robot these
+// are the gate's channels; `coulomb serve` plays the devices of a simulated body.
+// IPv4 addresses only, as dotted quads: a robot's LAN has no name service to trust.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "coulomb/gate/device_wire.h"
+#include "coulomb/gate/gate.h"
+
+namespace coulomb {
+
+struct UdpEndpoint {
+  std::string address{"127.0.0.1"};
+  std::uint16_t port{0};
+};
+
+// "127.0.0.1:5000" -> endpoint; throws std::invalid_argument naming the text when it is not
+// a dotted quad and a port in 0..65535.
+UdpEndpoint parse_endpoint(const std::string& text);
+
+// A non-blocking UDP socket, closed with its owner.
+class UdpSocket {
+ public:
+  // Bound to `local` (port 0: any free port); throws std::runtime_error when it cannot be.
+  static UdpSocket bound(const UdpEndpoint& local);
+  UdpSocket(UdpSocket&& other) noexcept;
+  UdpSocket& operator=(UdpSocket&& other) noexcept;
+  UdpSocket(const UdpSocket&) = delete;
+  UdpSocket& operator=(const UdpSocket&) = delete;
+  ~UdpSocket();
+
+  std::uint16_t local_port() const;
+  // One waiting datagram into `buffer`, nullopt when none waits. A datagram longer than
+  // `capacity` is consumed whole and reported with `truncated`.
+  std::optional<std::size_t> receive(std::uint8_t* buffer, std::size_t capacity, bool& truncated);
+  // Throws std::runtime_error when the datagram cannot be handed to the network.
+  void send_to(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
+
+ private:
+  explicit UdpSocket(int fd) : fd_(fd) {}
+  int fd_{-1};
+};
+
+// Vision frames and encoder readings, as the devices send them to `listen`. Each cycle takes
+// the newest frame of each kind that arrived in sequence and within `max_age` of the cycle's
+// time; every other datagram is a FaultReport (CorruptDatagram, OutOfSequence), never used.
+class UdpDeviceInput : public InputChannel {
+ public:
+  struct Config {
+    UdpEndpoint listen;
+    Stamp max_age{Stamp::from_seconds(0.1)};
+    int max_datagrams_per_read{256};  // a flood is drained over several cycles, never all at once
+  };
+  explicit UdpDeviceInput(Config config);
+  std::string name() const override { return "udp-devices"; }
+  void open() override;
+  void read(Stamp now, RawPercepts& into, FaultReports& faults) override;
+  std::uint16_t local_port() const;
+
+ private:
+  void take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into, FaultReports& faults);
+  Config config_;
+  std::optional<UdpSocket> socket_;
+  SequenceGuard vision_sequence_, encoder_sequence_;
+  std::array<std::uint8_t, kMaxDeviceDatagramBytes + 1> buffer_{};
+};
+
+// Actuator commands to the motor and kicker driver at `motors`, numbered in sequence.
+class UdpActuatorOutput : public OutputChannel {
+ public:
+  struct Config {
+    UdpEndpoint local;  // the port it sends from (0: any)
+    UdpEndpoint motors;
+  };
+  explicit UdpActuatorOutput(Config config);
+  std::string name() const override { return "udp-motors"; }
+  void open() override;
+  void write(const ActuatorCommand& command) override;
+
+ private:
+  Config config_;
+  std::optional<UdpSocket> socket_;
+  std::uint32_t sequence_{0};
+};
+
+}  // namespace coulomb

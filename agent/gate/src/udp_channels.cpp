@@ -1,0 +1,187 @@
+#include "coulomb/gate/udp_channels.h"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <variant>
+
+namespace coulomb {
+namespace {
+
+sockaddr_in to_sockaddr(const UdpEndpoint& e) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(e.port);
+  if (inet_pton(AF_INET, e.address.c_str(), &a.sin_addr) != 1)
+    throw std::invalid_argument("not an IPv4 address: '" + e.address + "'");
+  return a;
+}
+
+std::runtime_error socket_error(const std::string& what) {
+  return std::runtime_error(what + ": " + std::strerror(errno));
+}
+
+FaultReport device_fault(Stamp now, Channel channel, FaultKind kind, double value) {
+  FaultReport f;
+  f.stamp = now;
+  f.reporter = LayerId::Gate;
+  f.channel = channel;
+  f.kind = kind;
+  f.value = value;
+  return f;
+}
+
+}  // namespace
+
+UdpEndpoint parse_endpoint(const std::string& text) {
+  const auto colon = text.rfind(':');
+  const auto bad = [&] { return std::invalid_argument("not an address:port: '" + text + "'"); };
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size() || text.size() - colon - 1 > 5) throw bad();
+  UdpEndpoint e;
+  e.address = text.substr(0, colon);
+  unsigned long port = 0;
+  for (std::size_t i = colon + 1; i < text.size(); ++i) {
+    if (text[i] < '0' || text[i] > '9') throw bad();
+    port = port * 10 + static_cast<unsigned long>(text[i] - '0');
+  }
+  if (port > 65535) throw bad();
+  e.port = static_cast<std::uint16_t>(port);
+  in_addr probe{};
+  if (inet_pton(AF_INET, e.address.c_str(), &probe) != 1) throw bad();
+  return e;
+}
+
+UdpSocket UdpSocket::bound(const UdpEndpoint& local) {
+  const sockaddr_in a = to_sockaddr(local);
+  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (fd < 0) throw socket_error("udp socket");
+  UdpSocket s(fd);
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
+    throw socket_error("cannot bind udp " + local.address + ":" + std::to_string(local.port));
+  return s;
+}
+
+UdpSocket::UdpSocket(UdpSocket&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+
+UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = other.fd_;
+    other.fd_ = -1;
+  }
+  return *this;
+}
+
+UdpSocket::~UdpSocket() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::uint16_t UdpSocket::local_port() const {
+  sockaddr_in a{};
+  socklen_t n = sizeof a;
+  if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &n) != 0) throw socket_error("getsockname");
+  return ntohs(a.sin_port);
+}
+
+std::optional<std::size_t> UdpSocket::receive(std::uint8_t* buffer, std::size_t capacity, bool& truncated) {
+  // MSG_TRUNC: the datagram's real length comes back even when it did not fit.
+  const ssize_t n = ::recv(fd_, buffer, capacity, MSG_TRUNC);
+  if (n < 0) {
+    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return std::nullopt;
+    if (errno == ECONNREFUSED) return std::nullopt;  // an earlier send's ICMP: nothing to read
+    throw socket_error("udp receive");
+  }
+  truncated = static_cast<std::size_t>(n) > capacity;
+  return truncated ? capacity : static_cast<std::size_t>(n);
+}
+
+void UdpSocket::send_to(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {
+  const sockaddr_in a = to_sockaddr(to);
+  const ssize_t n = ::sendto(fd_, data, size, 0, reinterpret_cast<const sockaddr*>(&a), sizeof a);
+  if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != ECONNREFUSED) throw socket_error("udp send");
+}
+
+UdpDeviceInput::UdpDeviceInput(Config config) : config_(std::move(config)) {
+  to_sockaddr(config_.listen);  // a bad address is a config error now, not at the first cycle
+}
+
+void UdpDeviceInput::open() {
+  // A restarted gate rebinds: the old socket's queue may hold what broke it.
+  socket_.reset();
+  socket_.emplace(UdpSocket::bound(config_.listen));
+  vision_sequence_.reset();
+  encoder_sequence_.reset();
+}
+
+std::uint16_t UdpDeviceInput::local_port() const {
+  if (!socket_) throw std::logic_error("udp-devices: not open");
+  return socket_->local_port();
+}
+
+void UdpDeviceInput::read(Stamp now, RawPercepts& into, FaultReports& faults) {
+  if (!socket_) open();
+  for (int i = 0; i < config_.max_datagrams_per_read; ++i) {
+    bool truncated = false;
+    const std::optional<std::size_t> n = socket_->receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) break;
+    if (truncated) {
+      faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(*n)));
+      continue;
+    }
+    take(now, buffer_.data(), *n, into, faults);
+  }
+}
+
+void UdpDeviceInput::take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into,
+                          FaultReports& faults) {
+  const std::optional<DecodedDevice> d = decode_device(data, size);
+  if (!d || d->kind == DeviceKind::Actuators) {  // the camera's port takes no motor commands
+    faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(size)));
+    return;
+  }
+  const Channel channel = d->kind == DeviceKind::Vision ? Channel::Vision : Channel::Encoders;
+  SequenceGuard& guard = d->kind == DeviceKind::Vision ? vision_sequence_ : encoder_sequence_;
+  const double age = (now - d->stamp).seconds();
+  if (guard.check(d->sequence) != SequenceGuard::Verdict::Accepted) {
+    faults.push_back(device_fault(now, channel, FaultKind::OutOfSequence, static_cast<double>(d->sequence)));
+    return;
+  }
+  if (now - d->stamp > config_.max_age) {
+    faults.push_back(device_fault(now, channel, FaultKind::OutOfSequence, age));
+    return;
+  }
+  // A newer frame of the same kind in the same cycle replaces the one before.
+  if (const auto* vision = std::get_if<VisionFrame>(&d->payload)) {
+    into.vision = vision->objects;
+    into.vision_fresh = true;
+  } else if (const auto* encoders = std::get_if<EncoderFrame>(&d->payload)) {
+    into.encoders.fresh = true;
+    into.encoders.speeds = encoders->wheel_speeds;
+    into.ball_in_handler = encoders->ball_in_handler;
+    into.kicker = encoders->kicker_ready ? KickerStatus::Ready : KickerStatus::Pending;
+  }
+}
+
+UdpActuatorOutput::UdpActuatorOutput(Config config) : config_(std::move(config)) {
+  to_sockaddr(config_.local);
+  to_sockaddr(config_.motors);
+}
+
+void UdpActuatorOutput::open() {
+  socket_.reset();
+  socket_.emplace(UdpSocket::bound(config_.local));
+}
+
+void UdpActuatorOutput::write(const ActuatorCommand& command) {
+  if (!socket_) open();
+  const DeviceDatagram d = encode_device(command, sequence_++, command.stamp);
+  socket_->send_to(config_.motors, d.bytes.data(), d.size);
+}
+
+}  // namespace coulomb

@@ -1,0 +1,177 @@
+#include "coulomb/gate/udp_channels.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstring>
+#include <random>
+#include <stdexcept>
+
+namespace coulomb {
+namespace {
+
+// A device on loopback: sends to the robot's device port, or listens as the motor driver.
+struct Device {
+  UdpSocket socket = UdpSocket::bound({"127.0.0.1", 0});
+  void send(const DeviceDatagram& d, std::uint16_t port) { socket.send_to({"127.0.0.1", port}, d.bytes.data(), d.size); }
+  void send_bytes(const std::uint8_t* data, std::size_t n, std::uint16_t port) {
+    socket.send_to({"127.0.0.1", port}, data, n);
+  }
+};
+
+struct Robot {
+  Robot() : input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 256}) { input.open(); }
+  // Loopback queues a datagram within sendto; the pause only guards a loaded machine.
+  static void settle() { usleep(5000); }
+  void read(Stamp now) {
+    percepts = RawPercepts{};
+    faults.clear();
+    input.read(now, percepts, faults);
+  }
+  int faults_of(FaultKind kind) const {
+    int n = 0;
+    for (const FaultReport& f : faults) n += f.kind == kind && f.reporter == LayerId::Gate ? 1 : 0;
+    return n;
+  }
+  UdpDeviceInput input;
+  RawPercepts percepts;
+  FaultReports faults;
+};
+
+VisionFrame ball_at(double distance) {
+  VisionFrame f;
+  f.objects.push_back({VisionId::Ball, distance, 10.0});
+  return f;
+}
+
+TEST(UdpDeviceInput, TakesTheNewestVisionFrameAndTheEncoders) {
+  Robot robot;
+  Device camera;
+  const std::uint16_t port = robot.input.local_port();
+  const Stamp now = Stamp::from_seconds(3.0);
+  camera.send(encode_device(ball_at(2.0), 1, now), port);
+  camera.send(encode_device(ball_at(1.5), 2, now), port);  // newer, same cycle: replaces it
+  EncoderFrame e;
+  e.wheel_speeds = {0.5, -0.5, 0.25};
+  e.ball_in_handler = true;
+  e.kicker_ready = false;
+  camera.send(encode_device(e, 1, now), port);
+  robot.settle();
+  robot.read(now);
+  EXPECT_TRUE(robot.faults.empty());
+  ASSERT_TRUE(robot.percepts.vision_fresh);
+  ASSERT_EQ(robot.percepts.vision.size(), 1u);
+  EXPECT_EQ(robot.percepts.vision[0].distance, 1.5);
+  EXPECT_TRUE(robot.percepts.encoders.fresh);
+  EXPECT_EQ(robot.percepts.encoders.speeds[2], 0.25);
+  EXPECT_TRUE(robot.percepts.ball_in_handler);
+  EXPECT_EQ(robot.percepts.kicker, KickerStatus::Pending);
+  robot.read(now);  // nothing new: no fresh frame, no fault
+  EXPECT_FALSE(robot.percepts.vision_fresh);
+  EXPECT_TRUE(robot.faults.empty());
+}
+
+TEST(UdpDeviceInput, DuplicatedReorderedAndLateFramesAreFaultsNeverUsed) {
+  Robot robot;
+  Device camera;
+  const std::uint16_t port = robot.input.local_port();
+  const Stamp now = Stamp::from_seconds(10.0);
+  camera.send(encode_device(ball_at(2.0), 5, now), port);
+  camera.send(encode_device(ball_at(9.0), 5, now), port);  // duplicate
+  camera.send(encode_device(ball_at(8.0), 4, now), port);  // overtaken
+  camera.send(encode_device(ball_at(7.0), 6, now - Stamp::from_seconds(0.5)), port);  // late
+  robot.settle();
+  robot.read(now);
+  EXPECT_EQ(robot.faults_of(FaultKind::OutOfSequence), 3);
+  ASSERT_EQ(robot.percepts.vision.size(), 1u);
+  EXPECT_EQ(robot.percepts.vision[0].distance, 2.0);
+  for (const FaultReport& f : robot.faults) EXPECT_EQ(f.channel, Channel::Vision);
+}
+
+TEST(UdpDeviceInput, GarbageTruncatedOversizedAndWrongVersionDatagramsAreCorruptDatagrams) {
+  Robot robot;
+  Device sender;
+  const std::uint16_t port = robot.input.local_port();
+  std::mt19937_64 rng(42);
+  std::array<std::uint8_t, 2000> junk{};
+  for (auto& b : junk) b = static_cast<std::uint8_t>(rng());
+  int sent = 0;
+  for (std::size_t n : {1u, 21u, 22u, 100u, 1176u, 1177u, 2000u}) {
+    sender.send_bytes(junk.data(), n, port);
+    ++sent;
+  }
+  DeviceDatagram good = encode_device(ball_at(1.0), 1, Stamp{});
+  DeviceDatagram wrong_version = good;
+  wrong_version.bytes[4] = 99;
+  sender.send(wrong_version, port);
+  ++sent;
+  sender.send_bytes(good.bytes.data(), good.size - 1u, port);  // truncated
+  ++sent;
+  sender.send(encode_device(ActuatorCommand{}, 1, Stamp{}), port);  // a motor command to the camera port
+  ++sent;
+  robot.settle();
+  robot.read(Stamp{});
+  EXPECT_EQ(robot.faults_of(FaultKind::CorruptDatagram), sent);
+  EXPECT_FALSE(robot.percepts.vision_fresh);
+  EXPECT_FALSE(robot.percepts.encoders.fresh);
+}
+
+TEST(UdpDeviceInput, AFloodIsDrainedABoundedNumberPerCycle) {
+  UdpDeviceInput input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 8});
+  input.open();
+  Device camera;
+  const std::uint16_t port = input.local_port();
+  for (std::uint32_t s = 1; s <= 20; ++s) camera.send(encode_device(ball_at(1.0 + s), s, Stamp{}), port);
+  RawPercepts p;
+  FaultReports faults;
+  Robot::settle();
+  input.read(Stamp{}, p, faults);
+  ASSERT_TRUE(p.vision_fresh);
+  EXPECT_EQ(p.vision[0].distance, 9.0);  // the eighth: the rest wait for the next cycles
+  p = RawPercepts{};
+  input.read(Stamp{}, p, faults);
+  EXPECT_EQ(p.vision[0].distance, 17.0);
+  EXPECT_TRUE(faults.empty());
+}
+
+TEST(UdpActuatorOutput, SendsEachCommandInSequenceToTheMotorDriver) {
+  UdpSocket driver = UdpSocket::bound({"127.0.0.1", 0});
+  UdpActuatorOutput out(UdpActuatorOutput::Config{{"127.0.0.1", 0}, {"127.0.0.1", driver.local_port()}});
+  out.open();
+  ActuatorCommand c;
+  c.stamp = Stamp::from_seconds(1.0);
+  c.wheel_speeds = {1.0, 2.0, -3.0};
+  c.handler_on = true;
+  out.write(c);
+  c.kick = true;
+  c.kick_power = 0.5;
+  out.write(c);
+  Robot::settle();
+  std::array<std::uint8_t, kMaxDeviceDatagramBytes> buffer{};
+  for (std::uint32_t expected = 0; expected < 2; ++expected) {
+    bool truncated = false;
+    const auto n = driver.receive(buffer.data(), buffer.size(), truncated);
+    ASSERT_TRUE(n.has_value());
+    const auto d = decode_device(buffer.data(), *n);
+    ASSERT_TRUE(d.has_value());
+    EXPECT_EQ(d->sequence, expected);
+    EXPECT_EQ(d->stamp, Stamp::from_seconds(1.0));
+    const auto& got = std::get<ActuatorCommand>(d->payload);
+    EXPECT_EQ(got.wheel_speeds, c.wheel_speeds);
+    EXPECT_TRUE(got.handler_on);
+    EXPECT_EQ(got.kick, expected == 1);
+  }
+}
+
+TEST(UdpEndpoint, ParsesDottedQuadsAndPortsOnly) {
+  const UdpEndpoint e = parse_endpoint("192.168.1.20:28098");
+  EXPECT_EQ(e.address, "192.168.1.20");
+  EXPECT_EQ(e.port, 28098);
+  for (const char* bad : {"", ":5000", "127.0.0.1", "127.0.0.1:", "127.0.0.1:65536", "127.0.0.1:-1", "robot:5000",
+                          "127.0.0.1:5x", "1.2.3.4.5:1", "127.0.0.1:0000001"})
+    EXPECT_THROW(parse_endpoint(bad), std::invalid_argument) << bad;
+}
+
+}  // namespace
+}  // namespace coulomb
