@@ -17,6 +17,7 @@
 #include "coulomb/learning/experiment.h"
 #include "coulomb/learning/mdp.h"
 #include "coulomb/params/team_file.h"
+#include "coulomb/stack/robot_config.h"
 #include "coulomb/stack/snapshot.h"
 #include "data_path.h"
 
@@ -33,7 +34,7 @@ const std::map<std::string, Kind>& kinds() {
       {"coulomb-team", {"team", "team"}},           {"coulomb-tree", {"tree", "tree"}},
       {"coulomb-snapshot", {"snapshot", "snapshot"}}, {"coulomb-scene", {"scene", "scene"}},
       {"coulomb-experiment", {"experiment", "experiment"}}, {"coulomb-mdp", {"MDP", "mdp"}},
-      {"coulomb-policy", {"policy", "policy"}}};
+      {"coulomb-policy", {"policy", "policy"}},     {"coulomb-robot", {"robot", "robot"}}};
   return k;
 }
 
@@ -85,6 +86,8 @@ void read_as(const std::string& root, const std::string& file, const CheckOption
     (void)load_experiment(file);
   } else if (root == "coulomb-mdp") {
     (void)load_mdp(file);
+  } else if (root == "coulomb-robot") {
+    (void)load_robot_config(file, ChannelRegistry::with_builtin_channels());
   } else if (root == "coulomb-policy") {
     if (!o.mdp.empty()) (void)load_policy(file, load_mdp(o.mdp));
   }

@@ -38,6 +38,7 @@ schema_for() {
     coulomb-experiment) echo experiment.xsd ;;
     coulomb-mdp) echo mdp.xsd ;;
     coulomb-policy) echo policy.xsd ;;
+    coulomb-robot) echo robot.xsd ;;
     *) echo "" ;;
   esac
 }

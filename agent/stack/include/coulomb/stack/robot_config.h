@@ -1,0 +1,41 @@
+#pragma once
+// One robot's own settings (configs/robots/*.xml, root <coulomb-robot>, configs/README.md):
+// which player it is, its cycle, where its checkpoint lives and its devices, each a channel
+// looked up by name in the ChannelRegistry. The team (θ, tree) and the drive come from the
+// bundle; this file is what differs from one robot of the team to the next.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coulomb/gate/channel_registry.h"
+#include "coulomb/gate/gate.h"
+
+namespace coulomb {
+
+constexpr int kRobotConfigFormatVersion = 1;
+
+struct ChannelSpec {
+  std::string channel;
+  std::map<std::string, std::string> options;
+};
+
+struct RobotConfig {
+  std::string file;
+  int player_number{1};  // 1..5; player 1 keeps goal
+  double period{1.0 / 30.0};      // s between cycle starts
+  double watchdog_timeout{0.2};   // s a cycle may run before the motors are stopped
+  std::string checkpoint_path;    // absolute, or relative to the robot file's folder
+  double checkpoint_interval{1.0};  // s
+  std::vector<ChannelSpec> inputs, outputs;
+};
+
+// ConfigError naming the file and line for anything wrong, a channel's options included:
+// every channel is built once here (no device is opened) so a bad option is found now.
+RobotConfig load_robot_config(const std::string& path, const ChannelRegistry& registry);
+RobotConfig parse_robot_config(const std::string& text, const std::string& name, const ChannelRegistry& registry);
+
+// The robot's gate: its channels in file order, not yet opened.
+std::unique_ptr<Gate> make_gate(const RobotConfig& config, const ChannelRegistry& registry);
+
+}  // namespace coulomb

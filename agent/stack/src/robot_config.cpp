@@ -1,0 +1,94 @@
+#include "coulomb/stack/robot_config.h"
+
+#include <set>
+#include <stdexcept>
+
+#include "coulomb/core/xml_file.h"
+
+namespace coulomb {
+namespace {
+
+using tinyxml2::XMLElement;
+
+ChannelSpec read_channel(const XmlFile& f, const XMLElement& e) {
+  ChannelSpec spec;
+  spec.channel = f.attr(e, "channel");
+  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
+    const std::string name = a->Name();
+    if (name != "channel") spec.options[name] = a->Value();
+  }
+  if (e.FirstChildElement() != nullptr) f.fail(e, "<" + std::string(e.Name()) + "> holds no elements");
+  return spec;
+}
+
+// The folder of `file` with a trailing slash, "" for a bare name.
+std::string folder_of(const std::string& file) {
+  const auto slash = file.rfind('/');
+  return slash == std::string::npos ? "" : file.substr(0, slash + 1);
+}
+
+RobotConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
+  const XMLElement& root = f.root("coulomb-robot", kRobotConfigFormatVersion);
+  f.only_attrs(root, {"format"});
+  RobotConfig c;
+  c.file = f.name();
+  std::set<std::string> seen;
+  for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    if (tag != "input" && tag != "output" && !seen.insert(tag).second) f.fail(*e, "<" + tag + "> given twice");
+    if (tag == "player") {
+      f.only_attrs(*e, {"number"});
+      c.player_number = f.integer(*e, "number");
+      if (c.player_number < 1 || c.player_number > 5) f.fail(*e, "player number must be 1..5 (1 keeps goal)");
+    } else if (tag == "cycle") {
+      f.only_attrs(*e, {"period", "watchdog"});
+      if (const auto p = f.optional_number(*e, "period")) c.period = *p;
+      if (const auto w = f.optional_number(*e, "watchdog")) c.watchdog_timeout = *w;
+      if (!(c.period >= 0.005 && c.period <= 1.0)) f.fail(*e, "cycle period must be 0.005 .. 1 s");
+      if (!(c.watchdog_timeout > c.period && c.watchdog_timeout <= 10.0))
+        f.fail(*e, "watchdog must be longer than the period and at most 10 s");
+    } else if (tag == "checkpoint") {
+      f.only_attrs(*e, {"file", "interval"});
+      const std::string path = f.attr(*e, "file");
+      if (path.empty() || path.back() == '/') f.fail(*e, "checkpoint file must name a file");
+      c.checkpoint_path = path.front() == '/' ? path : folder_of(f.name()) + path;
+      if (const auto i = f.optional_number(*e, "interval")) c.checkpoint_interval = *i;
+      if (!(c.checkpoint_interval >= 0.1 && c.checkpoint_interval <= 3600.0))
+        f.fail(*e, "checkpoint interval must be 0.1 .. 3600 s");
+    } else if (tag == "input" || tag == "output") {
+      ChannelSpec spec = read_channel(f, *e);
+      try {
+        if (tag == "input") registry.create_input(spec.channel, ChannelOptions(spec.options));
+        else registry.create_output(spec.channel, ChannelOptions(spec.options));
+      } catch (const std::invalid_argument& err) {
+        f.fail(*e, "<" + tag + " channel=\"" + spec.channel + "\">: " + err.what());
+      }
+      (tag == "input" ? c.inputs : c.outputs).push_back(std::move(spec));
+    } else {
+      f.fail(*e, "unknown element <" + tag + "> (allowed: player, cycle, checkpoint, input, output)");
+    }
+  }
+  if (c.inputs.empty() || c.outputs.empty()) f.fail(root, "a robot needs at least one <input> and one <output> channel");
+  if (seen.count("player") == 0) f.fail(root, "<player number=\"N\"/> is required");
+  return c;
+}
+
+}  // namespace
+
+RobotConfig load_robot_config(const std::string& path, const ChannelRegistry& registry) {
+  return parse(XmlFile::load(path), registry);
+}
+
+RobotConfig parse_robot_config(const std::string& text, const std::string& name, const ChannelRegistry& registry) {
+  return parse(XmlFile::parse(text, name), registry);
+}
+
+std::unique_ptr<Gate> make_gate(const RobotConfig& config, const ChannelRegistry& registry) {
+  auto gate = std::make_unique<Gate>();
+  for (const ChannelSpec& s : config.inputs) gate->add_input(registry.create_input(s.channel, ChannelOptions(s.options)));
+  for (const ChannelSpec& s : config.outputs)
+    gate->add_output(registry.create_output(s.channel, ChannelOptions(s.options)));
+  return gate;
+}
+
+}  // namespace coulomb

@@ -1,0 +1,92 @@
+#include "coulomb/stack/robot_config.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "coulomb/core/errors.h"
+
+namespace coulomb {
+namespace {
+
+const ChannelRegistry& registry() {
+  static const ChannelRegistry r = ChannelRegistry::with_builtin_channels();
+  return r;
+}
+
+std::string robot_file(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<coulomb-robot format=\"1\">\n" + body + "</coulomb-robot>\n";
+}
+
+const std::string kChannels =
+    "  <input channel=\"udp-devices\" listen=\"127.0.0.1:0\"/>\n"
+    "  <output channel=\"udp-motors\" motors=\"127.0.0.1:5001\"/>\n";
+
+TEST(RobotConfig, TheShippedLoopbackRobotLoads) {
+  const RobotConfig c = load_robot_config(COULOMB_SOURCE_DIR "/configs/robots/loopback.xml", registry());
+  EXPECT_EQ(c.player_number, 2);
+  EXPECT_NEAR(c.period, 1.0 / 30.0, 1e-12);
+  EXPECT_EQ(c.checkpoint_path, COULOMB_SOURCE_DIR "/configs/robots/player2.checkpoint");
+  ASSERT_EQ(c.inputs.size(), 1u);
+  EXPECT_EQ(c.inputs[0].channel, "udp-devices");
+  EXPECT_EQ(c.inputs[0].options.at("listen"), "127.0.0.1:5000");
+  ASSERT_EQ(c.outputs.size(), 1u);
+  const std::unique_ptr<Gate> gate = make_gate(c, registry());
+  EXPECT_EQ(gate->channel_names(), (std::vector<std::string>{"in:udp-devices", "out:udp-motors"}));
+}
+
+TEST(RobotConfig, SwappingADeviceIsOneLine) {
+  const RobotConfig c = parse_robot_config(
+      robot_file("  <player number=\"1\"/>\n  <input channel=\"synthetic\"/>\n"
+                 "  <output channel=\"udp-motors\" motors=\"127.0.0.1:5001\"/>\n"),
+      "r.xml", registry());
+  EXPECT_EQ(make_gate(c, registry())->channel_names(), (std::vector<std::string>{"in:synthetic", "out:udp-motors"}));
+  EXPECT_EQ(c.checkpoint_path, "");  // none given: checkpoints stay in memory
+}
+
+// Each defect is one ConfigError naming the file and the line it is on.
+TEST(RobotConfig, EachDefectNamesTheFileAndLine) {
+  struct Case {
+    std::string body;
+    int line;
+    std::string says;
+  };
+  const std::vector<Case> cases{
+      {"  <player number=\"6\"/>\n" + kChannels, 3, "player number must be 1..5"},
+      {"  <player number=\"2\"/>\n  <input channel=\"camera9\"/>\n  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
+       4, "unknown input channel 'camera9'"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"robot:5000\"/>\n"
+       "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
+       4, "not an address:port: 'robot:5000'"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" max_age=\"-1\"/>\n"
+       "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
+       4, "option 'max_age' = -1 is out of range"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" lissen=\"x\"/>\n"
+       "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
+       4, "unknown option 'lissen'"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\"/>\n"
+       "  <output channel=\"udp-motors\"/>\n",
+       5, "option 'motors' is required"},
+      {"  <player number=\"2\"/>\n  <cycle period=\"0.1\" watchdog=\"0.05\"/>\n" + kChannels, 4,
+       "watchdog must be longer than the period"},
+      {"  <player number=\"2\"/>\n  <checkpoint file=\"state/\"/>\n" + kChannels, 4, "checkpoint file must name a file"},
+      {"  <player number=\"2\"/>\n  <player number=\"3\"/>\n" + kChannels, 4, "<player> given twice"},
+      {"  <player number=\"2\"/>\n  <motor/>\n" + kChannels, 4, "unknown element <motor>"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\"/>\n", 2,
+       "at least one <input> and one <output>"},
+      {kChannels, 2, "<player number=\"N\"/> is required"},
+  };
+  for (const Case& c : cases) {
+    try {
+      parse_robot_config(robot_file(c.body), "robot.xml", registry());
+      ADD_FAILURE() << "accepted:\n" << c.body;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.file(), "robot.xml");
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace coulomb
