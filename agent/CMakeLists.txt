@@ -12,3 +12,4 @@ add_subdirectory(decision)    # Decision layer (tree, ψ, low level)
 add_subdirectory(supervisor)  # Exception Handler
 add_subdirectory(stack)       # the control cycle wiring all of them
 add_subdirectory(bundle)      # the exported bundle a robot verifies before it runs (libsodium)
+add_subdirectory(robot)       # coulomb-robot: one robot's program, the five layers on the wall clock

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "coulomb/core/xml_file.h"
+#include "coulomb/stack/drive_spec_file.h"
 
 namespace coulomb {
 namespace {
@@ -67,27 +68,18 @@ SceneConfig parse(const XmlFile& f) {
                           {"rolling_friction", &s.ball.rolling_friction, 0, 0.1}});
     } else if (tag == "robot") {
       RobotSpec& r = s.robot;
-      DriveSpec& d = r.drive;
+      // The drive's attributes are read by the robot build's reader, the body's here.
+      read_drive_attributes(f, *e, r.drive);
       read_fields(f, *e, {{"radius", &r.radius, 0.1, 0.5},
                           {"height", &r.height, 0.2, 1.5},
                           {"mass", &r.mass, 1, 100},
-                          {"wheel_distance", &d.geometry.wheel_distance, 0.05, 0.5},
-                          {"max_wheel_speed", &d.motors.max_wheel_speed, 0.1, 10},
-                          {"acceleration", &d.motors.acceleration, 0.1, 50},
-                          {"deceleration", &d.motors.deceleration, 0.1, 50},
-                          {"emergency_deceleration", &d.motors.emergency_deceleration, 0.1, 100},
-                          {"top_speed", &d.top_speed, 0.1, 10},
-                          {"dribble_speed", &d.dribble_speed, 0.1, 10},
-                          {"max_omega", &d.max_omega, 0.1, 50},
-                          {"dribble_omega", &d.dribble_omega, 0.1, 50},
-                          {"kick_max_speed", &d.kick_max_speed, 0.1, 30},
-                          {"max_lob", &d.max_lob_deg, 0, 80},
                           {"mouth_depth", &r.mouth_depth, 0.05, 1},
                           {"mouth_half_angle", &r.mouth_half_angle, 1, 90},
                           {"handler_max_turn_rate", &r.handler_max_turn_rate, 0.1, 50},
                           {"handler_steal_distance", &r.handler_steal_distance, 0.05, 2},
                           {"kick_direction_noise", &r.kick_direction_noise, 0, 20},
-                          {"kick_speed_noise", &r.kick_speed_noise, 0, 0.5}});
+                          {"kick_speed_noise", &r.kick_speed_noise, 0, 0.5}},
+                  drive_attribute_names());
       robot_element = e;
     } else if (tag == "physics") {
       read_fields(f, *e, {{"timestep", &s.physics.timestep, 1e-4, 0.02}, {"control_steps", &control_steps, 1, 200}});
@@ -128,8 +120,6 @@ SceneConfig parse(const XmlFile& f) {
   }
   // Checked once everything is read: the ball's radius may come after the robot.
   const RobotSpec& r = s.robot;
-  if (r.drive.dribble_speed > r.drive.top_speed)
-    f.fail(robot_element != nullptr ? *robot_element : root, "dribble_speed must not exceed top_speed");
   if (r.mouth_depth <= r.radius + s.ball.radius || r.mouth_depth > r.radius + 2 * s.ball.radius + 0.2)
     f.fail(robot_element != nullptr ? *robot_element : root,
            "mouth_depth must exceed robot radius + ball radius (the ball cannot come nearer) by at most a ball");

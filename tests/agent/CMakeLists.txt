@@ -23,5 +23,10 @@ coulomb_test(agent_stack_allocation_tests SOURCES stack/allocation_test.cpp LIBS
 # The robot build must not pull in the simulator or the learning libraries.
 add_test(NAME robot_build_links_no_mujoco_or_libtorch
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/links_only_robot_libraries.sh
-    $<TARGET_FILE:agent_stack_tests> $<TARGET_FILE:agent_stack_allocation_tests>)
+    $<TARGET_FILE:agent_stack_tests> $<TARGET_FILE:agent_stack_allocation_tests> $<TARGET_FILE:coulomb-robot>)
 coulomb_test(agent_bundle_tests SOURCES bundle/manifest_test.cpp LIBS coulomb_agent_bundle)
+
+# The robot program as a process: its bundle, its motors on loopback, SIGTERM and a restart.
+coulomb_test(agent_robot_tests SOURCES robot/robot_program_test.cpp LIBS coulomb_agent_bundle coulomb_agent_gate)
+target_compile_definitions(agent_robot_tests PRIVATE COULOMB_ROBOT_PROGRAM="$<TARGET_FILE:coulomb-robot>")
+add_dependencies(agent_robot_tests coulomb-robot)

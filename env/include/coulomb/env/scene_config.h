@@ -4,10 +4,11 @@
 #include <string>
 
 #include "coulomb/stack/drive_spec.h"
+#include "coulomb/stack/drive_spec_file.h"
 
 namespace coulomb {
 
-constexpr int kSceneFormatVersion = 1;
+constexpr int kSceneFormatVersion = kDriveSceneFormatVersion;  // one reader of the drive
 
 struct FieldSpec {
   double length{18.0}, width{12.0}, border{1.0};

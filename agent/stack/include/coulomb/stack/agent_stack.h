@@ -76,6 +76,9 @@ class AgentStack {
   // With no layer known (the overrun happened between layer calls) it is only logged.
   void report_overrun(std::optional<LayerId> layer, double seconds);
 
+  // Writes the checkpoint now, as a robot shutting down does; call it between cycles only.
+  void checkpoint_now() { save_checkpoint(trace_.stamp); }
+
   // The next `count` calls into `layer` throw: fault injection for tests and experiments.
   void inject_exception(LayerId layer, int count) { injected_[static_cast<std::size_t>(layer)] += count; }
 

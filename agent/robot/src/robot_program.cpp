@@ -1,0 +1,106 @@
+#include "robot_program.h"
+
+#include <signal.h>
+
+#include <cerrno>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <ostream>
+#include <stdexcept>
+
+#include "coulomb/bundle/manifest.h"
+#include "coulomb/core/errors.h"
+#include "coulomb/gate/channel_registry.h"
+#include "coulomb/params/team_file.h"
+#include "coulomb/stack/agent_stack.h"
+#include "coulomb/stack/drive_spec_file.h"
+#include "coulomb/stack/robot_config.h"
+#include "coulomb/stack/robot_driver.h"
+
+namespace coulomb {
+namespace {
+
+// Waits up to `timeout` s for SIGTERM or SIGINT; the signal, or 0.
+int wait_for_stop_signal(double timeout) {
+  sigset_t stop;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGTERM);
+  sigaddset(&stop, SIGINT);
+  timespec t{};
+  t.tv_sec = static_cast<time_t>(timeout);
+  t.tv_nsec = static_cast<long>((timeout - static_cast<double>(t.tv_sec)) * 1e9);
+  const int s = sigtimedwait(&stop, nullptr, &t);
+  return s > 0 ? s : 0;
+}
+
+AgentConfig agent_config(const RobotConfig& robot, const DriveSpec& drive) {
+  AgentConfig c;
+  c.drive = drive;
+  c.player_number = static_cast<std::uint8_t>(robot.player_number);
+  c.role = robot.player_number == 1 ? Role::Goalie : Role::Player;
+  c.predict.cycle_period = robot.period;
+  c.checkpoint_path = robot.checkpoint_path;
+  c.supervisor.checkpoint_interval = robot.checkpoint_interval;
+  c.tree_poll_cycles = 0;  // the robot runs the tree the bundle verified, never an edited one
+  return c;
+}
+
+}  // namespace
+
+int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err) {
+  const ChannelRegistry registry = ChannelRegistry::with_builtin_channels();
+  std::unique_ptr<AgentStack> stack;
+  RobotConfig robot;
+  try {
+    verify_bundle(o.bundle);
+    const std::string robot_file = o.robot_file.empty() ? o.bundle + "/robot.xml" : o.robot_file;
+    if (!std::filesystem::is_regular_file(robot_file))
+      throw ConfigError(robot_file, 0, "no robot file: give --config ROBOT.xml (see configs/robots/loopback.xml)");
+    robot = load_robot_config(robot_file, registry);
+    if (o.player) {
+      if (*o.player < 1 || *o.player > 5) throw std::invalid_argument("--player must be 1..5 (1 keeps goal)");
+      robot.player_number = *o.player;
+    }
+    const TeamFile team = load_team_file(o.bundle + "/" + kBundleTeam);
+    const std::string scene = o.bundle + "/scene.xml";
+    const DriveSpec drive = std::filesystem::is_regular_file(scene) ? load_drive_spec(scene) : DriveSpec{};
+    stack = std::make_unique<AgentStack>(agent_config(robot, drive), team, make_gate(robot, registry));
+  } catch (const std::exception& e) {  // ConfigError names its file and line
+    err << "coulomb-robot: error: " << e.what() << "\n";
+    return 2;
+  }
+  for (const Event& e : stack->events().events())
+    if (e.kind == EventKind::CheckpointRestored) out << "coulomb-robot: " << e.detail << "\n";
+  out << "coulomb-robot: player " << robot.player_number << " of team '" << stack->team().name << "', "
+      << 1.0 / robot.period << " Hz" << std::endl;
+
+  RobotDriverConfig driver_config;
+  driver_config.period = robot.period;
+  driver_config.watchdog_timeout = robot.watchdog_timeout;
+  // The watchdog runs beside a hung cycle: it can only say so; the motor driver's own
+  // timeout stops the wheels when commands stop arriving.
+  RobotDriver driver(*stack, driver_config, [&err](std::optional<LayerId>) {
+    err << "coulomb-robot: a cycle overran its watchdog\n";
+  });
+  driver.start();
+  const auto started = std::chrono::steady_clock::now();
+  int signal = 0;
+  while (signal == 0) {
+    double wait = 0.5;
+    if (o.seconds > 0.0) {
+      const double left = o.seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (left <= 0.0) break;
+      wait = std::min(wait, left);
+    }
+    signal = wait_for_stop_signal(wait);
+  }
+  driver.stop();  // the running cycle finishes; no new one starts
+  stack->checkpoint_now();
+  out << "coulomb-robot: stopped" << (signal != 0 ? (signal == SIGTERM ? " by SIGTERM" : " by SIGINT") : "") << " after "
+      << driver.cycles() << " cycles, " << driver.trips() << " watchdog trips; checkpoint "
+      << (robot.checkpoint_path.empty() ? "kept in memory" : robot.checkpoint_path) << std::endl;
+  return 0;
+}
+
+}  // namespace coulomb

@@ -1,0 +1,160 @@
+// coulomb-robot as a robot runs it: a process started on a bundle, its motors on a UDP port
+// of the test, stopped by SIGTERM and started again.
+#include <gtest/gtest.h>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "coulomb/bundle/manifest.h"
+#include "coulomb/gate/device_wire.h"
+#include "coulomb/gate/udp_channels.h"
+
+namespace coulomb {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// The baseline team as `coulomb export` lays it out, with its manifest.
+std::string make_bundle(const std::string& root) {
+  const std::string dir = root + "/bundle";
+  fs::create_directories(dir);
+  std::string team = slurp(COULOMB_SOURCE_DIR "/configs/teams/baseline.xml");
+  const std::string shipped_tree = "<tree file=\"../trees/baseline.xml\"/>";
+  team.replace(team.find(shipped_tree), shipped_tree.size(), "<tree file=\"tree.xml\"/>");
+  spit(dir + "/team.xml", team);
+  spit(dir + "/tree.xml", slurp(COULOMB_SOURCE_DIR "/configs/trees/baseline.xml"));
+  spit(dir + "/scene.xml", slurp(COULOMB_SOURCE_DIR "/configs/scenes/msl.xml"));
+  write_manifest(dir, {"team.xml", "tree.xml", "scene.xml"});
+  return dir;
+}
+
+std::string make_robot_file(const std::string& root, std::uint16_t motors_port) {
+  const std::string path = root + "/robot.xml";
+  spit(path, "<?xml version=\"1.0\"?>\n<coulomb-robot format=\"1\">\n  <player number=\"3\"/>\n"
+             "  <checkpoint file=\"player3.checkpoint\" interval=\"0.2\"/>\n  <input channel=\"synthetic\"/>\n"
+             "  <output channel=\"udp-motors\" motors=\"127.0.0.1:" +
+                 std::to_string(motors_port) + "\"/>\n</coulomb-robot>\n");
+  return path;
+}
+
+struct Process {
+  pid_t pid{-1};
+  std::string out, err;  // files holding its stdout and stderr
+};
+
+Process start(const std::vector<std::string>& args, const std::string& root, const std::string& tag) {
+  Process p;
+  p.out = root + "/" + tag + ".out";
+  p.err = root + "/" + tag + ".err";
+  p.pid = fork();
+  if (p.pid == 0) {
+    const int o = open(p.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(p.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(o, 1);
+    dup2(e, 2);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return p;
+}
+
+// The exit status, or -1 if it did not exit within `seconds` (then it is killed).
+int wait_exit(const Process& p, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(p.pid, &status, WNOHANG) == p.pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(p.pid, SIGKILL);
+  waitpid(p.pid, &status, 0);
+  return -1;
+}
+
+// Motor datagrams that arrive within `seconds`.
+int motor_datagrams(UdpSocket& motors, int wanted, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  std::array<std::uint8_t, kMaxDeviceDatagramBytes> buffer{};
+  int got = 0;
+  while (got < wanted && std::chrono::steady_clock::now() < deadline) {
+    bool truncated = false;
+    if (const auto n = motors.receive(buffer.data(), buffer.size(), truncated)) {
+      const auto d = decode_device(buffer.data(), *n);
+      if (d && d->kind == DeviceKind::Actuators) ++got;
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  return got;
+}
+
+TEST(CoulombRobot, RunsABundleStopsOnSigtermWithACheckpointAndResumesFromIt) {
+  const std::string root = ::testing::TempDir() + "/coulomb-robot-" + std::to_string(getpid());
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const std::string bundle = make_bundle(root);
+  UdpSocket motors = UdpSocket::bound({"127.0.0.1", 0});
+  const std::string robot = make_robot_file(root, motors.local_port());
+  const std::string program = COULOMB_ROBOT_PROGRAM;
+
+  const Process first = start({program, "--bundle", bundle, "--config", robot}, root, "first");
+  EXPECT_EQ(motor_datagrams(motors, 10, 20.0), 10) << slurp(first.err);  // it drives at 30 Hz
+  kill(first.pid, SIGTERM);
+  EXPECT_EQ(wait_exit(first, 10.0), 0) << slurp(first.err);
+  const std::string said = slurp(first.out);
+  EXPECT_NE(said.find("player 3 of team 'baseline'"), std::string::npos) << said;
+  EXPECT_NE(said.find("stopped by SIGTERM"), std::string::npos) << said;
+  EXPECT_TRUE(fs::is_regular_file(root + "/player3.checkpoint"));
+
+  const Process second = start({program, "--bundle", bundle, "--config", robot, "--seconds", "0.2"}, root, "second");
+  EXPECT_EQ(wait_exit(second, 20.0), 0) << slurp(second.err);
+  EXPECT_NE(slurp(second.out).find("resumed from " + root + "/player3.checkpoint"), std::string::npos)
+      << slurp(second.out);
+  fs::remove_all(root);
+}
+
+TEST(CoulombRobot, RefusesABundleWithOneChangedByteAndRunsNothing) {
+  const std::string root = ::testing::TempDir() + "/coulomb-robot-bad-" + std::to_string(getpid());
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const std::string bundle = make_bundle(root);
+  std::string tree = slurp(bundle + "/tree.xml");
+  tree[tree.size() / 2] = tree[tree.size() / 2] == 'a' ? 'b' : 'a';
+  spit(bundle + "/tree.xml", tree);
+  const std::string robot = make_robot_file(root, 9);
+  const Process p = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "5"}, root, "bad");
+  EXPECT_EQ(wait_exit(p, 20.0), 2);
+  const std::string err = slurp(p.err);
+  EXPECT_NE(err.find("coulomb-robot: error: "), std::string::npos) << err;
+  EXPECT_NE(err.find("tree.xml"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(root + "/player3.checkpoint"));
+  fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace coulomb
