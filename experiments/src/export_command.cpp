@@ -29,10 +29,15 @@ namespace {
 
 constexpr int kProvenanceFormat = 1;
 
+// Whole, up to the bound a bundle file may have: a larger source is refused, not copied.
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "cannot be opened");
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text(kMaxBundleFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxBundleFileBytes) throw ConfigError(path, 0, "larger than a bundle file may be (16 MiB)");
+  return text;
 }
 
 // What a run folder says about how its team was made: the training summary's fields, and the
@@ -119,7 +124,10 @@ std::string export_bundle(const ExportOptions& o) {
     write_file_atomically(dir + "/team.xml", team_file_to_xml(team, "tree.xml"));
     write_file_atomically(dir + "/tree.xml", read_text(team.tree_path));
     write_file_atomically(dir + "/scene.xml", read_text(scene_path));
-    std::vector<std::string> files{"team.xml", "tree.xml", "scene.xml", "provenance.json"};
+    // A template for each robot's own file (player, cycle, checkpoint, channels): the robots
+    // copy and edit it; coulomb-robot reads it when no --config is given.
+    write_file_atomically(dir + "/robot.xml", read_text(default_data_file("configs/robots/loopback.xml")));
+    std::vector<std::string> files{"team.xml", "tree.xml", "scene.xml", "robot.xml", "provenance.json"};
     if (provenance.contains("evaluation")) {
       write_file_atomically(dir + "/evaluation.txt", read_text(o.source + "/evaluation.txt"));
       files.push_back("evaluation.txt");

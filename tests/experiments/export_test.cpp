@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coulomb/bundle/manifest.h"
+#include "coulomb/stack/robot_config.h"
 #include "coulomb/core/errors.h"
 #include "coulomb/params/team_file.h"
 
@@ -51,6 +52,9 @@ TEST_F(Export, ARunFolderBecomesAVerifiedBundleThatNeedsNothingOutsideIt) {
   const TeamFile team = load_team_file((moved / "team.xml").string());
   EXPECT_EQ(fs::path(team.tree_path).parent_path(), moved);
   EXPECT_NO_THROW(verify_bundle(moved.string()));
+  // The robot file template loads, and keeps no checkpoint inside the bundle.
+  const RobotConfig robot = load_robot_config((moved / "robot.xml").string(), ChannelRegistry::with_builtin_channels());
+  EXPECT_EQ(robot.checkpoint_path, "");
   const TeamFile trained = load_team_file(run + "/params.xml");
   for (std::size_t i = 0; i < trained.theta.size(); ++i) EXPECT_EQ(team.theta.value(i), trained.theta.value(i)) << i;
 

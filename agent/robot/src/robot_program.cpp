@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <ctime>
@@ -20,6 +21,8 @@
 
 namespace coulomb {
 namespace {
+
+namespace fs = std::filesystem;
 
 // Waits up to `timeout` s for SIGTERM or SIGINT; the signal, or 0.
 int wait_for_stop_signal(double timeout) {
@@ -58,6 +61,13 @@ int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err
     if (!std::filesystem::is_regular_file(robot_file))
       throw ConfigError(robot_file, 0, "no robot file: give --config ROBOT.xml (see configs/robots/loopback.xml)");
     robot = load_robot_config(robot_file, registry);
+    // A file the robot writes inside its bundle would make the bundle fail its next check.
+    if (!robot.checkpoint_path.empty()) {
+      const fs::path bundle = fs::weakly_canonical(o.bundle), checkpoint = fs::weakly_canonical(robot.checkpoint_path);
+      const auto [end, rest] = std::mismatch(bundle.begin(), bundle.end(), checkpoint.begin(), checkpoint.end());
+      if (end == bundle.end())
+        throw ConfigError(robot_file, 0, "the checkpoint " + robot.checkpoint_path + " lies inside the bundle: keep it outside");
+    }
     if (o.player) {
       if (*o.player < 1 || *o.player > 5) throw std::invalid_argument("--player must be 1..5 (1 keeps goal)");
       robot.player_number = *o.player;

@@ -137,6 +137,22 @@ TEST(CoulombRobot, RunsABundleStopsOnSigtermWithACheckpointAndResumesFromIt) {
   fs::remove_all(root);
 }
 
+TEST(CoulombRobot, RefusesACheckpointInsideItsBundle) {
+  const std::string root = ::testing::TempDir() + "/coulomb-robot-inside-" + std::to_string(getpid());
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const std::string bundle = make_bundle(root);
+  const std::string robot = root + "/robot.xml";
+  spit(robot, "<?xml version=\"1.0\"?>\n<coulomb-robot format=\"1\">\n  <player number=\"3\"/>\n"
+              "  <checkpoint file=\"bundle/p.checkpoint\"/>\n  <input channel=\"synthetic\"/>\n"
+              "  <output channel=\"udp-motors\" motors=\"127.0.0.1:9\"/>\n</coulomb-robot>\n");
+  const Process p = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "5"}, root, "inside");
+  EXPECT_EQ(wait_exit(p, 20.0), 2);
+  EXPECT_NE(slurp(p.err).find("lies inside the bundle"), std::string::npos) << slurp(p.err);
+  EXPECT_FALSE(fs::exists(bundle + "/p.checkpoint"));
+  fs::remove_all(root);
+}
+
 TEST(CoulombRobot, RefusesABundleWithOneChangedByteAndRunsNothing) {
   const std::string root = ::testing::TempDir() + "/coulomb-robot-bad-" + std::to_string(getpid());
   fs::remove_all(root);

@@ -26,7 +26,7 @@ TEST(RobotConfig, TheShippedLoopbackRobotLoads) {
   const RobotConfig c = load_robot_config(COULOMB_SOURCE_DIR "/configs/robots/loopback.xml", registry());
   EXPECT_EQ(c.player_number, 2);
   EXPECT_NEAR(c.period, 1.0 / 30.0, 1e-12);
-  EXPECT_EQ(c.checkpoint_path, COULOMB_SOURCE_DIR "/configs/robots/player2.checkpoint");
+  EXPECT_EQ(c.checkpoint_path, "");  // a bundle's template: no checkpoint inside the bundle
   ASSERT_EQ(c.inputs.size(), 1u);
   EXPECT_EQ(c.inputs[0].channel, "udp-devices");
   EXPECT_EQ(c.inputs[0].options.at("listen"), "127.0.0.1:5000");
