@@ -103,9 +103,10 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
   const double magnitude = psi.decision_vector.norm();
   double speed = model.max_speed * std::tanh(magnitude / theta.psi(PsiParam::SpeedSaturation));
   // Toward a place to be, the pull of a far point is weak (1/r²), yet that is where an MSL
-  // robot runs flat out; the braking toward the place below sets the speed of the arrival.
+  // robot runs flat out (while the field leads toward it at all); the braking toward the place
+  // below sets the speed of the arrival.
   // Without it robots ran to far places at 2 m/s and the speed p99 stayed at 3.4 m/s.
-  if (place && psi.chosen == VectorType::Move) speed = model.max_speed;
+  if (place && psi.chosen == VectorType::Move && psi.decision_vector.dot(*place) > 0.0) speed = model.max_speed;
   if (world.owner == BallOwner::Me) speed = std::min(speed, model.dribble_speed);
   const ArplObject& ball = world.object(ObjectKind::Ball);
 

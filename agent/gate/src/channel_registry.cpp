@@ -68,8 +68,9 @@ ChannelRegistry ChannelRegistry::with_builtin_channels() {
     UdpDeviceInput::Config c;
     c.listen = parse_endpoint(o.text("listen"));
     c.max_age = Stamp::from_seconds(o.number_or("max_age", c.max_age.seconds(), 0.001, 10.0));
-    c.max_datagrams_per_read =
-        static_cast<int>(o.number_or("max_datagrams_per_read", c.max_datagrams_per_read, 1, 4096));
+    const double per_read = o.number_or("max_datagrams_per_read", c.max_datagrams_per_read, 1, 4096);
+    if (per_read != static_cast<int>(per_read)) throw std::invalid_argument("option 'max_datagrams_per_read' must be whole");
+    c.max_datagrams_per_read = static_cast<int>(per_read);
     return std::make_unique<UdpDeviceInput>(c);
   });
   r.add_input("synthetic", [](const ChannelOptions&) -> std::unique_ptr<InputChannel> {
@@ -79,6 +80,7 @@ ChannelRegistry ChannelRegistry::with_builtin_channels() {
     UdpActuatorOutput::Config c;
     c.local = parse_endpoint(o.text_or("local", "0.0.0.0:0"));
     c.motors = parse_endpoint(o.text("motors"));
+    if (c.motors.port == 0) throw std::invalid_argument("option 'motors' needs a port (not 0)");
     return std::make_unique<UdpActuatorOutput>(c);
   });
   return r;

@@ -79,6 +79,7 @@ std::optional<DecodedDevice> decode_device(const std::uint8_t* data, std::size_t
   DecodedDevice out;
   out.sequence = r.u32();
   out.stamp = Stamp{r.i64()};
+  if (out.stamp.micros < 0 || out.stamp.micros > kMaxWireStamp) return refuse("stamp out of range");
   if (r.u16() != size - kDeviceHeaderBytes) return refuse("payload length does not match the datagram");
   switch (kind) {
     case static_cast<std::uint8_t>(DeviceKind::Vision): {

@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -115,8 +116,8 @@ void UdpDeviceInput::open() {
   // A restarted gate rebinds: the old socket's queue may hold what broke it.
   socket_.reset();
   socket_.emplace(UdpSocket::bound(config_.listen));
-  vision_sequence_.reset();
-  encoder_sequence_.reset();
+  vision_ = Stream{};
+  encoders_ = Stream{};
 }
 
 std::uint16_t UdpDeviceInput::local_port() const {
@@ -146,14 +147,16 @@ void UdpDeviceInput::take(Stamp now, const std::uint8_t* data, std::size_t size,
     return;
   }
   const Channel channel = d->kind == DeviceKind::Vision ? Channel::Vision : Channel::Encoders;
-  SequenceGuard& guard = d->kind == DeviceKind::Vision ? vision_sequence_ : encoder_sequence_;
-  const double age = (now - d->stamp).seconds();
-  if (guard.check(d->sequence) != SequenceGuard::Verdict::Accepted) {
+  Stream& stream = d->kind == DeviceKind::Vision ? vision_ : encoders_;
+  if (stream.sequence.check(d->sequence) != SequenceGuard::Verdict::Accepted) {
     faults.push_back(device_fault(now, channel, FaultKind::OutOfSequence, static_cast<double>(d->sequence)));
     return;
   }
-  if (now - d->stamp > config_.max_age) {
-    faults.push_back(device_fault(now, channel, FaultKind::OutOfSequence, age));
+  // Both stamps are bounded (kMaxWireStamp, the robot's own clock): no overflow.
+  const std::int64_t delay = std::clamp(now.micros, -kMaxWireStamp, kMaxWireStamp) - d->stamp.micros;
+  if (!stream.fastest || delay < *stream.fastest) stream.fastest = delay;
+  if (delay - *stream.fastest > config_.max_age.micros) {
+    faults.push_back(device_fault(now, channel, FaultKind::OutOfSequence, 1e-6 * static_cast<double>(delay - *stream.fastest)));
     return;
   }
   // A newer frame of the same kind in the same cycle replaces the one before.

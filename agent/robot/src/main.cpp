@@ -1,6 +1,4 @@
 // coulomb-robot --bundle DIR [--player N] [--config ROBOT.xml] [--seconds S]
-#include <signal.h>
-
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -10,11 +8,7 @@
 int main(int argc, char** argv) {
   // Blocked before any thread starts, so every thread inherits it and only run_robot's
   // sigtimedwait takes the stop signal.
-  sigset_t stop;
-  sigemptyset(&stop);
-  sigaddset(&stop, SIGTERM);
-  sigaddset(&stop, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+  coulomb::block_stop_signals();
 
   coulomb::RobotProgramOptions o;
   int player = 0;

@@ -24,12 +24,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Waits up to `timeout` s for SIGTERM or SIGINT; the signal, or 0.
-int wait_for_stop_signal(double timeout) {
+sigset_t stop_signals() {
   sigset_t stop;
   sigemptyset(&stop);
   sigaddset(&stop, SIGTERM);
   sigaddset(&stop, SIGINT);
+  return stop;
+}
+
+// Waits up to `timeout` s for SIGTERM or SIGINT; the signal, or 0.
+int wait_for_stop_signal(double timeout) {
+  const sigset_t stop = stop_signals();
   timespec t{};
   t.tv_sec = static_cast<time_t>(timeout);
   t.tv_nsec = static_cast<long>((timeout - static_cast<double>(t.tv_sec)) * 1e9);
@@ -50,6 +55,15 @@ AgentConfig agent_config(const RobotConfig& robot, const DriveSpec& drive) {
 }
 
 }  // namespace
+
+// Runs the stack on the wall clock until a stop signal or `o.seconds`, then stops it.
+static int drive_until_stopped(const RobotProgramOptions& o, const RobotConfig& robot, AgentStack& stack,
+                               std::ostream& out, std::ostream& err);
+
+void block_stop_signals() {
+  const sigset_t stop = stop_signals();
+  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+}
 
 int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err) {
   const ChannelRegistry registry = ChannelRegistry::with_builtin_channels();
@@ -73,8 +87,11 @@ int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err
       robot.player_number = *o.player;
     }
     const TeamFile team = load_team_file(o.bundle + "/" + kBundleTeam);
+    // The drive comes from the scene the team was trained in; a bundle without it is refused
+    // rather than run on default motors.
     const std::string scene = o.bundle + "/scene.xml";
-    const DriveSpec drive = std::filesystem::is_regular_file(scene) ? load_drive_spec(scene) : DriveSpec{};
+    if (!fs::is_regular_file(scene)) throw ConfigError(scene, 0, "the bundle has no scene.xml: the robot's drive comes from it");
+    const DriveSpec drive = load_drive_spec(scene);
     stack = std::make_unique<AgentStack>(agent_config(robot, drive), team, make_gate(robot, registry));
   } catch (const std::exception& e) {  // ConfigError names its file and line
     err << "coulomb-robot: error: " << e.what() << "\n";
@@ -85,12 +102,22 @@ int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err
   out << "coulomb-robot: player " << robot.player_number << " of team '" << stack->team().name << "', "
       << 1.0 / robot.period << " Hz" << std::endl;
 
+  try {
+    return drive_until_stopped(o, robot, *stack, out, err);
+  } catch (const std::exception& e) {  // a thread that cannot start, a checkpoint that cannot be taken
+    err << "coulomb-robot: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+static int drive_until_stopped(const RobotProgramOptions& o, const RobotConfig& robot, AgentStack& stack,
+                               std::ostream& out, std::ostream& err) {
   RobotDriverConfig driver_config;
   driver_config.period = robot.period;
   driver_config.watchdog_timeout = robot.watchdog_timeout;
-  // The watchdog runs beside a hung cycle: it can only say so; the motor driver's own
-  // timeout stops the wheels when commands stop arriving.
-  RobotDriver driver(*stack, driver_config, [&err](std::optional<LayerId>) {
+  // The watchdog runs beside a hung cycle, which owns the gate: it can only say so; the motor
+  // driver's own timeout stops the wheels when commands stop arriving.
+  RobotDriver driver(stack, driver_config, [&err](std::optional<LayerId>) {
     err << "coulomb-robot: a cycle overran its watchdog\n";
   });
   driver.start();
@@ -105,8 +132,12 @@ int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err
     }
     signal = wait_for_stop_signal(wait);
   }
+  // A second stop signal ends the process at once, should the running cycle hang.
+  const sigset_t stop = stop_signals();
+  pthread_sigmask(SIG_UNBLOCK, &stop, nullptr);
   driver.stop();  // the running cycle finishes; no new one starts
-  stack->checkpoint_now();
+  stack.stop_motors();
+  stack.checkpoint_now();
   out << "coulomb-robot: stopped" << (signal != 0 ? (signal == SIGTERM ? " by SIGTERM" : " by SIGINT") : "") << " after "
       << driver.cycles() << " cycles, " << driver.trips() << " watchdog trips; checkpoint "
       << (robot.checkpoint_path.empty() ? "kept in memory" : robot.checkpoint_path) << std::endl;

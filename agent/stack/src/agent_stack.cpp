@@ -175,6 +175,12 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
   return t;
 }
 
+void AgentStack::stop_motors() {
+  ActuatorCommand still;
+  still.stamp = trace_.stamp;
+  supervisor_.run(LayerId::Gate, [&] { gate_->write(still); });
+}
+
 void AgentStack::save_checkpoint(Stamp now) {
   last_checkpoint_ = now;
   try {

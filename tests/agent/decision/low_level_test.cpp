@@ -160,7 +160,7 @@ TEST(LowLevel, ARobotSlowsOntoItsPlaceSoItCanStopThere) {
   // Only the speed toward the place is cut: a push across it is left alone.
   const MotionCommand across =
       make_motion(AtomicDecision::Move, moving({0.0, 3.0}), ArplWorld{}, test::small_theta(), model, Vec2(0.3, 0.0));
-  EXPECT_NEAR(across.velocity.y(), model.max_speed, 1e-9);
+  EXPECT_NEAR(across.velocity.y(), model.max_speed * std::tanh(2.0), 1e-9);  // not toward it: the tanh law
 }
 
 TEST(LowLevel, ARobotRunsFlatOutToAFarPlaceHoweverWeakItsPull) {

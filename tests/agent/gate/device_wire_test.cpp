@@ -101,6 +101,8 @@ TEST(DeviceWire, EachDefectIsRefusedWhole) {
   EXPECT_EQ(refused_with([](DeviceDatagram& d) { d.bytes[4] = 2; }), "device wire version mismatch");
   EXPECT_EQ(refused_with([](DeviceDatagram& d) { d.bytes[6] = 9; }), "unknown device datagram kind");
   EXPECT_EQ(refused_with([](DeviceDatagram& d) { d.bytes[7] = 1; }), "reserved byte not zero");
+  EXPECT_EQ(refused_with([](DeviceDatagram& d) { d.bytes[19] = 0x80; }), "stamp out of range");  // negative
+  EXPECT_EQ(refused_with([](DeviceDatagram& d) { d.bytes[18] = 0x7f; }), "stamp out of range");  // past 10^15 µs
   EXPECT_EQ(refused_with([](DeviceDatagram& d) { d.bytes[20] += 1; }), "payload length does not match the datagram");
   EXPECT_EQ(refused_with([](DeviceDatagram& d) { d.bytes[22] = 3; }), "vision payload length does not match its count");
   EXPECT_EQ(refused_with([](DeviceDatagram& d) { d.bytes[24] = 77; }), "unknown vision object id");

@@ -23,7 +23,7 @@ struct Device {
 struct Robot {
   Robot() : input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 256}) { input.open(); }
   // Loopback queues a datagram within sendto; the pause only guards a loaded machine.
-  static void settle() { usleep(5000); }
+  static void settle() { usleep(20000); }
   void read(Stamp now) {
     percepts = RawPercepts{};
     faults.clear();

@@ -67,15 +67,15 @@ Process start(const std::vector<std::string>& args, const std::string& root, con
   Process p;
   p.out = root + "/" + tag + ".out";
   p.err = root + "/" + tag + ".err";
+  std::vector<char*> argv;  // built before the fork: the child only calls async-signal-safe functions
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   p.pid = fork();
   if (p.pid == 0) {
     const int o = open(p.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = open(p.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(o, 1);
     dup2(e, 2);
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
     execv(argv[0], argv.data());
     _exit(127);
   }
@@ -95,8 +95,8 @@ int wait_exit(const Process& p, double seconds) {
   return -1;
 }
 
-// Motor datagrams that arrive within `seconds`.
-int motor_datagrams(UdpSocket& motors, int wanted, double seconds) {
+// Motor datagrams that arrive within `seconds`; the last one in `last`.
+int motor_datagrams(UdpSocket& motors, int wanted, double seconds, ActuatorCommand* last = nullptr) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   std::array<std::uint8_t, kMaxDeviceDatagramBytes> buffer{};
   int got = 0;
@@ -104,7 +104,10 @@ int motor_datagrams(UdpSocket& motors, int wanted, double seconds) {
     bool truncated = false;
     if (const auto n = motors.receive(buffer.data(), buffer.size(), truncated)) {
       const auto d = decode_device(buffer.data(), *n);
-      if (d && d->kind == DeviceKind::Actuators) ++got;
+      if (d && d->kind == DeviceKind::Actuators) {
+        ++got;
+        if (last != nullptr) *last = std::get<ActuatorCommand>(d->payload);
+      }
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
@@ -125,6 +128,13 @@ TEST(CoulombRobot, RunsABundleStopsOnSigtermWithACheckpointAndResumesFromIt) {
   EXPECT_EQ(motor_datagrams(motors, 10, 20.0), 10) << slurp(first.err);  // it drives at 30 Hz
   kill(first.pid, SIGTERM);
   EXPECT_EQ(wait_exit(first, 10.0), 0) << slurp(first.err);
+  // Its last command stands the robot still.
+  ActuatorCommand last;
+  last.wheel_speeds = {1.0, 1.0, 1.0};
+  motor_datagrams(motors, 1000, 0.2, &last);
+  EXPECT_EQ(last.wheel_speeds, (std::array<double, kWheelCount>{0.0, 0.0, 0.0}));
+  EXPECT_FALSE(last.kick);
+  EXPECT_FALSE(last.handler_on);
   const std::string said = slurp(first.out);
   EXPECT_NE(said.find("player 3 of team 'baseline'"), std::string::npos) << said;
   EXPECT_NE(said.find("stopped by SIGTERM"), std::string::npos) << said;

@@ -75,6 +75,12 @@ TEST(RobotConfig, EachDefectNamesTheFileAndLine) {
       {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\"/>\n", 2,
        "at least one <input> and one <output>"},
       {kChannels, 2, "<player number=\"N\"/> is required"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\"/>\n"
+       "  <output channel=\"udp-motors\" motors=\"127.0.0.1:0\"/>\n",
+       5, "option 'motors' needs a port"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" max_datagrams_per_read=\"1.5\"/>\n"
+       "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
+       4, "must be whole"},
   };
   for (const Case& c : cases) {
     try {

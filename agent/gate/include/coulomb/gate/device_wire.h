@@ -27,6 +27,8 @@ constexpr std::size_t kMaxDeviceDatagramBytes = kDeviceHeaderBytes + 2 + kMaxVis
 constexpr double kMaxWireWheelSpeed = 50.0;  // m/s at the rim
 constexpr double kMaxWireDistance = 100.0;   // m
 constexpr double kMaxWireAngle = 360.0;      // degrees
+// Stamps are µs of the sender's clock, 0 .. about 31 years: differences never overflow.
+constexpr std::int64_t kMaxWireStamp = 1'000'000'000'000'000;
 
 enum class DeviceKind : std::uint8_t { Vision = 1, Encoders = 2, Actuators = 3 };
 
@@ -59,10 +61,11 @@ struct DecodedDevice {
 // nullopt on any defect; `error` (if given) says which.
 std::optional<DecodedDevice> decode_device(const std::uint8_t* data, std::size_t size, const char** error = nullptr);
 
-// One stream's sequence numbers (per sender and kind): a datagram is taken only when it is
-// newer than the last one taken, in serial-number order (RFC 1982), so a duplicate or one
-// overtaken on the way is refused. A device that restarts counts from 0 again: after
-// kResyncAfter refusals in a row behind the last one taken, the stream starts over there.
+// One stream's sequence numbers (one per kind: a robot has one camera and one encoder board):
+// a datagram is taken only when it is newer than the last one taken, in serial-number order
+// (RFC 1982), so a duplicate or one overtaken on the way is refused. A device that restarts
+// counts from 0 again: the kResyncAfter-th datagram in a row behind the last one taken is
+// taken, and the stream goes on from there.
 class SequenceGuard {
  public:
   enum class Verdict { Accepted, Duplicate, OutOfOrder };

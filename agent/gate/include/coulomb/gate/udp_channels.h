@@ -1,7 +1,7 @@
 #pragma once
 // The robot's devices over UDP (device_wire.h): the camera and the wheel encoders send to
 // one port of the robot, the motor and kicker driver listens on another. On a robot these
-// are the gate's channels; `coulomb serve` plays the devices of a simulated body.
+// are the gate's channels; a simulator can play the devices of a simulated body.
 // IPv4 addresses only, as dotted quads: a robot's LAN has no name service to trust.
 #include <cstdint>
 #include <optional>
@@ -45,8 +45,13 @@ class UdpSocket {
 };
 
 // Vision frames and encoder readings, as the devices send them to `listen`. Each cycle takes
-// the newest frame of each kind that arrived in sequence and within `max_age` of the cycle's
-// time; every other datagram is a FaultReport (CorruptDatagram, OutOfSequence), never used.
+// the newest frame of each kind that arrived in sequence and on time; every other datagram is
+// a FaultReport (CorruptDatagram, OutOfSequence), never used. A device's clock is not the
+// robot's: "on time" is measured against the stream's fastest delivery so far, the smallest
+// (cycle time - stamp) seen since the channel opened; a datagram whose (cycle time - stamp)
+// exceeds it by more than `max_age` waited too long somewhere, and is late.
+// Datagrams are not authenticated: the device port must be reachable from the robot's own
+// devices only.
 class UdpDeviceInput : public InputChannel {
  public:
   struct Config {
@@ -64,7 +69,11 @@ class UdpDeviceInput : public InputChannel {
   void take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into, FaultReports& faults);
   Config config_;
   std::optional<UdpSocket> socket_;
-  SequenceGuard vision_sequence_, encoder_sequence_;
+  struct Stream {
+    SequenceGuard sequence;
+    std::optional<std::int64_t> fastest;  // smallest (cycle time - stamp) seen, µs
+  };
+  Stream vision_, encoders_;
   std::array<std::uint8_t, kMaxDeviceDatagramBytes + 1> buffer_{};
 };
 

@@ -78,6 +78,9 @@ class AgentStack {
 
   // Writes the checkpoint now, as a robot shutting down does; call it between cycles only.
   void checkpoint_now() { save_checkpoint(trace_.stamp); }
+  // Commands the wheels to stand still and the kicker and handler off, through the gate's
+  // outputs: the last command of a robot shutting down. Between cycles only.
+  void stop_motors();
 
   // The next `count` calls into `layer` throw: fault injection for tests and experiments.
   void inject_exception(LayerId layer, int count) { injected_[static_cast<std::size_t>(layer)] += count; }

@@ -24,7 +24,7 @@ struct RobotConfig {
   std::string file;
   int player_number{1};  // 1..5; player 1 keeps goal
   double period{1.0 / 30.0};      // s between cycle starts
-  double watchdog_timeout{0.2};   // s a cycle may run before the motors are stopped
+  double watchdog_timeout{0.2};   // s a cycle may run before the watchdog trips (RobotDriver)
   std::string checkpoint_path;    // absolute, or relative to the robot file's folder
   double checkpoint_interval{1.0};  // s
   std::vector<ChannelSpec> inputs, outputs;
