@@ -65,9 +65,9 @@ double number_of(const Condition::Operand& o, const ArplWorld& w) {
       // The object's distance from the ball, by the law of cosines on the two polar positions.
       const ArplObject& ball = w.object(ObjectKind::Ball);
       if (!ball.known()) return std::numeric_limits<double>::quiet_NaN();
-      const double gap = deg_to_rad(normalize_deg(obj.angle - ball.angle));
+      const double cos_gap = sin_cos_deg(normalize_deg(obj.angle - ball.angle)).cos;
       return std::sqrt(std::max(0.0, obj.distance * obj.distance + ball.distance * ball.distance -
-                                         2.0 * obj.distance * ball.distance * std::cos(gap)));
+                                         2.0 * obj.distance * ball.distance * cos_gap));
     }
     default: return 0.0;
   }

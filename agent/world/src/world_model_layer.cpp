@@ -188,9 +188,9 @@ const ArplWorld& WorldModelLayer::update(const Observation& obs, const Predictio
     for (int i = 0; i < slot_count(ObjectKind::Teammate); ++i) {
       const ArplObject& mate = w.object(ObjectKind::Teammate, i);
       if (!mate.known()) continue;
-      const double gap = deg_to_rad(normalize_deg(mate.angle - ball.angle));
+      const double cos_gap = sin_cos_deg(normalize_deg(mate.angle - ball.angle)).cos;
       const double d2 = mate.distance * mate.distance + ball.distance * ball.distance -
-                        2.0 * mate.distance * ball.distance * std::cos(gap);
+                        2.0 * mate.distance * ball.distance * cos_gap;
       if (d2 < ball.distance * ball.distance) ++w.ball_rank;
     }
   }

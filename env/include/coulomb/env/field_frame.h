@@ -30,7 +30,7 @@ inline bool on_own_goal_line(const FieldSpec& field, const TeamFrame& frame, con
 // A team-frame point as the robot at `pose` (team frame) sees it: distance and angle.
 inline Polar relative(const Pose2& pose, const Vec2& point) {
   const Vec2 d = point - Vec2(pose.x, pose.y);
-  return {d.norm(), normalize_deg(rad_to_deg(std::atan2(d.y(), d.x()) - pose.yaw))};
+  return {d.norm(), normalize_deg(vec_angle_deg(d) - rad_to_deg(pose.yaw))};
 }
 
 // A robot-frame vector in the field (or team) frame it is expressed against.

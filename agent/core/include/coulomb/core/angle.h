@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "coulomb/core/trig.h"
+
 namespace coulomb {
 
 using Vec2 = Eigen::Vector2d;
@@ -22,10 +24,10 @@ inline double normalize_deg(double deg) {
 }
 
 inline Vec2 polar_to_vec(double distance, double angle_deg) {
-  const double a = deg_to_rad(angle_deg);
-  return {distance * std::cos(a), distance * std::sin(a)};
+  const SinCos a = sin_cos_deg(angle_deg);
+  return {distance * a.cos, distance * a.sin};
 }
 
-inline double vec_angle_deg(const Vec2& v) { return rad_to_deg(std::atan2(v.y(), v.x())); }
+inline double vec_angle_deg(const Vec2& v) { return atan2_deg(v.y(), v.x()); }
 
 }  // namespace coulomb
