@@ -5,6 +5,10 @@
      checkpoint outside the bundle (a file in the bundle that its manifest does not list makes
      the bundle fail its check), e.g.
        <checkpoint file="/var/lib/coulomb/player2.checkpoint" interval="1"/>
+     To report to the base station and the teammates over the team intranet, sealed with the
+     team key (a file of 64 hex digits, mode 600, outside the bundle), add e.g.
+       <input channel="udp-intranet" listen="0.0.0.0:5100" key="/etc/coulomb/team.key"/>
+       <output channel="udp-intranet" peers="192.168.1.10:5100,192.168.1.13:5100" key="/etc/coulomb/team.key"/>
      Format: configs/README.md, "Robot file". -->
 <coulomb-robot format="1">
   <player number="2"/>

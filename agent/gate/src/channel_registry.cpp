@@ -7,6 +7,7 @@
 
 #include "coulomb/gate/synthetic_camera.h"
 #include "coulomb/gate/udp_channels.h"
+#include "coulomb/gate/udp_intranet.h"
 
 namespace coulomb {
 namespace {
@@ -32,6 +33,12 @@ std::string ChannelOptions::text(const std::string& name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) throw std::invalid_argument("option '" + name + "' is required");
   return it->second;
+}
+
+std::string ChannelOptions::path(const std::string& name) const {
+  const std::string p = text(name);
+  if (p.empty()) throw std::invalid_argument("option '" + name + "' names no file");
+  return p.front() == '/' ? p : folder_ + p;
 }
 
 std::string ChannelOptions::text_or(const std::string& name, const std::string& fallback) const {
@@ -73,6 +80,15 @@ ChannelRegistry ChannelRegistry::with_builtin_channels() {
     c.max_datagrams_per_read = static_cast<int>(per_read);
     return std::make_unique<UdpDeviceInput>(c);
   });
+  r.add_input("udp-intranet", [](const ChannelOptions& o) -> std::unique_ptr<InputChannel> {
+    UdpIntranetInput::Config c;
+    c.listen = parse_endpoint(o.text("listen"));
+    c.key = IntranetKey::load(o.path("key"));
+    const double per_read = o.number_or("max_datagrams_per_read", c.max_datagrams_per_read, 1, 4096);
+    if (per_read != static_cast<int>(per_read)) throw std::invalid_argument("option 'max_datagrams_per_read' must be whole");
+    c.max_datagrams_per_read = static_cast<int>(per_read);
+    return std::make_unique<UdpIntranetInput>(std::move(c));
+  });
   r.add_input("synthetic", [](const ChannelOptions&) -> std::unique_ptr<InputChannel> {
     return std::make_unique<SyntheticCamera>();
   });
@@ -82,6 +98,21 @@ ChannelRegistry ChannelRegistry::with_builtin_channels() {
     c.motors = parse_endpoint(o.text("motors"));
     if (c.motors.port == 0) throw std::invalid_argument("option 'motors' needs a port (not 0)");
     return std::make_unique<UdpActuatorOutput>(c);
+  });
+  r.add_output("udp-intranet", [](const ChannelOptions& o) -> std::unique_ptr<OutputChannel> {
+    UdpIntranetOutput::Config c;
+    c.local = parse_endpoint(o.text_or("local", "0.0.0.0:0"));
+    // "192.168.1.10:5100,192.168.1.12:5100": at most kMaxPeers, each with its port.
+    const std::string peers = o.text("peers");
+    for (std::size_t from = 0; from <= peers.size();) {
+      const std::size_t comma = std::min(peers.find(',', from), peers.size());
+      if (c.peers.size() == UdpIntranetOutput::kMaxPeers)
+        throw std::invalid_argument("option 'peers' lists more than " + std::to_string(UdpIntranetOutput::kMaxPeers));
+      c.peers.push_back(parse_endpoint(peers.substr(from, comma - from)));
+      from = comma + 1;
+    }
+    c.key = IntranetKey::load(o.path("key"));
+    return std::make_unique<UdpIntranetOutput>(std::move(c));
   });
   return r;
 }

@@ -58,10 +58,16 @@ IntranetKey IntranetKey::load(const std::string& path) {
 }
 
 std::vector<std::uint8_t> seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram) {
+  SealedDatagram sealed;
+  const std::size_t size = seal_datagram(key, sender, sequence, datagram, sealed);
+  return {sealed.begin(), sealed.begin() + static_cast<std::ptrdiff_t>(size)};
+}
+
+std::size_t seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram,
+                          SealedDatagram& out) {
   if (sender < 0 || sender >= kIntranetSenders) throw std::invalid_argument("intranet sender out of range");
   if (datagram.size > kMaxDatagramBytes) throw std::invalid_argument("intranet datagram longer than its bound");
   init_sodium();
-  std::vector<std::uint8_t> out(kIntranetHeaderBytes + datagram.size + kIntranetMacBytes);
   std::memcpy(out.data(), kMagic.data(), kMagic.size());
   out[4] = static_cast<std::uint8_t>(kIntranetSealVersion & 0xff);
   out[5] = static_cast<std::uint8_t>(kIntranetSealVersion >> 8);
@@ -73,7 +79,7 @@ std::vector<std::uint8_t> seal_datagram(const IntranetKey& key, int sender, std:
   std::memcpy(out.data() + kIntranetHeaderBytes, datagram.bytes.data(), datagram.size);
   const std::size_t signed_bytes = kIntranetHeaderBytes + datagram.size;
   crypto_auth(out.data() + signed_bytes, out.data(), signed_bytes, key.bytes.data());
-  return out;
+  return signed_bytes + kIntranetMacBytes;
 }
 
 IntranetOpener::IntranetOpener(const IntranetKey& key) : key_(key) { init_sodium(); }

@@ -51,6 +51,7 @@ AgentConfig agent_config(const RobotConfig& robot, const DriveSpec& drive) {
   c.checkpoint_path = robot.checkpoint_path;
   c.supervisor.checkpoint_interval = robot.checkpoint_interval;
   c.tree_poll_cycles = 0;  // the robot runs the tree the bundle verified, never an edited one
+  c.team_reports = true;  // what it sees, owns and does, to the coach and teammates robot.xml names
   return c;
 }
 

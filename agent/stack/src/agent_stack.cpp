@@ -1,5 +1,6 @@
 #include "coulomb/stack/agent_stack.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "coulomb/protocol/names.h"
@@ -164,6 +165,8 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
     t.wheel_targets = transfer_.last_wheel_targets();
   });
   if (!encode_ok) t.actuators = ActuatorCommand{};
+  faults_seen_ += t.faults.size();
+  if (config_.team_reports && encode_ok) transfer_.report_to_team(team_report(t), t.actuators);
   t.layer_ok[static_cast<int>(LayerId::Transfer)] = t.layer_ok[static_cast<int>(LayerId::Transfer)] && encode_ok;
   t.layer_ok[static_cast<int>(LayerId::Gate)] =
       supervisor_.run(LayerId::Gate, [&] { gate_->write(t.actuators); }) && gate_ok;
@@ -173,6 +176,25 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
   if (cycles_ == 0 || (now - last_checkpoint_).seconds() >= config_.supervisor.checkpoint_interval) save_checkpoint(now);
   ++cycles_;
   return t;
+}
+
+TeamReport AgentStack::team_report(const CycleTrace& t) const {
+  TeamReport r;
+  r.sender = config_.role == Role::Goalie ? AgentType::Goalie : AgentType::Player;
+  const ArplObject& ball = t.world.object(ObjectKind::Ball);
+  r.world.ball_seen = ball.visible;
+  if (ball.visible) r.world.ball = Polar{ball.distance, ball.angle};
+  r.owning.owning = t.world.owner == BallOwner::Me;
+  r.decision.local = static_cast<std::uint16_t>(std::clamp(t.decision.local, 0, 0xffff));
+  r.decision.decision_vector = Polar{t.motion.decision_vector.norm(), vec_angle_deg(t.motion.decision_vector)};
+  if (config_.health_report_cycles > 0 && cycles_ % config_.health_report_cycles == 0) {
+    std::size_t restarts = 0;
+    for (int l = 0; l < kLayerCount; ++l) restarts += supervisor_.restarts(static_cast<LayerId>(l));
+    // The wire has 16 bits for each: a count beyond them reads as its largest value.
+    r.health = ReportData{static_cast<std::uint16_t>(std::min<std::uint64_t>(faults_seen_, 0xffff)),
+                          static_cast<std::uint16_t>(std::min<std::size_t>(restarts, 0xffff))};
+  }
+  return r;
 }
 
 void AgentStack::stop_motors() {

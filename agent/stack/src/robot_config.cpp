@@ -58,8 +58,8 @@ RobotConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
     } else if (tag == "input" || tag == "output") {
       ChannelSpec spec = read_channel(f, *e);
       try {
-        if (tag == "input") registry.create_input(spec.channel, ChannelOptions(spec.options));
-        else registry.create_output(spec.channel, ChannelOptions(spec.options));
+        if (tag == "input") registry.create_input(spec.channel, ChannelOptions(spec.options, folder_of(f.name())));
+        else registry.create_output(spec.channel, ChannelOptions(spec.options, folder_of(f.name())));
       } catch (const std::invalid_argument& err) {
         f.fail(*e, "<" + tag + " channel=\"" + spec.channel + "\">: " + err.what());
       }
@@ -85,9 +85,9 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& name,
 
 std::unique_ptr<Gate> make_gate(const RobotConfig& config, const ChannelRegistry& registry) {
   auto gate = std::make_unique<Gate>();
-  for (const ChannelSpec& s : config.inputs) gate->add_input(registry.create_input(s.channel, ChannelOptions(s.options)));
+  for (const ChannelSpec& s : config.inputs) gate->add_input(registry.create_input(s.channel, ChannelOptions(s.options, folder_of(config.file))));
   for (const ChannelSpec& s : config.outputs)
-    gate->add_output(registry.create_output(s.channel, ChannelOptions(s.options)));
+    gate->add_output(registry.create_output(s.channel, ChannelOptions(s.options, folder_of(config.file))));
   return gate;
 }
 

@@ -393,4 +393,13 @@ ActuatorCommand TransferLayer::encode(const MotionCommand& command, double dt, F
   return out;
 }
 
+void TransferLayer::report_to_team(const TeamReport& report, ActuatorCommand& out) const {
+  out.intranet.clear();
+  const std::uint8_t me = config_.player_number;
+  out.intranet.push_back(encode_datagram(PlayerDatagram{me, report.world}, report.sender));
+  out.intranet.push_back(encode_datagram(PlayerDatagram{me, report.owning}, report.sender));
+  out.intranet.push_back(encode_datagram(PlayerDatagram{me, report.decision}, report.sender));
+  if (report.health) out.intranet.push_back(encode_datagram(PlayerDatagram{me, *report.health}, report.sender));
+}
+
 }  // namespace coulomb

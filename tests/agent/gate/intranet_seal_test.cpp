@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_keys.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,12 +15,6 @@
 
 namespace coulomb {
 namespace {
-
-IntranetKey key_of(std::uint8_t fill) {
-  IntranetKey k;
-  k.bytes.fill(fill);
-  return k;
-}
 
 RawDatagram datagram_of(const std::string& text) {
   RawDatagram d;

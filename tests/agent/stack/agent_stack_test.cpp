@@ -66,6 +66,42 @@ TEST(AgentStack, RunsTheControlCycleEndToEnd) {
   ASSERT_EQ(rig.output->written().size(), 1u);
 }
 
+TEST(AgentStack, WithTeamReportsThePlayerTellsItsTeamWhatItSeesOwnsAndDoes) {
+  AgentConfig config;
+  config.team_reports = true;
+  config.health_report_cycles = 3;
+  config.player_number = 4;
+  Rig rig(config);
+  for (int cycle = 0; cycle < 4; ++cycle) {
+    const CycleTrace& t = rig.step(cycle);
+    const ActuatorCommand& sent = rig.output->written().back();
+    ASSERT_EQ(sent.intranet.size(), cycle % 3 == 0 ? 4u : 3u) << cycle;  // Report every third cycle
+    std::vector<PlayerDatagram> told;
+    for (const RawDatagram& d : sent.intranet) {
+      const auto decoded = decode_datagram(d);
+      ASSERT_TRUE(decoded.has_value());
+      EXPECT_EQ(decoded->sender, AgentType::Player);
+      told.push_back(std::get<PlayerDatagram>(decoded->value));
+      EXPECT_EQ(told.back().player_number, 4);
+    }
+    const auto& world = std::get<PlayerWorldData>(told[0].payload);
+    const ArplObject& ball = t.world.object(ObjectKind::Ball);
+    EXPECT_TRUE(world.ball_seen);
+    EXPECT_NEAR(world.ball.distance, ball.distance, 1e-9);
+    EXPECT_NEAR(world.ball.angle, ball.angle, 1e-9);
+    EXPECT_FALSE(std::get<BallOwningData>(told[1].payload).owning);  // 2.5 m away
+    const auto& decision = std::get<DecisionVectorData>(told[2].payload);
+    EXPECT_EQ(decision.local, t.decision.local);
+    EXPECT_NEAR(decision.decision_vector.distance, t.motion.decision_vector.norm(), 1e-9);
+  }
+}
+
+TEST(AgentStack, WithoutTeamReportsNothingGoesOnTheIntranet) {
+  Rig rig;
+  rig.step(0);
+  EXPECT_TRUE(rig.output->written().back().intranet.empty());
+}
+
 TEST(AgentStack, SameInputsGiveByteIdenticalCommands) {
   Rig a, b;
   for (int c = 0; c < 90; ++c) {

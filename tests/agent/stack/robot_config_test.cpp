@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "coulomb/core/errors.h"
@@ -44,6 +49,26 @@ TEST(RobotConfig, SwappingADeviceIsOneLine) {
   EXPECT_EQ(c.checkpoint_path, "");  // none given: checkpoints stay in memory
 }
 
+TEST(RobotConfig, TheIntranetKeyIsFoundBesideTheRobotFileAndMustBeTheOwnersOnly) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("coulomb-robot-key-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string key = (dir / "team.key").string();
+  std::ofstream(key) << std::string(64, 'a') << "\n";
+  ::chmod(key.c_str(), 0600);
+  const std::string body =
+      "  <player number=\"3\"/>\n" + kChannels +
+      "  <input channel=\"udp-intranet\" listen=\"127.0.0.1:0\" key=\"team.key\"/>\n"
+      "  <output channel=\"udp-intranet\" peers=\"127.0.0.1:5100,127.0.0.1:5101\" key=\"team.key\"/>\n";
+  const std::string file = (dir / "robot.xml").string();
+  std::ofstream(file) << robot_file(body);
+  const RobotConfig c = load_robot_config(file, registry());
+  EXPECT_EQ(make_gate(c, registry())->channel_names(),
+            (std::vector<std::string>{"in:udp-devices", "in:udp-intranet", "out:udp-motors", "out:udp-intranet"}));
+  ::chmod(key.c_str(), 0644);  // readable by others: not a secret, refused
+  EXPECT_THROW(load_robot_config(file, registry()), ConfigError);
+  std::filesystem::remove_all(dir);
+}
+
 // Each defect is one ConfigError naming the file and the line it is on.
 TEST(RobotConfig, EachDefectNamesTheFileAndLine) {
   struct Case {
@@ -78,6 +103,10 @@ TEST(RobotConfig, EachDefectNamesTheFileAndLine) {
       {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\"/>\n"
        "  <output channel=\"udp-motors\" motors=\"127.0.0.1:0\"/>\n",
        5, "option 'motors' needs a port"},
+      {"  <player number=\"2\"/>\n" + kChannels + "  <output channel=\"udp-intranet\" peers=\"127.0.0.1:5100,\" key=\"/k\"/>\n",
+       6, "not an address:port: ''"},
+      {"  <player number=\"2\"/>\n" + kChannels + "  <output channel=\"udp-intranet\" peers=\"127.0.0.1:5100\"/>\n", 6,
+       "option 'key' is required"},
       {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" max_datagrams_per_read=\"1.5\"/>\n"
        "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
        4, "must be whole"},

@@ -18,15 +18,19 @@ namespace coulomb {
 // not be ignored).
 class ChannelOptions {
  public:
-  explicit ChannelOptions(std::map<std::string, std::string> values) : values_(std::move(values)) {}
+  // `folder`: where relative file names are found (the robot file's folder, with its slash).
+  explicit ChannelOptions(std::map<std::string, std::string> values, std::string folder = "")
+      : values_(std::move(values)), folder_(std::move(folder)) {}
   bool has(const std::string& name) const { return values_.count(name) != 0; }
   std::string text(const std::string& name) const;  // required
+  std::string path(const std::string& name) const;  // required; a relative name is taken from `folder`
   std::string text_or(const std::string& name, const std::string& fallback) const;
   double number_or(const std::string& name, double fallback, double min, double max) const;
   void finish() const;
 
  private:
   std::map<std::string, std::string> values_;
+  std::string folder_;
   mutable std::set<std::string> asked_;
 };
 
@@ -35,7 +39,8 @@ class ChannelRegistry {
   using InputFactory = std::function<std::unique_ptr<InputChannel>(const ChannelOptions&)>;
   using OutputFactory = std::function<std::unique_ptr<OutputChannel>(const ChannelOptions&)>;
 
-  // The channels every build has: inputs "udp-devices" and "synthetic", output "udp-motors".
+  // The channels every build has: inputs "udp-devices", "udp-intranet" and "synthetic",
+  // outputs "udp-motors" and "udp-intranet".
   static ChannelRegistry with_builtin_channels();
 
   void add_input(const std::string& name, InputFactory factory);

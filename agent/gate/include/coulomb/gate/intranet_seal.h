@@ -36,6 +36,9 @@ struct IntranetKey {
 };
 
 // The sealed bytes of one datagram; throws std::invalid_argument for a sender out of range.
+using SealedDatagram = std::array<std::uint8_t, kMaxSealedBytes>;
+std::size_t seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram,
+                          SealedDatagram& out);  // no allocation: the robot's cycle calls it
 std::vector<std::uint8_t> seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram);
 
 enum class SealVerdict : std::uint8_t { Accepted, Malformed, Forged, Replayed, TooOld, Count };

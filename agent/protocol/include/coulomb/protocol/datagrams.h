@@ -2,6 +2,7 @@
 // Team-intranet datagrams between players and coach (program 5.6). The Transfer layer's
 // intranet codec turns them into bytes and back.
 #include <cstdint>
+#include <optional>
 #include <variant>
 
 #include "coulomb/protocol/object_kind.h"
@@ -46,6 +47,16 @@ using PlayerPayload = std::variant<PlayerWorldData, BallOwningData, DecisionVect
 struct PlayerDatagram {
   std::uint8_t player_number{0};
   PlayerPayload payload{PlayerWorldData{}};
+};
+
+// What a player tells its team in one cycle (program 5.6): the ball as it sees it, whether
+// it owns the ball, the decision it runs and, every so often, its health.
+struct TeamReport {
+  AgentType sender{AgentType::Player};
+  PlayerWorldData world;
+  BallOwningData owning;
+  DecisionVectorData decision;
+  std::optional<ReportData> health;
 };
 
 // Coach -> players. target_player 0 addresses every player.

@@ -50,6 +50,9 @@ struct MotionCommand {
   bool emergency{false};   // stop with the emergency deceleration profile
 };
 
+// A player's datagrams to its team in one cycle: World, BallOwning, DecisionVector, Report.
+constexpr std::size_t kMaxTeamDatagrams = 4;
+
 struct ActuatorCommand {
   std::uint16_t version{kProtocolVersion};
   Stamp stamp{};
@@ -58,6 +61,9 @@ struct ActuatorCommand {
   double kick_power{0.0};
   double kick_elevation_deg{0.0};
   bool handler_on{false};
+  // What the player tells its team this cycle (the Transfer layer's intranet bytes): the
+  // gate's intranet channel seals and sends them; the device channels ignore them.
+  BoundedVector<RawDatagram, kMaxTeamDatagrams> intranet;
 };
 
 }  // namespace coulomb

@@ -34,7 +34,8 @@ struct RawPercepts {
   BoundedVector<VisionObject, kMaxVisionObjects> vision;
   WheelEncoders encoders;
   BoundedVector<RefereeCommand, 4> referee;
-  BoundedVector<RawDatagram, 12> datagrams;
+  // Intranet datagrams: the coach's (up to five kinds) and four from each of four teammates.
+  BoundedVector<RawDatagram, 24> datagrams;
   bool ball_in_handler{false};
   KickerStatus kicker{KickerStatus::Ready};
 };

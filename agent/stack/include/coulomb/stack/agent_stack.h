@@ -32,6 +32,11 @@ struct AgentConfig {
   std::uint8_t player_number{1};
   int tree_poll_cycles{30};     // check the tree file for changes once a second at 30 Hz
   std::string checkpoint_path;  // empty: checkpoints stay in memory; else resumed from at start
+  // The player reports to its team over the intranet (World, BallOwning and DecisionVector
+  // every cycle, Report every `health_report_cycles`): on a robot. The simulated match's
+  // coach reads the game itself, so its players send nothing.
+  bool team_reports{false};
+  int health_report_cycles{30};
 };
 
 // Everything one cycle produced: what `coulomb explain` prints and replay logs record.
@@ -88,6 +93,7 @@ class AgentStack {
  private:
   void maybe_throw(LayerId layer);
   void poll_tree();
+  TeamReport team_report(const CycleTrace& t) const;
   AgentCheckpoint make_checkpoint() const;
   void restore_layer(LayerId layer, bool with_ball);
   void restore(const AgentCheckpoint& checkpoint, bool with_ball);
@@ -113,6 +119,7 @@ class AgentStack {
   Stamp last_stamp_{};
   Stamp last_checkpoint_{};
   std::int64_t cycles_{0};
+  std::uint64_t faults_seen_{0};  // every FaultReport of every cycle: the Report datagram's count
 };
 
 }  // namespace coulomb

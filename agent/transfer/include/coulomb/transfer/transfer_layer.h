@@ -5,6 +5,7 @@
 #include <array>
 
 #include "coulomb/core/angle.h"
+#include "coulomb/protocol/datagrams.h"
 #include "coulomb/protocol/fault_report.h"
 #include "coulomb/protocol/motion_command.h"
 #include "coulomb/protocol/observation.h"
@@ -37,6 +38,8 @@ class TransferLayer {
 
   const Observation& parse(const RawPercepts& raw, FaultReports& faults);
   ActuatorCommand encode(const MotionCommand& command, double dt, FaultReports& faults);
+  // The player's report to its team, as intranet datagrams in `out.intranet` (replacing any).
+  void report_to_team(const TeamReport& report, ActuatorCommand& out) const;
 
   const GameState& game() const { return referee_.state(); }
   void restore_game(const GameState& game) { referee_.restore(game); }

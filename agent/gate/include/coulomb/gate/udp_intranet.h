@@ -1,0 +1,72 @@
+#pragma once
+// The team intranet over UDP, sealed with the team key (intranet_seal.h). The output sends
+// every datagram the player's Transfer layer wrote for its team (ActuatorCommand::intranet)
+// to each peer; the input opens what arrives at its port and hands the Transfer layer only
+// datagrams whose seal verifies and that it did not take before. Refused datagrams are
+// FaultReports on the Intranet channel: malformed, forged or not from the sender the seal
+// names -> CorruptDatagram; replayed or too old -> OutOfSequence. IPv4 dotted quads only.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "coulomb/gate/gate.h"
+#include "coulomb/gate/intranet_seal.h"
+#include "coulomb/gate/udp_channels.h"
+
+namespace coulomb {
+
+// The seal's sender of an intranet datagram: 0 for the coach, else the player's number
+// (the codec's header, intranet.h: [2] sender AgentType, [4] player number); -1 if neither.
+int intranet_sender(const RawDatagram& datagram);
+
+class UdpIntranetInput : public InputChannel {
+ public:
+  struct Config {
+    UdpEndpoint listen;
+    IntranetKey key;
+    int max_datagrams_per_read{128};  // a flood is drained over several cycles
+  };
+  explicit UdpIntranetInput(Config config);
+  std::string name() const override { return "udp-intranet"; }
+  // Rebinds the port. The replay windows stay: a restarted gate must not take old datagrams again.
+  void open() override;
+  // Of several datagrams of one kind from one sender (and, from the coach, for one player)
+  // in a cycle, the last to arrive replaces the others: the Transfer layer wants the news.
+  void read(Stamp now, RawPercepts& into, FaultReports& faults) override;
+  std::uint16_t local_port() const;
+  int count(SealVerdict v) const { return opener_.count(v); }
+
+ private:
+  Config config_;
+  std::optional<UdpSocket> socket_;
+  IntranetOpener opener_;
+  std::array<std::uint8_t, kMaxSealedBytes + 1> buffer_{};
+};
+
+class UdpIntranetOutput : public OutputChannel {
+ public:
+  struct Config {
+    UdpEndpoint local{"0.0.0.0", 0};
+    std::vector<UdpEndpoint> peers;  // the coach and the teammates, or a broadcast address
+    IntranetKey key;
+    // Sequence numbers start from this clock (µs), so a restarted robot's datagrams are
+    // newer than any its peers took before it went down. Empty: the system clock.
+    std::function<std::uint64_t()> sequence_clock;
+  };
+  static constexpr std::size_t kMaxPeers = 8;
+  explicit UdpIntranetOutput(Config config);
+  std::string name() const override { return "udp-intranet"; }
+  void open() override;
+  // Throws std::invalid_argument for a datagram that names no sender (the stack's own bug).
+  void write(const ActuatorCommand& command) override;
+
+ private:
+  Config config_;
+  std::optional<UdpSocket> socket_;
+  std::uint64_t sequence_{0};
+  SealedDatagram sealed_{};
+};
+
+}  // namespace coulomb

@@ -1,0 +1,111 @@
+#include "coulomb/gate/udp_intranet.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "coulomb/protocol/datagrams.h"
+
+namespace coulomb {
+namespace {
+
+constexpr std::size_t kSenderByte = 2, kTypeByte = 3, kPlayerByte = 4, kHeaderBytes = 5;
+
+FaultReport intranet_fault(Stamp now, FaultKind kind, double value) {
+  FaultReport f;
+  f.stamp = now;
+  f.reporter = LayerId::Gate;
+  f.channel = Channel::Intranet;
+  f.kind = kind;
+  f.value = value;
+  return f;
+}
+
+// Datagrams that carry the same news: one sender, one data type, one addressed player.
+bool same_news(const RawDatagram& a, const RawDatagram& b) {
+  return a.size >= kHeaderBytes && b.size >= kHeaderBytes && a.bytes[kSenderByte] == b.bytes[kSenderByte] &&
+         a.bytes[kTypeByte] == b.bytes[kTypeByte] && a.bytes[kPlayerByte] == b.bytes[kPlayerByte];
+}
+
+std::uint64_t system_micros() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+}  // namespace
+
+int intranet_sender(const RawDatagram& d) {
+  if (d.size < kHeaderBytes) return -1;
+  const std::uint8_t type = d.bytes[kSenderByte], player = d.bytes[kPlayerByte];
+  if (type == static_cast<std::uint8_t>(AgentType::Coach)) return 0;
+  if (type != static_cast<std::uint8_t>(AgentType::Player) && type != static_cast<std::uint8_t>(AgentType::Goalie)) return -1;
+  return player >= 1 && player < kIntranetSenders ? player : -1;
+}
+
+UdpIntranetInput::UdpIntranetInput(Config config) : config_(std::move(config)), opener_(config_.key) {
+  parse_endpoint(config_.listen.address + ":" + std::to_string(config_.listen.port));  // a bad address fails now
+}
+
+void UdpIntranetInput::open() {
+  socket_.reset();
+  socket_.emplace(UdpSocket::bound(config_.listen));
+}
+
+std::uint16_t UdpIntranetInput::local_port() const {
+  if (!socket_) throw std::logic_error("udp-intranet: not open");
+  return socket_->local_port();
+}
+
+void UdpIntranetInput::read(Stamp now, RawPercepts& into, FaultReports& faults) {
+  if (!socket_) open();
+  for (int i = 0; i < config_.max_datagrams_per_read; ++i) {
+    bool truncated = false;
+    const std::optional<std::size_t> n = socket_->receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) break;
+    RawDatagram datagram;
+    int sender = -1;
+    const SealVerdict v = truncated ? SealVerdict::Malformed : opener_.open(buffer_.data(), *n, datagram, sender);
+    if (v != SealVerdict::Accepted) {
+      const bool stale = v == SealVerdict::Replayed || v == SealVerdict::TooOld;
+      faults.push_back(intranet_fault(now, stale ? FaultKind::OutOfSequence : FaultKind::CorruptDatagram, static_cast<double>(*n)));
+      continue;
+    }
+    // A teammate holds the team key too; it still may not speak for another player.
+    if (intranet_sender(datagram) != sender) {
+      faults.push_back(intranet_fault(now, FaultKind::CorruptDatagram, static_cast<double>(sender)));
+      continue;
+    }
+    RawDatagram* older = std::find_if(into.datagrams.begin(), into.datagrams.end(),
+                                      [&](const RawDatagram& d) { return same_news(d, datagram); });
+    if (older != into.datagrams.end()) *older = datagram;
+    else if (!into.datagrams.push_back(datagram))
+      faults.push_back(intranet_fault(now, FaultKind::Overflow, static_cast<double>(into.datagrams.size())));
+  }
+}
+
+UdpIntranetOutput::UdpIntranetOutput(Config config) : config_(std::move(config)) {
+  if (config_.peers.empty() || config_.peers.size() > kMaxPeers)
+    throw std::invalid_argument("udp-intranet: 1 to " + std::to_string(kMaxPeers) + " peers");
+  for (const UdpEndpoint& p : config_.peers)
+    if (p.port == 0) throw std::invalid_argument("udp-intranet: a peer needs a port (not 0)");
+  if (!config_.sequence_clock) config_.sequence_clock = system_micros;
+}
+
+void UdpIntranetOutput::open() {
+  socket_.reset();
+  socket_.emplace(UdpSocket::bound(config_.local));
+}
+
+void UdpIntranetOutput::write(const ActuatorCommand& command) {
+  if (command.intranet.empty()) return;
+  if (!socket_) open();
+  for (const RawDatagram& d : command.intranet) {
+    const int sender = intranet_sender(d);
+    if (sender < 0) throw std::invalid_argument("udp-intranet: a datagram names no sender");
+    sequence_ = std::max(sequence_ + 1, config_.sequence_clock());
+    const std::size_t size = seal_datagram(config_.key, sender, sequence_, d, sealed_);
+    for (const UdpEndpoint& peer : config_.peers) socket_->send_to(peer, sealed_.data(), size);
+  }
+}
+
+}  // namespace coulomb
