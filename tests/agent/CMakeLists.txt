@@ -28,7 +28,7 @@ add_test(NAME robot_build_links_no_mujoco_or_libtorch
 coulomb_test(agent_bundle_tests SOURCES bundle/manifest_test.cpp LIBS coulomb_agent_bundle)
 
 # The robot program as a process: its bundle, its motors on loopback, SIGTERM and a restart.
-coulomb_test(agent_robot_tests SOURCES robot/robot_program_test.cpp LIBS coulomb_agent_bundle coulomb_agent_gate)
+coulomb_test(agent_robot_tests SOURCES robot/robot_program_test.cpp LIBS coulomb_agent_bundle coulomb_agent_gate coulomb_agent_transfer)
 target_compile_definitions(agent_robot_tests PRIVATE COULOMB_ROBOT_PROGRAM="$<TARGET_FILE:coulomb-robot>")
 add_dependencies(agent_robot_tests coulomb-robot)
 # A sanitized build installs instrumented libraries: the consumer links the sanitizers too.

@@ -42,7 +42,9 @@ std::string ChannelOptions::path(const std::string& name) const {
 }
 
 std::string ChannelOptions::text_or(const std::string& name, const std::string& fallback) const {
-  return has(name) ? text(name) : (asked_.insert(name), fallback);
+  if (has(name)) return text(name);
+  asked_.insert(name);  // known, though not given: finish() must not call it unknown
+  return fallback;
 }
 
 double ChannelOptions::number_or(const std::string& name, double fallback, double min, double max) const {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <poll.h>
+#include <sys/stat.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,7 +20,9 @@
 
 #include "coulomb/bundle/manifest.h"
 #include "coulomb/gate/device_wire.h"
+#include "coulomb/gate/intranet_seal.h"
 #include "coulomb/gate/udp_channels.h"
+#include "coulomb/transfer/intranet.h"
 
 namespace coulomb {
 namespace {
@@ -49,12 +52,13 @@ std::string make_bundle(const std::string& root) {
   return dir;
 }
 
-std::string make_robot_file(const std::string& root, std::uint16_t motors_port) {
+// `more`: further channel lines.
+std::string make_robot_file(const std::string& root, std::uint16_t motors_port, const std::string& more = "") {
   const std::string path = root + "/robot.xml";
   spit(path, "<?xml version=\"1.0\"?>\n<coulomb-robot format=\"1\">\n  <player number=\"3\"/>\n"
              "  <checkpoint file=\"player3.checkpoint\" interval=\"0.2\"/>\n  <input channel=\"synthetic\"/>\n"
              "  <output channel=\"udp-motors\" motors=\"127.0.0.1:" +
-                 std::to_string(motors_port) + "\"/>\n</coulomb-robot>\n");
+                 std::to_string(motors_port) + "\"/>\n" + more + "</coulomb-robot>\n");
   return path;
 }
 
@@ -115,10 +119,20 @@ int motor_datagrams(UdpSocket& motors, int wanted, double seconds, ActuatorComma
   return got;
 }
 
-TEST(CoulombRobot, RunsABundleStopsOnSigtermWithACheckpointAndResumesFromIt) {
-  const std::string root = ::testing::TempDir() + "/coulomb-robot-" + std::to_string(getpid());
-  fs::remove_all(root);
-  fs::create_directories(root);
+// Each test's files in a folder of its own, removed however the test ends.
+class CoulombRobot : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root = ::testing::TempDir() + "/coulomb-robot-" + std::to_string(getpid()) + "-" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(root);
+    fs::create_directories(root);
+  }
+  void TearDown() override { fs::remove_all(root); }
+  std::string root;
+};
+
+TEST_F(CoulombRobot, RunsABundleStopsOnSigtermWithACheckpointAndResumesFromIt) {
   const std::string bundle = make_bundle(root);
   UdpSocket motors = UdpSocket::bound({"127.0.0.1", 0});
   const std::string robot = make_robot_file(root, motors.local_port());
@@ -144,13 +158,9 @@ TEST(CoulombRobot, RunsABundleStopsOnSigtermWithACheckpointAndResumesFromIt) {
   EXPECT_EQ(wait_exit(second, 20.0), 0) << slurp(second.err);
   EXPECT_NE(slurp(second.out).find("resumed from " + root + "/player3.checkpoint"), std::string::npos)
       << slurp(second.out);
-  fs::remove_all(root);
 }
 
-TEST(CoulombRobot, RefusesACheckpointInsideItsBundle) {
-  const std::string root = ::testing::TempDir() + "/coulomb-robot-inside-" + std::to_string(getpid());
-  fs::remove_all(root);
-  fs::create_directories(root);
+TEST_F(CoulombRobot, RefusesACheckpointInsideItsBundle) {
   const std::string bundle = make_bundle(root);
   const std::string robot = root + "/robot.xml";
   spit(robot, "<?xml version=\"1.0\"?>\n<coulomb-robot format=\"1\">\n  <player number=\"3\"/>\n"
@@ -160,13 +170,9 @@ TEST(CoulombRobot, RefusesACheckpointInsideItsBundle) {
   EXPECT_EQ(wait_exit(p, 20.0), 2);
   EXPECT_NE(slurp(p.err).find("lies inside the bundle"), std::string::npos) << slurp(p.err);
   EXPECT_FALSE(fs::exists(bundle + "/p.checkpoint"));
-  fs::remove_all(root);
 }
 
-TEST(CoulombRobot, RefusesABundleWithOneChangedByteAndRunsNothing) {
-  const std::string root = ::testing::TempDir() + "/coulomb-robot-bad-" + std::to_string(getpid());
-  fs::remove_all(root);
-  fs::create_directories(root);
+TEST_F(CoulombRobot, RefusesABundleWithOneChangedByteAndRunsNothing) {
   const std::string bundle = make_bundle(root);
   std::string tree = slurp(bundle + "/tree.xml");
   tree[tree.size() / 2] = tree[tree.size() / 2] == 'a' ? 'b' : 'a';
@@ -179,7 +185,49 @@ TEST(CoulombRobot, RefusesABundleWithOneChangedByteAndRunsNothing) {
   EXPECT_NE(err.find("tree.xml"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(root + "/player3.checkpoint"));
-  fs::remove_all(root);
+}
+
+TEST_F(CoulombRobot, ReportsToItsTeamOverTheIntranetSealedWithTheTeamKey) {
+  const std::string bundle = make_bundle(root);
+  const std::string key = root + "/team.key";
+  spit(key, "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef\n");
+  ::chmod(key.c_str(), 0600);
+  UdpSocket base_station = UdpSocket::bound({"127.0.0.1", 0});
+  const std::string robot = make_robot_file(
+      root, 9,
+      "  <output channel=\"udp-intranet\" peers=\"127.0.0.1:" + std::to_string(base_station.local_port()) +
+          "\" key=\"team.key\"/>\n");
+  const Process p = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "1.5"}, root, "reports");
+  EXPECT_EQ(wait_exit(p, 20.0), 0) << slurp(p.err);
+
+  IntranetOpener opener(IntranetKey::load(key));
+  std::array<int, 8> by_type{};
+  std::array<std::uint8_t, kMaxSealedBytes + 1> buffer{};
+  int opened = 0, refused = 0;
+  bool truncated = false;
+  while (const auto n = base_station.receive(buffer.data(), buffer.size(), truncated)) {
+    RawDatagram d;
+    int sender = -1;
+    if (truncated || opener.open(buffer.data(), *n, d, sender) != SealVerdict::Accepted) {
+      ++refused;
+      continue;
+    }
+    const auto decoded = decode_datagram(d);
+    ASSERT_TRUE(decoded.has_value());
+    const auto& player = std::get<PlayerDatagram>(decoded->value);
+    EXPECT_EQ(sender, 3);
+    EXPECT_EQ(player.player_number, 3);
+    ++opened;
+    ++by_type[player.payload.index()];
+  }
+  EXPECT_EQ(refused, 0);
+  // About 45 cycles at 30 Hz: World, BallOwning and DecisionVector each, Report once a second.
+  EXPECT_GE(by_type[0], 15);                // PlayerWorldData (a loaded machine runs fewer cycles)
+  EXPECT_EQ(by_type[1], by_type[0]);        // BallOwningData
+  EXPECT_EQ(by_type[2], by_type[0]);        // DecisionVectorData
+  EXPECT_GE(by_type[3], 1);                 // ReportData
+  EXPECT_LE(by_type[3], 2);
+  EXPECT_EQ(opened, by_type[0] * 3 + by_type[3]);
 }
 
 }  // namespace
