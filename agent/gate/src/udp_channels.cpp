@@ -90,6 +90,11 @@ std::uint16_t UdpSocket::local_port() const {
   return ntohs(a.sin_port);
 }
 
+void UdpSocket::allow_broadcast() {
+  const int on = 1;
+  if (::setsockopt(fd_, SOL_SOCKET, SO_BROADCAST, &on, sizeof on) != 0) throw socket_error("udp SO_BROADCAST");
+}
+
 std::optional<std::size_t> UdpSocket::receive(std::uint8_t* buffer, std::size_t capacity, bool& truncated) {
   // MSG_TRUNC: the datagram's real length comes back even when it did not fit.
   const ssize_t n = ::recv(fd_, buffer, capacity, MSG_TRUNC);

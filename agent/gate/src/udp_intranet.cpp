@@ -86,14 +86,22 @@ void UdpIntranetInput::read(Stamp now, RawPercepts& into, FaultReports& faults) 
 UdpIntranetOutput::UdpIntranetOutput(Config config) : config_(std::move(config)) {
   if (config_.peers.empty() || config_.peers.size() > kMaxPeers)
     throw std::invalid_argument("udp-intranet: 1 to " + std::to_string(kMaxPeers) + " peers");
-  for (const UdpEndpoint& p : config_.peers)
+  for (std::size_t i = 0; i < config_.peers.size(); ++i) {
+    const UdpEndpoint& p = config_.peers[i];
     if (p.port == 0) throw std::invalid_argument("udp-intranet: a peer needs a port (not 0)");
+    // A peer named twice would take every datagram twice, the second each time a replay.
+    for (std::size_t j = 0; j < i; ++j)
+      if (config_.peers[j].address == p.address && config_.peers[j].port == p.port)
+        throw std::invalid_argument("udp-intranet: peer " + p.address + ":" + std::to_string(p.port) + " named twice");
+  }
   if (!config_.sequence_clock) config_.sequence_clock = system_micros;
 }
 
 void UdpIntranetOutput::open() {
   socket_.reset();
   socket_.emplace(UdpSocket::bound(config_.local));
+  socket_->allow_broadcast();
+  sequence_ = std::max(sequence_, config_.sequence_clock());
 }
 
 void UdpIntranetOutput::write(const ActuatorCommand& command) {
@@ -102,9 +110,14 @@ void UdpIntranetOutput::write(const ActuatorCommand& command) {
   for (const RawDatagram& d : command.intranet) {
     const int sender = intranet_sender(d);
     if (sender < 0) throw std::invalid_argument("udp-intranet: a datagram names no sender");
-    sequence_ = std::max(sequence_ + 1, config_.sequence_clock());
-    const std::size_t size = seal_datagram(config_.key, sender, sequence_, d, sealed_);
-    for (const UdpEndpoint& peer : config_.peers) socket_->send_to(peer, sealed_.data(), size);
+    const std::size_t size = seal_datagram(config_.key, sender, ++sequence_, d, sealed_);
+    for (const UdpEndpoint& peer : config_.peers) {
+      try {
+        socket_->send_to(peer, sealed_.data(), size);
+      } catch (const std::runtime_error&) {
+        ++send_failures_;
+      }
+    }
   }
 }
 

@@ -163,15 +163,15 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
   const bool encode_ok = supervisor_.run(LayerId::Transfer, [&] {
     t.actuators = transfer_.encode(t.motion, dt, t.faults);
     t.wheel_targets = transfer_.last_wheel_targets();
+    if (config_.team_reports) transfer_.report_to_team(team_report(t), t.actuators);
   });
   if (!encode_ok) t.actuators = ActuatorCommand{};
-  faults_seen_ += t.faults.size();
-  if (config_.team_reports && encode_ok) transfer_.report_to_team(team_report(t), t.actuators);
   t.layer_ok[static_cast<int>(LayerId::Transfer)] = t.layer_ok[static_cast<int>(LayerId::Transfer)] && encode_ok;
   t.layer_ok[static_cast<int>(LayerId::Gate)] =
       supervisor_.run(LayerId::Gate, [&] { gate_->write(t.actuators); }) && gate_ok;
 
   supervisor_.report(t.faults);
+  faults_seen_ += t.faults.size();  // the next Report counts them
   supervisor_.end_cycle();
   if (cycles_ == 0 || (now - last_checkpoint_).seconds() >= config_.supervisor.checkpoint_interval) save_checkpoint(now);
   ++cycles_;
@@ -186,7 +186,10 @@ TeamReport AgentStack::team_report(const CycleTrace& t) const {
   if (ball.visible) r.world.ball = Polar{ball.distance, ball.angle};
   r.owning.owning = t.world.owner == BallOwner::Me;
   r.decision.local = static_cast<std::uint16_t>(std::clamp(t.decision.local, 0, 0xffff));
-  r.decision.decision_vector = Polar{t.motion.decision_vector.norm(), vec_angle_deg(t.motion.decision_vector)};
+  // The wire bounds a polar's length (kMaxCoachDistance); |F_T| near an object exceeds it
+  // (charge / r², r >= 0.2 m), and is sent as that bound.
+  r.decision.decision_vector =
+      Polar{std::min(t.motion.decision_vector.norm(), kMaxCoachDistance), vec_angle_deg(t.motion.decision_vector)};
   if (config_.health_report_cycles > 0 && cycles_ % config_.health_report_cycles == 0) {
     std::size_t restarts = 0;
     for (int l = 0; l < kLayerCount; ++l) restarts += supervisor_.restarts(static_cast<LayerId>(l));

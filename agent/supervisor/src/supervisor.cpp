@@ -33,6 +33,10 @@ void Supervisor::report(const FaultReports& faults) {
     // Only input-channel data (Transfer, Predict) and commands indict a device; what the
     // Decision layer reports about the data it was given is logged, not acted on.
     if (f.channel == Channel::None || f.reporter == LayerId::Decision) continue;
+    // The team intranet is a shared network: refused datagrams there are other hosts' (or a
+    // forger's), which no Gate restart stops, and acting on them would let anyone who can
+    // reach the port restart the robot. They are logged and counted, not acted on.
+    if (f.channel == Channel::Intranet) continue;
     auto& recent = recent_faults_[static_cast<std::size_t>(f.channel)];
     recent.push_back(now_);
     while (!recent.empty() && (now_ - recent.front()).seconds() > config_.fault_window) recent.pop_front();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 
 namespace coulomb {
 namespace {
@@ -70,6 +71,13 @@ TEST(Trig, Atan2AxesAndTheOriginAndANegativeZeroGiveTheConventionsAngles) {
   EXPECT_NEAR(atan2_deg(-1.0, -1.0), -135.0, 1e-13);
   EXPECT_TRUE(std::isnan(atan2_deg(std::numeric_limits<double>::quiet_NaN(), 1.0)));
   EXPECT_EQ(atan2_deg(1.0, std::numeric_limits<double>::infinity()), 0.0);
+}
+
+TEST(Trig, Atan2OfSubnormalAndHugeCoordinatesStaysExact) {
+  for (const auto& [y, x] : {std::pair{2e-320, 3e-320}, std::pair{1e-315, 1.2e-315}, std::pair{-4e-300, 7e-301},
+                             std::pair{1e305, -1.3e305}}) {
+    EXPECT_NEAR(atan2_deg(y, x), std::atan2(y, x) / kRadPerDeg, 1e-13) << y << ", " << x;
+  }
 }
 
 }  // namespace

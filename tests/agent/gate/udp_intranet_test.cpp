@@ -125,7 +125,42 @@ TEST(UdpIntranet, OfOneKindOfNewsFromOneSenderTheLastToArriveIsKept) {
   robot.read();
   ASSERT_EQ(robot.percepts.datagrams.size(), 4u);
   EXPECT_TRUE(same_bytes(robot.percepts.datagrams[0], team_datagram(AgentType::Player, kWorld, 3, 2)));
+  EXPECT_TRUE(same_bytes(robot.percepts.datagrams[1], team_datagram(AgentType::Player, kOwning, 3, 0)));
+  EXPECT_TRUE(same_bytes(robot.percepts.datagrams[2], team_datagram(AgentType::Coach, coach_world, 2, 8)));
+  EXPECT_TRUE(same_bytes(robot.percepts.datagrams[3], team_datagram(AgentType::Coach, coach_world, 4, 9)));
   EXPECT_TRUE(robot.faults.empty());
+}
+
+TEST(UdpIntranet, DatagramsOvertakenOnTheWayWithinTheWindowAreStillTaken) {
+  Listener robot(key_of(7));
+  UdpSocket relay = UdpSocket::bound({"127.0.0.1", 0});
+  Sender mate(key_of(7), {{"127.0.0.1", relay.local_port()}}, 1'000'000);
+  const auto kDecision = static_cast<std::uint8_t>(PlayerDataType::DecisionVector);
+  mate.send({team_datagram(AgentType::Player, kWorld, 3, 1), team_datagram(AgentType::Player, kOwning, 3, 1),
+             team_datagram(AgentType::Player, kDecision, 3, 1)});  // sequences one apart, whatever the clock
+  Listener::settle();
+  std::array<std::array<std::uint8_t, kMaxSealedBytes>, 3> sealed{};
+  std::array<std::size_t, 3> sizes{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    bool truncated = false;
+    sizes[i] = relay.receive(sealed[i].data(), sealed[i].size(), truncated).value();
+  }
+  for (std::size_t i : {2u, 0u, 1u}) relay.send_to(robot.endpoint(), sealed[i].data(), sizes[i]);  // reordered
+  Listener::settle();
+  robot.read();
+  EXPECT_EQ(robot.input.count(SealVerdict::Accepted), 3);
+  EXPECT_EQ(robot.percepts.datagrams.size(), 3u);
+  EXPECT_TRUE(robot.faults.empty());
+}
+
+TEST(UdpIntranet, APeerTheNetworkCannotReachCostsItsDatagramNeverTheCycle) {
+  Listener robot(key_of(7));
+  // 192.0.2.0/24 is reserved for documentation: no route to it here, or a send into the void.
+  Sender s(key_of(7), {{"192.0.2.1", 9}, robot.endpoint()}, 1);
+  EXPECT_NO_THROW(s.send({team_datagram(AgentType::Player, kWorld, 3, 1)}));
+  Listener::settle();
+  robot.read();
+  EXPECT_EQ(robot.percepts.datagrams.size(), 1u);
 }
 
 TEST(UdpIntranet, ARestartedSenderIsHeardAtOnceSinceItsSequenceFollowsTheClock) {
@@ -151,6 +186,9 @@ TEST(UdpIntranet, ADatagramNamingNoSenderIsTheStacksBugAndThrows) {
   EXPECT_THROW(s.send({team_datagram(static_cast<AgentType>(9), kWorld, 3, 1)}), std::invalid_argument);
   EXPECT_THROW(s.send({team_datagram(AgentType::Player, kWorld, 0, 1)}), std::invalid_argument);
   EXPECT_THROW(UdpIntranetOutput(UdpIntranetOutput::Config{{"127.0.0.1", 0}, {}, key_of(7), nullptr}), std::invalid_argument);
+  // A peer named twice would take each datagram twice, the second a replay.
+  EXPECT_THROW(UdpIntranetOutput(UdpIntranetOutput::Config{{"127.0.0.1", 0}, {robot.endpoint(), robot.endpoint()}, key_of(7), nullptr}),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <fcntl.h>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -87,11 +88,16 @@ Process start(const std::vector<std::string>& args, const std::string& root, con
 }
 
 // The exit status, or -1 if it did not exit within `seconds` (then it is killed).
-int wait_exit(const Process& p, double seconds) {
+// `meanwhile` runs while it waits and once after the exit (a reader that keeps a socket drained).
+int wait_exit(const Process& p, double seconds, const std::function<void()>& meanwhile = {}) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   int status = 0;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (waitpid(p.pid, &status, WNOHANG) == p.pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
+    if (meanwhile) meanwhile();
+    if (waitpid(p.pid, &status, WNOHANG) == p.pid) {
+      if (meanwhile) meanwhile();
+      return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   kill(p.pid, SIGKILL);
@@ -197,30 +203,36 @@ TEST_F(CoulombRobot, ReportsToItsTeamOverTheIntranetSealedWithTheTeamKey) {
       root, 9,
       "  <output channel=\"udp-intranet\" peers=\"127.0.0.1:" + std::to_string(base_station.local_port()) +
           "\" key=\"team.key\"/>\n");
-  const Process p = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "1.5"}, root, "reports");
-  EXPECT_EQ(wait_exit(p, 20.0), 0) << slurp(p.err);
-
   IntranetOpener opener(IntranetKey::load(key));
   std::array<int, 8> by_type{};
   std::array<std::uint8_t, kMaxSealedBytes + 1> buffer{};
-  int opened = 0, refused = 0;
-  bool truncated = false;
-  while (const auto n = base_station.receive(buffer.data(), buffer.size(), truncated)) {
-    RawDatagram d;
-    int sender = -1;
-    if (truncated || opener.open(buffer.data(), *n, d, sender) != SealVerdict::Accepted) {
-      ++refused;
-      continue;
+  int opened = 0, refused = 0, undecoded = 0, misnamed = 0;
+  // Read as the robot sends: a socket left to fill for the whole run could drop some.
+  auto drain = [&] {
+    bool truncated = false;
+    while (const auto n = base_station.receive(buffer.data(), buffer.size(), truncated)) {
+      RawDatagram d;
+      int sender = -1;
+      if (truncated || opener.open(buffer.data(), *n, d, sender) != SealVerdict::Accepted) {
+        ++refused;
+        continue;
+      }
+      const auto decoded = decode_datagram(d);
+      if (!decoded || !std::holds_alternative<PlayerDatagram>(decoded->value)) {
+        ++undecoded;
+        continue;
+      }
+      const auto& player = std::get<PlayerDatagram>(decoded->value);
+      if (sender != 3 || player.player_number != 3) ++misnamed;
+      ++opened;
+      ++by_type[player.payload.index()];
     }
-    const auto decoded = decode_datagram(d);
-    ASSERT_TRUE(decoded.has_value());
-    const auto& player = std::get<PlayerDatagram>(decoded->value);
-    EXPECT_EQ(sender, 3);
-    EXPECT_EQ(player.player_number, 3);
-    ++opened;
-    ++by_type[player.payload.index()];
-  }
+  };
+  const Process p = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "1.5"}, root, "reports");
+  EXPECT_EQ(wait_exit(p, 20.0, drain), 0) << slurp(p.err);
   EXPECT_EQ(refused, 0);
+  EXPECT_EQ(undecoded, 0);
+  EXPECT_EQ(misnamed, 0);
   // About 45 cycles at 30 Hz: World, BallOwning and DecisionVector each, Report once a second.
   EXPECT_GE(by_type[0], 15);                // PlayerWorldData (a loaded machine runs fewer cycles)
   EXPECT_EQ(by_type[1], by_type[0]);        // BallOwningData

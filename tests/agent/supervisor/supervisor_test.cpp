@@ -134,6 +134,18 @@ TEST_F(SupervisorTest, AFloodOfFaultsFromAChannelRestartsTheLayerBehindIt) {
   EXPECT_EQ(restarted(LayerId::Decision), 1);
 }
 
+TEST_F(SupervisorTest, AFloodOnTheTeamIntranetIsLoggedButRestartsNothing) {
+  config_.fault_limit = 5;
+  make();
+  at(0.0);
+  FaultReports faults;
+  for (int i = 0; i < 40; ++i) faults.push_back({Stamp{}, LayerId::Gate, Channel::Intranet, FaultKind::CorruptDatagram});
+  supervisor_->report(faults);  // forged datagrams from anyone who reaches the port
+  EXPECT_EQ(restarted(LayerId::Gate), 0);
+  EXPECT_EQ(restarted(LayerId::Transfer), 0);
+  EXPECT_EQ(log_.count(EventKind::Fault), 40u);
+}
+
 TEST(EventLog, KeepsTheNewestEventsAndCountsAll) {
   EventLog log(2);
   for (int i = 0; i < 5; ++i) log.record({i, Stamp{}, EventKind::Restart, LayerId::Gate, Channel::None, FaultKind::Exception, -1, 0.0, ""});

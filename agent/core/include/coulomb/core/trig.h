@@ -52,7 +52,10 @@ inline SinCos sin_cos_deg(double deg) {
 inline double atan2_deg(double y, double x) {
   using trig_detail::kPi;
   const double ax = std::abs(x), ay = std::abs(y);
-  if (!(ax <= 1e300 && ay <= 1e300) || (ax == 0.0 && ay == 0.0)) {  // NaN, huge, infinite, origin
+  // NaN, infinite, huge (the products below overflow), tiny (√3 times a subnormal loses its
+  // digits) and the origin go to glibc.
+  const double larger = ax > ay ? ax : ay;
+  if (!(larger <= 1e300 && larger >= 1e-290)) {
     const double a = std::atan2(y, x) * (180.0 / kPi);
     return a == -180.0 ? 180.0 : a;
   }

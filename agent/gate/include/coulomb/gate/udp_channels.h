@@ -33,6 +33,8 @@ class UdpSocket {
   ~UdpSocket();
 
   std::uint16_t local_port() const;
+  // Lets it send to a broadcast address (SO_BROADCAST); throws std::runtime_error if refused.
+  void allow_broadcast();
   // One waiting datagram into `buffer`, nullopt when none waits. A datagram longer than
   // `capacity` is consumed whole and reported with `truncated`.
   std::optional<std::size_t> receive(std::uint8_t* buffer, std::size_t capacity, bool& truncated);

@@ -49,23 +49,29 @@ class UdpIntranetOutput : public OutputChannel {
  public:
   struct Config {
     UdpEndpoint local{"0.0.0.0", 0};
-    std::vector<UdpEndpoint> peers;  // the coach and the teammates, or a broadcast address
+    std::vector<UdpEndpoint> peers;  // the coach and the teammates, or a broadcast address; no repeats
     IntranetKey key;
-    // Sequence numbers start from this clock (µs), so a restarted robot's datagrams are
-    // newer than any its peers took before it went down. Empty: the system clock.
+    // At each open the sequence jumps to this clock (µs) and then counts one per datagram,
+    // so a robot started again is newer than anything its peers took before, and the
+    // receivers' 64-datagram window holds 64 datagrams. Empty: the system clock, which must
+    // not run back across restarts (an RTC or NTP): one that does is refused as too old.
     std::function<std::uint64_t()> sequence_clock;
   };
   static constexpr std::size_t kMaxPeers = 8;
   explicit UdpIntranetOutput(Config config);
   std::string name() const override { return "udp-intranet"; }
   void open() override;
-  // Throws std::invalid_argument for a datagram that names no sender (the stack's own bug).
+  // A peer the network cannot reach now (a dropped link) costs that datagram, counted, and
+  // never the cycle: the motors' channel writes after this one. Throws std::invalid_argument
+  // only for a datagram that names no sender (the stack's own bug).
   void write(const ActuatorCommand& command) override;
+  std::uint64_t send_failures() const { return send_failures_; }
 
  private:
   Config config_;
   std::optional<UdpSocket> socket_;
   std::uint64_t sequence_{0};
+  std::uint64_t send_failures_{0};
   SealedDatagram sealed_{};
 };
 

@@ -119,7 +119,7 @@ class AgentStack {
   Stamp last_stamp_{};
   Stamp last_checkpoint_{};
   std::int64_t cycles_{0};
-  std::uint64_t faults_seen_{0};  // every FaultReport of every cycle: the Report datagram's count
+  std::uint64_t faults_seen_{0};  // every FaultReport of the cycles before: the Report datagram's count
 };
 
 }  // namespace coulomb
