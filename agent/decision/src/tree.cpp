@@ -2,6 +2,7 @@
 
 #include "coulomb/world/field_side.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -124,7 +125,7 @@ class TreeBuilder {
       }
     } else if (section == Section::Strategy) {
       if (tag != "local") f_.fail(e, "a <strategy> block decides with <local name=\"...\"/>, not <" + tag + ">");
-      f_.only_attrs(e, {"name", "anchor", "toward", "offset", "lateral", "ball_clearance", "line_margin"});
+      f_.only_attrs(e, {"name", "anchor", "toward", "offset", "lateral", "ball_clearance", "line_margin", "guard"});
       const std::string name = f_.attr(e, "name");
       n.target = theta_.local_index(name);
       if (n.target < 0) f_.fail(e, "unknown local decision '" + name + "': the team file defines " + join(theta_.locals()));
@@ -132,7 +133,7 @@ class TreeBuilder {
       used_locals_.emplace_back(n.target, n.line);
       if (e.Attribute("anchor") != nullptr || e.Attribute("toward") != nullptr || e.Attribute("offset") != nullptr ||
           e.Attribute("lateral") != nullptr || e.Attribute("ball_clearance") != nullptr ||
-          e.Attribute("line_margin") != nullptr) {
+          e.Attribute("line_margin") != nullptr || e.Attribute("guard") != nullptr) {
         n.virtual_point.active = true;
         n.virtual_point.anchor = object_attr(e, "anchor");
         n.virtual_point.toward = object_attr(e, "toward");
@@ -146,6 +147,18 @@ class TreeBuilder {
         n.virtual_point.line_margin = f_.optional_number(e, "line_margin").value_or(kDefaultLineMargin);
         if (n.virtual_point.line_margin < 0.0 || n.virtual_point.line_margin > 2.0)
           f_.fail(e, "a virtual point's line_margin must be within 0 .. 2 m");
+        if (e.Attribute("guard") != nullptr) {
+          n.virtual_point.guard = f_.number(e, "guard");
+          if (n.virtual_point.guard < 0.1 || n.virtual_point.guard > 3.0)
+            f_.fail(e, "a virtual point's guard must be within 0.1 .. 3 m");
+          const ObjectKind goal = n.virtual_point.anchor.kind;
+          if ((goal != ObjectKind::OwnGoal && goal != ObjectKind::OppGoal) || n.virtual_point.anchor.ahead)
+            f_.fail(e, "a guarding point (guard=...) is anchored at own_goal or opp_goal");
+          if (n.virtual_point.offset < 0.0 || n.virtual_point.offset > 3.0)
+            f_.fail(e, "a guarding point's offset (its depth in front of the goal line) must be within 0 .. 3 m");
+          if (e.Attribute("lateral") != nullptr || n.virtual_point.toward.path)
+            f_.fail(e, "a guarding point places itself: it takes neither lateral nor a .path");
+        }
       }
     } else {
       if (tag != "atomic") f_.fail(e, "a <local> block decides with <atomic name=\"...\"/>, not <" + tag + ">");
@@ -299,6 +312,36 @@ std::size_t DecisionTree::atomic_decision_count() const {
 namespace {
 constexpr int kClearanceSamples = 72;        // points tried on the ball's circle, 5° apart
 constexpr double kPathMinTravel = 0.3;       // m between now and ahead: below it, no path
+constexpr double kGuardedPathSpare = 0.3;    // m beyond a post that a path still counts as a shot
+
+// The point guarding the goal at `goal` whose line is `line` (see VirtualPointSpec::guard).
+// Goal frame: depth into the field from the line, lateral along it from the goal's centre.
+Vec2 guard_point(const VirtualPointSpec& spec, const Vec2& goal, const FieldHalfPlane& line, const Vec2& now,
+                 const Vec2& ahead, const Vec2& toward) {
+  const Vec2 into = -line.normal, along(-into.y(), into.x());
+  const double depth = spec.offset;
+  const double depth_now = line.inside_by(now), lateral_now = (now - goal).dot(along);
+  const Vec2 v = ahead - now;
+  const double closing = -v.dot(into);  // depth lost between now and ahead
+  double lateral = 0.0;
+  bool on_path = false;
+  if (v.norm() >= kPathMinTravel && closing > 0.0 && depth_now > depth) {
+    // A shot: the path crosses the line inside the mouth. Stand where it crosses my depth.
+    const double rate = v.dot(along) / closing;
+    if (std::abs(lateral_now + depth_now * rate) <= kGoalMouthHalf + kGuardedPathSpare) {
+      lateral = lateral_now + (depth_now - depth) * rate;
+      on_path = true;
+    }
+  }
+  if (!on_path) {
+    const double depth_toward = line.inside_by(toward), lateral_toward = (toward - goal).dot(along);
+    // On the line from the object to the goal's centre; an object level with that depth or
+    // nearer the line is beside the goal: the near post, where a cross along the line comes.
+    lateral = depth_toward > depth ? lateral_toward * depth / depth_toward : (lateral_toward < 0.0 ? -spec.guard : spec.guard);
+  }
+  lateral = std::clamp(lateral, -spec.guard, spec.guard);
+  return goal + depth * into + lateral * along;
+}
 }  // namespace
 
 // The first point where the path from `now` through `ahead` enters the circle of `radius`
@@ -323,6 +366,9 @@ std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const Arp
   if (!anchor.known()) return std::nullopt;
   const Vec2 a = where(anchor, spec.anchor.ahead);
   const ArplObject& toward = resolve(spec.toward, world);
+  const FieldBounds sides = field_bounds(world);
+  const std::optional<FieldHalfPlane>& goal_line = sides[spec.anchor.kind == ObjectKind::OwnGoal ? 0 : 1];
+  const bool guarding = spec.guard > 0.0 && goal_line && toward.known();
   Vec2 direction = toward.known() ? Vec2(where(toward, spec.toward.ahead) - a) : Vec2(-a);
   if (toward.known() && spec.toward.path) {
     if (const std::optional<Vec2> crossing = path_meets_circle(where(toward, false), where(toward, true), a, std::abs(spec.offset)))
@@ -333,9 +379,10 @@ std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const Arp
   if (direction.norm() < 1e-9) direction = -a;
   if (direction.norm() < 1e-9) return Polar{0.0, 0.0};
   const Vec2 d = direction.normalized();
-  Vec2 p = a + spec.offset * d + spec.lateral * Vec2(-d.y(), d.x());
+  Vec2 p = guarding ? guard_point(spec, a, *goal_line, where(toward, false), where(toward, true),
+                                  where(toward, spec.toward.ahead))
+                    : Vec2(a + spec.offset * d + spec.lateral * Vec2(-d.y(), d.x()));
   // A point the tree places lies on the field, clear of every line (field_side.h).
-  const FieldBounds sides = field_bounds(world);
   auto inside = [&](Vec2 q) {
     for (const auto& side : sides) {
       if (!side) continue;

@@ -362,6 +362,100 @@ TEST(VirtualPoint, BallClearanceIsReadFromTheTreeAndBounded) {
   EXPECT_THROW(parse_tree(tree_with("11"), "t.xml", team.theta), ConfigError);
 }
 
+// A keeper's place guarding its goal (guard=...): my own goal's line is x = -9, its posts at
+// y = ±1; I stand at (-6, 0) facing the far goal, so the agent frame is the field's, shifted.
+struct GuardedGoal {
+  test::FieldPose me{-6.0, 0.0, 0.0};
+  ArplWorld w = test::on_field(me);
+  VirtualPointSpec spec;
+  GuardedGoal() {
+    spec.active = true;
+    parse_object_ref("own_goal", spec.anchor);
+    parse_object_ref("ball", spec.toward);
+    spec.offset = 0.45;
+    spec.guard = 1.0;
+    spec.line_margin = 0.3;
+  }
+  void ball_at(double x, double y) { ball_moving(x, y, x, y); }
+  void ball_moving(double x, double y, double ahead_x, double ahead_y) {
+    test::place_at(w, ObjectKind::Ball, 0, me, x, y);
+    ArplObject& ball = w.objects[slot_of(ObjectKind::Ball, 0)];
+    const Vec2 ahead(ahead_x - me.x, ahead_y - me.y);
+    ball.ahead_distance = ahead.norm();
+    ball.ahead_angle = vec_angle_deg(ahead);
+  }
+  Vec2 place() const {
+    const auto p = place_virtual_point(spec, w);
+    const Vec2 v = polar_to_vec(p->distance, p->angle);
+    return Vec2(me.x + v.x(), me.y + v.y());
+  }
+};
+
+TEST(VirtualPoint, AGuardingPointStandsOnTheLineFromTheBallToTheGoalCentreAtItsDepth) {
+  GuardedGoal g;
+  g.ball_at(-5.0, 2.0);  // 4 m out, 2 m to the left
+  const Vec2 p = g.place();
+  EXPECT_NEAR(p.x(), -9.0 + 0.45, 1e-9);
+  EXPECT_NEAR(p.y(), 2.0 * 0.45 / 4.0, 1e-9);
+}
+
+TEST(VirtualPoint, AGuardingPointGoesToTheNearPostForABallBesideTheGoal) {
+  GuardedGoal g;
+  g.ball_at(-8.8, -3.0);  // nearer the line than the keeper's depth, right of the goal
+  EXPECT_NEAR(g.place().x(), -9.0 + 0.45, 1e-9);
+  EXPECT_NEAR(g.place().y(), -1.0, 1e-9);
+  g.ball_at(-8.0, 5.0);  // wide, 1 m out: the line to the centre crosses beyond the post
+  EXPECT_NEAR(g.place().y(), 1.0, 1e-9);
+}
+
+TEST(VirtualPoint, AGuardingPointMeetsAShotWhereItsPathCrossesTheKeepersDepth) {
+  GuardedGoal g;
+  // From (-5, 2) toward the goal, 0.4 m left of its centre: 0.4 m sideways per metre closer.
+  g.ball_moving(-5.0, 2.0, -6.5, 1.4);
+  const Vec2 p = g.place();
+  EXPECT_NEAR(p.x(), -9.0 + 0.45, 1e-9);
+  EXPECT_NEAR(p.y(), 2.0 - 0.4 * (4.0 - 0.45), 1e-9);
+  // A path that passes wide of the posts is no shot: the point stays between ball and centre.
+  g.ball_moving(-5.0, 2.0, -6.0, 2.5);
+  EXPECT_NEAR(g.place().y(), 2.0 * 0.45 / 4.0, 1e-9);
+  // Nor is a ball moving away from the goal.
+  g.ball_moving(-5.0, 2.0, -4.0, 1.6);
+  EXPECT_NEAR(g.place().y(), 2.0 * 0.45 / 4.0, 1e-9);
+}
+
+TEST(VirtualPoint, AGuardIsAnchoredAtAGoalAndBounded) {
+  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  auto tree_with = [&](const std::string& attrs) {
+    return "<coulomb-tree format=\"1\" name=\"t\"><strategic><strategy name=\"Attack\"/></strategic>"
+           "<strategy name=\"Attack\"><local name=\"KeepGoal\" " + attrs + "/></strategy>"
+           "<strategy name=\"Defend\"><local name=\"Wait\"/></strategy><strategy name=\"CounterAttack\"><local name=\"Wait\"/></strategy>"
+           "<strategy name=\"OwnSetPiece\"><local name=\"Wait\"/></strategy><strategy name=\"TheirSetPiece\"><local name=\"Wait\"/></strategy>"
+           "<strategy name=\"Stopped\"><local name=\"Wait\"/></strategy>"
+           "<local name=\"KeepGoal\"><atomic name=\"Move\"/></local><local name=\"Wait\"><atomic name=\"Stop\"/></local></coulomb-tree>";
+  };
+  const auto tree = parse_tree(tree_with(R"(anchor="own_goal" toward="ball.ahead" offset="0.45" guard="1")"), "t.xml", team.theta);
+  bool found = false;
+  for (const TreeNode& n : tree->nodes())
+    if (n.virtual_point.active) {
+      EXPECT_DOUBLE_EQ(n.virtual_point.guard, 1.0);
+      found = true;
+    }
+  EXPECT_TRUE(found);
+  auto error_of = [&](const std::string& text) -> std::string {
+    try {
+      parse_tree(text, "t.xml", team.theta);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_THAT(error_of(tree_with(R"(anchor="ball" toward="own_goal" offset="0.45" guard="1")")), HasSubstr("anchored at own_goal or opp_goal"));
+  EXPECT_THAT(error_of(tree_with(R"(anchor="own_goal" toward="ball" offset="0.45" guard="5")")), HasSubstr("guard must be within"));
+  EXPECT_THAT(error_of(tree_with(R"(anchor="own_goal" toward="ball" offset="4" guard="1")")), HasSubstr("offset"));
+  EXPECT_THAT(error_of(tree_with(R"(anchor="own_goal" toward="ball" offset="0.4" lateral="1" guard="1")")), HasSubstr("neither lateral"));
+  EXPECT_THAT(error_of(tree_with(R"(anchor="own_goal" toward="ball.path" offset="0.4" guard="1")")), HasSubstr("neither lateral"));
+}
+
 TEST(VirtualPoint, AheadTakesTheObjectWherePredictExpectsIt) {
   ArplWorld w;
   test::place(w, ObjectKind::OwnGoal, 0, 1.0, 180.0);

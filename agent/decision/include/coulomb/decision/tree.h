@@ -39,6 +39,10 @@ struct VirtualPointSpec {
   double lateral{0.0};
   double ball_clearance{0.0};  // m: the point stays at least this far from the ball (0: anywhere)
   double line_margin{kDefaultLineMargin};  // m: the point stays this far inside every line (a keeper on its line: less)
+  // m (0: off): the anchor is a goal and the point guards it: `offset` m in front of its line,
+  // between `toward` and the goal, or on `toward`'s path when that path enters the mouth,
+  // never more than `guard` m to either side of the goal's centre.
+  double guard{0.0};
 };
 
 struct TreeNode {
