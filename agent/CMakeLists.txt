@@ -10,6 +10,7 @@ add_subdirectory(predict)     # Predict layer
 add_subdirectory(world)       # World Model layer (ARPL, fields)
 add_subdirectory(decision)    # Decision layer (tree, ψ, low level)
 add_subdirectory(supervisor)  # Exception Handler
+add_subdirectory(coach)       # the coach agent: the team's base station, from its players' reports
 add_subdirectory(stack)       # the control cycle wiring all of them
 add_subdirectory(bundle)      # the exported bundle a robot verifies before it runs (libsodium)
 add_subdirectory(robot)       # coulomb-robot: one robot's program, the five layers on the wall clock

@@ -9,6 +9,7 @@
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/env/replay_log.h"
 #include "coulomb/protocol/names.h"
+#include "coulomb/transfer/intranet.h"
 
 namespace coulomb {
 namespace {
@@ -73,12 +74,20 @@ FaultWindow parse_fault(const std::string& text) {
   return f;
 }
 
+namespace {
+CoachModel coach_model(const SceneConfig& scene) {
+  CoachModel m;
+  m.field = FieldSize{scene.field.length / 2, scene.field.width / 2};
+  return m;
+}
+}  // namespace
+
 Match::Match(MatchConfig config)
     : config_(std::move(config)),
       match_seconds_(config_.minutes > 0 ? config_.minutes * 60.0 : 2 * config_.scene.half_minutes * 60.0),
       sim_(config_.scene),
       referee_(sim_.scene(), match_seconds_),
-      coaches_{Coach(0, config_.home.theta), Coach(1, config_.away.theta)},
+      coaches_{CoachAgent(config_.home.theta, coach_model(sim_.scene())), CoachAgent(config_.away.theta, coach_model(sim_.scene()))},
       intranet_rng_(splitmix(config_.seed ^ 0x1a7e)),
       kicker_rng_(splitmix(config_.seed ^ 0x6b1c)),
       stats_(StatsRules::from(sim_.scene())) {
@@ -100,6 +109,7 @@ Match::Match(MatchConfig config)
     agent.role = r % kPlayersPerTeam == 0 ? Role::Goalie : Role::Player;
     agent.predict.cycle_period = sim_.scene().control_period();
     agent.tree_poll_cycles = 0;  // a tree file edited during a match must not change it
+    agent.team_reports = true;   // its coach knows only what the players tell it
     stacks_.push_back(std::make_unique<AgentStack>(agent, team_of(r) == 0 ? config_.home : config_.away, std::move(gate)));
     sensor_rng_.emplace_back(splitmix(config_.seed * 1000003ULL + static_cast<std::uint64_t>(r)));
   }
@@ -262,13 +272,21 @@ bool Match::step() {
   const int nearest = possessor();
   const int possessing = holder_ >= 0 ? holder_ : nearest;
   if (possessing >= 0 && referee_.playing()) possession_[static_cast<std::size_t>(team_of(possessing))] += sim_.scene().control_period();
-  outbox_.clear();
-  for (int team = 0; team < 2; ++team)
-    coaches_[static_cast<std::size_t>(team)].update(sim_, referee_.frame(team), holder_, nearest, outbox_);
+  // Each coach hears the reports that have reached it, then speaks to its players; both ways
+  // over the intranet's latency and loss.
+  while (!reports_.empty() && reports_.front().deliver_at <= t + 1e-9) {
+    coaches_[static_cast<std::size_t>(team_of(reports_.front().robot))].receive(reports_.front().datagram, now);
+    reports_.pop_front();
+  }
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (const CoachMessage& m : outbox_) {
-    const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, m.robot, t);
-    if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, m.robot, m.datagram});
+  for (int team = 0; team < 2; ++team) {
+    coach_out_.clear();
+    coaches_[static_cast<std::size_t>(team)].decide(now, coach_out_);
+    for (const CoachDatagram& m : coach_out_) {
+      const int robot = team * kPlayersPerTeam + (m.target_player - 1);
+      const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, robot, t);
+      if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, robot, encode_datagram(m)});
+    }
   }
 
   for (int r = 0; r < kRobots; ++r) {
@@ -288,6 +306,10 @@ bool Match::step() {
       }
     }
     const CycleTrace& trace = stacks_[static_cast<std::size_t>(r)]->cycle(now);
+    for (const RawDatagram& report : outputs_[static_cast<std::size_t>(r)]->take_intranet()) {
+      const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, r, t);
+      if (!lost) reports_.push_back({t + config_.scene.intranet_latency, r, report});
+    }
     // A refbox command counts as delivered once the robot's gate and transfer took it in.
     if (trace.layer_ok[static_cast<int>(LayerId::Gate)] && trace.layer_ok[static_cast<int>(LayerId::Transfer)])
       pending_referee_[static_cast<std::size_t>(r)].clear();

@@ -14,6 +14,8 @@ coulomb_test(agent_decision_tests
   SOURCES decision/condition_test.cpp decision/tree_test.cpp decision/tree_reloader_test.cpp decision/psi_test.cpp
           decision/low_level_test.cpp decision/lob_test.cpp
   LIBS coulomb_agent_decision)
+coulomb_test(agent_coach_tests SOURCES coach/line_pose_test.cpp coach/coach_agent_test.cpp
+  LIBS coulomb_agent_coach coulomb_agent_params)
 coulomb_test(agent_supervisor_tests SOURCES supervisor/supervisor_test.cpp supervisor/checkpoint_test.cpp
   LIBS coulomb_agent_supervisor)
 coulomb_test(agent_stack_tests SOURCES stack/agent_stack_test.cpp stack/snapshot_test.cpp stack/robot_driver_test.cpp stack/drive_spec_test.cpp

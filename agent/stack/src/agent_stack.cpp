@@ -1,9 +1,11 @@
 #include "coulomb/stack/agent_stack.h"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include "coulomb/protocol/names.h"
+#include "coulomb/world/ball_owner.h"
 
 namespace coulomb {
 namespace {
@@ -184,6 +186,17 @@ TeamReport AgentStack::team_report(const CycleTrace& t) const {
   const ArplObject& ball = t.world.object(ObjectKind::Ball);
   r.world.ball_seen = ball.visible;
   if (ball.visible) r.world.ball = Polar{ball.distance, ball.angle};
+  constexpr std::array<ObjectKind, kReportedLineCount> kLines{ObjectKind::OwnGoalLine, ObjectKind::OppGoalLine,
+                                                              ObjectKind::LeftLine, ObjectKind::RightLine};
+  for (int i = 0; i < kReportedLineCount; ++i) {
+    const ArplObject& line = t.world.object(kLines[static_cast<std::size_t>(i)]);
+    // A line farther than the wire's bound is no use for placing the robot: not sent.
+    LineSighting& out = r.world.lines[static_cast<std::size_t>(i)];
+    out.seen = line.known() && line.distance <= kMaxCoachDistance;
+    if (out.seen) out.nearest = Polar{line.distance, line.angle};
+  }
+  // The owner by this robot's own eyes: the coach fuses these, and must not hear its own word back.
+  r.world.owner = decide_ball_owner(t.world, false, nullptr, config_.world.owner);
   r.owning.owning = t.world.owner == BallOwner::Me;
   r.decision.local = static_cast<std::uint16_t>(std::clamp(t.decision.local, 0, 0xffff));
   // The wire bounds a polar's length (kMaxCoachDistance); |F_T| near an object exceeds it

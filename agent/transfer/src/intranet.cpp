@@ -86,6 +86,11 @@ RawDatagram encode_datagram(const PlayerDatagram& d, AgentType sender) {
                    header(w, sender, static_cast<std::uint8_t>(PlayerDataType::World), d.player_number);
                    w.u8(p.ball_seen ? 1 : 0);
                    w.polar(p.ball);
+                   for (const LineSighting& line : p.lines) {
+                     w.u8(line.seen ? 1 : 0);
+                     w.polar(line.nearest);
+                   }
+                   w.u8(static_cast<std::uint8_t>(p.owner));
                  },
                  [&](const BallOwningData& p) {
                    header(w, sender, static_cast<std::uint8_t>(PlayerDataType::BallOwning), d.player_number);
@@ -208,6 +213,13 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
         PlayerWorldData p;
         p.ball_seen = r.boolean();
         p.ball = r.polar();
+        for (LineSighting& line : p.lines) {
+          line.seen = r.boolean();
+          line.nearest = r.polar();
+        }
+        const std::uint8_t owner = r.u8();
+        if (owner >= kBallOwnerCount) return refuse("unknown ball owner");
+        p.owner = static_cast<BallOwner>(owner);
         d.payload = p;
         break;
       }

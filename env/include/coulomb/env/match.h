@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "coulomb/env/coach.h"
+#include "coulomb/coach/coach_agent.h"
 #include "coulomb/env/match_stats.h"
 #include "coulomb/env/play_frame.h"
 #include "coulomb/env/referee.h"
@@ -102,7 +102,7 @@ class Match {
   double match_seconds_;
   Simulation sim_;
   Referee referee_;
-  std::array<Coach, 2> coaches_;
+  std::array<CoachAgent, 2> coaches_;  // each team's base station, fed by its players' reports
   std::vector<RobotBody> bodies_;
   std::vector<SimInput*> inputs_;
   std::vector<SimOutput*> outputs_;
@@ -115,8 +115,9 @@ class Match {
     int robot;
     RawDatagram datagram;
   };
-  std::deque<Pending> intranet_;
-  std::vector<CoachMessage> outbox_;
+  std::deque<Pending> intranet_;  // coach -> player
+  std::deque<Pending> reports_;   // player -> its coach (`robot` is the sender)
+  std::vector<CoachDatagram> coach_out_;
   std::vector<std::uint16_t> exception_fired_;  // per exception window: the robots it has hit (bit r)
   std::array<std::vector<RefereeCommand>, kRobots> pending_referee_{};
   int last_touch_team_{-1};

@@ -33,6 +33,13 @@ class SimOutput : public OutputChannel {
   void write(const ActuatorCommand& command) override { last_ = command; }
   const ActuatorCommand& last() const { return last_; }
   void clear() { last_ = ActuatorCommand{}; }
+  // The intranet datagrams written since the last call: a robot whose stack did not write this
+  // cycle sends nothing, rather than its last reports again.
+  decltype(ActuatorCommand::intranet) take_intranet() {
+    auto sent = last_.intranet;
+    last_.intranet.clear();
+    return sent;
+  }
 
  private:
   ActuatorCommand last_;

@@ -1,6 +1,7 @@
 #pragma once
 // Team-intranet datagrams between players and coach (program 5.6). The Transfer layer's
 // intranet codec turns them into bytes and back.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <variant>
@@ -11,6 +12,8 @@
 namespace coulomb {
 
 enum class AgentType : std::uint8_t { Coach, Player, Goalie };
+enum class BallOwner : std::uint8_t { Me, Teammate, Opponent, Invisible, Free, Count };
+constexpr int kBallOwnerCount = static_cast<int>(BallOwner::Count);
 enum class PlayerDataType : std::uint8_t { World, BallOwning, GUI, Report, BugReport, DecisionVector, VisionColors };
 enum class CoachDataType : std::uint8_t {
   World,
@@ -23,13 +26,21 @@ enum class CoachDataType : std::uint8_t {
   HalfTimeColor,
   ManualControlCommand
 };
-enum class BallOwner : std::uint8_t { Me, Teammate, Opponent, Invisible, Free, Count };
-constexpr int kBallOwnerCount = static_cast<int>(BallOwner::Count);
 
-// Player -> team.
+// Player -> team. The field lines let the coach place the sender on the field (the lines'
+// nearest points: their distances give the position, their angles the heading), so it can
+// fuse every player's ball and hand it to a robot that lost it.
+enum class ReportedLine : std::uint8_t { OwnGoal, OppGoal, Left, Right, Count };
+constexpr int kReportedLineCount = static_cast<int>(ReportedLine::Count);
+struct LineSighting {
+  bool seen{false};
+  Polar nearest{};  // the line's nearest point, relative to the sender
+};
 struct PlayerWorldData {
   bool ball_seen{false};
   Polar ball{};  // relative to the sender
+  std::array<LineSighting, kReportedLineCount> lines{};
+  BallOwner owner{BallOwner::Invisible};  // as the sender's own eyes see it (not the coach's word)
 };
 struct BallOwningData {
   bool owning{false};
