@@ -304,6 +304,17 @@ TEST(Referee, TheBallIsPlacedBesideARobotStandingOnItsSpot) {
   EXPECT_GE(std::hypot(p.x - b.x(), p.y - b.y()), rig.sim.scene().robot.radius + rig.sim.scene().ball.radius);
 }
 
+TEST(Referee, TheBallIsPlacedOnTheFieldsSideOfAKeeperStandingOnItsGoalKickSpot) {
+  Rig rig;
+  const double L = rig.sim.scene().field.length / 2;
+  // Cyan's goal kick, from 1 m in front of the goal Magenta shot wide of.
+  rig.sim.set_robot_pose(5, {L - 1.0, 0.0, kPi});  // its keeper on the spot, facing the field
+  rig.ball_at({L + 0.3, 2.0}, 0);                  // Magenta's ball over Cyan's goal line
+  const Vec2 b = rig.sim.ball_position();
+  ASSERT_NEAR(std::abs(b.y()), 0.0, 0.5);
+  EXPECT_LT(b.x(), L - 1.0 - rig.sim.scene().robot.radius);  // in front of the keeper, not between it and its goal
+}
+
 TEST(Referee, ABallPushedOffItsSpotGoesBackAtRestNeverIntoARobotAndPlayWaitsForIt) {
   Rig rig;
   rig.sim.set_robot_pose(4, {2.0, 5.7, 0.0});
