@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kCarryReadingError = 0.0015;  // m: 2 x sqrt(2) x half a millimetre, rounded up
 constexpr double kGravity = 9.81;
+constexpr double kKickCycleSlack = 0.04;  // s: an agent cycle (30 Hz) and a little
 constexpr double kStuckWanted = 0.5;  // m/s commanded ...
 constexpr double kStuckMoving = 0.2;  // ... and less than this achieved
 
@@ -165,9 +166,11 @@ void StatsAccumulator::on_kick(const PlayFrame& f, int r) {
   const double bx = f.ball[0], by = f.ball[1], bz = f.ball[2], vx = f.ball[3], vy = f.ball[4], vz = f.ball[5];
   bool shot = false, on_target = false;
   if (side * vx > 1e-6) {
+    // The frame holds the ball at the cycle's end: a kick from beside the line may have
+    // crossed it already (tau < 0) in the cycle it left the kicker, and still be a shot.
     const double tau = (side * L - bx) / vx;
     const double y = by + vy * tau;
-    shot = tau > 0.0 && std::abs(y) < rules_.field.goal_width / 2;
+    shot = tau > -kKickCycleSlack && std::abs(y) < rules_.field.goal_width / 2;
     if (shot) {
       // Ballistic: on target if it passes the line under the bar, or comes down before it.
       const double z = bz + vz * tau - 0.5 * kGravity * tau * tau;

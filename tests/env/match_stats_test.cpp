@@ -109,6 +109,23 @@ TEST(MatchStats, AShotOnTargetThatADefenderDeflectsInIsTheShootersGoalNotAnOwnGo
   EXPECT_EQ(m.teams[0].own_goals_for, 1);
 }
 
+TEST(MatchStats, AShotFromBesideTheLineThatCrossesItInTheCycleItIsKickedIsStillAShot) {
+  Script s;
+  s.cycle(8.85, 0.5, 1);
+  // Kicked from 0.15 m out, the keeper touching it on the way: the frame, at the cycle's
+  // end, already holds the ball beyond the line.
+  PlayFrame& kick = s.cycle(9.01, 0.42, 5);
+  kick.kicker = 1;
+  kick.ball = {9.01, 0.42, 0.11, 2.4, -0.5, 0.0};
+  s.next.issued.push_back(RefereeCommand::GoalMagenta);
+  s.cycle(9.2, 0.4);
+  const MatchStatistics m = s.stats();
+  EXPECT_EQ(m.teams[0].shots_on_target, 1);
+  EXPECT_EQ(m.teams[0].goals, 1);
+  EXPECT_EQ(m.teams[0].own_goals_for, 0);  // the keeper's touch deflected a shot
+  EXPECT_EQ(m.teams[0].goals_scramble, 1);
+}
+
 TEST(MatchStats, AKickAimedBetweenThePostsIsAShotAndTheKeepersTouchASave) {
   Script s;
   PlayFrame& kick = s.cycle(3.0, 0.0, 1);
