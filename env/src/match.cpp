@@ -283,9 +283,14 @@ bool Match::step() {
     coach_out_.clear();
     coaches_[static_cast<std::size_t>(team)].decide(now, coach_out_);
     for (const CoachDatagram& m : coach_out_) {
-      const int robot = team * kPlayersPerTeam + (m.target_player - 1);
-      const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, robot, t);
-      if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, robot, encode_datagram(m)});
+      // Target 0 addresses every player of the team; each copy is lost or not on its own.
+      const int first = m.target_player == 0 ? 0 : m.target_player - 1;
+      const int last = m.target_player == 0 ? kPlayersPerTeam - 1 : first;
+      for (int p = first; p <= last && p < kPlayersPerTeam; ++p) {
+        const int robot = team * kPlayersPerTeam + p;
+        const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, robot, t);
+        if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, robot, encode_datagram(m)});
+      }
     }
   }
 

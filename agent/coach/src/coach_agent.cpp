@@ -31,10 +31,7 @@ bool CoachAgent::receive(const RawDatagram& raw, Stamp now) {
     h.world_heard = true;
     h.world = *world;
     h.world_stamp = now;
-    if (const std::optional<LinePose> pose = pose_from_lines(*world, model_.field)) {
-      h.pose = pose;
-      h.pose_stamp = now;
-    }
+    h.pose = pose_from_lines(*world, model_.field);
   } else if (const auto* owning = std::get_if<BallOwningData>(&report->payload)) {
     h.owning = owning->owning;
     h.owning_stamp = now;
@@ -57,9 +54,7 @@ void CoachAgent::fuse(Stamp now) {
   double nearest = std::numeric_limits<double>::infinity();
   for (int p = 1; p <= kPlayers; ++p) {
     const Heard& h = heard_[static_cast<std::size_t>(p - 1)];
-    if (!h.world_heard || !h.world.ball_seen || !h.pose || !fresh(h.world_stamp, now, model_.report_lifetime) ||
-        !fresh(h.pose_stamp, now, model_.pose_lifetime))
-      continue;
+    if (!h.world_heard || !h.world.ball_seen || !h.pose || !fresh(h.world_stamp, now, model_.report_lifetime)) continue;
     const double d = h.world.ball.distance;
     const double w = 1.0 / (0.25 + d * d);
     sum += w * placed_from(*h.pose, h.world.ball);
@@ -116,7 +111,7 @@ void CoachAgent::decide(Stamp now, std::vector<CoachDatagram>& out) {
       case TeamPossession::Free: world.owner = BallOwner::Free; break;
       case TeamPossession::Unknown: world.owner = BallOwner::Invisible; break;
     }
-    if (ball_ && h.pose && fresh(h.pose_stamp, now, model_.pose_lifetime)) {
+    if (ball_ && h.world_heard && h.pose && fresh(h.world_stamp, now, model_.report_lifetime)) {
       const Polar seen = seen_from(*h.pose, *ball_);
       if (seen.distance <= kMaxCoachDistance) {
         world.ball_seen = true;

@@ -20,16 +20,19 @@ std::optional<LinePose> pose_from_lines(const PlayerWorldData& report, const Fie
   if (!(own.seen || opp.seen) || !(left.seen || right.seen)) return std::nullopt;
   // Heading: the circular mean of what each seen line says.
   Vec2 heading(0.0, 0.0);
-  for (std::size_t i = 0; i < report.lines.size(); ++i)
-    if (report.lines[i].seen) heading += polar_to_vec(1.0, kNormalDeg[i] - report.lines[i].nearest.angle);
+  for (std::size_t i = 0; i < report.lines.size(); ++i) {
+    const LineSighting& line = report.lines[i];
+    if (line.seen) heading += polar_to_vec(1.0, kNormalDeg[i] + (line.beyond ? 180.0 : 0.0) - line.nearest.angle);
+  }
   if (heading.norm() < 1e-9) return std::nullopt;  // the lines contradict each other
   // Position: each line's distance fixes one coordinate; two parallel lines are averaged.
   double x = 0.0, y = 0.0;
   int xs = 0, ys = 0;
-  if (own.seen) x += -field.half_length + own.nearest.distance, ++xs;
-  if (opp.seen) x += field.half_length - opp.nearest.distance, ++xs;
-  if (left.seen) y += field.half_width - left.nearest.distance, ++ys;
-  if (right.seen) y += -field.half_width + right.nearest.distance, ++ys;
+  auto inside = [](const LineSighting& line) { return line.beyond ? -line.nearest.distance : line.nearest.distance; };
+  if (own.seen) x += -field.half_length + inside(own), ++xs;
+  if (opp.seen) x += field.half_length - inside(opp), ++xs;
+  if (left.seen) y += field.half_width - inside(left), ++ys;
+  if (right.seen) y += -field.half_width + inside(right), ++ys;
   LinePose pose;
   pose.position = Vec2(x / xs, y / ys);
   pose.heading_deg = vec_angle_deg(heading);

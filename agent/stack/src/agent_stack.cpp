@@ -193,11 +193,16 @@ TeamReport AgentStack::team_report(const CycleTrace& t) const {
     // A line farther than the wire's bound is no use for placing the robot: not sent.
     LineSighting& out = r.world.lines[static_cast<std::size_t>(i)];
     out.seen = line.known() && line.distance <= kMaxCoachDistance;
-    if (out.seen) out.nearest = Polar{line.distance, line.angle};
+    if (out.seen) {
+      out.beyond = line.beyond;
+      out.nearest = Polar{line.distance, line.angle};
+    }
   }
-  // The owner by this robot's own eyes: the coach fuses these, and must not hear its own word back.
+  // The owner by this robot's own eyes, and its claim to the ball from them alone: the coach
+  // fuses these, and must not hear its own word back (a claim that echoed the coach's "Me"
+  // would hold the ball for the robot long after it lost it).
   r.world.owner = decide_ball_owner(t.world, false, nullptr, config_.world.owner);
-  r.owning.owning = t.world.owner == BallOwner::Me;
+  r.owning.owning = r.world.owner == BallOwner::Me;
   r.decision.local = static_cast<std::uint16_t>(std::clamp(t.decision.local, 0, 0xffff));
   // The wire bounds a polar's length (kMaxCoachDistance); |F_T| near an object exceeds it
   // (charge / r², r >= 0.2 m), and is sent as that bound.

@@ -87,7 +87,7 @@ RawDatagram encode_datagram(const PlayerDatagram& d, AgentType sender) {
                    w.u8(p.ball_seen ? 1 : 0);
                    w.polar(p.ball);
                    for (const LineSighting& line : p.lines) {
-                     w.u8(line.seen ? 1 : 0);
+                     w.u8(static_cast<std::uint8_t>((line.seen ? 1 : 0) | (line.beyond ? 2 : 0)));
                      w.polar(line.nearest);
                    }
                    w.u8(static_cast<std::uint8_t>(p.owner));
@@ -214,7 +214,10 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
         p.ball_seen = r.boolean();
         p.ball = r.polar();
         for (LineSighting& line : p.lines) {
-          line.seen = r.boolean();
+          const std::uint8_t flags = r.u8();
+          if (flags > 3) return refuse("unknown line flags");
+          line.seen = (flags & 1) != 0;
+          line.beyond = (flags & 2) != 0;
           line.nearest = r.polar();
         }
         const std::uint8_t owner = r.u8();

@@ -14,9 +14,10 @@ BallOwner decide_ball_owner(const ArplWorld& world, bool teammate_claims, const 
   if (ball.visible && ball.distance <= model.mouth_distance && std::abs(ball.angle) <= model.mouth_half_angle)
     return BallOwner::Me;
   if (teammate_claims) return BallOwner::Teammate;
-  // The coach fuses every player's world (and in simulation sees the truth): trust it over
-  // one robot's geometry.
-  if (coach != nullptr && coach->ball_seen) return coach->owner;
+  // The coach fuses every player's world: trust it over one robot's geometry, except when it
+  // says the ball is mine: whether I have it my own handler and camera said above, and the
+  // coach's word is a round trip old.
+  if (coach != nullptr && coach->ball_seen && coach->owner != BallOwner::Me) return coach->owner;
   if (!ball.visible) return BallOwner::Invisible;
   const Vec2 b = polar_to_vec(ball.distance, ball.angle);
   double nearest = std::numeric_limits<double>::infinity();

@@ -23,7 +23,7 @@ class CoachAgentTest : public ::testing::Test {
     PlayerWorldData world;
     const std::array<Vec2, kReportedLineCount> nearest{Vec2(-9.0, position.y()), Vec2(9.0, position.y()),
                                                        Vec2(position.x(), 6.0), Vec2(position.x(), -6.0)};
-    for (std::size_t i = 0; i < nearest.size(); ++i) world.lines[i] = LineSighting{true, seen_from(pose, nearest[i])};
+    for (std::size_t i = 0; i < nearest.size(); ++i) world.lines[i] = LineSighting{true, false, seen_from(pose, nearest[i])};
     world.ball_seen = ball.has_value();
     if (ball) world.ball = seen_from(pose, *ball);
     world.owner = owner;

@@ -12,7 +12,7 @@ PlayerWorldData lines_seen_from(Vec2 position, double heading_deg) {
   const std::array<Vec2, kReportedLineCount> nearest{Vec2(-9.0, position.y()), Vec2(9.0, position.y()),
                                                      Vec2(position.x(), 6.0), Vec2(position.x(), -6.0)};
   PlayerWorldData report;
-  for (std::size_t i = 0; i < nearest.size(); ++i) report.lines[i] = LineSighting{true, seen_from(truth, nearest[i])};
+  for (std::size_t i = 0; i < nearest.size(); ++i) report.lines[i] = LineSighting{true, false, seen_from(truth, nearest[i])};
   return report;
 }
 
@@ -49,6 +49,19 @@ TEST(LinePose, NoisyLinesAreAveraged) {
   ASSERT_TRUE(pose.has_value());
   EXPECT_NEAR(pose->position.x(), 2.0, 1e-9);
   EXPECT_NEAR(pose->heading_deg, 60.0 - 0.5, 0.01);
+}
+
+TEST(LinePose, ALineTheRobotStandsBeyondIsCountedFromItsOtherSide) {
+  // A keeper 0.3 m behind its goal line: that line's nearest point lies toward the field.
+  PlayerWorldData report = lines_seen_from(Vec2(-9.3, 0.4), 30.0);
+  report.lines[static_cast<std::size_t>(ReportedLine::OwnGoal)].beyond = true;
+  report.lines[static_cast<std::size_t>(ReportedLine::OppGoal)].seen = false;
+  report.lines[static_cast<std::size_t>(ReportedLine::Right)].seen = false;
+  const auto pose = pose_from_lines(report, FieldSize{});
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->position.x(), -9.3, 1e-9);
+  EXPECT_NEAR(pose->position.y(), 0.4, 1e-9);
+  EXPECT_NEAR(normalize_deg(pose->heading_deg - 30.0), 0.0, 1e-9);
 }
 
 TEST(LinePose, SeenFromAndPlacedFromAreInverse) {

@@ -20,6 +20,31 @@ TEST(Intranet, PlayerDatagramsRoundTrip) {
   EXPECT_EQ(v.decision_vector.angle, -33.5);
 }
 
+TEST(Intranet, APlayersWorldReportCarriesItsBallItsLinesAndItsOwnEyesOwner) {
+  PlayerWorldData world;
+  world.ball_seen = true;
+  world.ball = {2.5, -10.0};
+  world.lines[0] = LineSighting{true, true, {0.3, 175.0}};
+  world.lines[2] = LineSighting{true, false, {4.0, 88.0}};
+  world.owner = BallOwner::Opponent;
+  const RawDatagram raw = encode_datagram(PlayerDatagram{1, world}, AgentType::Goalie);
+  EXPECT_LE(raw.size, kMaxDatagramBytes);  // the largest datagram there is: 93 of 96 bytes
+  const auto decoded = decode_datagram(raw);
+  ASSERT_TRUE(decoded.has_value());
+  EXPECT_EQ(decoded->sender, AgentType::Goalie);
+  const auto& back = std::get<PlayerWorldData>(std::get<PlayerDatagram>(decoded->value).payload);
+  EXPECT_TRUE(back.ball_seen);
+  EXPECT_EQ(back.ball.angle, -10.0);
+  EXPECT_TRUE(back.lines[0].seen);
+  EXPECT_TRUE(back.lines[0].beyond);
+  EXPECT_EQ(back.lines[0].nearest.angle, 175.0);
+  EXPECT_FALSE(back.lines[1].seen);
+  EXPECT_TRUE(back.lines[2].seen);
+  EXPECT_FALSE(back.lines[2].beyond);
+  EXPECT_EQ(back.lines[2].nearest.distance, 4.0);
+  EXPECT_EQ(back.owner, BallOwner::Opponent);
+}
+
 TEST(Intranet, CoachDatagramsRoundTrip) {
   CoachDatagram d{0, CoachWorldData{true, {4.5, 170.0}, BallOwner::Opponent}};
   const auto decoded = decode_datagram(encode_datagram(d));

@@ -40,5 +40,18 @@ TEST(BallOwner, IntranetAndCoachReportsCountWhenVisionCannotTell) {
   EXPECT_EQ(decide_ball_owner(w, false, &coach, {}), BallOwner::Opponent);
 }
 
+TEST(BallOwner, TheCoachSayingTheBallIsMineDoesNotOutweighMyOwnHandlerAndCamera) {
+  // The coach's "Me" is my own claim a round trip old: with the ball neither in my handler nor
+  // at my mouth it is not believed (it kept a robot "owning" a ball it had lost).
+  ArplWorld w;
+  w.objects[slot_of(ObjectKind::Ball, 0)] = test::seen(3.0, 40.0);
+  CoachWorldData coach;
+  coach.ball_seen = true;
+  coach.owner = BallOwner::Me;
+  EXPECT_EQ(decide_ball_owner(w, false, &coach, {}), BallOwner::Free);
+  w.status.ball_in_handler = true;
+  EXPECT_EQ(decide_ball_owner(w, false, &coach, {}), BallOwner::Me);
+}
+
 }  // namespace
 }  // namespace coulomb

@@ -20,8 +20,9 @@ namespace coulomb {
 
 struct CoachModel {
   FieldSize field;
-  double report_lifetime{0.25};  // s: a report older than this is not fused
-  double pose_lifetime{1.0};     // s: a player's last placement stands this long without lines
+  // s: a report older than this is not fused. A player is placed from its latest World report
+  // alone: an older placement would put a fresh sighting metres off (a robot runs 3.7 m/s).
+  double report_lifetime{0.25};
 };
 
 // What the coach makes of its team's reports in one cycle.
@@ -52,8 +53,7 @@ class CoachAgent {
     bool world_heard{false};
     Stamp world_stamp;
     PlayerWorldData world;
-    std::optional<LinePose> pose;
-    Stamp pose_stamp;
+    std::optional<LinePose> pose;  // from that same report
     bool owning{false};
     Stamp owning_stamp;
   };

@@ -21,8 +21,8 @@ struct LinePose {
   double heading_deg{0.0};
 };
 
-// nullopt unless a goal line and a touch line are seen. Assumes the robot is on the field
-// (inside every line); a robot beyond a line is placed as if mirrored back in.
+// nullopt unless a goal line and a touch line are seen. A line the robot stands beyond
+// (LineSighting::beyond) lies the other way and is counted from the other side.
 std::optional<LinePose> pose_from_lines(const PlayerWorldData& report, const FieldSize& field);
 
 // Agent-frame polar of a team-frame point, as the robot at `pose` sees it.

@@ -34,7 +34,8 @@ enum class ReportedLine : std::uint8_t { OwnGoal, OppGoal, Left, Right, Count };
 constexpr int kReportedLineCount = static_cast<int>(ReportedLine::Count);
 struct LineSighting {
   bool seen{false};
-  Polar nearest{};  // the line's nearest point, relative to the sender
+  bool beyond{false};  // the sender stands outside this line (ArplObject::beyond)
+  Polar nearest{};     // the line's nearest point, relative to the sender
 };
 struct PlayerWorldData {
   bool ball_seen{false};

@@ -33,8 +33,8 @@ struct AgentConfig {
   int tree_poll_cycles{30};     // check the tree file for changes once a second at 30 Hz
   std::string checkpoint_path;  // empty: checkpoints stay in memory; else resumed from at start
   // The player reports to its team over the intranet (World, BallOwning and DecisionVector
-  // every cycle, Report every `health_report_cycles`): on a robot. The simulated match's
-  // coach reads the game itself, so its players send nothing.
+  // every cycle, Report every `health_report_cycles`): on a robot, and in the simulated match,
+  // whose coach knows only what its players report.
   bool team_reports{false};
   int health_report_cycles{30};
 };

@@ -11,8 +11,8 @@ struct BallOwnerModel {
 };
 
 // Priority: my handler sensor, the ball in my mouth, a teammate's intranet claim, the coach's
-// fresh fused world, then the nearest robot to a ball I see, else Free; Invisible when
-// neither I nor the coach see it.
+// fresh fused world (but not its word that the ball is mine), then the nearest robot to a
+// ball I see, else Free; Invisible when neither I nor the coach see it.
 BallOwner decide_ball_owner(const ArplWorld& world, bool teammate_claims, const CoachWorldData* coach,
                             const BallOwnerModel& model);
 
