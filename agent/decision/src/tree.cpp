@@ -314,6 +314,25 @@ constexpr int kClearanceSamples = 72;        // points tried on the ball's circl
 constexpr double kPathMinTravel = 0.3;       // m between now and ahead: below it, no path
 constexpr double kGuardedPathSpare = 0.3;    // m beyond a post that a path still counts as a shot
 
+// The line of the goal at `goal` (agent frame) as a half-plane: its normal along the field's
+// axis, from the centre mark or else the other goal, the line's own nearest point only when
+// neither is known. Beside the line that point is noise (5 cm turn its normal 15° at 0.2 m),
+// and on it the line is not known at all.
+std::optional<FieldHalfPlane> guarded_line(const ArplWorld& world, ObjectKind goal_kind, const Vec2& goal) {
+  const ArplObject& centre = world.object(ObjectKind::CenterMark);
+  const ArplObject& other = world.object(goal_kind == ObjectKind::OwnGoal ? ObjectKind::OppGoal : ObjectKind::OwnGoal);
+  std::optional<Vec2> from;
+  if (centre.known()) from = polar_to_vec(centre.distance, centre.angle);
+  else if (other.known()) from = polar_to_vec(other.distance, other.angle);
+  if (from && (goal - *from).norm() > 1.0) {
+    FieldHalfPlane h;
+    h.normal = (goal - *from).normalized();
+    h.offset = h.normal.dot(goal);
+    return h;
+  }
+  return field_side(world, goal_kind == ObjectKind::OwnGoal ? ObjectKind::OwnGoalLine : ObjectKind::OppGoalLine);
+}
+
 // The point guarding the goal at `goal` whose line is `line` (see VirtualPointSpec::guard).
 // Goal frame: depth into the field from the line, lateral along it from the goal's centre.
 Vec2 guard_point(const VirtualPointSpec& spec, const Vec2& goal, const FieldHalfPlane& line, const Vec2& now,
@@ -335,9 +354,12 @@ Vec2 guard_point(const VirtualPointSpec& spec, const Vec2& goal, const FieldHalf
   }
   if (!on_path) {
     const double depth_toward = line.inside_by(toward), lateral_toward = (toward - goal).dot(along);
-    // On the line from the object to the goal's centre; an object level with that depth or
-    // nearer the line is beside the goal: the near post, where a cross along the line comes.
-    lateral = depth_toward > depth ? lateral_toward * depth / depth_toward : (lateral_toward < 0.0 ? -spec.guard : spec.guard);
+    // On the line from the object to the goal's centre. An object level with that depth or
+    // nearer the line: in front of the mouth, level with it; beside the goal, the near post,
+    // where a cross along the line comes.
+    if (depth_toward > depth) lateral = lateral_toward * depth / depth_toward;
+    else if (std::abs(lateral_toward) <= kGoalMouthHalf) lateral = lateral_toward;
+    else lateral = lateral_toward < 0.0 ? -spec.guard : spec.guard;
   }
   lateral = std::clamp(lateral, -spec.guard, spec.guard);
   return goal + depth * into + lateral * along;
@@ -367,8 +389,8 @@ std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const Arp
   const Vec2 a = where(anchor, spec.anchor.ahead);
   const ArplObject& toward = resolve(spec.toward, world);
   const FieldBounds sides = field_bounds(world);
-  const std::optional<FieldHalfPlane>& goal_line = sides[spec.anchor.kind == ObjectKind::OwnGoal ? 0 : 1];
-  const bool guarding = spec.guard > 0.0 && goal_line && toward.known();
+  const std::optional<FieldHalfPlane> goal_line = spec.guard > 0.0 ? guarded_line(world, spec.anchor.kind, a) : std::nullopt;
+  const bool guarding = goal_line && toward.known();
   Vec2 direction = toward.known() ? Vec2(where(toward, spec.toward.ahead) - a) : Vec2(-a);
   if (toward.known() && spec.toward.path) {
     if (const std::optional<Vec2> crossing = path_meets_circle(where(toward, false), where(toward, true), a, std::abs(spec.offset)))

@@ -406,6 +406,21 @@ TEST(VirtualPoint, AGuardingPointGoesToTheNearPostForABallBesideTheGoal) {
   EXPECT_NEAR(g.place().y(), -1.0, 1e-9);
   g.ball_at(-8.0, 5.0);  // wide, 1 m out: the line to the centre crosses beyond the post
   EXPECT_NEAR(g.place().y(), 1.0, 1e-9);
+  g.ball_at(-8.8, 0.1);  // loose in front of the mouth, nearer the line: level with it, not at a post
+  EXPECT_NEAR(g.place().y(), 0.1, 1e-9);
+}
+
+TEST(VirtualPoint, AGuardingPointTakesTheGoalLineFromTheFieldsAxisWhenTheKeeperStandsOnIt) {
+  // On its line the line's nearest point is unknown (and beside it, noise): the axis from the
+  // centre mark places the goal line all the same.
+  GuardedGoal g;
+  g.me = {-9.0, 0.3, 0.0};
+  g.w = test::on_field(g.me);
+  g.w.objects[slot_of(ObjectKind::OwnGoalLine, 0)] = ArplObject{};
+  g.ball_at(-5.0, 2.0);
+  const Vec2 p = g.place();
+  EXPECT_NEAR(p.x(), -9.0 + 0.45, 1e-9);
+  EXPECT_NEAR(p.y(), 2.0 * 0.45 / 4.0, 1e-9);
 }
 
 TEST(VirtualPoint, AGuardingPointMeetsAShotWhereItsPathCrossesTheKeepersDepth) {
