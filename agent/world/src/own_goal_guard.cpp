@@ -7,19 +7,10 @@
 
 namespace coulomb {
 
-std::optional<Vec2> own_goal_position(const ArplWorld& world) {
+bool path_enters_own_goal(const ArplWorld& world, const Vec2& from, double direction_deg, double range) {
   const ArplObject& own_goal = world.object(ObjectKind::OwnGoal);
-  if (own_goal.known()) return polar_to_vec(own_goal.distance, own_goal.angle);
-  const ArplObject& centre = world.object(ObjectKind::CenterMark);
-  const ArplObject& opp_goal = world.object(ObjectKind::OppGoal);
-  if (!centre.known() || !opp_goal.known()) return std::nullopt;
-  return Vec2(2.0 * polar_to_vec(centre.distance, centre.angle) - polar_to_vec(opp_goal.distance, opp_goal.angle));
-}
-
-bool path_enters_own_goal(const ArplWorld& world, const Vec2& from, double direction_deg) {
-  const std::optional<Vec2> own_goal = own_goal_position(world);
-  if (!own_goal || own_goal->norm() >= kOwnGoalPathRange) return false;
-  const Vec2 goal = *own_goal;
+  if (!own_goal.known() || own_goal.distance >= range) return false;
+  const Vec2 goal = polar_to_vec(own_goal.distance, own_goal.angle);
   // The goal line is perpendicular to the field's axis through the goal's centre. The axis
   // from the centre mark (or the opponent goal) gives its normal to a degree even beside the
   // line, where the line's own nearest point is noise: at 0.2 m, 5 cm of noise turn its normal
@@ -42,14 +33,13 @@ bool path_enters_own_goal(const ArplWorld& world, const Vec2& from, double direc
 }
 
 bool toward_own_goal(const ArplWorld& world, double direction_deg) {
-  const std::optional<Vec2> own_goal = own_goal_position(world);
-  if (!own_goal) return false;
-  if (own_goal->norm() < kOwnGoalGuardRange &&
-      std::abs(normalize_deg(direction_deg - vec_angle_deg(*own_goal))) < kOwnGoalGuardAngle)
+  const ArplObject& own_goal = world.object(ObjectKind::OwnGoal);
+  if (!own_goal.known()) return false;
+  if (own_goal.distance < kOwnGoalGuardRange && std::abs(normalize_deg(direction_deg - own_goal.angle)) < kOwnGoalGuardAngle)
     return true;
   const ArplObject& ball = world.object(ObjectKind::Ball);
   const Vec2 from = ball.known() ? polar_to_vec(ball.distance, ball.angle) : Vec2(0.0, 0.0);
-  return path_enters_own_goal(world, from, direction_deg);
+  return path_enters_own_goal(world, from, direction_deg, kOwnGoalPathRange);
 }
 
 }  // namespace coulomb

@@ -140,22 +140,15 @@ TEST(Psi, AKickWhosePathEntersTheOwnGoalIsRefusedEvenOutsideTheGoalsCone) {
 
 TEST(Psi, AKickAtTheOwnGoalFromBeyondTheCamerasRangeIsRefusedToo) {
   const Theta theta = test::small_theta();
-  // 11.5 m from the own goal, facing it; the camera sees only the far end: the own goal and
-  // its line are unknown, the centre mark and the opponent goal place it by symmetry.
-  ArplWorld w = holding_ball_at({2.5, 0.5, 180.0}, 2.2, 0.5);
-  w.objects[slot_of(ObjectKind::OwnGoal, 0)] = ArplObject{};
-  w.objects[slot_of(ObjectKind::OwnGoalLine, 0)] = ArplObject{};
-  ASSERT_FALSE(w.object(ObjectKind::OwnGoal).known());
-  const std::optional<Vec2> goal = own_goal_position(w);
-  ASSERT_TRUE(goal.has_value());
-  EXPECT_NEAR(goal->norm(), std::hypot(11.5, 0.5), 1e-9);
+  // 11.5 m from the own goal (the World Model mirrors it from the opponent goal out there),
+  // facing it: a hard kick reaches it.
+  const ArplWorld w = holding_ball_at({2.5, 0.5, 180.0}, 2.2, 0.5);
+  ASSERT_GT(w.object(ObjectKind::OwnGoal).distance, kOwnGoalGuardRange);
   EXPECT_TRUE(toward_own_goal(w, 0.0));
-  const PsiResult r = select_vector(AtomicDecision::Kick, kick_ahead(), w, theta);
-  EXPECT_FALSE(r.kick);
-  // Without the centre mark nothing places the own goal: nothing is refused on its account.
-  w.objects[slot_of(ObjectKind::CenterMark, 0)] = ArplObject{};
-  EXPECT_FALSE(own_goal_position(w).has_value());
-  EXPECT_FALSE(toward_own_goal(w, 0.0));
+  EXPECT_FALSE(select_vector(AtomicDecision::Kick, kick_ahead(), w, theta).kick);
+  // A push (the low level's test) is judged within the cone's range only.
+  EXPECT_FALSE(path_enters_own_goal(w, polar_to_vec(0.3, 0.0), 0.0));
+  EXPECT_TRUE(path_enters_own_goal(w, polar_to_vec(0.3, 0.0), 0.0, kOwnGoalPathRange));
 }
 
 TEST(Psi, ABallOnTheOwnGoalLineIsNotClearedStraightAheadWhenThatIsIntoTheGoal) {

@@ -5,8 +5,6 @@
 // the cone's angle says little: a ball on the line goes in with any kick that has a component
 // into the goal). ψ refuses such kicks, the low level does not run such a ball in, and the
 // World Model never offers a pass that way.
-#include <optional>
-
 #include "coulomb/core/angle.h"
 #include "coulomb/protocol/arpl_world.h"
 
@@ -20,13 +18,11 @@ constexpr double kOwnGoalGuardAngle = 35.0;  // degrees either side of the own g
 // m either side of the goal's centre: the MSL mouth (2 m) with a post and a ball to spare.
 constexpr double kOwnGoalMouthGuard = 1.5;
 
-// Where the own goal is: as the World Model knows it or, beyond the camera's range, mirrored
-// through the centre mark from the opponent goal (the field is symmetric). nullopt without
-// either.
-std::optional<Vec2> own_goal_position(const ArplWorld& world);
-
-// The ball's path from `from` (agent frame) along `direction_deg` enters the own goal's mouth.
-bool path_enters_own_goal(const ArplWorld& world, const Vec2& from, double direction_deg);
+// The ball's path from `from` (agent frame) along `direction_deg` enters the own goal's mouth,
+// that goal nearer than `range` (a robot's push reaches less far than a kick). The World Model
+// puts an own goal out of the camera's range where the opponent goal mirrors it.
+bool path_enters_own_goal(const ArplWorld& world, const Vec2& from, double direction_deg,
+                          double range = kOwnGoalGuardRange);
 
 // A kick from the ball (or from the agent, the ball unseen) along `direction_deg` plays toward
 // the own goal.
