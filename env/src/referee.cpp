@@ -180,16 +180,20 @@ bool Referee::clear_of_robots(const Simulation& sim, const Vec2& c) const {
 Vec2 Referee::free_ball_spot(const Simulation& sim, Vec2 spot) const {
   if (clear_of_robots(sim, spot)) return spot;
   // The ball goes beside a robot standing on its spot, never into it, and on the field's side
-  // of it first: placed behind a keeper on its goal-kick spot, the ball was pushed into the
-  // keeper's own goal as it turned to take the kick.
+  // of it if it can: placed behind a keeper on its goal-kick spot, the ball was pushed into
+  // the keeper's own goal as it turned to take the kick. The field's side of the spot is
+  // searched out to 1.2 m first (within 60° of the direction to the centre), then the rest.
   const double inward = spot.norm() > 1e-9 ? std::atan2(-spot.y(), -spot.x()) : 0.0;
-  for (int ring = 1; ring <= 12; ++ring)
-    for (int k = 0; k < 12; ++k) {
-      const int side = k % 2 == 0 ? k / 2 : -(k + 1) / 2;  // 0, -1, 1, -2, 2, ..., -6: nearest the inward direction first
-      const double a = inward + 2 * kPi * side / 12;
-      const Vec2 c = spot + 0.1 * ring * Vec2(std::cos(a), std::sin(a));
-      if (std::abs(c.x()) < scene_.field.length / 2 && std::abs(c.y()) < scene_.field.width / 2 && clear_of_robots(sim, c)) return c;
-    }
+  for (const bool field_side : {true, false})
+    for (int ring = 1; ring <= 12; ++ring)
+      for (int k = 0; k < 12; ++k) {
+        const int side = k % 2 == 0 ? k / 2 : -(k + 1) / 2;  // 0, -1, 1, ..., -6: nearest the inward direction first
+        if ((std::abs(side) <= 2) != field_side) continue;  // within 60° of the inward direction first
+        const double a = inward + 2 * kPi * side / 12;
+        const Vec2 c = spot + 0.1 * ring * Vec2(std::cos(a), std::sin(a));
+        if (std::abs(c.x()) < scene_.field.length / 2 && std::abs(c.y()) < scene_.field.width / 2 && clear_of_robots(sim, c))
+          return c;
+      }
   return spot;
 }
 

@@ -313,6 +313,13 @@ TEST(Referee, TheBallIsPlacedOnTheFieldsSideOfAKeeperStandingOnItsGoalKickSpot) 
   const Vec2 b = rig.sim.ball_position();
   ASSERT_NEAR(std::abs(b.y()), 0.0, 0.5);
   EXPECT_LT(b.x(), L - 1.0 - rig.sim.scene().robot.radius);  // in front of the keeper, not between it and its goal
+  // A keeper a little in front of its spot leaves the goal side free first: the ball still goes
+  // in front of it.
+  Rig again;
+  again.sim.set_robot_pose(5, {L - 1.1, 0.0, kPi});
+  again.ball_at({L + 0.3, -2.0}, 0);
+  EXPECT_LT(again.sim.ball_position().x(), L - 1.1 - again.sim.scene().robot.radius)
+      << "keeper at " << again.sim.robot_pose(5).x << "," << again.sim.robot_pose(5).y << " ball " << again.sim.ball_position().transpose();
 }
 
 TEST(Referee, ABallPushedOffItsSpotGoesBackAtRestNeverIntoARobotAndPlayWaitsForIt) {
