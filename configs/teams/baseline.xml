@@ -57,7 +57,7 @@
     <kick OppGoal="-20" LeftLine="-1" RightLine="-1" Opponent="1"/>
   </local>
   <local name="KeepGoal">
-    <move VirtualPoint="-12" Ball="-1" OwnGoalLine="0.2"/>
+    <move VirtualPoint="-12"/>
     <kick OppGoal="-6" Opponent="1"/>
   </local>
   <local name="Support">

@@ -18,11 +18,14 @@
     <strategy from="coach"/>
   </strategic>
 
+  <!-- The keeper guards its goal (guard="0.75"): on its line, between the ball and the goal's
+       centre or on a shot's path, at the near post for a ball beside the goal. Standing out,
+       it let crosses along the line pass behind it and come off its body into the net. -->
   <strategy name="Attack">
     <if test="role == Goalie">
       <if test="owner == Me and ball.abs_angle &lt; 30"><local name="Clear"/></if>
       <if test="owner == Me"><local name="GotoBall"/></if>
-      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="1.0"/>
+      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.05" guard="0.75" line_margin="0.05"/>
     </if>
     <if test="owner == Me">
       <if test="carried &gt; 2.3 and pass_target.known"><local name="Pass" anchor="pass_target" toward="opp_goal" offset="0.3"/></if>
@@ -49,7 +52,7 @@
     <if test="role == Goalie">
       <if test="owner == Me and ball.abs_angle &lt; 30"><local name="Clear"/></if>
       <if test="owner == Me"><local name="GotoBall"/></if>
-      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="1.0"/>
+      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.05" guard="0.75" line_margin="0.05"/>
     </if>
     <if test="owner == Me">
       <if test="carried &gt; 2.3 and pass_target.known"><local name="Pass" anchor="pass_target" toward="opp_goal" offset="0.3"/></if>
@@ -78,7 +81,7 @@
     <if test="role == Goalie">
       <if test="owner == Me and ball.abs_angle &lt; 30"><local name="Clear"/></if>
       <if test="owner == Me"><local name="GotoBall"/></if>
-      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.8"/>
+      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.05" guard="0.75" line_margin="0.05"/>
     </if>
     <if test="owner == Me">
       <if test="carried &gt; 2.3 and pass_target.known"><local name="Pass" anchor="pass_target" toward="opp_goal" offset="0.5"/></if>
@@ -108,7 +111,7 @@
       <if test="owner == Me"><local name="GotoBall"/></if>
         <local name="GotoBall"/>
       </if>
-      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="1.0"/>
+      <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.05" guard="0.75" line_margin="0.05"/>
     </if>
     <if test="ball_rank == 0">
       <if test="play == Stopped"><local name="TakeRestart" anchor="ball" toward="opp_goal" offset="-0.8"/></if>
@@ -133,8 +136,8 @@
   <strategy name="TheirSetPiece">
     <!-- Laws 13 and 14: at a penalty, and at a free kick too near the goal to stand out of the
          distance, the keeper stands on its goal line between the posts. -->
-    <if test="role == Goalie and (setpiece == Penalty or own_goal.to_ball &lt; 4.5)"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.3" line_margin="0.25"/></if>
-    <if test="role == Goalie"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.4" ball_clearance="3.6"/></if>
+    <if test="role == Goalie and (setpiece == Penalty or own_goal.to_ball &lt; 4.5)"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.05" guard="0.75" line_margin="0.05"/></if>
+    <if test="role == Goalie"><local name="KeepGoal" anchor="own_goal" toward="ball" offset="0.05" guard="0.75" line_margin="0.05" ball_clearance="3.6"/></if>
     <if test="setpiece == KickOff">
       <if test="player == 2"><local name="ReturnHome" anchor="own_goal" toward="center" offset="7.5" lateral="3.6" ball_clearance="3.6"/></if>
       <if test="player == 3"><local name="ReturnHome" anchor="own_goal" toward="center" offset="7.5" lateral="-3.6" ball_clearance="3.6"/></if>
