@@ -198,10 +198,11 @@ reject tree-unknown-from "$tree" 's|<strategy name="Attack"/>|<strategy from="re
 btree="$configs/trees/baseline.xml"
 reject tree-anchor-path "$btree" 's/anchor="own_goal" toward="ball.ahead"/anchor="own_goal.path" toward="ball.ahead"/'
 reject tree-unknown-object "$btree" 's/anchor="own_goal" toward="ball.ahead"/anchor="own_goal" toward="goal"/'
-reject tree-offset-out-of-range "$btree" 's/toward="ball.ahead" offset="1.0"/toward="ball.ahead" offset="41"/'
+reject tree-offset-out-of-range "$btree" 's/toward="ball.ahead" offset="0.05"/toward="ball.ahead" offset="41"/'
+reject tree-guard-out-of-range "$btree" 's/guard="0.75"/guard="5"/'
 accept tree-strategic-last "$tree" '/<strategic>/,/<\/strategic>/{H;d;}; /<\/coulomb-tree>/{x;G;}'
 accept tree-if-without-leaf "$tree" 's|<if test="owner == Me"><local name="Shoot"/></if>|<if test="owner == Me"><if test="ball.known"><local name="Shoot"/></if></if>|'
-accept tree-virtual-point-path "$btree" 's/anchor="own_goal" toward="ball.ahead" offset="1.0"/anchor="own_goal.ahead" toward="ball.path" offset="-1.0" lateral="0" ball_clearance="3.6"/'
+accept tree-virtual-point-path "$btree" 's/anchor="opponent" toward="own_goal" offset="1.0"/anchor="own_goal.ahead" toward="ball.path" offset="-1.0" lateral="0" ball_clearance="3.6"/'
 
 snap="$configs/snapshots/ball-held-shot.xml"
 reject snapshot-unknown-element "$snap" 's|<vision>|<camera/><vision>|'
