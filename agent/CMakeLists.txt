@@ -13,4 +13,4 @@ add_subdirectory(supervisor)  # Exception Handler
 add_subdirectory(coach)       # the coach agent: the team's base station, from its players' reports
 add_subdirectory(stack)       # the control cycle wiring all of them
 add_subdirectory(bundle)      # the exported bundle a robot verifies before it runs (libsodium)
-add_subdirectory(robot)       # coulomb-robot: one robot's program, the five layers on the wall clock
+add_subdirectory(robot)       # coulomb-robot: one robot's program (the five layers on the wall clock), or its team's base station

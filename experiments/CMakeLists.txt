@@ -9,7 +9,7 @@ add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp src
 target_include_directories(coulomb_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The last place default_data_file looks: the checkout this binary was built from.
 set_source_files_properties(src/data_path.cpp PROPERTIES COMPILE_DEFINITIONS COULOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(coulomb_experiments PUBLIC coulomb_agent_stack coulomb_agent_bundle coulomb_env coulomb_env_render coulomb_learning_mdp
+target_link_libraries(coulomb_experiments PUBLIC coulomb_agent_stack coulomb_agent_coach coulomb_agent_bundle coulomb_env coulomb_env_render coulomb_learning_mdp
   coulomb_learning_evaluation coulomb_learning_cmaes coulomb_learning_online nlohmann_json::nlohmann_json
   PRIVATE LibXml2::LibXml2)
 

@@ -1,3 +1,3 @@
 coulomb_layer(coulomb_agent_coach
-  SOURCES src/line_pose.cpp src/coach_agent.cpp
-  PUBLIC coulomb_agent_transfer coulomb_agent_params)
+  SOURCES src/line_pose.cpp src/coach_agent.cpp src/coach_config.cpp src/base_station.cpp
+  PUBLIC coulomb_agent_gate coulomb_agent_transfer coulomb_agent_params)

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "coulomb/bundle/manifest.h"
+#include "coulomb/coach/coach_config.h"
 #include "coulomb/core/errors.h"
 #include "coulomb/core/xml_file.h"
 #include "coulomb/decision/tree.h"
@@ -34,7 +35,8 @@ const std::map<std::string, Kind>& kinds() {
       {"coulomb-team", {"team", "team"}},           {"coulomb-tree", {"tree", "tree"}},
       {"coulomb-snapshot", {"snapshot", "snapshot"}}, {"coulomb-scene", {"scene", "scene"}},
       {"coulomb-experiment", {"experiment", "experiment"}}, {"coulomb-mdp", {"MDP", "mdp"}},
-      {"coulomb-policy", {"policy", "policy"}},     {"coulomb-robot", {"robot", "robot"}}};
+      {"coulomb-policy", {"policy", "policy"}},     {"coulomb-robot", {"robot", "robot"}},
+      {"coulomb-coach", {"base-station", "coach"}}};
   return k;
 }
 
@@ -88,6 +90,8 @@ void read_as(const std::string& root, const std::string& file, const CheckOption
     (void)load_mdp(file);
   } else if (root == "coulomb-robot") {
     (void)load_robot_config(file, ChannelRegistry::with_builtin_channels());
+  } else if (root == "coulomb-coach") {
+    (void)load_coach_config(file, ChannelRegistry::with_builtin_channels());
   } else if (root == "coulomb-policy") {
     if (!o.mdp.empty()) (void)load_policy(file, load_mdp(o.mdp));
   }

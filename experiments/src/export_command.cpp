@@ -127,7 +127,9 @@ std::string export_bundle(const ExportOptions& o) {
     // A template for each robot's own file (player, cycle, checkpoint, channels): the robots
     // copy and edit it; coulomb-robot reads it when no --config is given.
     write_file_atomically(dir + "/robot.xml", read_text(default_data_file("configs/robots/loopback.xml")));
-    std::vector<std::string> files{"team.xml", "tree.xml", "scene.xml", "robot.xml", "provenance.json"};
+    // And the base station's (coulomb-robot --coach): it names the team key, kept outside.
+    write_file_atomically(dir + "/coach.xml", read_text(default_data_file("configs/robots/base-station.xml")));
+    std::vector<std::string> files{"team.xml", "tree.xml", "scene.xml", "robot.xml", "coach.xml", "provenance.json"};
     if (provenance.contains("evaluation")) {
       write_file_atomically(dir + "/evaluation.txt", read_text(o.source + "/evaluation.txt"));
       files.push_back("evaluation.txt");

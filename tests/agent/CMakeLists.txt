@@ -14,8 +14,8 @@ coulomb_test(agent_decision_tests
   SOURCES decision/condition_test.cpp decision/tree_test.cpp decision/tree_reloader_test.cpp decision/psi_test.cpp
           decision/low_level_test.cpp decision/lob_test.cpp
   LIBS coulomb_agent_decision)
-coulomb_test(agent_coach_tests SOURCES coach/line_pose_test.cpp coach/coach_agent_test.cpp
-  LIBS coulomb_agent_coach coulomb_agent_params)
+coulomb_test(agent_coach_tests SOURCES coach/line_pose_test.cpp coach/coach_agent_test.cpp coach/coach_config_test.cpp
+  coach/base_station_test.cpp LIBS coulomb_agent_coach coulomb_agent_params)
 coulomb_test(agent_supervisor_tests SOURCES supervisor/supervisor_test.cpp supervisor/checkpoint_test.cpp
   LIBS coulomb_agent_supervisor)
 coulomb_test(agent_stack_tests SOURCES stack/agent_stack_test.cpp stack/snapshot_test.cpp stack/robot_driver_test.cpp stack/drive_spec_test.cpp
@@ -30,7 +30,8 @@ add_test(NAME robot_build_links_no_mujoco_or_libtorch
 coulomb_test(agent_bundle_tests SOURCES bundle/manifest_test.cpp LIBS coulomb_agent_bundle)
 
 # The robot program as a process: its bundle, its motors on loopback, SIGTERM and a restart.
-coulomb_test(agent_robot_tests SOURCES robot/robot_program_test.cpp LIBS coulomb_agent_bundle coulomb_agent_gate coulomb_agent_transfer)
+coulomb_test(agent_robot_tests SOURCES robot/robot_program_test.cpp LIBS coulomb_agent_bundle coulomb_agent_gate coulomb_agent_transfer
+  coulomb_agent_supervisor)
 target_compile_definitions(agent_robot_tests PRIVATE COULOMB_ROBOT_PROGRAM="$<TARGET_FILE:coulomb-robot>")
 add_dependencies(agent_robot_tests coulomb-robot)
 # A sanitized build installs instrumented libraries: the consumer links the sanitizers too.

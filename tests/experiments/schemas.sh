@@ -39,6 +39,7 @@ schema_for() {
     coulomb-mdp) echo mdp.xsd ;;
     coulomb-policy) echo policy.xsd ;;
     coulomb-robot) echo robot.xsd ;;
+    coulomb-coach) echo coach.xsd ;;
     *) echo "" ;;
   esac
 }

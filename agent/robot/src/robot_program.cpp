@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <ostream>
 #include <stdexcept>
@@ -18,29 +17,12 @@
 #include "coulomb/stack/drive_spec_file.h"
 #include "coulomb/stack/robot_config.h"
 #include "coulomb/stack/robot_driver.h"
+#include "stop_signal.h"
 
 namespace coulomb {
 namespace {
 
 namespace fs = std::filesystem;
-
-sigset_t stop_signals() {
-  sigset_t stop;
-  sigemptyset(&stop);
-  sigaddset(&stop, SIGTERM);
-  sigaddset(&stop, SIGINT);
-  return stop;
-}
-
-// Waits up to `timeout` s for SIGTERM or SIGINT; the signal, or 0.
-int wait_for_stop_signal(double timeout) {
-  const sigset_t stop = stop_signals();
-  timespec t{};
-  t.tv_sec = static_cast<time_t>(timeout);
-  t.tv_nsec = static_cast<long>((timeout - static_cast<double>(t.tv_sec)) * 1e9);
-  const int s = sigtimedwait(&stop, nullptr, &t);
-  return s > 0 ? s : 0;
-}
 
 AgentConfig agent_config(const RobotConfig& robot, const DriveSpec& drive) {
   AgentConfig c;
@@ -60,11 +42,6 @@ AgentConfig agent_config(const RobotConfig& robot, const DriveSpec& drive) {
 // Runs the stack on the wall clock until a stop signal or `o.seconds`, then stops it.
 static int drive_until_stopped(const RobotProgramOptions& o, const RobotConfig& robot, AgentStack& stack,
                                std::ostream& out, std::ostream& err);
-
-void block_stop_signals() {
-  const sigset_t stop = stop_signals();
-  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
-}
 
 int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err) {
   const ChannelRegistry registry = ChannelRegistry::with_builtin_channels();
@@ -134,8 +111,7 @@ static int drive_until_stopped(const RobotProgramOptions& o, const RobotConfig& 
     signal = wait_for_stop_signal(wait);
   }
   // A second stop signal ends the process at once, should the running cycle hang.
-  const sigset_t stop = stop_signals();
-  pthread_sigmask(SIG_UNBLOCK, &stop, nullptr);
+  unblock_stop_signals();
   driver.stop();  // the running cycle finishes; no new one starts
   stack.stop_motors();
   stack.checkpoint_now();

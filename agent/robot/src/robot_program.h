@@ -16,10 +16,6 @@ struct RobotProgramOptions {
   double seconds{0.0};        // > 0: stop after this long, as on SIGTERM
 };
 
-// Blocks SIGTERM and SIGINT in the calling thread: call it first in main, before any thread
-// starts, so every thread inherits the mask.
-void block_stop_signals();
-
 // Exit status: 0 after a clean stop, 2 for a bad bundle or robot file, 1 when the robot
 // cannot run (one line on `err` for both).
 // SIGTERM and SIGINT must be blocked in the calling thread (and so in the threads it starts)

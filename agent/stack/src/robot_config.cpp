@@ -1,7 +1,6 @@
 #include "coulomb/stack/robot_config.h"
 
 #include <set>
-#include <stdexcept>
 
 #include "coulomb/core/xml_file.h"
 
@@ -9,23 +8,6 @@ namespace coulomb {
 namespace {
 
 using tinyxml2::XMLElement;
-
-ChannelSpec read_channel(const XmlFile& f, const XMLElement& e) {
-  ChannelSpec spec;
-  spec.channel = f.attr(e, "channel");
-  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
-    const std::string name = a->Name();
-    if (name != "channel") spec.options[name] = a->Value();
-  }
-  if (e.FirstChildElement() != nullptr) f.fail(e, "<" + std::string(e.Name()) + "> holds no elements");
-  return spec;
-}
-
-// The folder of `file` with a trailing slash, "" for a bare name.
-std::string folder_of(const std::string& file) {
-  const auto slash = file.rfind('/');
-  return slash == std::string::npos ? "" : file.substr(0, slash + 1);
-}
 
 RobotConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
   const XMLElement& root = f.root("coulomb-robot", kRobotConfigFormatVersion);
@@ -56,14 +38,7 @@ RobotConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
       if (!(c.checkpoint_interval >= 0.1 && c.checkpoint_interval <= 3600.0))
         f.fail(*e, "checkpoint interval must be 0.1 .. 3600 s");
     } else if (tag == "input" || tag == "output") {
-      ChannelSpec spec = read_channel(f, *e);
-      try {
-        if (tag == "input") registry.create_input(spec.channel, ChannelOptions(spec.options, folder_of(f.name())));
-        else registry.create_output(spec.channel, ChannelOptions(spec.options, folder_of(f.name())));
-      } catch (const std::invalid_argument& err) {
-        f.fail(*e, "<" + tag + " channel=\"" + spec.channel + "\">: " + err.what());
-      }
-      (tag == "input" ? c.inputs : c.outputs).push_back(std::move(spec));
+      (tag == "input" ? c.inputs : c.outputs).push_back(read_channel_spec(f, *e, registry));
     } else {
       f.fail(*e, "unknown element <" + tag + "> (allowed: player, cycle, checkpoint, input, output)");
     }
@@ -84,11 +59,7 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& name,
 }
 
 std::unique_ptr<Gate> make_gate(const RobotConfig& config, const ChannelRegistry& registry) {
-  auto gate = std::make_unique<Gate>();
-  for (const ChannelSpec& s : config.inputs) gate->add_input(registry.create_input(s.channel, ChannelOptions(s.options, folder_of(config.file))));
-  for (const ChannelSpec& s : config.outputs)
-    gate->add_output(registry.create_output(s.channel, ChannelOptions(s.options, folder_of(config.file))));
-  return gate;
+  return make_gate(config.inputs, config.outputs, config.file, registry);
 }
 
 }  // namespace coulomb

@@ -34,7 +34,8 @@ std::string encode_checkpoint(const AgentCheckpoint& c) {
   body << "cycle " << c.cycle << "\n";
   body << "stamp_us " << c.stamp.micros << "\n";
   body << "game " << int(c.game.last_command) << " " << int(c.game.play) << " " << int(c.game.set_piece) << " "
-       << int(c.game.side) << " " << int(c.game.half) << " " << c.game.goals_for << " " << c.game.goals_against << "\n";
+       << int(c.game.side) << " " << int(c.game.half) << " " << c.game.goals_for << " " << c.game.goals_against << " "
+       << c.game.relayed_serial << "\n";
   body << "coach_strategy " << int(c.coach_strategy) << "\n";
   body << "bravity " << exact_number_text(c.bravity.move) << " " << exact_number_text(c.bravity.kick) << "\n";
   body << "virtual_point " << int(c.virtual_point.active) << " " << exact_number_text(c.virtual_point.point.distance) << " "
@@ -67,7 +68,8 @@ std::optional<AgentCheckpoint> decode_checkpoint(const std::string& text, std::s
     if (space == std::string::npos) return refuse("malformed line '" + line + "'");
     fields[line.substr(0, space)] = line.substr(space + 1);
   }
-  if (fields["coulomb-checkpoint"] != std::to_string(kCheckpointFormatVersion))
+  const std::string version = fields["coulomb-checkpoint"];
+  if (version != std::to_string(kCheckpointFormatVersion) && version != "1")
     return refuse("unsupported checkpoint version '" + fields["coulomb-checkpoint"] + "'");
   for (const char* key : {"cycle", "stamp_us", "game", "coach_strategy", "bravity", "virtual_point", "ball", "decision"})
     if (!fields.count(key)) return refuse(std::string("missing field '") + key + "'");
@@ -77,6 +79,12 @@ std::optional<AgentCheckpoint> decode_checkpoint(const std::string& text, std::s
   std::istringstream(fields["cycle"]) >> c.cycle;
   std::istringstream(fields["stamp_us"]) >> c.stamp.micros;
   std::istringstream(fields["game"]) >> cmd >> play >> piece >> side >> half >> c.game.goals_for >> c.game.goals_against;
+  if (version != "1") {  // version 1 had no relayed serial: none applied yet
+    std::istringstream game(fields["game"]);
+    std::string token;
+    for (int i = 0; i < 7; ++i) game >> token;
+    if (!(game >> c.game.relayed_serial)) return refuse("field 'game' has no relayed serial");
+  }
   std::istringstream(fields["coach_strategy"]) >> coach;
   std::istringstream(fields["bravity"]) >> c.bravity.move >> c.bravity.kick;
   std::istringstream(fields["virtual_point"]) >> vp_active >> c.virtual_point.point.distance >> c.virtual_point.point.angle;
@@ -91,7 +99,7 @@ std::optional<AgentCheckpoint> decode_checkpoint(const std::string& text, std::s
   }
   if (cmd < 0 || cmd >= static_cast<int>(RefereeCommand::Count) || play < 0 || play >= kPlayStateCount ||
       piece < 0 || piece >= kSetPieceCount || side < 0 || side >= kSetPieceSideCount ||
-      half < 0 || half >= kHalfCount || coach < 0 || coach > 255 || atomic < 0 ||
+      half < 0 || half >= kHalfCount || c.game.relayed_serial < -1 || c.game.relayed_serial > 65535 || coach < 0 || coach > 255 || atomic < 0 ||
       atomic >= kAtomicDecisionCount)
     return refuse("a field is out of range");
   c.game.last_command = static_cast<RefereeCommand>(cmd);

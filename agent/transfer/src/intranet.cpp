@@ -139,7 +139,9 @@ RawDatagram encode_datagram(const CoachDatagram& d) {
                  },
                  [&](const RefereeCommandData& p) {
                    head(CoachDataType::RefereeCommand);
-                   w.u8(static_cast<std::uint8_t>(p.command));
+                   w.u16(p.serial);
+                   w.u8(static_cast<std::uint8_t>(p.recent.size()));
+                   for (RefereeCommand c : p.recent) w.u8(static_cast<std::uint8_t>(c));
                  },
              },
              d.payload);
@@ -196,9 +198,16 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
         d.payload = StrategyData{r.u8()};
         break;
       case CoachDataType::RefereeCommand: {
-        const std::uint8_t c = r.u8();
-        if (c >= static_cast<std::uint8_t>(RefereeCommand::Count)) return refuse("unknown referee command");
-        d.payload = RefereeCommandData{static_cast<RefereeCommand>(c)};
+        RefereeCommandData p;
+        p.serial = r.u16();
+        const std::uint8_t n = r.u8();
+        if (n == 0 || n > kRelayedRefereeCommands) return refuse("relayed referee commands out of range");
+        for (std::uint8_t i = 0; i < n && r.ok(); ++i) {
+          const std::uint8_t c = r.u8();
+          if (c >= static_cast<std::uint8_t>(RefereeCommand::Count)) return refuse("unknown referee command");
+          p.recent.push_back(static_cast<RefereeCommand>(c));
+        }
+        d.payload = p;
         break;
       }
       default:

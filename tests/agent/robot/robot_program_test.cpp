@@ -19,10 +19,12 @@
 #include <thread>
 #include <vector>
 
+#include "../gate/scripted_box.h"
 #include "coulomb/bundle/manifest.h"
 #include "coulomb/gate/device_wire.h"
 #include "coulomb/gate/intranet_seal.h"
 #include "coulomb/gate/udp_channels.h"
+#include "coulomb/supervisor/checkpoint.h"
 #include "coulomb/transfer/intranet.h"
 
 namespace coulomb {
@@ -240,6 +242,69 @@ TEST_F(CoulombRobot, ReportsToItsTeamOverTheIntranetSealedWithTheTeamKey) {
   EXPECT_GE(by_type[3], 1);                 // ReportData
   EXPECT_LE(by_type[3], 2);
   EXPECT_EQ(opened, by_type[0] * 3 + by_type[3]);
+}
+
+// A port free now (the socket that found it is closed again) for a process's config file.
+std::uint16_t free_udp_port() { return UdpSocket::bound({"127.0.0.1", 0}).local_port(); }
+
+std::string box_command(const std::string& command, const std::string& team = "") {
+  return "{\"command\":\"" + command + "\",\"targetTeam\":\"" + team + "\"}" + std::string(1, '\0');
+}
+
+TEST_F(CoulombRobot, TheBaseStationRelaysTheRefereeBoxToARobotThatReportsToIt) {
+  // The referee box -> the base station (coulomb-robot --coach) -> the team intranet -> the
+  // robot's Transfer layer, whose game state its checkpoint records.
+  const std::string bundle = make_bundle(root);
+  const std::string key = root + "/team.key";
+  spit(key, "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef\n");
+  ::chmod(key.c_str(), 0600);
+  ScriptedBox box;
+  const std::uint16_t station_port = free_udp_port(), robot_port = free_udp_port();
+  const std::string robot = make_robot_file(
+      root, 9,
+      "  <input channel=\"udp-intranet\" listen=\"127.0.0.1:" + std::to_string(robot_port) + "\" key=\"team.key\"/>\n" +
+          "  <output channel=\"udp-intranet\" peers=\"127.0.0.1:" + std::to_string(station_port) + "\" key=\"team.key\"/>\n");
+  const std::string coach = root + "/coach.xml";
+  spit(coach, "<?xml version=\"1.0\"?>\n<coulomb-coach format=\"1\">\n  <team name=\"coulomb\" address=\"224.16.32.74\"/>\n"
+              "  <refbox address=\"127.0.0.1:" + std::to_string(box.port()) + "\"/>\n"
+              "  <input channel=\"udp-intranet\" listen=\"127.0.0.1:" + std::to_string(station_port) + "\" key=\"team.key\"/>\n"
+              "  <output channel=\"udp-intranet\" peers=\"127.0.0.1:" + std::to_string(robot_port) + "\" key=\"team.key\"/>\n"
+              "</coulomb-coach>\n");
+  const Process station = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--coach", "--config", coach, "--seconds", "4"},
+                                root, "station");
+  const Process player = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "4"}, root, "player");
+  bool connected = false;
+  for (int k = 0; k < 20 && !connected; ++k) connected = box.accept_station();
+  ASSERT_TRUE(connected) << slurp(station.err);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  box.write(box_command("STOP") + box_command("KICKOFF", "224.16.32.74") + box_command("START"));
+  // The box hears the team's worldstate (the station reads its players' reports meanwhile).
+  EXPECT_NE(box.read_message().find("\"type\":\"worldstate\""), std::string::npos);
+  EXPECT_EQ(wait_exit(station, 20.0), 0) << slurp(station.err);
+  EXPECT_EQ(wait_exit(player, 20.0), 0) << slurp(player.err);
+
+  const std::string said = slurp(station.out);
+  EXPECT_NE(said.find("base station of team 'baseline'"), std::string::npos) << said;
+  EXPECT_NE(said.find(" 0 refused, 3 referee commands relayed"), std::string::npos) << said;
+  EXPECT_EQ(said.find(" 0 reports taken"), std::string::npos) << said;
+  const std::optional<AgentCheckpoint> saved = CheckpointStore(root + "/player3.checkpoint").load();
+  ASSERT_TRUE(saved.has_value());
+  EXPECT_EQ(saved->game.relayed_serial, 3);
+  EXPECT_EQ(saved->game.last_command, RefereeCommand::Start);
+  EXPECT_EQ(saved->game.set_piece, SetPiece::KickOff);
+  EXPECT_EQ(saved->game.side, SetPieceSide::Ours);  // the box named the team's own address
+}
+
+TEST_F(CoulombRobot, TheBaseStationRefusesABaseStationFileWithoutItsKey) {
+  const std::string bundle = make_bundle(root);
+  const std::string coach = root + "/coach.xml";
+  spit(coach, slurp(COULOMB_SOURCE_DIR "/configs/robots/base-station.xml"));
+  const Process p = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--coach", "--config", coach, "--seconds", "5"}, root, "nokey");
+  EXPECT_EQ(wait_exit(p, 20.0), 2);
+  const std::string err = slurp(p.err);
+  EXPECT_NE(err.find("coach.xml:"), std::string::npos) << err;
+  EXPECT_NE(err.find("/etc/coulomb/team.key"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
 }  // namespace

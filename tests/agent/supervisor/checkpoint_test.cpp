@@ -3,11 +3,24 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 namespace coulomb {
 namespace {
+
+// The file's last line: FNV-1a (64 bits) of everything before it, in hex.
+std::string checksum_line(const std::string& body) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : body) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char line[40];
+  std::snprintf(line, sizeof line, "checksum %016llx\n", static_cast<unsigned long long>(h));
+  return line;
+}
 
 AgentCheckpoint sample() {
   AgentCheckpoint c;
@@ -18,6 +31,7 @@ AgentCheckpoint sample() {
   c.game.goals_for = 2;
   c.game.goals_against = 3;
   c.game.last_command = RefereeCommand::Start;
+  c.game.relayed_serial = 65535;
   c.coach_strategy = 4;
   c.bravity = {1.25, 0.1 + 0.2};  // not exactly representable: must survive the round trip
   c.virtual_point = {true, {2.5, -100.0}};
@@ -45,6 +59,19 @@ TEST(Checkpoint, RefusesATamperedOrTruncatedFile) {
   EXPECT_EQ(why, "checksum mismatch");
   EXPECT_FALSE(decode_checkpoint(text.substr(0, text.size() / 2), &why).has_value());
   EXPECT_FALSE(decode_checkpoint("", &why).has_value());
+}
+
+TEST(Checkpoint, AVersion1FileIsReadWithNoRelayedCommandApplied) {
+  // A robot updated across the format change resumes from the checkpoint its old build wrote.
+  std::string body = encode_checkpoint(sample());
+  body = body.substr(0, body.rfind("checksum "));
+  body.replace(body.find("coulomb-checkpoint 2"), 20, "coulomb-checkpoint 1");
+  body.replace(body.find(" 65535\n"), 7, "\n");
+  const std::string v1 = body + checksum_line(body);
+  const auto back = decode_checkpoint(v1);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->game.relayed_serial, -1);
+  EXPECT_EQ(back->game.goals_against, 3);
 }
 
 TEST(CheckpointStore, WritesCrashSafelyAndReloadsFromDisk) {

@@ -56,6 +56,26 @@ TEST(Intranet, CoachDatagramsRoundTrip) {
   EXPECT_EQ(w.owner, BallOwner::Opponent);
 }
 
+TEST(Intranet, TheCoachsRelayOfTheRefereeBoxCarriesItsNewestCommandsNumbered) {
+  RefereeCommandData relay;
+  relay.serial = 41;
+  for (RefereeCommand c : {RefereeCommand::Stop, RefereeCommand::FreeKickCyan, RefereeCommand::Start})
+    relay.recent.push_back(c);
+  const auto decoded = decode_datagram(encode_datagram(CoachDatagram{0, relay}));
+  ASSERT_TRUE(decoded.has_value());
+  const auto& back = std::get<RefereeCommandData>(std::get<CoachDatagram>(decoded->value).payload);
+  EXPECT_EQ(back.serial, 41);
+  ASSERT_EQ(back.recent.size(), 3u);
+  EXPECT_EQ(back.recent[1], RefereeCommand::FreeKickCyan);
+  EXPECT_EQ(back.recent[2], RefereeCommand::Start);
+}
+
+TEST(Intranet, ARelayWithNoCommandIsRefused) {
+  const char* why = nullptr;
+  EXPECT_FALSE(decode_datagram(encode_datagram(CoachDatagram{0, RefereeCommandData{}}), &why).has_value());
+  EXPECT_STREQ(why, "relayed referee commands out of range");
+}
+
 TEST(Intranet, EveryFlippedByteIsRefused) {
   const RawDatagram good = encode_datagram(CoachDatagram{2, BravityCoeffData{1.5, 0.5}});
   for (std::size_t i = 0; i < good.size; ++i) {

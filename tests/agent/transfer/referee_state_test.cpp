@@ -22,6 +22,50 @@ TEST(RefereeState, KickOffForTheOtherTeamIsTheirsAndStaysSoAfterStartUntilTheBal
   EXPECT_EQ(r.state().side, SetPieceSide::None);
 }
 
+RefereeCommandData relay(std::uint16_t serial, std::initializer_list<RefereeCommand> recent) {
+  RefereeCommandData r;
+  r.serial = serial;
+  for (RefereeCommand c : recent) r.recent.push_back(c);
+  return r;
+}
+
+TEST(RefereeState, ARelayedCommandHeardAgainIsAppliedOnce) {
+  // The coach repeats its newest commands so that a lost datagram loses none: a GOAL heard
+  // three times is one goal.
+  RefereeState r(TeamColor::Magenta);
+  r.apply_relayed(relay(7, {RefereeCommand::Stop, RefereeCommand::GoalMagenta}));
+  r.apply_relayed(relay(7, {RefereeCommand::Stop, RefereeCommand::GoalMagenta}));
+  r.apply_relayed(relay(8, {RefereeCommand::Stop, RefereeCommand::GoalMagenta, RefereeCommand::KickOffCyan}));
+  EXPECT_EQ(r.state().goals_for, 1);
+  EXPECT_EQ(r.state().set_piece, SetPiece::KickOff);
+  EXPECT_EQ(r.state().relayed_serial, 8);
+}
+
+TEST(RefereeState, CommandsLostOnTheWayAreTakenFromTheNextRelayInOrder) {
+  RefereeState r(TeamColor::Magenta);
+  r.apply_relayed(relay(20, {RefereeCommand::Stop}));
+  // 21 (FREEKICK) and 22 (START) were lost; 23 (STOP) carries them.
+  r.apply_relayed(relay(23, {RefereeCommand::Stop, RefereeCommand::FreeKickMagenta, RefereeCommand::Start,
+                             RefereeCommand::Stop}));
+  EXPECT_EQ(r.state().play, PlayState::Stopped);
+  EXPECT_EQ(r.state().last_command, RefereeCommand::Stop);
+  // A relay reordered behind a newer one changes nothing.
+  r.apply_relayed(relay(22, {RefereeCommand::FreeKickMagenta, RefereeCommand::Start}));
+  EXPECT_EQ(r.state().play, PlayState::Stopped);
+  EXPECT_EQ(r.state().relayed_serial, 23);
+}
+
+TEST(RefereeState, SerialsWrapAndACoachStartedAgainIsHeard) {
+  RefereeState r(TeamColor::Cyan);
+  r.apply_relayed(relay(65535, {RefereeCommand::Stop}));
+  r.apply_relayed(relay(0, {RefereeCommand::Stop, RefereeCommand::Start}));  // 65535 + 1
+  EXPECT_EQ(r.state().play, PlayState::Running);
+  // The base station restarted and numbers from 1 again: far behind, so new.
+  r.apply_relayed(relay(1, {RefereeCommand::Stop}));
+  EXPECT_EQ(r.state().play, PlayState::Stopped);
+  EXPECT_EQ(r.state().relayed_serial, 1);
+}
+
 TEST(RefereeState, ADroppedBallIsNobodysOnceStarted) {
   RefereeState r(TeamColor::Magenta);
   r.apply(RefereeCommand::DroppedBall);

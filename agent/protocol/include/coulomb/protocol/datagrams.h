@@ -6,6 +6,7 @@
 #include <optional>
 #include <variant>
 
+#include "coulomb/core/bounded_vector.h"
 #include "coulomb/protocol/object_kind.h"
 #include "coulomb/protocol/referee.h"
 
@@ -91,8 +92,15 @@ struct VirtualPointData {
 struct StrategyData {
   std::uint8_t strategy{0};  // index into the team file's strategy list
 };
+// The referee box's commands as the coach relays them (the box talks to the base station
+// only): the newest few, the last of them numbered `serial` (the coach numbers every command
+// it relays, from 1, modulo 2^16). The coach sends them again for a while, so a lost datagram
+// loses no command; a player applies each serial once, in order (a repeated GOAL would count
+// twice).
+constexpr std::size_t kRelayedRefereeCommands = 4;
 struct RefereeCommandData {
-  RefereeCommand command{RefereeCommand::Stop};
+  std::uint16_t serial{0};
+  BoundedVector<RefereeCommand, kRelayedRefereeCommands> recent;  // oldest first; recent.back() is `serial`
 };
 using CoachPayload = std::variant<CoachWorldData, BravityCoeffData, VirtualPointData, StrategyData, RefereeCommandData>;
 

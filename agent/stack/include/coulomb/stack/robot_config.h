@@ -3,22 +3,17 @@
 // which player it is, its cycle, where its checkpoint lives and its devices, each a channel
 // looked up by name in the ChannelRegistry. The team (θ, tree) and the drive come from the
 // bundle; this file is what differs from one robot of the team to the next.
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "coulomb/gate/channel_registry.h"
+#include "coulomb/gate/channel_spec.h"
 #include "coulomb/gate/gate.h"
 
 namespace coulomb {
 
 constexpr int kRobotConfigFormatVersion = 1;
-
-struct ChannelSpec {
-  std::string channel;
-  std::map<std::string, std::string> options;
-};
 
 struct RobotConfig {
   std::string file;
