@@ -6,12 +6,18 @@
 
 namespace coulomb {
 
-BaseStation::BaseStation(CoachConfig config, const TeamFile& team, FieldSize field, std::unique_ptr<Gate> gate)
+// After the relay's first seconds the newest commands go out this often: a robot that was
+// down then still learns the game's state once it is back.
+constexpr double kRelayRepeatSeconds = 1.0;
+
+BaseStation::BaseStation(CoachConfig config, const TeamFile& team, FieldSize field, std::unique_ptr<Gate> gate,
+                         std::uint32_t session)
     : config_(std::move(config)),
       color_(team.color),
       coach_(team.theta, CoachModel{field}),
       strategy_names_(team.theta.strategies()),
       gate_(std::move(gate)) {
+  recent_.session = session;
   if (config_.refbox) {
     RefboxClient::Config c;
     c.box = *config_.refbox;
@@ -46,12 +52,21 @@ void BaseStation::cycle(Stamp now) {
 
   out_.clear();
   coach_.decide(now, out_);
-  if (last_relayed_ && (now - *last_relayed_).seconds() <= config_.relay_seconds) out_.push_back(CoachDatagram{0, recent_});
+  if (last_relayed_) {
+    const bool burst = (now - *last_relayed_).seconds() <= config_.relay_seconds;
+    if (burst || !last_repeat_ || (now - *last_repeat_).seconds() >= kRelayRepeatSeconds) {
+      out_.push_back(CoachDatagram{0, recent_});
+      last_repeat_ = now;
+    }
+  }
   send(out_);
 
   if (refbox_ && refbox_->connected() && (!next_worldstate_ || now >= *next_worldstate_)) {
     refbox_->send_worldstate(worldstate());
-    next_worldstate_ = now + Stamp::from_seconds(config_.worldstate_period);
+    // On a fixed grid (a cycle's jitter must not stretch the period); after a gap, from now.
+    const Stamp period = Stamp::from_seconds(config_.worldstate_period);
+    next_worldstate_ = next_worldstate_ ? *next_worldstate_ + period : now + period;
+    if (*next_worldstate_ <= now) next_worldstate_ = now + period;
   }
 }
 

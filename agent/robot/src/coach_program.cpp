@@ -32,8 +32,12 @@ int run_coach(const CoachProgramOptions& o, std::ostream& out, std::ostream& err
     const std::string scene = o.bundle + "/scene.xml";
     if (!fs::is_regular_file(scene)) throw ConfigError(scene, 0, "the bundle has no scene.xml: the field comes from it");
     const FieldSize field = load_field_size(scene);
+    // The relay's session: the system clock in µs at start (its low 32 bits), so a station
+    // started again is a new session to its players.
+    const auto session = static_cast<std::uint32_t>(
+        std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
     station = std::make_unique<BaseStation>(config, team, field,
-                                            make_gate(config.inputs, config.outputs, config.file, registry));
+                                            make_gate(config.inputs, config.outputs, config.file, registry), session);
   } catch (const std::exception& e) {  // ConfigError names its file and line
     err << "coulomb-robot: error: " << e.what() << "\n";
     return 2;

@@ -35,7 +35,7 @@ std::string encode_checkpoint(const AgentCheckpoint& c) {
   body << "stamp_us " << c.stamp.micros << "\n";
   body << "game " << int(c.game.last_command) << " " << int(c.game.play) << " " << int(c.game.set_piece) << " "
        << int(c.game.side) << " " << int(c.game.half) << " " << c.game.goals_for << " " << c.game.goals_against << " "
-       << c.game.relayed_serial << "\n";
+       << c.game.relayed_session << " " << c.game.relayed_serial << "\n";
   body << "coach_strategy " << int(c.coach_strategy) << "\n";
   body << "bravity " << exact_number_text(c.bravity.move) << " " << exact_number_text(c.bravity.kick) << "\n";
   body << "virtual_point " << int(c.virtual_point.active) << " " << exact_number_text(c.virtual_point.point.distance) << " "
@@ -78,12 +78,13 @@ std::optional<AgentCheckpoint> decode_checkpoint(const std::string& text, std::s
   int cmd = -1, play = -1, piece = -1, side = -1, half = -1, coach = -1, vp_active = 0, ball_known = 0, atomic = -1;
   std::istringstream(fields["cycle"]) >> c.cycle;
   std::istringstream(fields["stamp_us"]) >> c.stamp.micros;
-  std::istringstream(fields["game"]) >> cmd >> play >> piece >> side >> half >> c.game.goals_for >> c.game.goals_against;
-  if (version != "1") {  // version 1 had no relayed serial: none applied yet
+  {
+    // Exactly its numbers: version 1 had no relayed session and serial (none applied yet).
     std::istringstream game(fields["game"]);
-    std::string token;
-    for (int i = 0; i < 7; ++i) game >> token;
-    if (!(game >> c.game.relayed_serial)) return refuse("field 'game' has no relayed serial");
+    game >> cmd >> play >> piece >> side >> half >> c.game.goals_for >> c.game.goals_against;
+    if (version != "1") game >> c.game.relayed_session >> c.game.relayed_serial;
+    std::string rest;
+    if (game.fail() || game >> rest) return refuse("field 'game' does not hold its " + std::string(version == "1" ? "7" : "9") + " numbers");
   }
   std::istringstream(fields["coach_strategy"]) >> coach;
   std::istringstream(fields["bravity"]) >> c.bravity.move >> c.bravity.kick;

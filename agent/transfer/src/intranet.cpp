@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "coulomb/core/byte_codec.h"
 #include "coulomb/protocol/version.h"
@@ -40,8 +41,11 @@ class Writer : public ByteWriter {
     f64(p.distance);
     f64(p.angle);
   }
+  // Every datagram is laid out to fit kMaxDatagramBytes: one that did not is this codec's bug,
+  // and a truncated datagram must never go out as if whole.
   void finish() {
     u16(crc16(d_.bytes.data(), size()));
+    if (!ok()) throw std::logic_error("intranet codec: a datagram overflowed its buffer");
     d_.size = static_cast<std::uint16_t>(size());
   }
 
@@ -139,6 +143,7 @@ RawDatagram encode_datagram(const CoachDatagram& d) {
                  },
                  [&](const RefereeCommandData& p) {
                    head(CoachDataType::RefereeCommand);
+                   w.u32(p.session);
                    w.u16(p.serial);
                    w.u8(static_cast<std::uint8_t>(p.recent.size()));
                    for (RefereeCommand c : p.recent) w.u8(static_cast<std::uint8_t>(c));
@@ -199,6 +204,7 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
         break;
       case CoachDataType::RefereeCommand: {
         RefereeCommandData p;
+        p.session = r.u32();
         p.serial = r.u16();
         const std::uint8_t n = r.u8();
         if (n == 0 || n > kRelayedRefereeCommands) return refuse("relayed referee commands out of range");

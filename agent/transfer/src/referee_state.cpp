@@ -5,15 +5,20 @@
 
 namespace coulomb {
 
-void RefereeState::apply_relayed(const RefereeCommandData& relayed) {
+int RefereeState::apply_relayed(const RefereeCommandData& relayed) {
   const int n = static_cast<int>(relayed.recent.size());
-  if (n == 0) return;
+  if (n == 0) return 0;
+  const bool new_session = state_.relayed_serial < 0 || relayed.session != state_.relayed_session;
   // Serials count modulo 2^16: the difference is taken as a signed 16-bit number.
-  const int ahead = state_.relayed_serial < 0 ? n
+  const int ahead = new_session ? n
                     : static_cast<std::int16_t>(static_cast<std::uint16_t>(relayed.serial - state_.relayed_serial));
-  const int fresh = ahead < -kRelayReorderWindow ? n : std::clamp(ahead, 0, n);
+  const int fresh = std::clamp(ahead, 0, n);
   for (int i = n - fresh; i < n; ++i) apply(relayed.recent[static_cast<std::size_t>(i)]);
-  if (fresh > 0) state_.relayed_serial = relayed.serial;
+  if (fresh > 0) {
+    state_.relayed_session = relayed.session;
+    state_.relayed_serial = relayed.serial;
+  }
+  return std::max(0, ahead - n);
 }
 
 void RefereeState::set_piece(SetPiece piece, TeamColor team) {

@@ -355,7 +355,11 @@ void TransferLayer::parse_datagrams(const RawPercepts& raw, FaultReports& faults
     else if (const auto* b = std::get_if<BravityCoeffData>(&coach.payload)) news.bravity = *b;
     else if (const auto* v = std::get_if<VirtualPointData>(&coach.payload)) news.virtual_point = *v;
     else if (const auto* w = std::get_if<CoachWorldData>(&coach.payload)) news.coach_world = *w;
-    else if (const auto* r = std::get_if<RefereeCommandData>(&coach.payload)) referee_.apply_relayed(*r);
+    else if (const auto* r = std::get_if<RefereeCommandData>(&coach.payload)) {
+      // Commands that went by while no relay reached this player: the game state may be stale.
+      if (const int lost = referee_.apply_relayed(*r); lost > 0)
+        report(faults, raw.stamp, Channel::Intranet, FaultKind::OutOfSequence, -1, static_cast<double>(lost));
+    }
   }
 }
 

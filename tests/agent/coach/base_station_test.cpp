@@ -26,6 +26,7 @@ std::string box_message(const std::string& command, const std::string& team = ""
 class BaseStationTest : public ::testing::Test {
  protected:
   static constexpr const char* kAddress = "224.16.32.74";
+  static constexpr std::uint32_t kSession = 77;
 
   // The station hears on a port of its own and speaks to the player's port; the player
   // sends to the station's port.
@@ -41,7 +42,7 @@ class BaseStationTest : public ::testing::Test {
     config.team_name = "coulomb";
     config.team_address = kAddress;
     if (box_port) config.refbox = UdpEndpoint{"127.0.0.1", *box_port};
-    station = std::make_unique<BaseStation>(config, team, FieldSize{}, std::move(gate));
+    station = std::make_unique<BaseStation>(config, team, FieldSize{}, std::move(gate), kSession);
     station->open();
     player_out = std::make_unique<UdpIntranetOutput>(
         UdpIntranetOutput::Config{{"127.0.0.1", 0}, {{"127.0.0.1", station_in->local_port()}}, key, {}});
@@ -144,6 +145,7 @@ TEST_F(BaseStationTest, RelaysTheBoxsCommandsNumberedAndReportsTheTeamsWorldToTh
   for (const CoachDatagram& d : heard)
     if (const auto* r = std::get_if<RefereeCommandData>(&d.payload)) relay = r;
   ASSERT_NE(relay, nullptr);
+  EXPECT_EQ(relay->session, kSession);
   EXPECT_EQ(relay->serial, 3);
   ASSERT_EQ(relay->recent.size(), 3u);
   EXPECT_EQ(relay->recent[0], RefereeCommand::Stop);
@@ -154,10 +156,19 @@ TEST_F(BaseStationTest, RelaysTheBoxsCommandsNumberedAndReportsTheTeamsWorldToTh
   EXPECT_NE(worldstate.find("\"type\":\"worldstate\""), std::string::npos) << worldstate;
   EXPECT_NE(worldstate.find("\"teamName\":\"coulomb\""), std::string::npos) << worldstate;
 
-  // After the relay's second, the commands are no longer sent.
-  heard_by_player();
+  // After the relay's second, the commands go out once a second, for a robot that was down.
+  const auto relays_heard = [&] {
+    int n = 0;
+    for (const CoachDatagram& d : heard_by_player()) n += std::holds_alternative<RefereeCommandData>(d.payload) ? 1 : 0;
+    return n;
+  };
+  relays_heard();
   station->cycle(Stamp::from_seconds(t + 1.5));
-  for (const CoachDatagram& d : heard_by_player()) EXPECT_FALSE(std::holds_alternative<RefereeCommandData>(d.payload));
+  EXPECT_EQ(relays_heard(), 1);
+  station->cycle(Stamp::from_seconds(t + 1.6));
+  EXPECT_EQ(relays_heard(), 0);
+  station->cycle(Stamp::from_seconds(t + 2.6));
+  EXPECT_EQ(relays_heard(), 1);
 }
 
 TEST_F(BaseStationTest, TheNewestFourCommandsAreRelayedWhenMoreArrive) {

@@ -438,6 +438,20 @@ TEST(VirtualPoint, AGuardingPointMeetsAShotWhereItsPathCrossesTheKeepersDepth) {
   EXPECT_NEAR(g.place().y(), 2.0 * 0.45 / 4.0, 1e-9);
 }
 
+TEST(VirtualPoint, AGuardingPointGuardsTheOpponentGoalAlike) {
+  // A point for marking the far goal's mouth: the same geometry, mirrored.
+  GuardedGoal g;
+  g.me = {6.0, 0.0, 0.0};
+  g.w = test::on_field(g.me);
+  parse_object_ref("opp_goal", g.spec.anchor);
+  g.ball_at(5.0, 2.0);  // 4 m out from the far goal, 2 m to the left
+  const Vec2 p = g.place();
+  EXPECT_NEAR(p.x(), 9.0 - 0.45, 1e-9);
+  EXPECT_NEAR(p.y(), 2.0 * 0.45 / 4.0, 1e-9);
+  g.ball_at(8.8, -3.0);  // beside the far goal: its near post
+  EXPECT_NEAR(g.place().y(), -1.0, 1e-9);
+}
+
 TEST(VirtualPoint, AGuardIsAnchoredAtAGoalAndBounded) {
   const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
   auto tree_with = [&](const std::string& attrs) {

@@ -270,16 +270,21 @@ TEST_F(CoulombRobot, TheBaseStationRelaysTheRefereeBoxToARobotThatReportsToIt) {
               "  <input channel=\"udp-intranet\" listen=\"127.0.0.1:" + std::to_string(station_port) + "\" key=\"team.key\"/>\n"
               "  <output channel=\"udp-intranet\" peers=\"127.0.0.1:" + std::to_string(robot_port) + "\" key=\"team.key\"/>\n"
               "</coulomb-coach>\n");
-  const Process station = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--coach", "--config", coach, "--seconds", "4"},
+  const Process station = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--coach", "--config", coach, "--seconds", "6"},
                                 root, "station");
-  const Process player = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "4"}, root, "player");
+  const Process player = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "6"}, root, "player");
   bool connected = false;
   for (int k = 0; k < 20 && !connected; ++k) connected = box.accept_station();
   ASSERT_TRUE(connected) << slurp(station.err);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // The box hears the team's worldstate; once it places player 3, the robot runs and reports.
+  bool placed = false;
+  for (int k = 0; k < 100 && !placed; ++k) {
+    const std::string worldstate = box.read_message();
+    EXPECT_NE(worldstate.find("\"type\":\"worldstate\""), std::string::npos) << worldstate;
+    placed = worldstate.find("\"id\":3") != std::string::npos;
+  }
+  EXPECT_TRUE(placed) << slurp(player.err);
   box.write(box_command("STOP") + box_command("KICKOFF", "224.16.32.74") + box_command("START"));
-  // The box hears the team's worldstate (the station reads its players' reports meanwhile).
-  EXPECT_NE(box.read_message().find("\"type\":\"worldstate\""), std::string::npos);
   EXPECT_EQ(wait_exit(station, 20.0), 0) << slurp(station.err);
   EXPECT_EQ(wait_exit(player, 20.0), 0) << slurp(player.err);
 

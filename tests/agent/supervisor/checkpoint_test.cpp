@@ -31,6 +31,7 @@ AgentCheckpoint sample() {
   c.game.goals_for = 2;
   c.game.goals_against = 3;
   c.game.last_command = RefereeCommand::Start;
+  c.game.relayed_session = 4000000000u;
   c.game.relayed_serial = 65535;
   c.coach_strategy = 4;
   c.bravity = {1.25, 0.1 + 0.2};  // not exactly representable: must survive the round trip
@@ -66,12 +67,25 @@ TEST(Checkpoint, AVersion1FileIsReadWithNoRelayedCommandApplied) {
   std::string body = encode_checkpoint(sample());
   body = body.substr(0, body.rfind("checksum "));
   body.replace(body.find("coulomb-checkpoint 2"), 20, "coulomb-checkpoint 1");
-  body.replace(body.find(" 65535\n"), 7, "\n");
+  body.replace(body.find(" 4000000000 65535\n"), 18, "\n");
   const std::string v1 = body + checksum_line(body);
   const auto back = decode_checkpoint(v1);
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->game.relayed_serial, -1);
   EXPECT_EQ(back->game.goals_against, 3);
+}
+
+TEST(Checkpoint, AGameLineWithTooFewOrTooManyNumbersIsRefused) {
+  std::string body = encode_checkpoint(sample());
+  body = body.substr(0, body.rfind("checksum "));
+  const std::string line = "4000000000 65535\n";
+  for (const std::string& instead : {std::string("65535\n"), std::string("4000000000 65535 1\n"), std::string("4000000000 x\n")}) {
+    std::string bad = body;
+    bad.replace(bad.find(line), line.size(), instead);
+    std::string why;
+    EXPECT_FALSE(decode_checkpoint(bad + checksum_line(bad), &why).has_value()) << instead;
+    EXPECT_NE(why.find("game"), std::string::npos) << why;
+  }
 }
 
 TEST(CheckpointStore, WritesCrashSafelyAndReloadsFromDisk) {

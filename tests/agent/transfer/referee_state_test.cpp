@@ -22,8 +22,9 @@ TEST(RefereeState, KickOffForTheOtherTeamIsTheirsAndStaysSoAfterStartUntilTheBal
   EXPECT_EQ(r.state().side, SetPieceSide::None);
 }
 
-RefereeCommandData relay(std::uint16_t serial, std::initializer_list<RefereeCommand> recent) {
+RefereeCommandData relay(std::uint16_t serial, std::initializer_list<RefereeCommand> recent, std::uint32_t session = 5) {
   RefereeCommandData r;
+  r.session = session;
   r.serial = serial;
   for (RefereeCommand c : recent) r.recent.push_back(c);
   return r;
@@ -43,27 +44,40 @@ TEST(RefereeState, ARelayedCommandHeardAgainIsAppliedOnce) {
 
 TEST(RefereeState, CommandsLostOnTheWayAreTakenFromTheNextRelayInOrder) {
   RefereeState r(TeamColor::Magenta);
-  r.apply_relayed(relay(20, {RefereeCommand::Stop}));
-  // 21 (FREEKICK) and 22 (START) were lost; 23 (STOP) carries them.
-  r.apply_relayed(relay(23, {RefereeCommand::Stop, RefereeCommand::FreeKickMagenta, RefereeCommand::Start,
-                             RefereeCommand::Stop}));
-  EXPECT_EQ(r.state().play, PlayState::Stopped);
-  EXPECT_EQ(r.state().last_command, RefereeCommand::Stop);
+  EXPECT_EQ(r.apply_relayed(relay(20, {RefereeCommand::GoalMagenta})), 0);
+  // 21, 22 and 23 were lost on the way; 24 carries them.
+  const auto goal = RefereeCommand::GoalMagenta;
+  EXPECT_EQ(r.apply_relayed(relay(24, {goal, goal, goal, goal})), 0);
+  EXPECT_EQ(r.state().goals_for, 5);
   // A relay reordered behind a newer one changes nothing.
-  r.apply_relayed(relay(22, {RefereeCommand::FreeKickMagenta, RefereeCommand::Start}));
-  EXPECT_EQ(r.state().play, PlayState::Stopped);
-  EXPECT_EQ(r.state().relayed_serial, 23);
+  EXPECT_EQ(r.apply_relayed(relay(23, {goal, goal, goal})), 0);
+  EXPECT_EQ(r.state().goals_for, 5);
+  EXPECT_EQ(r.state().relayed_serial, 24);
+  // More went by than a relay holds: the four it holds are applied, the rest counted as lost.
+  EXPECT_EQ(r.apply_relayed(relay(30, {goal, goal, goal, goal})), 2);
+  EXPECT_EQ(r.state().goals_for, 9);
 }
 
-TEST(RefereeState, SerialsWrapAndACoachStartedAgainIsHeard) {
+TEST(RefereeState, SerialsWrapAroundTheirSixteenBits) {
   RefereeState r(TeamColor::Cyan);
   r.apply_relayed(relay(65535, {RefereeCommand::Stop}));
   r.apply_relayed(relay(0, {RefereeCommand::Stop, RefereeCommand::Start}));  // 65535 + 1
   EXPECT_EQ(r.state().play, PlayState::Running);
-  // The base station restarted and numbers from 1 again: far behind, so new.
-  r.apply_relayed(relay(1, {RefereeCommand::Stop}));
+  EXPECT_EQ(r.state().relayed_serial, 0);
+}
+
+TEST(RefereeState, ABaseStationStartedAgainIsANewSessionHeardAtOnce) {
+  // It numbers from 1 again: in the old session that would be behind, but its session differs.
+  RefereeState r(TeamColor::Cyan);
+  r.apply_relayed(relay(30, {RefereeCommand::Stop, RefereeCommand::Start}, 5));
+  EXPECT_EQ(r.state().play, PlayState::Running);
+  r.apply_relayed(relay(1, {RefereeCommand::Stop}, 6));
   EXPECT_EQ(r.state().play, PlayState::Stopped);
+  EXPECT_EQ(r.state().relayed_session, 6u);
   EXPECT_EQ(r.state().relayed_serial, 1);
+  r.apply_relayed(relay(1, {RefereeCommand::Stop}, 6));  // heard again: nothing new
+  r.apply_relayed(relay(2, {RefereeCommand::Stop, RefereeCommand::Start}, 6));
+  EXPECT_EQ(r.state().play, PlayState::Running);
 }
 
 TEST(RefereeState, ADroppedBallIsNobodysOnceStarted) {

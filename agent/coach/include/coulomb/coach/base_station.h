@@ -1,8 +1,9 @@
 #pragma once
 // The team's base station (thesis §4.1 and program 5.6): the coach agent on the team
 // intranet, and the team's link to the MSL referee box. Each cycle it hears its players'
-// reports, relays the box's commands to them (numbered, the newest few sent again for
-// `relay_seconds`, so a lost datagram loses no command), speaks the coach's datagrams, and
+// reports, relays the box's commands to them (numbered, the newest few sent in every cycle
+// for `relay_seconds`, then once a second, so a lost datagram, or a robot restarted in the
+// meantime, loses no command), speaks the coach's datagrams, and
 // reports the team's world to the box. Its world is what the players report, never a
 // simulator's. The clock is the caller's; nothing here blocks.
 #include <array>
@@ -32,8 +33,10 @@ class BaseStation {
  public:
   // `team`: the team its players run (θ's strategies, and the colour the players take
   // themselves for, in which the box's commands are relayed); `gate`: the intranet channels
-  // of `config` (make_gate), not yet opened.
-  BaseStation(CoachConfig config, const TeamFile& team, FieldSize field, std::unique_ptr<Gate> gate);
+  // of `config` (make_gate), not yet opened; `session`: this start's number for its relay
+  // (RefereeCommandData), different from the last start's.
+  BaseStation(CoachConfig config, const TeamFile& team, FieldSize field, std::unique_ptr<Gate> gate,
+              std::uint32_t session);
   BaseStation(const BaseStation&) = delete;
   BaseStation& operator=(const BaseStation&) = delete;
 
@@ -63,6 +66,7 @@ class BaseStation {
   RefereeCommandData recent_;  // the newest relayed commands, numbered
   std::uint16_t serial_{0};
   std::optional<Stamp> last_relayed_;
+  std::optional<Stamp> last_repeat_;
   std::optional<Stamp> next_worldstate_;
   BaseStationStats stats_;
 };

@@ -93,12 +93,14 @@ struct StrategyData {
   std::uint8_t strategy{0};  // index into the team file's strategy list
 };
 // The referee box's commands as the coach relays them (the box talks to the base station
-// only): the newest few, the last of them numbered `serial` (the coach numbers every command
-// it relays, from 1, modulo 2^16). The coach sends them again for a while, so a lost datagram
-// loses no command; a player applies each serial once, in order (a repeated GOAL would count
-// twice).
+// only): the newest few, the last of them numbered `serial`. A base station numbers every
+// command it relays from 1 (modulo 2^16) within its `session`, a number it draws at start,
+// so a station started again is told from an old one. It sends them again, so a lost
+// datagram loses no command; a player applies each serial once, in order (a repeated GOAL
+// would count twice).
 constexpr std::size_t kRelayedRefereeCommands = 4;
 struct RefereeCommandData {
+  std::uint32_t session{0};
   std::uint16_t serial{0};
   BoundedVector<RefereeCommand, kRelayedRefereeCommands> recent;  // oldest first; recent.back() is `serial`
 };

@@ -59,9 +59,10 @@ struct GameState {
   Half half{Half::PreGame};
   int goals_for{0};
   int goals_against{0};
-  // The serial of the last referee command the coach relayed and this player applied
-  // (RefereeCommandData); -1: none yet. Kept with the game so a robot resumed from its
-  // checkpoint does not apply a command twice.
+  // The base station's session and the serial of the last referee command it relayed and
+  // this player applied (RefereeCommandData); serial -1: none yet. Kept with the game so a
+  // robot resumed from its checkpoint does not apply a command twice.
+  std::uint32_t relayed_session{0};
   int relayed_serial{-1};
 };
 

@@ -13,7 +13,7 @@
 
 namespace coulomb {
 
-constexpr int kCheckpointFormatVersion = 2;  // 2: the game holds the last relayed referee serial; 1 is still read
+constexpr int kCheckpointFormatVersion = 2;  // 2: the game holds the last relayed referee session and serial; 1 is still read
 
 struct AgentCheckpoint {
   std::int64_t cycle{0};

@@ -5,17 +5,15 @@
 
 namespace coulomb {
 
-// Datagrams reordered on the network arrive at most this many serials late.
-constexpr int kRelayReorderWindow = 64;
-
 class RefereeState {
  public:
   explicit RefereeState(TeamColor ours) : ours_(ours) {}
   void apply(RefereeCommand command);
-  // The coach's relay of the box (RefereeCommandData): each serial is applied once, in order.
-  // A serial far behind the last one applied (more than kRelayReorderWindow) means the coach
-  // started again and numbers from 1: its commands are taken as new.
-  void apply_relayed(const RefereeCommandData& relayed);
+  // The coach's relay of the box (RefereeCommandData): each serial of a session is applied
+  // once, in order; a relay behind the last serial applied (reordered on the way) changes
+  // nothing. A new session (the base station started again) is taken whole. Returns how
+  // many commands were lost: relayed while this player heard none of the relays that held them.
+  int apply_relayed(const RefereeCommandData& relayed);
   const GameState& state() const { return state_; }
   void restore(const GameState& state) { state_ = state; }
   void reset() { state_ = GameState{}; }
