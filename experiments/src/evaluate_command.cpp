@@ -24,7 +24,22 @@ std::string fmt(const char* format, double x) {
 
 }  // namespace
 
-std::string evaluate(const EvaluateOptions& o) {
+void check_evaluation_inputs(const EvaluateOptions& o) {
+  std::vector<std::string> teams = o.league;
+  if (!teams.empty() && (!o.candidate.empty() || !o.baseline.empty()))
+    throw std::invalid_argument("give either --candidate and --baseline or --league");
+  if (teams.empty()) {
+    if (o.candidate.empty() || o.baseline.empty()) throw std::invalid_argument("evaluate needs --candidate and --baseline");
+    teams = {o.candidate, o.baseline};
+  }
+  if (teams.size() < 2) throw std::invalid_argument("a league needs at least two teams");
+  if (o.matches < 2 || o.matches % 2 != 0) throw std::invalid_argument("--matches must be even: each seed is played with sides swapped");
+  for (const auto& t : teams) (void)load_team_file(t);
+  (void)load_scene_config(o.scene);
+}
+
+std::string evaluate(const EvaluateOptions& o, nlohmann::json* headline) {
+  check_evaluation_inputs(o);
   std::vector<std::string> teams = o.league;
   const bool league = !teams.empty();
   if (league && (!o.candidate.empty() || !o.baseline.empty()))
@@ -87,6 +102,11 @@ std::string evaluate(const EvaluateOptions& o) {
     // The two side-swapped matches of a seed are not independent: the sign test counts seeds.
     out << "sign test over seeds: " << seed_wins << " won, " << seed_losses << " lost, p = "
         << fmt("%.4g", sign_test_p_value(seed_wins, seed_losses)) << " (two-sided, tied seeds dropped)\n";
+    if (headline != nullptr)
+      *headline = {{"summary", std::to_string(wins) + "-" + std::to_string(draws) + "-" + std::to_string(losses) + ", mean " +
+                                   fmt("%+.3f", mean) + " [" + fmt("%+.3f", ci.low) + ", " + fmt("%+.3f", ci.high) + "]"},
+                   {"wins", wins}, {"draws", draws}, {"losses", losses}, {"mean_goal_difference", mean},
+                   {"interval", {ci.low, ci.high}}, {"matches", specs.size()}, {"minutes", o.minutes}};
   } else {
     const std::size_t n = teams.size();
     std::vector<std::vector<double>> win(n, std::vector<double>(n, 0.0));
@@ -121,6 +141,13 @@ std::string evaluate(const EvaluateOptions& o) {
       std::snprintf(line, sizeof line, "%-20s %4d %4d %4d %4d %5d %5d %+5d %7d %9.0f\n", names[i].c_str(), w[i] + d[i] + l[i],
                     w[i], d[i], l[i], gf[i], ga[i], gf[i] - ga[i], 3 * w[i] + d[i], rating[i]);
       out << line;
+    }
+    if (headline != nullptr) {
+      nlohmann::json table = nlohmann::json::array();
+      for (std::size_t i : order)
+        table.push_back({{"team", names[i]}, {"wins", w[i]}, {"draws", d[i]}, {"losses", l[i]}, {"rating", rating[i]}});
+      *headline = {{"summary", "league of " + std::to_string(n) + ", top " + names[order[0]]}, {"league", table},
+                   {"minutes", o.minutes}};
     }
   }
   if (!o.csv.empty()) out << "per-match results: " << o.csv << "\n";

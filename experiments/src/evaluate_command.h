@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace coulomb {
 
 struct EvaluateOptions {
@@ -17,6 +19,10 @@ struct EvaluateOptions {
   std::string csv;  // one row per match
 };
 
-std::string evaluate(const EvaluateOptions& options);
+// Throws (ConfigError naming the file and line, or std::invalid_argument) for any input
+// evaluate would refuse, before it plays a match.
+void check_evaluation_inputs(const EvaluateOptions& options);
+// The report; `headline` (if given) gets its figures for the run registry.
+std::string evaluate(const EvaluateOptions& options, nlohmann::json* headline = nullptr);
 
 }  // namespace coulomb

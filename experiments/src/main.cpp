@@ -24,6 +24,10 @@
 #include "stats_command.h"
 #include "data_path.h"
 #include "check_command.h"
+#include "coulomb/bundle/manifest.h"
+#include "coulomb/learning/experiment.h"
+#include "run_program.h"
+#include "run_registry.h"
 
 namespace {
 
@@ -161,6 +165,19 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--out", exporting.out, "The bundle folder to create (must not exist)")->required();
   export_cmd->add_option("--scene", exporting.scene, "Scene the team plays in (default: the run's experiment's, else the MSL scene)");
 
+  // The run registry: every train, evaluate and match --log records itself.
+  std::string runs_experiment, runs_status, runs_kind;
+  bool runs_json = false;
+  std::int64_t runs_show_id = 0;
+  CLI::App* runs_cmd = app.add_subcommand("runs", "List the runs the registry holds ($COULOMB_REGISTRY, else results/registry.sqlite)");
+  runs_cmd->add_option("--experiment", runs_experiment, "Only runs whose experiment (or teams) contain this text");
+  runs_cmd->add_option("--status", runs_status, "Only runs with this status")
+      ->check(CLI::IsMember({"running", "finished", "failed", "interrupted"}));
+  runs_cmd->add_option("--kind", runs_kind, "Only runs of this kind")->check(CLI::IsMember({"train", "evaluate", "match"}));
+  runs_cmd->add_flag("--json", runs_json, "Print a JSON array");
+  CLI::App* runs_show_cmd = runs_cmd->add_subcommand("show", "Everything the registry holds about one run");
+  runs_show_cmd->add_option("id", runs_show_id, "The run's id (coulomb runs lists them)")->required()->check(CLI::PositiveNumber);
+
   coulomb::BenchMatchOptions bench;
   bench.scene = default_scene;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
@@ -184,6 +201,7 @@ int main(int argc, char** argv) {
     std::cerr << "coulomb: error: " << e.what() << "\n";
     return 2;
   }
+  const std::string command_line = coulomb::joined_command_line(argc, argv);
   try {
     std::string output;
     if (*check_cmd) {
@@ -202,11 +220,35 @@ int main(int argc, char** argv) {
       coulomb::write_file_atomically(scene_out, coulomb::build_mjcf(scene));
       output = "wrote " + scene_out + "\n";
     } else if (*train_cmd) {
-      output = coulomb::train(training);
+      // Bad input is refused before the run is recorded: it writes nothing, the registry included.
+      coulomb::check_training_inputs(training);
+      const coulomb::ExperimentConfig experiment = coulomb::load_experiment(training.experiment);
+      coulomb::RunStart start{"train", training.experiment, coulomb::sha256_hex(coulomb::read_bundle_file(training.experiment)),
+                              coulomb::current_git_commit(), command_line,
+                              std::to_string(experiment.training_seed) + "..", training.resume};
+      coulomb::RegisteredRun run(coulomb::registry_path(training.results), start, std::cerr);
+      nlohmann::json headline;
+      output = coulomb::train(training, &headline);
+      const std::string folder = headline.value("folder", std::string());
+      if (headline.value("stopped", false)) run.interrupted(headline, folder);
+      else run.finished(headline, folder);
     } else if (*export_cmd) {
       output = coulomb::export_bundle(exporting);
     } else if (*evaluate_cmd) {
-      output = coulomb::evaluate(evaluation);
+      coulomb::check_evaluation_inputs(evaluation);
+      std::string teams = evaluation.candidate + " vs " + evaluation.baseline;
+      if (!evaluation.league.empty()) {
+        teams = "league:";
+        for (const std::string& t : evaluation.league) teams += " " + t;
+      }
+      const coulomb::RunStart start{"evaluate", teams, "", coulomb::current_git_commit(), command_line,
+                                    std::to_string(evaluation.seed) + ".." +
+                                        std::to_string(evaluation.seed + static_cast<std::uint64_t>(evaluation.matches / 2) - 1),
+                                    evaluation.csv};
+      coulomb::RegisteredRun run(coulomb::registry_path(), start, std::cerr);
+      nlohmann::json headline;
+      output = coulomb::evaluate(evaluation, &headline);
+      run.finished(headline);
     } else if (*mdp_solve_cmd) {
       output = coulomb::mdp_solve(mdp);
     } else if (*render_cmd) {
@@ -219,9 +261,34 @@ int main(int argc, char** argv) {
       output = "wrote " + replay_out + "\n";
     } else if (*bench_match_cmd) {
       output = coulomb::bench_match(bench);
+    } else if (*runs_cmd) {
+      const std::optional<std::string> path = coulomb::registry_path();
+      if (!path) throw std::invalid_argument("no registry: COULOMB_REGISTRY is off");
+      coulomb::RunRegistry registry(*path);
+      if (*runs_show_cmd) {
+        const auto run = registry.find(runs_show_id);
+        if (!run) throw std::invalid_argument(*path + ": no run " + std::to_string(runs_show_id));
+        output = runs_json ? coulomb::runs_to_json({*run})[0].dump(2) + "\n" : coulomb::format_run(*run);
+      } else {
+        coulomb::RunFilter filter{runs_experiment, coulomb::run_status_from_name(runs_status), runs_kind};
+        const auto runs = registry.list(filter);
+        output = runs_json ? coulomb::runs_to_json(runs).dump(2) + "\n" : coulomb::format_runs(runs);
+      }
     } else if (*match_cmd) {
-      coulomb::Match game(coulomb::match_config(match));
+      // A logged match is a run worth finding again; a quick look at a score is not.
+      const coulomb::MatchConfig config = coulomb::match_config(match);
+      std::unique_ptr<coulomb::RegisteredRun> run;
+      if (!match.log.empty())
+        run = std::make_unique<coulomb::RegisteredRun>(
+            coulomb::registry_path(),
+            coulomb::RunStart{"match", match.home + " vs " + match.away, "", coulomb::current_git_commit(), command_line,
+                              std::to_string(match.seed), match.log},
+            std::cerr);
+      coulomb::Match game(config);
       const coulomb::MatchResult result = game.run();
+      if (run)
+        run->finished({{"summary", "score " + std::to_string(result.teams[0].goals) + ":" + std::to_string(result.teams[1].goals)},
+                       {"goals", {result.teams[0].goals, result.teams[1].goals}}, {"seconds", result.seconds}});
       output = coulomb::format_result(result);
       if (match.quiet) output = output.substr(0, output.find('\n') + 1);
     }

@@ -75,4 +75,10 @@ std::string program_output(const std::vector<std::string>& argv, std::size_t lim
   return wait_for(pid) == 0 ? out : "";
 }
 
+std::string current_git_commit() {
+  std::string s = program_output({"git", "rev-parse", "HEAD"}, 64);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  return s.empty() ? "unknown" : s;
+}
+
 }  // namespace coulomb

@@ -13,4 +13,7 @@ int run_program(const std::vector<std::string>& argv, const std::string& working
 // The program's standard output (at most `limit` bytes) when it exits with status 0; else "".
 std::string program_output(const std::vector<std::string>& argv, std::size_t limit = 4096);
 
+// `git rev-parse HEAD` in the current folder, or "unknown" outside a checkout.
+std::string current_git_commit();
+
 }  // namespace coulomb

@@ -47,11 +47,6 @@ std::string stamp() {
   return buf;
 }
 
-std::string git_commit() {
-  std::string s = program_output({"git", "rev-parse", "HEAD"}, 64);
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-  return s.empty() ? "unknown" : s;
-}
 
 
 
@@ -95,13 +90,21 @@ void check_resumable(const TrainOptions& o, const std::string& dir) {
 }
 
 std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int budget, const TeamFile& start,
-                         const std::vector<TeamFile>& opponents, const SceneConfig& scene);
+                         const std::vector<TeamFile>& opponents, const SceneConfig& scene, nlohmann::json* headline);
 std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int budget, const TeamFile& start,
-                        const std::vector<TeamFile>& opponents, const SceneConfig& scene);
+                        const std::vector<TeamFile>& opponents, const SceneConfig& scene, nlohmann::json* headline);
 
 }  // namespace
 
-std::string train(const TrainOptions& o) {
+void check_training_inputs(const TrainOptions& o) {
+  const ExperimentConfig e = load_experiment(o.experiment);
+  if (e.budgets.find(o.budget) == e.budgets.end()) throw std::invalid_argument("experiment has no budget named '" + o.budget + "'");
+  (void)load_team_file(e.team);
+  for (const std::string& path : e.opponents) (void)load_team_file(path);
+  (void)load_scene_config(e.scene);
+}
+
+std::string train(const TrainOptions& o, nlohmann::json* headline) {
   const ExperimentConfig e = load_experiment(o.experiment);
   const auto budget = e.budgets.find(o.budget);
   if (budget == e.budgets.end()) throw std::invalid_argument("experiment has no budget named '" + o.budget + "'");
@@ -109,14 +112,14 @@ std::string train(const TrainOptions& o) {
   std::vector<TeamFile> opponents;
   for (const std::string& path : e.opponents) opponents.push_back(load_team_file(path));
   const SceneConfig scene = load_scene_config(e.scene);
-  if (e.budget_unit == BudgetUnit::Matches) return train_online(o, e, budget->second, start, opponents, scene);
-  return train_cmaes(o, e, budget->second, start, opponents, scene);
+  if (e.budget_unit == BudgetUnit::Matches) return train_online(o, e, budget->second, start, opponents, scene, headline);
+  return train_cmaes(o, e, budget->second, start, opponents, scene, headline);
 }
 
 namespace {
 
 std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int budget_generations, const TeamFile& start,
-                        const std::vector<TeamFile>& opponents, const SceneConfig& scene) {
+                        const std::vector<TeamFile>& opponents, const SceneConfig& scene, nlohmann::json* headline) {
 
   std::string dir = o.resume;
   std::vector<EvaluationRecord> replay;
@@ -194,8 +197,12 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
     stopped = true;
   }
   if (terminal) std::fprintf(stderr, "\n");
-  if (stopped)
+  if (stopped) {
+    if (headline != nullptr)
+      *headline = {{"summary", "stopped after " + std::to_string(fresh) + " new evaluations (resumable)"}, {"folder", dir},
+                   {"stopped", true}};
     return "stopped after " + std::to_string(fresh) + " new evaluations; resume with --resume " + dir + "\n";
+  }
 
   TeamFile tuned = start;
   tuned.theta = result.best;
@@ -216,7 +223,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   summary["start_team"] = e.team;
   summary["opponents"] = e.opponents;
   summary["best_mean_goal_difference"] = -result.best_fitness;
-  summary["git_commit"] = git_commit();
+  summary["git_commit"] = current_git_commit();
   nlohmann::json tuned_params = nlohmann::json::object();
   for (std::size_t i = 0; i < start.theta.size(); ++i)
     if (start.theta.value(i) != result.best.value(i))
@@ -229,6 +236,11 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
                                                   "set ylabel 'mean goal difference'; plot "
                                                   "'metrics.csv' using 1:4 with points pt 7 ps 0.5, '' using 1:5 with lines lw 2");
 
+  if (headline != nullptr)
+    *headline = {{"summary", std::to_string(result.evaluations) + " evaluations, best mean goal difference " +
+                                 exact_number_text(-result.best_fitness)},
+                 {"folder", dir}, {"learner", e.learner}, {"evaluations", result.evaluations},
+                 {"best_mean_goal_difference", -result.best_fitness}, {"changed_parameters", tuned_params.size()}};
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
       << " evaluations, best mean goal difference " << exact_number_text(-result.best_fitness) << "\n";
@@ -242,7 +254,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 // match holds the whole learner state; metrics rows of a match not yet checkpointed are dropped
 // on resume, so a resumed run writes exactly what an uninterrupted one does.
 std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int budget, const TeamFile& start,
-                         const std::vector<TeamFile>& opponents, const SceneConfig& scene) {
+                         const std::vector<TeamFile>& opponents, const SceneConfig& scene, nlohmann::json* headline) {
   const std::unique_ptr<OnlineLearner> learner = make_online_learner(e, start);
   if (o.jobs > 1)
     std::fprintf(stderr, "note: %s learns inside one match at a time; --jobs %d is not used for training\n", e.learner.c_str(), o.jobs);
@@ -304,8 +316,12 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
   const auto started = std::chrono::steady_clock::now();
   int fresh = 0;
   for (int k = done; k < budget; ++k) {
-    if (o.stop_after >= 0 && fresh >= o.stop_after)
+    if (o.stop_after >= 0 && fresh >= o.stop_after) {
+      if (headline != nullptr)
+        *headline = {{"summary", "stopped after " + std::to_string(fresh) + " new training matches (resumable)"},
+                     {"folder", dir}, {"stopped", true}};
       return "stopped after " + std::to_string(fresh) + " new training matches; resume with --resume " + dir + "\n";
+    }
     const int side = k % 2;
     const std::size_t opponent = static_cast<std::size_t>(k / 2) % opponents.size();
     MatchConfig c;
@@ -387,7 +403,7 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
     if (start.theta.value(i) != tuned.theta.value(i))
       changed[start.theta.info(i).name] = {{"start", start.theta.value(i)}, {"learned", tuned.theta.value(i)}};
   summary["changed_parameters"] = changed;
-  summary["git_commit"] = git_commit();
+  summary["git_commit"] = current_git_commit();
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
 
   // Two panels: the learner's own signal per update, and the training matches' goal difference.
@@ -400,6 +416,11 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
           "'matches.csv' using 1:(column(5)-column(6)) with impulses title 'goal difference', '' using 1:(column(5)-column(6)) "
           "smooth bezier lw 2 title 'trend'; unset multiplot");
 
+  if (headline != nullptr)
+    *headline = {{"summary", std::to_string(budget) + " training matches, " + std::to_string(updates) + " updates, " +
+                                 std::to_string(changed.size()) + " parameters changed"},
+                 {"folder", dir}, {"learner", e.learner}, {"training_matches", budget}, {"updates", updates},
+                 {"changed_parameters", changed.size()}};
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << (e.method.empty() ? "" : " " + e.method) << ", budget " << o.budget
       << "): " << budget << " training matches, " << updates << " updates\n";

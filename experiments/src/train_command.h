@@ -2,6 +2,8 @@
 // `coulomb train EXPERIMENT.xml [--jobs N] [--resume DIR] [--budget NAME]`.
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace coulomb {
 
 struct TrainOptions {
@@ -14,6 +16,10 @@ struct TrainOptions {
 };
 
 // Returns the results folder's summary; writes results/<name>-<stamp>/.
-std::string train(const TrainOptions& options);
+// Throws for any input train would refuse (the experiment, its budget, teams and scene),
+// before it writes anything.
+void check_training_inputs(const TrainOptions& options);
+// `headline` (if given) gets the run's folder and figures for the run registry.
+std::string train(const TrainOptions& options, nlohmann::json* headline = nullptr);
 
 }  // namespace coulomb

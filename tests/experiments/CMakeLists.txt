@@ -1,5 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
-coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
+coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
 
 # The command line itself: exit codes and the one-line error for bad input.
 set(coulomb_cli $<TARGET_FILE:coulomb>)
@@ -33,6 +33,12 @@ add_test(NAME cli_mdp_bad_probabilities_fail_with_file_and_line
   COMMAND sh -c "printf '<coulomb-mdp format=\"1\" name=\"x\">\\n<state name=\"a\"/><state name=\"b\" terminal=\"true\"/><action name=\"go\"/>\\n<transition from=\"a\" action=\"go\" to=\"b\" probability=\"0.4\"/>\\n</coulomb-mdp>' > bad-mdp.xml; ${coulomb_cli} mdp solve bad-mdp.xml; echo exit=$?")
 set_tests_properties(cli_mdp_bad_probabilities_fail_with_file_and_line PROPERTIES
   PASS_REGULAR_EXPRESSION "bad-mdp.xml:3: probabilities of 'go' in state 'a' sum to 0.400000, not 1.*exit=2")
+# The run registry: a logged match and an evaluation record themselves; coulomb runs lists,
+# filters and shows them.
+add_test(NAME cli_runs_list_what_ran
+  COMMAND sh -c "rm -f runs-test.sqlite*; export COULOMB_REGISTRY=runs-test.sqlite; ${coulomb_cli} match --home ${configs}/teams/baseline.xml --away ${configs}/teams/keeper-only.xml --minutes 0.1 --seed 3 --log runs-match.jsonl --quiet && ${coulomb_cli} evaluate --candidate ${configs}/teams/baseline.xml --baseline ${configs}/teams/keeper-only.xml --matches 2 --minutes 0.1 > /dev/null && ${coulomb_cli} match --home ${configs}/teams/baseline.xml --away ${configs}/teams/keeper-only.xml --minutes 0.1 --quiet > /dev/null && ${coulomb_cli} runs && ${coulomb_cli} runs --kind match --json && ${coulomb_cli} runs show 2")
+set_tests_properties(cli_runs_list_what_ran PROPERTIES
+  PASS_REGULAR_EXPRESSION "1 +match +finished[^\n]*keeper-only.xml  ->  score [0-9]+:[0-9]+\n2 +evaluate +finished[^\n]*  ->  [0-9]+-[0-9]+-[0-9]+, mean [^\n]*\n\\[.*\"seeds\": \"3\".*run 2 \\(evaluate\\), finished")
 add_test(NAME cli_evaluate_paired_seeds
   COMMAND ${coulomb_cli} evaluate --candidate ${configs}/teams/baseline.xml --baseline ${configs}/teams/keeper-only.xml
     --scene ${configs}/scenes/msl.xml --matches 2 --jobs 2 --minutes 0.2 --csv evaluate.csv)
