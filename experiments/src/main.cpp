@@ -27,6 +27,7 @@
 #include "coulomb/bundle/manifest.h"
 #include "coulomb/learning/experiment.h"
 #include "run_program.h"
+#include "report_command.h"
 #include "run_registry.h"
 
 namespace {
@@ -52,6 +53,44 @@ const CLI::Validator kSeed(
       return std::string();
     },
     "SEED");
+
+// The experiment file's SHA-256 for the registry; "" when it cannot be read whole (the run
+// itself has read it: the registry must not refuse what the run accepts).
+std::string file_sha256(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    bytes.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() > (std::size_t{64} << 20)) return "";
+  }
+  return in.bad() ? "" : coulomb::sha256_hex(bytes);
+}
+
+// The seeds a training plays, as its summary.json will say them, and its learner's seed.
+std::string training_seeds(const coulomb::ExperimentConfig& e, const std::string& budget) {
+  const auto b = e.budgets.find(budget);
+  const std::uint64_t matches = e.budget_unit == coulomb::BudgetUnit::Matches && b != e.budgets.end()
+                                    ? static_cast<std::uint64_t>(b->second)
+                                    : static_cast<std::uint64_t>(e.matches / 2);
+  return std::to_string(e.training_seed) + ".." + std::to_string(e.training_seed + (matches > 0 ? matches - 1 : 0)) +
+         ", learner seed " + std::to_string(e.seed);
+}
+
+// A command that refuses its input once its row is written (a --resume folder that is no
+// run's, a tree that does not load) leaves no row: bad input writes nothing.
+template <typename Body>
+void refused_input_leaves_no_row(coulomb::RegisteredRun& run, Body&& body) {
+  try {
+    body();
+  } catch (const coulomb::ConfigError&) {
+    run.discard();
+    throw;
+  } catch (const std::invalid_argument&) {
+    run.discard();
+    throw;
+  }
+}
 
 }  // namespace
 
@@ -166,8 +205,8 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--scene", exporting.scene, "Scene the team plays in (default: the run's experiment's, else the MSL scene)");
 
   // The run registry: every train, evaluate and match --log records itself.
-  std::string runs_experiment, runs_status, runs_kind;
-  bool runs_json = false;
+  std::string runs_experiment, runs_status, runs_kind, runs_registry;
+  bool runs_json = false, runs_show_json = false;
   std::int64_t runs_show_id = 0;
   CLI::App* runs_cmd = app.add_subcommand("runs", "List the runs the registry holds ($COULOMB_REGISTRY, else results/registry.sqlite)");
   runs_cmd->add_option("--experiment", runs_experiment, "Only runs whose experiment (or teams) contain this text");
@@ -175,8 +214,16 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"running", "finished", "failed", "interrupted"}));
   runs_cmd->add_option("--kind", runs_kind, "Only runs of this kind")->check(CLI::IsMember({"train", "evaluate", "match"}));
   runs_cmd->add_flag("--json", runs_json, "Print a JSON array");
+  runs_cmd->add_option("--registry", runs_registry, "The registry file (default $COULOMB_REGISTRY, else results/registry.sqlite; "
+                                                    "train records into its --results folder's)");
   CLI::App* runs_show_cmd = runs_cmd->add_subcommand("show", "Everything the registry holds about one run");
   runs_show_cmd->add_option("id", runs_show_id, "The run's id (coulomb runs lists them)")->required()->check(CLI::PositiveNumber);
+  runs_show_cmd->add_flag("--json", runs_show_json, "Print it as JSON");
+
+  coulomb::ReportOptions report;
+  CLI::App* report_cmd = app.add_subcommand("report", "One self-contained HTML page of a training run: curve, evaluations, what it learned, replays");
+  report_cmd->add_option("run", report.run_dir, "A run folder written by coulomb train")->required();
+  report_cmd->add_option("--html", report.html, "The page to write")->required();
 
   coulomb::BenchMatchOptions bench;
   bench.scene = default_scene;
@@ -223,12 +270,12 @@ int main(int argc, char** argv) {
       // Bad input is refused before the run is recorded: it writes nothing, the registry included.
       coulomb::check_training_inputs(training);
       const coulomb::ExperimentConfig experiment = coulomb::load_experiment(training.experiment);
-      coulomb::RunStart start{"train", training.experiment, coulomb::sha256_hex(coulomb::read_bundle_file(training.experiment)),
-                              coulomb::current_git_commit(), command_line,
-                              std::to_string(experiment.training_seed) + "..", training.resume};
+      const coulomb::RunStart start{"train", training.experiment, file_sha256(training.experiment), coulomb::current_git_commit(),
+                                    command_line, training_seeds(experiment, training.budget), training.resume};
       coulomb::RegisteredRun run(coulomb::registry_path(training.results), start, std::cerr);
+      training.on_folder = [&run](const std::string& folder) { run.folder(folder); };
       nlohmann::json headline;
-      output = coulomb::train(training, &headline);
+      refused_input_leaves_no_row(run, [&] { output = coulomb::train(training, &headline); });
       const std::string folder = headline.value("folder", std::string());
       if (headline.value("stopped", false)) run.interrupted(headline, folder);
       else run.finished(headline, folder);
@@ -247,7 +294,7 @@ int main(int argc, char** argv) {
                                     evaluation.csv};
       coulomb::RegisteredRun run(coulomb::registry_path(), start, std::cerr);
       nlohmann::json headline;
-      output = coulomb::evaluate(evaluation, &headline);
+      refused_input_leaves_no_row(run, [&] { output = coulomb::evaluate(evaluation, &headline); });
       run.finished(headline);
     } else if (*mdp_solve_cmd) {
       output = coulomb::mdp_solve(mdp);
@@ -261,14 +308,16 @@ int main(int argc, char** argv) {
       output = "wrote " + replay_out + "\n";
     } else if (*bench_match_cmd) {
       output = coulomb::bench_match(bench);
+    } else if (*report_cmd) {
+      output = coulomb::report_command(report);
     } else if (*runs_cmd) {
-      const std::optional<std::string> path = coulomb::registry_path();
-      if (!path) throw std::invalid_argument("no registry: COULOMB_REGISTRY is off");
-      coulomb::RunRegistry registry(*path);
+      const std::optional<std::string> path = runs_registry.empty() ? coulomb::registry_path() : runs_registry;
+      if (!path) throw std::invalid_argument("no registry: COULOMB_REGISTRY is off (give --registry FILE)");
+      coulomb::RunRegistry registry(*path, coulomb::RunRegistry::Access::ReadExisting);
       if (*runs_show_cmd) {
         const auto run = registry.find(runs_show_id);
         if (!run) throw std::invalid_argument(*path + ": no run " + std::to_string(runs_show_id));
-        output = runs_json ? coulomb::runs_to_json({*run})[0].dump(2) + "\n" : coulomb::format_run(*run);
+        output = runs_json || runs_show_json ? coulomb::runs_to_json({*run})[0].dump(2) + "\n" : coulomb::format_run(*run);
       } else {
         coulomb::RunFilter filter{runs_experiment, coulomb::run_status_from_name(runs_status), runs_kind};
         const auto runs = registry.list(filter);
@@ -276,7 +325,8 @@ int main(int argc, char** argv) {
       }
     } else if (*match_cmd) {
       // A logged match is a run worth finding again; a quick look at a score is not.
-      const coulomb::MatchConfig config = coulomb::match_config(match);
+      // Built (its log opened) before it is recorded: an unwritable log is bad input.
+      coulomb::Match game(coulomb::match_config(match));
       std::unique_ptr<coulomb::RegisteredRun> run;
       if (!match.log.empty())
         run = std::make_unique<coulomb::RegisteredRun>(
@@ -284,7 +334,6 @@ int main(int argc, char** argv) {
             coulomb::RunStart{"match", match.home + " vs " + match.away, "", coulomb::current_git_commit(), command_line,
                               std::to_string(match.seed), match.log},
             std::cerr);
-      coulomb::Match game(config);
       const coulomb::MatchResult result = game.run();
       if (run)
         run->finished({{"summary", "score " + std::to_string(result.teams[0].goals) + ":" + std::to_string(result.teams[1].goals)},

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -35,7 +36,9 @@ CREATE TABLE runs (
   status TEXT NOT NULL,
   headline TEXT NOT NULL DEFAULT '{}',
   host TEXT NOT NULL,
-  pid INTEGER NOT NULL
+  pid INTEGER NOT NULL,
+  boot_id TEXT NOT NULL,
+  pid_start INTEGER NOT NULL
 );
 CREATE INDEX runs_by_status ON runs(status);
 )sql";
@@ -47,6 +50,29 @@ std::string utc_now() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &t);
   return buf;
+}
+
+// This boot of this machine, and when a process started within it (clock ticks since boot,
+// /proc/PID/stat field 22): a pid alone is reused, after a reboot or by another process.
+std::string boot_id() {
+  std::ifstream in("/proc/sys/kernel/random/boot_id");
+  std::string id;
+  std::getline(in, id);
+  return id;
+}
+
+std::int64_t process_start(std::int64_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  std::getline(in, stat);
+  // The command name (field 2) is in parentheses and may hold spaces: count from after it.
+  const auto close = stat.rfind(')');
+  if (close == std::string::npos) return -1;
+  std::istringstream fields(stat.substr(close + 1));
+  std::string field;
+  for (int i = 3; i <= 22 && fields >> field; ++i)
+    if (i == 22) return std::strtoll(field.c_str(), nullptr, 10);
+  return -1;
 }
 
 std::string host_name() {
@@ -145,15 +171,19 @@ std::optional<RunStatus> run_status_from_name(const std::string& name) {
   return std::nullopt;
 }
 
-RunRegistry::RunRegistry(const std::string& path) : path_(path) {
+RunRegistry::RunRegistry(const std::string& path, Access access) : path_(path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(path, ec);
   if (fs::exists(st) && !fs::is_regular_file(st)) throw std::runtime_error(path + ": the registry is not a regular file");
-  const fs::path parent = fs::path(path).parent_path();
-  if (!parent.empty()) fs::create_directories(parent, ec);
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOFOLLOW, nullptr) !=
-      SQLITE_OK) {
+  if (access == Access::ReadExisting && !fs::exists(st)) throw std::runtime_error(path + ": no registry here (nothing has run)");
+  if (access == Access::Record) {
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty()) fs::create_directories(parent, ec);
+  }
+  const int flags = access == Access::Record ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOFOLLOW
+                                             : SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOFOLLOW;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
@@ -161,8 +191,8 @@ RunRegistry::RunRegistry(const std::string& path) : path_(path) {
   }
   try {
     sqlite3_busy_timeout(db_, kBusyTimeoutMs);
-    exec(db_, "PRAGMA journal_mode=WAL", path_);
-    // The schema is created by whichever writer comes first, inside one write transaction.
+    // The schema is created by whichever writer comes first, inside one write transaction;
+    // a file that is not a registry is refused before anything in it changes.
     exec(db_, "BEGIN IMMEDIATE", path_);
     try {
       Statement version(db_, "PRAGMA user_version", path_);
@@ -172,6 +202,7 @@ RunRegistry::RunRegistry(const std::string& path) : path_(path) {
         Statement tables(db_, "SELECT count(*) FROM sqlite_master", path_);
         tables.step();
         if (tables.column_int(0) != 0) throw std::runtime_error(path_ + ": not a coulomb registry (it holds other tables)");
+        if (access == Access::ReadExisting) throw std::runtime_error(path_ + ": not a coulomb registry (empty)");
         exec(db_, kSchema, path_);
         exec(db_, ("PRAGMA user_version = " + std::to_string(kRegistryFormatVersion)).c_str(), path_);
       } else if (v != kRegistryFormatVersion) {
@@ -183,6 +214,9 @@ RunRegistry::RunRegistry(const std::string& path) : path_(path) {
       sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
       throw;
     }
+    // WAL lets readers go on while one process writes. Where the file system cannot keep a WAL
+    // (a network share), SQLite stays in its rollback journal: still one writer at a time.
+    exec(db_, "PRAGMA journal_mode=WAL", path_);
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -195,10 +229,11 @@ RunRegistry::~RunRegistry() { sqlite3_close(db_); }
 std::int64_t RunRegistry::begin(const RunStart& r) {
   Statement s(db_,
               "INSERT INTO runs (kind, experiment, experiment_sha256, git_commit, command_line, seeds, folder, started_at, "
-              "status, host, pid) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, 'running', ?9, ?10)",
+              "status, host, pid, boot_id, pid_start) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, 'running', ?9, ?10, ?11, ?12)",
               path_);
   s.text(1, r.kind).text(2, r.experiment).text(3, r.experiment_hash).text(4, r.git_commit).text(5, r.command_line);
   s.text(6, r.seeds).text(7, r.folder).text(8, utc_now()).text(9, host_name()).integer(10, ::getpid());
+  s.text(11, boot_id()).integer(12, process_start(::getpid()));
   s.step();
   return sqlite3_last_insert_rowid(db_);
 }
@@ -218,6 +253,25 @@ RegisteredRun::RegisteredRun(const std::optional<std::string>& path, const RunSt
   try {
     registry_ = std::make_unique<RunRegistry>(*path);
     id_ = registry_->begin(start);
+  } catch (const std::exception& e) {
+    warn(e);
+  }
+}
+
+void RegisteredRun::folder(const std::string& folder) {
+  if (!registry_) return;
+  try {
+    registry_->set_folder(id_, folder);
+  } catch (const std::exception& e) {
+    warn(e);
+  }
+}
+
+void RegisteredRun::discard() {
+  if (!registry_) return;
+  done_ = true;
+  try {
+    registry_->discard(id_);
   } catch (const std::exception& e) {
     warn(e);
   }
@@ -251,7 +305,8 @@ void RegisteredRun::end(RunStatus status, const nlohmann::json& headline, const 
 }
 
 void RegisteredRun::warn(const std::exception& e) {
-  err_ << "coulomb: warning: the run is not recorded: " << e.what() << "\n";
+  err_ << "coulomb: warning: " << (id_ == 0 ? "the run is not recorded: " : "the run's row is not kept up to date: ")
+       << e.what() << "\n";
   registry_.reset();
 }
 
@@ -269,20 +324,41 @@ std::string joined_command_line(int argc, char** argv) {
   return line;
 }
 
+void RunRegistry::set_folder(std::int64_t id, const std::string& folder) {
+  Statement s(db_, "UPDATE runs SET folder = ?1 WHERE id = ?2", path_);
+  s.text(1, folder).integer(2, id);
+  s.step();
+}
+
+void RunRegistry::discard(std::int64_t id) {
+  Statement s(db_, "DELETE FROM runs WHERE id = ?1", path_);
+  s.integer(1, id);
+  s.step();
+}
+
+// A run of this host is gone when this machine has booted since, or its pid is free, or the
+// pid now belongs to a process that started at another time. Runs of other hosts are theirs
+// to judge. Best effort: a registry that cannot be written now is listed as it stands.
 void RunRegistry::mark_lost_runs_interrupted() {
-  std::vector<std::int64_t> lost;
-  {
-    Statement s(db_, "SELECT id, pid FROM runs WHERE status = 'running' AND host = ?1", path_);
-    s.text(1, host_name());
-    while (s.step()) {
-      const auto pid = static_cast<pid_t>(s.column_int(1));
-      if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) lost.push_back(s.column_int(0));
+  try {
+    std::vector<std::int64_t> lost;
+    {
+      Statement s(db_, "SELECT id, pid, boot_id, pid_start FROM runs WHERE status = 'running' AND host = ?1", path_);
+      s.text(1, host_name());
+      const std::string boot = boot_id();
+      while (s.step()) {
+        const std::int64_t pid = s.column_int(1);
+        const bool rebooted = s.column_text(2) != boot;
+        const bool gone = pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH);
+        if (rebooted || gone || process_start(pid) != s.column_int(3)) lost.push_back(s.column_int(0));
+      }
     }
-  }
-  for (std::int64_t id : lost) {
-    Statement u(db_, "UPDATE runs SET status = 'interrupted', ended_at = ?1 WHERE id = ?2 AND status = 'running'", path_);
-    u.text(1, utc_now()).integer(2, id);
-    u.step();
+    for (std::int64_t id : lost) {
+      Statement u(db_, "UPDATE runs SET status = 'interrupted', ended_at = ?1 WHERE id = ?2 AND status = 'running'", path_);
+      u.text(1, utc_now()).integer(2, id);
+      u.step();
+    }
+  } catch (const std::runtime_error&) {
   }
 }
 

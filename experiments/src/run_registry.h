@@ -50,10 +50,12 @@ struct RunFilter {
 
 class RunRegistry {
  public:
-  // Opens `path`, creating the file and its schema if it does not exist (its folder too).
-  // Throws std::runtime_error naming the file for a file that is not a registry (another
-  // schema version, not SQLite, not a regular file).
-  explicit RunRegistry(const std::string& path);
+  // Record: opens `path` to record runs, creating the file and its schema (and its folder)
+  // if it does not exist. ReadExisting: `coulomb runs`, which never creates one. Throws
+  // std::runtime_error naming the file for a file that is not a registry (another schema
+  // version, not SQLite, not a regular file), leaving it as it was.
+  enum class Access { Record, ReadExisting };
+  explicit RunRegistry(const std::string& path, Access access = Access::Record);
   RunRegistry(const RunRegistry&) = delete;
   RunRegistry& operator=(const RunRegistry&) = delete;
   ~RunRegistry();
@@ -61,7 +63,10 @@ class RunRegistry {
   std::int64_t begin(const RunStart& start);
   // `folder`: where the run's files went, when that is known only now ("" keeps the start's).
   void finish(std::int64_t id, RunStatus status, const nlohmann::json& headline, const std::string& folder = "");
-  // Runs listed as running whose process is gone from this host are marked interrupted first.
+  void set_folder(std::int64_t id, const std::string& folder);
+  void discard(std::int64_t id);  // a run refused for bad input leaves no row
+  // Runs listed as running whose process is gone from this host (by boot, pid and the pid's
+  // start time) are marked interrupted first, where the file can be written.
   std::vector<RunEntry> list(const RunFilter& filter);
   std::optional<RunEntry> find(std::int64_t id);
   const std::string& path() const { return path_; }
@@ -84,6 +89,10 @@ class RegisteredRun {
   void finished(const nlohmann::json& headline, const std::string& folder = "");
   // Stopped on request before its end (train --stop-after): resumable.
   void interrupted(const nlohmann::json& headline, const std::string& folder = "");
+  // The run's folder, as soon as it exists (a run killed later can be found and resumed).
+  void folder(const std::string& folder);
+  // The command refused its input after the row was written: the row goes again.
+  void discard();
 
  private:
   void end(RunStatus status, const nlohmann::json& headline, const std::string& folder);

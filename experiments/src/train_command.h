@@ -2,6 +2,7 @@
 // `coulomb train EXPERIMENT.xml [--jobs N] [--resume DIR] [--budget NAME]`.
 #include <string>
 
+#include <functional>
 #include <nlohmann/json.hpp>
 
 namespace coulomb {
@@ -13,6 +14,8 @@ struct TrainOptions {
   std::string results{"results"};
   int jobs{1};
   int stop_after{-1};  // stop after this many new evaluations (resumable); -1: run the budget
+  // Told a new run's folder as soon as it exists (the run registry records it).
+  std::function<void(const std::string&)> on_folder;
 };
 
 // Returns the results folder's summary; writes results/<name>-<stamp>/.

@@ -1,5 +1,8 @@
 find_package(nlohmann_json 3 REQUIRED)
-coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)  # the registry test reads the file as SQLite
+coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
+  PkgConfig::SQLITE)
 
 # The command line itself: exit codes and the one-line error for bad input.
 set(coulomb_cli $<TARGET_FILE:coulomb>)
@@ -15,6 +18,12 @@ set_tests_properties(cli_bad_snapshot_fails_with_file_and_line PROPERTIES
   PASS_REGULAR_EXPRESSION "coulomb: error: bad-snapshot.xml:3: 'distance' must be finite.*exit=2")
 add_test(NAME replay_page_in_headless_chromium
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_in_chromium.sh ${coulomb_cli} ${configs})
+add_test(NAME report_page_in_headless_chromium
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_in_chromium.sh ${coulomb_cli} ${PROJECT_SOURCE_DIR}/results/reference)
+add_test(NAME cli_report_of_a_folder_that_is_no_run
+  COMMAND sh -c "mkdir -p not-a-run; ${coulomb_cli} report not-a-run --html never.html; echo exit=$?; test ! -e never.html && echo nothing-written")
+set_tests_properties(cli_report_of_a_folder_that_is_no_run PROPERTIES
+  PASS_REGULAR_EXPRESSION "coulomb: error: not-a-run/summary.json: [^\n]*\nexit=2\nnothing-written")
 add_test(NAME render_replay_to_video COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_video.sh ${coulomb_cli} ${configs})
 add_test(NAME cli_match_reports_score_and_writes_a_log
   COMMAND sh -c "${coulomb_cli} match --home ${configs}/teams/baseline.xml --away ${configs}/teams/keeper-only.xml --scene ${configs}/scenes/msl.xml --minutes 0.2 --log cli-match.jsonl && test -s cli-match.jsonl")
@@ -39,6 +48,10 @@ add_test(NAME cli_runs_list_what_ran
   COMMAND sh -c "rm -f runs-test.sqlite*; export COULOMB_REGISTRY=runs-test.sqlite; ${coulomb_cli} match --home ${configs}/teams/baseline.xml --away ${configs}/teams/keeper-only.xml --minutes 0.1 --seed 3 --log runs-match.jsonl --quiet && ${coulomb_cli} evaluate --candidate ${configs}/teams/baseline.xml --baseline ${configs}/teams/keeper-only.xml --matches 2 --minutes 0.1 > /dev/null && ${coulomb_cli} match --home ${configs}/teams/baseline.xml --away ${configs}/teams/keeper-only.xml --minutes 0.1 --quiet > /dev/null && ${coulomb_cli} runs && ${coulomb_cli} runs --kind match --json && ${coulomb_cli} runs show 2")
 set_tests_properties(cli_runs_list_what_ran PROPERTIES
   PASS_REGULAR_EXPRESSION "1 +match +finished[^\n]*keeper-only.xml  ->  score [0-9]+:[0-9]+\n2 +evaluate +finished[^\n]*  ->  [0-9]+-[0-9]+-[0-9]+, mean [^\n]*\n\\[.*\"seeds\": \"3\".*run 2 \\(evaluate\\), finished")
+add_test(NAME cli_runs_record_nothing_for_a_match_refused
+  COMMAND sh -c "rm -f refused.sqlite*; COULOMB_REGISTRY=refused.sqlite ${coulomb_cli} match --home ${configs}/teams/baseline.xml --away ${configs}/teams/chaser.xml --minutes 0.1 --log no-such-folder/m.jsonl; echo exit=$?; test ! -e refused.sqlite && echo no-registry; ${coulomb_cli} runs --registry refused.sqlite; echo exit=$?")
+set_tests_properties(cli_runs_record_nothing_for_a_match_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "exit=[12]\nno-registry\ncoulomb: error: refused.sqlite: no registry here[^\n]*\nexit=1")
 add_test(NAME cli_evaluate_paired_seeds
   COMMAND ${coulomb_cli} evaluate --candidate ${configs}/teams/baseline.xml --baseline ${configs}/teams/keeper-only.xml
     --scene ${configs}/scenes/msl.xml --matches 2 --jobs 2 --minutes 0.2 --csv evaluate.csv)

@@ -2,6 +2,7 @@
 #include "run_registry.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +26,20 @@ class RunRegistryTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir); }
   std::string path() const { return dir + "/results/registry.sqlite"; }
+  static std::string pragma(sqlite3* db, const std::string& name) {
+    sqlite3_stmt* s = nullptr;
+    std::string value;
+    if (sqlite3_prepare_v2(db, ("PRAGMA " + name).c_str(), -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW)
+      value = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+    sqlite3_finalize(s);
+    return value;
+  }
+  static std::string bytes_of(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
   static RunStart start(const std::string& kind, const std::string& experiment) {
     return RunStart{kind, experiment, "abc", "deadbeef", "coulomb " + kind, "1..5", ""};
   }
@@ -71,15 +86,22 @@ TEST_F(RunRegistryTest, ListsFilterByExperimentStatusAndKind) {
 }
 
 TEST_F(RunRegistryTest, ARunWhoseProcessIsGoneIsListedInterrupted) {
-  RunRegistry r(path());
   const pid_t child = fork();
   if (child == 0) {  // a run that dies without ending its row
-    RunRegistry own(path());
-    own.begin(start("train", "killed.xml"));
+    try {
+      RunRegistry own(path());
+      own.begin(start("train", "killed.xml"));
+    } catch (...) {
+      _exit(1);
+    }
     _exit(0);
   }
   int status = 0;
   waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  RunRegistry r(path());
+  const auto alive = r.begin(start("train", "alive.xml"));  // this process: still running
+  EXPECT_EQ(r.find(alive)->status, RunStatus::Running);
   const auto runs = r.list({"killed", std::nullopt, ""});
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0].status, RunStatus::Interrupted);
@@ -87,8 +109,8 @@ TEST_F(RunRegistryTest, ARunWhoseProcessIsGoneIsListedInterrupted) {
 }
 
 TEST_F(RunRegistryTest, ParallelWritersLoseNoRowAndLeaveTheFileWhole) {
-  // Four processes (jobs, ranks, shells) each record 40 runs as fast as they can.
-  { RunRegistry create(path()); }
+  // Four processes (jobs, ranks, shells) each create the registry if it is not there yet, then
+  // record 40 runs as fast as they can.
   constexpr int kWriters = 4, kRuns = 40;
   std::vector<pid_t> writers;
   for (int w = 0; w < kWriters; ++w) {
@@ -123,6 +145,42 @@ TEST_F(RunRegistryTest, ParallelWritersLoseNoRowAndLeaveTheFileWhole) {
   }
   EXPECT_EQ(ids.size(), runs.size());
   for (int w = 0; w < kWriters; ++w) EXPECT_EQ(r.list({"writer" + std::to_string(w), std::nullopt, ""}).size(), 40u);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(path().c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  EXPECT_EQ(pragma(db, "integrity_check"), "ok");
+  EXPECT_EQ(pragma(db, "journal_mode"), "wal");
+  sqlite3_close(db);
+}
+
+TEST_F(RunRegistryTest, AnotherProgramsDatabaseIsRefusedUnchanged) {
+  fs::create_directories(dir + "/results");
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path().c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "CREATE TABLE notes (text TEXT); INSERT INTO notes VALUES ('mine')", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  const std::string before = bytes_of(path());
+  EXPECT_THROW(RunRegistry r(path()), std::runtime_error);
+  EXPECT_EQ(bytes_of(path()), before);
+  EXPECT_FALSE(fs::exists(path() + "-wal"));
+}
+
+TEST_F(RunRegistryTest, ListingNeverCreatesARegistry) {
+  EXPECT_THROW(RunRegistry r(path(), RunRegistry::Access::ReadExisting), std::runtime_error);
+  EXPECT_FALSE(fs::exists(path()));
+  EXPECT_FALSE(fs::exists(dir + "/results"));
+}
+
+TEST_F(RunRegistryTest, ARunRefusedForBadInputLeavesNoRow) {
+  std::ostringstream err;
+  {
+    RegisteredRun run(path(), start("train", "bad-resume.xml"), err);
+    run.folder("results/x");
+    run.discard();
+  }
+  RunRegistry r(path());
+  EXPECT_TRUE(r.list({}).empty());
+  EXPECT_TRUE(err.str().empty()) << err.str();
 }
 
 TEST_F(RunRegistryTest, AFileThatIsNotARegistryIsRefusedUntouched) {
