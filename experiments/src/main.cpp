@@ -78,16 +78,18 @@ std::string training_seeds(const coulomb::ExperimentConfig& e, const std::string
 }
 
 // A command that refuses its input once its row is written (a --resume folder that is no
-// run's, a tree that does not load) leaves no row: bad input writes nothing.
-template <typename Body>
-void refused_input_leaves_no_row(coulomb::RegisteredRun& run, Body&& body) {
+// run's, a tree that does not load) leaves no row: bad input writes nothing. `refusing` says
+// whether the command is still at its input: a training that made its folder has run, and
+// ends `failed` whatever stops it.
+template <typename Body, typename Refusing>
+void refused_input_leaves_no_row(coulomb::RegisteredRun& run, Body&& body, Refusing&& refusing) {
   try {
     body();
   } catch (const coulomb::ConfigError&) {
-    run.discard();
+    if (refusing()) run.discard();
     throw;
   } catch (const std::invalid_argument&) {
-    run.discard();
+    if (refusing()) run.discard();
     throw;
   }
 }
@@ -273,9 +275,14 @@ int main(int argc, char** argv) {
       const coulomb::RunStart start{"train", training.experiment, file_sha256(training.experiment), coulomb::current_git_commit(),
                                     command_line, training_seeds(experiment, training.budget), training.resume};
       coulomb::RegisteredRun run(coulomb::registry_path(training.results), start, std::cerr);
-      training.on_folder = [&run](const std::string& folder) { run.folder(folder); };
+      bool made_its_folder = false;
+      training.on_folder = [&](const std::string& folder) {
+        made_its_folder = true;
+        run.folder(folder);
+      };
       nlohmann::json headline;
-      refused_input_leaves_no_row(run, [&] { output = coulomb::train(training, &headline); });
+      refused_input_leaves_no_row(
+          run, [&] { output = coulomb::train(training, &headline); }, [&] { return !made_its_folder; });
       const std::string folder = headline.value("folder", std::string());
       if (headline.value("stopped", false)) run.interrupted(headline, folder);
       else run.finished(headline, folder);
@@ -294,7 +301,9 @@ int main(int argc, char** argv) {
                                     evaluation.csv};
       coulomb::RegisteredRun run(coulomb::registry_path(), start, std::cerr);
       nlohmann::json headline;
-      refused_input_leaves_no_row(run, [&] { output = coulomb::evaluate(evaluation, &headline); });
+      // Its inputs were checked above; what it refuses later is a team's tree, still its input.
+      refused_input_leaves_no_row(
+          run, [&] { output = coulomb::evaluate(evaluation, &headline); }, [] { return true; });
       run.finished(headline);
     } else if (*mdp_solve_cmd) {
       output = coulomb::mdp_solve(mdp);

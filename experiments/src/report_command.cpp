@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -71,43 +71,139 @@ std::vector<fs::path> files_ending(const std::string& dir, const std::vector<std
   return out;
 }
 
-// One evaluation report (coulomb evaluate's text) as a table row, or as preformatted text
-// when it is a league or not in the form evaluate writes.
-std::string evaluation_html(const fs::path& file) {
-  const std::string text = read_bundle_file(file.string());
-  static const std::regex kPaired(
-      R"(^(.*) \(candidate\) vs (.*) \(baseline\): (\d+) matches of ([0-9.]+) min, seeds ([0-9.]+), sides swapped\nwins (\d+)  draws (\d+)  losses (\d+)\nmean goal difference ([-+][0-9.]+)  95% bootstrap interval \[([-+][0-9.]+), ([-+][0-9.]+)\])");
-  std::smatch m;
-  std::ostringstream out;
-  const std::string name = esc(file.filename().string());
-  if (std::regex_search(text, m, kPaired)) {
-    out << "<tr><td>" << name << "</td><td>" << esc(m[1]) << "</td><td>" << esc(m[2]) << "</td><td>" << esc(m[3])
-        << " × " << esc(m[4]) << " min</td><td>" << esc(m[5]) << "</td><td>" << esc(m[6]) << "–" << esc(m[7]) << "–"
-        << esc(m[8]) << "</td><td class=\"num\">" << esc(m[9]) << "</td><td>[" << esc(m[10]) << ", " << esc(m[11])
-        << "]</td></tr>\n";
-    return out.str();
+// The first `n` lines of `text`, each cut to 1 KiB: what is parsed of a hostile file.
+std::vector<std::string> head_lines(const std::string& text, std::size_t n) {
+  std::vector<std::string> lines;
+  std::size_t from = 0;
+  while (lines.size() < n && from < text.size()) {
+    const std::size_t end = std::min(text.find('\n', from), text.size());
+    lines.push_back(text.substr(from, std::min<std::size_t>(end - from, 1024)));
+    from = end + 1;
   }
-  return "";
+  return lines;
 }
+
+// `text` holds `before`, then a field, then `after` (searched from the field on): the field.
+std::optional<std::string> field_between(const std::string& text, const std::string& before, const std::string& after,
+                                         std::size_t& at) {
+  const std::size_t start = text.find(before, at);
+  if (start == std::string::npos) return std::nullopt;
+  const std::size_t from = start + before.size();
+  const std::size_t end = text.find(after, from);
+  if (end == std::string::npos) return std::nullopt;
+  at = end + after.size();
+  return text.substr(from, end - from);
+}
+
+// One evaluation report (coulomb evaluate's text) as a table row; "" when it is a league or
+// not in the form evaluate writes (then it is shown as it is). Parsed by search, not a regex:
+// libstdc++'s regex recurses per character and a hostile line would overflow the stack.
+std::string evaluation_html(const fs::path& file) {
+  const std::vector<std::string> lines = head_lines(read_bundle_file(file.string()), 3);
+  if (lines.size() < 3) return "";
+  std::size_t at = 0;
+  const auto candidate = field_between(lines[0], "", " (candidate) vs ", at);
+  const auto baseline = field_between(lines[0], "", " (baseline): ", at);
+  const auto matches = field_between(lines[0], "", " matches of ", at);
+  const auto minutes = field_between(lines[0], "", " min, seeds ", at);
+  const auto seeds = field_between(lines[0], "", ", sides swapped", at);
+  at = 0;
+  const auto wins = field_between(lines[1], "wins ", "  draws ", at);
+  const auto draws = field_between(lines[1], "", "  losses ", at);
+  const std::string losses = at <= lines[1].size() ? lines[1].substr(at) : "";
+  at = 0;
+  const auto mean = field_between(lines[2], "mean goal difference ", "  95% bootstrap interval [", at);
+  const auto low = field_between(lines[2], "", ", ", at);
+  const auto high = field_between(lines[2], "", "]", at);
+  if (!candidate || !baseline || !matches || !minutes || !seeds || !wins || !draws || losses.empty() || !mean || !low || !high)
+    return "";
+  std::ostringstream out;
+  out << "<tr><td>" << esc(file.filename().string()) << "</td><td>" << esc(*candidate) << "</td><td>" << esc(*baseline)
+      << "</td><td>" << esc(*matches) << " × " << esc(*minutes) << " min</td><td>" << esc(*seeds) << "</td><td>" << esc(*wins)
+      << "–" << esc(*draws) << "–" << esc(losses) << "</td><td class=\"num\">" << esc(*mean) << "</td><td>[" << esc(*low)
+      << ", " << esc(*high) << "]</td></tr>\n";
+  return out.str();
+}
+
+// JSON nested deeper than this is refused before it is parsed: nlohmann's parser, copies and
+// dump recurse per level.
+constexpr int kMaxJsonDepth = 64;
+
+bool nested_within(const std::string& text, int limit) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      if (++depth > limit) return false;
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+  }
+  return true;
+}
+
+// A link from the page's folder to `file`, each part percent-encoded where it must be.
+std::string link_to(const fs::path& file, const fs::path& page_dir) {
+  std::error_code ec;
+  fs::path rel = fs::relative(fs::absolute(file), fs::absolute(page_dir), ec);
+  if (ec || rel.empty()) rel = fs::absolute(file);
+  std::string href;
+  for (unsigned char c : rel.generic_string()) {
+    if (std::isalnum(c) || c == '.' || c == '-' || c == '_' || c == '/') href += static_cast<char>(c);
+    else {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", c);
+      href += buf;
+    }
+  }
+  return href;
+}
+
+// The page's two scripts, allowed by their hashes alone: no other script can run in it.
+constexpr const char* kErrorScript = "window.onerror=function(m){document.body.dataset.errors+=m+';'};";
+constexpr const char* kFiguresScript =
+    "window.addEventListener('load',function(){var s=document.querySelectorAll('img.figure'),n=0;"
+    "s.forEach(function(i){if(i.complete&&i.naturalWidth>0)n++;});document.body.dataset.figures=n+' of '+s.length;});";
+
+std::string csp_hash(const std::string& script) {
+  const std::string hex = sha256_hex(script);
+  std::string bytes;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  return "'sha256-" + base64(bytes) + "'";
+}
+
+// A folder's evaluations beyond this many are listed by name only; the page stays bounded.
+constexpr std::size_t kMaxEvaluations = 32;
+constexpr std::size_t kMaxShownText = 64 * 1024;  // of a report shown as it is
+constexpr std::size_t kMaxReplays = 256;
 
 }  // namespace
 
-std::string run_report_html(const std::string& dir) {
+std::string run_report_html(const std::string& dir, const std::string& page_dir) {
   const std::string summary_path = dir + "/summary.json";
-  const json summary = json::parse(read_bundle_file(summary_path), nullptr, false);
+  const std::string summary_text = read_bundle_file(summary_path);
+  if (!nested_within(summary_text, kMaxJsonDepth))
+    throw ConfigError(summary_path, 0, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  const json summary = json::parse(summary_text, nullptr, false);
   if (summary.is_discarded() || !summary.is_object()) throw ConfigError(summary_path, 0, "not a run's summary (JSON object)");
 
   std::ostringstream h;
   const std::string title = "coulomb run: " + text_of(summary.value("experiment", json("?")));
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
     << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'; "
-       "script-src 'unsafe-inline'\">\n"
+       "script-src " << csp_hash(kErrorScript) << " " << csp_hash(kFiguresScript) << "; base-uri 'none'; form-action 'none'\">\n"
     << "<title>" << esc(title) << "</title>\n<style>\n"
     << "body{font-family:sans-serif;margin:2em;max-width:70em}table{border-collapse:collapse;margin:.5em 0}"
        "td,th{border:1px solid #bbb;padding:.2em .6em;text-align:left}td.num{text-align:right}"
        "pre{background:#f4f4f4;padding:.6em;overflow:auto}img.figure{max-width:100%;border:1px solid #ddd}\n"
     << "</style></head>\n<body data-errors=\"\">\n"
-    << "<script>window.onerror=function(m){document.body.dataset.errors+=m+';'};</script>\n"
+    << "<script>" << kErrorScript << "</script>\n"
     << "<h1>" << esc(title) << "</h1>\n<table>\n";
   for (const char* key : {"experiment_file", "learner", "budget", "evaluations", "learner_seed", "training_seeds",
                           "matches_per_evaluation", "minutes_per_match", "start_team", "opponents", "best_mean_goal_difference",
@@ -128,9 +224,14 @@ std::string run_report_html(const std::string& dir) {
   h << "<h2>Evaluations</h2>\n";
   std::string rows;
   std::vector<std::string> others;
+  std::size_t evaluations = 0;
   for (const fs::path& f : files_ending(dir, {".txt"})) {
     const std::string name = f.filename().string();
     if (name.rfind("evaluation", 0) != 0) continue;
+    if (++evaluations > kMaxEvaluations) {
+      h << "<p>Also in the folder, not shown: " << esc(name) << "</p>\n";
+      continue;
+    }
     const std::string row = evaluation_html(f);
     if (!row.empty()) rows += row;
     else others.push_back(name);
@@ -139,8 +240,11 @@ std::string run_report_html(const std::string& dir) {
     h << "<table><tr><th>file</th><th>candidate</th><th>baseline</th><th>matches</th><th>seeds</th><th>W–D–L</th>"
          "<th>mean goal difference</th><th>95 % interval (over seeds)</th></tr>\n"
       << rows << "</table>\n";
-  for (const std::string& name : others)  // a league table, or a report in another form: as it is
-    h << "<h3>" << esc(name) << "</h3>\n<pre>" << esc(read_bundle_file(dir + "/" + name)) << "</pre>\n";
+  for (const std::string& name : others) {  // a league table, or a report in another form: as it is
+    std::string text = read_bundle_file(dir + "/" + name);
+    if (text.size() > kMaxShownText) text = text.substr(0, kMaxShownText) + "\n... (cut: the file is longer)";
+    h << "<h3>" << esc(name) << "</h3>\n<pre>" << esc(text) << "</pre>\n";
+  }
   if (rows.empty() && others.empty()) h << "<p>Not evaluated: no evaluation*.txt in the folder.</p>\n";
 
   h << "<h2>What it learned: θ's changes from its starting team</h2>\n";
@@ -169,32 +273,21 @@ std::string run_report_html(const std::string& dir) {
   if (replays.empty()) h << "<p>No replay in the folder (<code>coulomb match --log</code>, then <code>coulomb replay</code>).</p>\n";
   else {
     h << "<ul>\n";
-    for (const fs::path& f : replays) {
-      const std::string name = f.filename().string();
-      // A relative link beside the page's folder; the name is percent-encoded where it must be.
-      std::string href;
-      for (unsigned char c : name) {
-        if (std::isalnum(c) || c == '.' || c == '-' || c == '_') href += static_cast<char>(c);
-        else {
-          char buf[4];
-          std::snprintf(buf, sizeof buf, "%%%02X", c);
-          href += buf;
-        }
-      }
-      h << "<li><a href=\"" << esc(href) << "\">" << esc(name) << "</a></li>\n";
-    }
+    for (std::size_t i = 0; i < replays.size() && i < kMaxReplays; ++i)
+      h << "<li><a href=\"" << esc(link_to(replays[i], page_dir)) << "\">" << esc(replays[i].filename().string())
+        << "</a></li>\n";
+    if (replays.size() > kMaxReplays) h << "<li>and " << replays.size() - kMaxReplays << " more</li>\n";
     h << "</ul>\n";
   }
-  h << "<script>window.addEventListener('load',function(){var s=document.querySelectorAll('img.figure'),n=0;"
-       "s.forEach(function(i){if(i.complete&&i.naturalWidth>0)n++;});"
-       "document.body.dataset.figures=n+' of '+s.length;});</script>\n";
+  h << "<script>" << kFiguresScript << "</script>\n";
   h << "</body></html>\n";
   return h.str();
 }
 
 std::string report_command(const ReportOptions& o) {
   if (!fs::is_directory(o.run_dir)) throw ConfigError(o.run_dir, 0, "not a run folder");
-  const std::string page = run_report_html(o.run_dir);
+  const fs::path page_dir = fs::path(o.html).parent_path().empty() ? fs::path(".") : fs::path(o.html).parent_path();
+  const std::string page = run_report_html(o.run_dir, page_dir.string());
   write_file_atomically(o.html, page);
   return "wrote " + o.html + "\n";
 }

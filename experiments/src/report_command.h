@@ -16,7 +16,7 @@ struct ReportOptions {
 // for a folder that is not a run folder (no summary.json) or a file that cannot be read.
 std::string report_command(const ReportOptions& options);
 
-// The page itself, from a run folder (exposed for tests).
-std::string run_report_html(const std::string& run_dir);
+// The page itself, from a run folder; its links lead from `page_dir`, where it is written.
+std::string run_report_html(const std::string& run_dir, const std::string& page_dir);
 
 }  // namespace coulomb

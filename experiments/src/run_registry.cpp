@@ -193,7 +193,7 @@ RunRegistry::RunRegistry(const std::string& path, Access access) : path_(path) {
     sqlite3_busy_timeout(db_, kBusyTimeoutMs);
     // The schema is created by whichever writer comes first, inside one write transaction;
     // a file that is not a registry is refused before anything in it changes.
-    exec(db_, "BEGIN IMMEDIATE", path_);
+    exec(db_, access == Access::Record ? "BEGIN IMMEDIATE" : "BEGIN", path_);
     try {
       Statement version(db_, "PRAGMA user_version", path_);
       version.step();
@@ -214,9 +214,9 @@ RunRegistry::RunRegistry(const std::string& path, Access access) : path_(path) {
       sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
       throw;
     }
-    // WAL lets readers go on while one process writes. Where the file system cannot keep a WAL
-    // (a network share), SQLite stays in its rollback journal: still one writer at a time.
-    exec(db_, "PRAGMA journal_mode=WAL", path_);
+    // WAL lets readers go on while one process writes. It needs the file on a local disk: on a
+    // network share SQLite's locks do not hold (README).
+    if (access == Access::Record) exec(db_, "PRAGMA journal_mode=WAL", path_);
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -350,7 +350,10 @@ void RunRegistry::mark_lost_runs_interrupted() {
         const std::int64_t pid = s.column_int(1);
         const bool rebooted = s.column_text(2) != boot;
         const bool gone = pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH);
-        if (rebooted || gone || process_start(pid) != s.column_int(3)) lost.push_back(s.column_int(0));
+        // A start time that cannot be read (/proc hidden) does not count against a run.
+        const std::int64_t started = gone || rebooted ? -1 : process_start(pid);
+        const bool other_process = started >= 0 && s.column_int(3) >= 0 && started != s.column_int(3);
+        if (rebooted || gone || other_process) lost.push_back(s.column_int(0));
       }
     }
     for (std::int64_t id : lost) {

@@ -22,5 +22,15 @@ echo "$figures"
 [ "$figures" = 'data-figures="1 of 1"' ] || { echo "the learning curve did not load"; exit 1; }
 grep -q '<td class="num">+0.085</td>' "$work/dom.html" || { echo "the evaluation's mean is not in its table"; exit 1; }
 grep -q 'charge.Dribble.kick.OppGoal' "$work/dom.html" || { echo "theta's changes are not shown"; exit 1; }
-grep -q 'href="m1.jsonl"' "$work/dom.html" || { echo "the replay is not linked"; exit 1; }
+grep -q 'href="run/m1.jsonl"' "$work/dom.html" || { echo "the replay is not linked from the page's folder"; exit 1; }
+# A hostile evaluation report (one 2 MB line) and a deeply nested summary: one error line or
+# a page, never a crash.
+head -c 2000000 /dev/zero | tr '\0' 'x' > "$work/run/evaluation-long.txt"
+"$coulomb" report "$work/run" --html "$work/long.html" > /dev/null
+grep -q 'evaluation-long.txt' "$work/long.html" || { echo "the long report is not listed"; exit 1; }
+mkdir "$work/deep"
+{ printf '{"a":'; for i in $(seq 1 100000); do printf '['; done; } > "$work/deep/summary.json"
+if "$coulomb" report "$work/deep" --html "$work/deep.html" 2> "$work/deep.err"; then echo "a deep summary was taken"; exit 1; fi
+grep -q 'nested deeper than 64 levels' "$work/deep.err" || { cat "$work/deep.err"; echo "no clear error for the deep summary"; exit 1; }
+test ! -e "$work/deep.html" || { echo "a page was written for a refused summary"; exit 1; }
 echo "report page OK"
