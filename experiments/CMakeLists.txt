@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(LibXml2 REQUIRED)  # XML Schema validation for coulomb check
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)  # the run registry
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)  # the report's base64 and CSP hashes
 
 add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp src/bench_match.cpp src/replay_html.cpp
   src/render_command.cpp src/mdp_command.cpp src/evaluate_command.cpp src/train_command.cpp
@@ -13,7 +14,7 @@ target_include_directories(coulomb_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 set_source_files_properties(src/data_path.cpp PROPERTIES COMPILE_DEFINITIONS COULOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(coulomb_experiments PUBLIC coulomb_agent_stack coulomb_agent_coach coulomb_agent_bundle coulomb_env coulomb_env_render coulomb_learning_mdp
   coulomb_learning_evaluation coulomb_learning_cmaes coulomb_learning_online nlohmann_json::nlohmann_json
-  PRIVATE LibXml2::LibXml2 PkgConfig::SQLITE)
+  PRIVATE LibXml2::LibXml2 PkgConfig::SQLITE PkgConfig::SODIUM)
 
 add_executable(coulomb src/main.cpp)
 target_link_libraries(coulomb PRIVATE coulomb_experiments CLI11::CLI11)

@@ -270,8 +270,7 @@ int main(int argc, char** argv) {
       output = "wrote " + scene_out + "\n";
     } else if (*train_cmd) {
       // Bad input is refused before the run is recorded: it writes nothing, the registry included.
-      coulomb::check_training_inputs(training);
-      const coulomb::ExperimentConfig experiment = coulomb::load_experiment(training.experiment);
+      const coulomb::ExperimentConfig experiment = coulomb::check_training_inputs(training);
       const coulomb::RunStart start{"train", training.experiment, file_sha256(training.experiment), coulomb::current_git_commit(),
                                     command_line, training_seeds(experiment, training.budget), training.resume};
       coulomb::RegisteredRun run(coulomb::registry_path(training.results), start, std::cerr);

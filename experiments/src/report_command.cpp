@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <sodium.h>
 
 #include "coulomb/bundle/manifest.h"
 #include "coulomb/core/atomic_write.h"
@@ -26,21 +27,15 @@ using nlohmann::json;
 // is shown, never run.
 std::string esc(const std::string& text) { return xml_escape(text); }
 
-std::string base64(const std::string& bytes) {
-  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const unsigned b0 = static_cast<unsigned char>(bytes[i]);
-    const unsigned b1 = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
-    const unsigned b2 = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
-    const unsigned n = (b0 << 16) | (b1 << 8) | b2;
-    out += kDigits[(n >> 18) & 63];
-    out += kDigits[(n >> 12) & 63];
-    out += i + 1 < bytes.size() ? kDigits[(n >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kDigits[n & 63] : '=';
-  }
+// Standard base64 (libsodium's), for the data: URI of the figure and the scripts' CSP hashes.
+std::string base64(const unsigned char* bytes, std::size_t size) {
+  std::string out(sodium_base64_encoded_len(size, sodium_base64_VARIANT_ORIGINAL), '\0');
+  sodium_bin2base64(out.data(), out.size(), bytes, size, sodium_base64_VARIANT_ORIGINAL);
+  out.resize(out.size() - 1);  // its terminating NUL
   return out;
+}
+std::string base64(const std::string& bytes) {
+  return base64(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
 }
 
 std::string number(double v, const char* format = "%.4g") {
@@ -172,10 +167,9 @@ constexpr const char* kFiguresScript =
     "s.forEach(function(i){if(i.complete&&i.naturalWidth>0)n++;});document.body.dataset.figures=n+' of '+s.length;});";
 
 std::string csp_hash(const std::string& script) {
-  const std::string hex = sha256_hex(script);
-  std::string bytes;
-  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
-  return "'sha256-" + base64(bytes) + "'";
+  unsigned char digest[crypto_hash_sha256_BYTES];
+  crypto_hash_sha256(digest, reinterpret_cast<const unsigned char*>(script.data()), script.size());
+  return "'sha256-" + base64(digest, sizeof digest) + "'";
 }
 
 // A folder's evaluations beyond this many are listed by name only; the page stays bounded.

@@ -96,12 +96,13 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 
 }  // namespace
 
-void check_training_inputs(const TrainOptions& o) {
-  const ExperimentConfig e = load_experiment(o.experiment);
+ExperimentConfig check_training_inputs(const TrainOptions& o) {
+  ExperimentConfig e = load_experiment(o.experiment);
   if (e.budgets.find(o.budget) == e.budgets.end()) throw std::invalid_argument("experiment has no budget named '" + o.budget + "'");
   (void)load_team_file(e.team);
   for (const std::string& path : e.opponents) (void)load_team_file(path);
   (void)load_scene_config(e.scene);
+  return e;
 }
 
 std::string train(const TrainOptions& o, nlohmann::json* headline) {

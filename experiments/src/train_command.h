@@ -5,6 +5,8 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "coulomb/learning/experiment.h"
+
 namespace coulomb {
 
 struct TrainOptions {
@@ -21,7 +23,8 @@ struct TrainOptions {
 // Returns the results folder's summary; writes results/<name>-<stamp>/.
 // Throws for any input train would refuse (the experiment, its budget, teams and scene),
 // before it writes anything.
-void check_training_inputs(const TrainOptions& options);
+// The experiment, checked.
+ExperimentConfig check_training_inputs(const TrainOptions& options);
 // `headline` (if given) gets the run's folder and figures for the run registry.
 std::string train(const TrainOptions& options, nlohmann::json* headline = nullptr);
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "../gate/scripted_box.h"
@@ -80,6 +81,23 @@ class BaseStationTest : public ::testing::Test {
     return got;
   }
 
+  // Cycles the station 10 ms apart until it has relayed `n` commands (at most a second).
+  void cycle_until_relayed(std::uint64_t n, double& t) {
+    for (int k = 0; k < 100 && station->stats().relayed < n; ++k) {
+      settle();
+      station->cycle(Stamp::from_seconds(t += 0.01));
+    }
+  }
+  // The relay the player hears from the station's next cycle, if it sends one.
+  std::optional<RefereeCommandData> relay_of_next_cycle(double& t) {
+    heard_by_player();
+    station->cycle(Stamp::from_seconds(t += 0.01));
+    std::optional<RefereeCommandData> relay;
+    for (const CoachDatagram& d : heard_by_player())
+      if (const auto* r = std::get_if<RefereeCommandData>(&d.payload)) relay = *r;
+    return relay;
+  }
+
   TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
   IntranetKey key = key_of(7);
   UdpIntranetInput player_in{UdpIntranetInput::Config{{"127.0.0.1", 0}, key, 128}};
@@ -132,19 +150,12 @@ TEST_F(BaseStationTest, RelaysTheBoxsCommandsNumberedAndReportsTheTeamsWorldToTh
   report_from_player_2(*player_out);
   box.write(box_message("STOP") + box_message("FREEKICK", kAddress) + box_message("START") + box_message("WELCOME"));
   double t = 0.0;
-  for (int k = 0; k < 100 && station->stats().relayed < 3; ++k) {
-    settle();
-    station->cycle(Stamp::from_seconds(t += 0.01));
-  }
+  cycle_until_relayed(3, t);
   EXPECT_EQ(station->stats().relayed, 3u);
   EXPECT_EQ(station->stats().not_relayed, 1u);  // WELCOME means nothing to a player
 
-  station->cycle(Stamp::from_seconds(t += 0.01));
-  const RefereeCommandData* relay = nullptr;
-  const std::vector<CoachDatagram> heard = heard_by_player();
-  for (const CoachDatagram& d : heard)
-    if (const auto* r = std::get_if<RefereeCommandData>(&d.payload)) relay = r;
-  ASSERT_NE(relay, nullptr);
+  const std::optional<RefereeCommandData> relay = relay_of_next_cycle(t);
+  ASSERT_TRUE(relay.has_value());
   EXPECT_EQ(relay->session, kSession);
   EXPECT_EQ(relay->serial, 3);
   ASSERT_EQ(relay->recent.size(), 3u);
@@ -179,17 +190,9 @@ TEST_F(BaseStationTest, TheNewestFourCommandsAreRelayedWhenMoreArrive) {
   box.write(box_message("STOP") + box_message("KICKOFF", "10.0.0.1") + box_message("START") + box_message("STOP") +
             box_message("GOAL", kAddress) + box_message("KICKOFF", "10.0.0.1"));
   double t = 0.0;
-  for (int k = 0; k < 100 && station->stats().relayed < 6; ++k) {
-    settle();
-    station->cycle(Stamp::from_seconds(t += 0.01));
-  }
-  heard_by_player();
-  station->cycle(Stamp::from_seconds(t += 0.01));
-  const RefereeCommandData* relay = nullptr;
-  const std::vector<CoachDatagram> heard = heard_by_player();
-  for (const CoachDatagram& d : heard)
-    if (const auto* r = std::get_if<RefereeCommandData>(&d.payload)) relay = r;
-  ASSERT_NE(relay, nullptr);
+  cycle_until_relayed(6, t);
+  const std::optional<RefereeCommandData> relay = relay_of_next_cycle(t);
+  ASSERT_TRUE(relay.has_value());
   EXPECT_EQ(relay->serial, 6);
   ASSERT_EQ(relay->recent.size(), kRelayedRefereeCommands);
   EXPECT_EQ(relay->recent[0], RefereeCommand::Start);
