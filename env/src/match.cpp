@@ -156,7 +156,7 @@ int Match::possessor() const {
 
 void Match::sense(int r, double t, const RefereeCommands& issued) {
   RawPercepts& p = inputs_[static_cast<std::size_t>(r)]->next();
-  p = RawPercepts{};
+  p = kNoPercepts;
   std::mt19937_64& rng = sensor_rng_[static_cast<std::size_t>(r)];
   const TeamFrame frame = referee_.frame(team_of(r));
   if (!fault_active(FaultType::CameraLoss, r, t)) {

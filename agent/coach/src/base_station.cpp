@@ -30,7 +30,7 @@ void BaseStation::open() { gate_->open(); }
 
 void BaseStation::cycle(Stamp now) {
   ++stats_.cycles;
-  heard_ = RawPercepts{};
+  heard_ = kNoPercepts;
   faults_.clear();
   gate_->read(now, heard_, faults_);
   stats_.faults += faults_.size();

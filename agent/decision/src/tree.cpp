@@ -422,9 +422,17 @@ std::optional<Polar> place_virtual_point(const VirtualPointSpec& spec, const Arp
     if ((p - b).norm() < spec.ball_clearance) {
       Vec2 best = p;
       double best_cost = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < kClearanceSamples; ++k) {
-        const double angle = 2.0 * kPi * k / kClearanceSamples;
-        const Vec2 edge = b + spec.ball_clearance * Vec2(std::cos(angle), std::sin(angle));
+      // The circle's directions are the same every cycle: their sines once per program.
+      static const std::array<Vec2, kClearanceSamples> directions = [] {
+        std::array<Vec2, kClearanceSamples> out;
+        for (int k = 0; k < kClearanceSamples; ++k) {
+          const double angle = 2.0 * kPi * k / kClearanceSamples;
+          out[static_cast<std::size_t>(k)] = Vec2(std::cos(angle), std::sin(angle));
+        }
+        return out;
+      }();
+      for (const Vec2& unit : directions) {
+        const Vec2 edge = b + spec.ball_clearance * unit;
         const Vec2 q = inside(edge);
         // Off the field (clamped back in) costs what it is short of the clearance, heavily.
         const double short_of = std::max(0.0, spec.ball_clearance - (q - b).norm());

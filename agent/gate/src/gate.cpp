@@ -16,7 +16,7 @@ void Gate::open() {
 }
 
 void Gate::read(Stamp now, RawPercepts& into, FaultReports& faults) {
-  into = RawPercepts{};
+  into = kNoPercepts;
   into.stamp = now;
   for (auto& c : inputs_) c->read(now, into, faults);
 }

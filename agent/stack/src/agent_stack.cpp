@@ -102,7 +102,7 @@ const CycleTrace& AgentStack::cycle(Stamp now) {
     gate_->read(now, percepts_, t.faults);
   });
   if (!gate_ok) {
-    percepts_ = RawPercepts{};
+    percepts_ = kNoPercepts;
     percepts_.stamp = now;
   } else if (percepts_.vision_fresh) {
     supervisor_.beat(LayerId::Gate);  // a camera that sends no frames is a dead gate

@@ -16,21 +16,36 @@ constexpr std::size_t kHeader = 5;
 constexpr double kMaxDistance = kMaxCoachDistance;
 constexpr double kMaxBravity = kMaxBravityCoeff;
 
-// CRC-16/CCITT-FALSE, table-driven. (Fletcher-16 was tried first: it cannot tell 0x00 from 0xff.)
-constexpr std::array<std::uint16_t, 256> kCrcTable = [] {
-  std::array<std::uint16_t, 256> table{};
+// CRC-16/CCITT-FALSE (poly 0x1021, init 0xffff), table-driven and eight bytes a step
+// ("slicing-by-8"): every robot checks every datagram it hears each cycle, and the one-table
+// loop, a byte at a time, was 5 % of a simulated match. kCrcTables[k][b] is the CRC of byte b
+// followed by k zero bytes, so eight lookups that do not wait on each other replace eight that
+// do. (Fletcher-16 was tried first: it cannot tell 0x00 from 0xff.)
+constexpr std::array<std::array<std::uint16_t, 256>, 8> kCrcTables = [] {
+  std::array<std::array<std::uint16_t, 256>, 8> t{};
   for (int byte = 0; byte < 256; ++byte) {
     auto crc = static_cast<std::uint16_t>(byte << 8);
     for (int bit = 0; bit < 8; ++bit) crc = static_cast<std::uint16_t>((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
-    table[static_cast<std::size_t>(byte)] = crc;
+    t[0][static_cast<std::size_t>(byte)] = crc;
   }
-  return table;
+  for (std::size_t k = 1; k < 8; ++k)
+    for (std::size_t b = 0; b < 256; ++b) {
+      const std::uint16_t prev = t[k - 1][b];
+      t[k][b] = static_cast<std::uint16_t>((prev << 8) ^ t[0][prev >> 8]);
+    }
+  return t;
 }();
 
 std::uint16_t crc16(const std::uint8_t* data, std::size_t n) {
   std::uint16_t crc = 0xffff;
-  for (std::size_t i = 0; i < n; ++i)
-    crc = static_cast<std::uint16_t>((crc << 8) ^ kCrcTable[((crc >> 8) ^ data[i]) & 0xff]);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const std::uint8_t* b = data + i;
+    crc = static_cast<std::uint16_t>(kCrcTables[7][((crc >> 8) ^ b[0]) & 0xff] ^ kCrcTables[6][(crc ^ b[1]) & 0xff] ^
+                                     kCrcTables[5][b[2]] ^ kCrcTables[4][b[3]] ^ kCrcTables[3][b[4]] ^
+                                     kCrcTables[2][b[5]] ^ kCrcTables[1][b[6]] ^ kCrcTables[0][b[7]]);
+  }
+  for (; i < n; ++i) crc = static_cast<std::uint16_t>((crc << 8) ^ kCrcTables[0][((crc >> 8) ^ data[i]) & 0xff]);
   return crc;
 }
 

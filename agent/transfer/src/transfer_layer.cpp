@@ -63,6 +63,11 @@ Vec2 median3(const std::array<Vec2, 3>& h) {
 }
 
 constexpr int kMaxMulti = 12;
+constexpr int kMaxSlotsOfAKind = [] {
+  int most = 0;
+  for (int n : kSlotsPerKind) most = n > most ? n : most;
+  return most;
+}();
 
 }  // namespace
 
@@ -282,6 +287,13 @@ void TransferLayer::associate(ObjectKind kind, const Vec2* detections, int count
   std::array<bool, kMaxMulti> detection_used{};
   std::array<int, kSlotCount> detection_of_slot;
   detection_of_slot.fill(-1);
+  // Every (detection, remembered slot) distance once: the greedy passes only compare them
+  // (they ran the square roots once per pass, a third of this layer's time in a match).
+  std::array<std::array<double, kMaxSlotsOfAKind>, kMaxMulti> distance;
+  for (int d = 0; d < count; ++d)
+    for (int s = first; s < last; ++s)
+      distance[d][s - first] = memory_[s].valid ? (detections[d] - memory_[s].last).norm()
+                                                : std::numeric_limits<double>::infinity();
   // Greedy nearest-neighbour: repeatedly join the closest remaining (detection, slot) pair
   // within the gate.
   for (;;) {
@@ -290,8 +302,8 @@ void TransferLayer::associate(ObjectKind kind, const Vec2* detections, int count
     for (int d = 0; d < count; ++d) {
       if (detection_used[d]) continue;
       for (int s = first; s < last; ++s) {
-        if (detection_of_slot[s] >= 0 || !memory_[s].valid) continue;
-        const double dist = (detections[d] - memory_[s].last).norm();
+        if (detection_of_slot[s] >= 0) continue;
+        const double dist = distance[d][s - first];
         if (dist < best) {
           best = dist;
           best_d = d;

@@ -2,10 +2,51 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <limits>
+#include <random>
 
 namespace coulomb {
 namespace {
+
+// CRC-16/CCITT-FALSE a bit at a time, straight from its definition: the reference the codec's
+// table-driven checksum is held to.
+std::uint16_t reference_crc16(const std::uint8_t* data, std::size_t n) {
+  std::uint16_t crc = 0xffff;
+  for (std::size_t i = 0; i < n; ++i) {
+    crc = static_cast<std::uint16_t>(crc ^ (data[i] << 8));
+    for (int bit = 0; bit < 8; ++bit) crc = static_cast<std::uint16_t>((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
+  }
+  return crc;
+}
+
+std::uint16_t trailer(const RawDatagram& d) {
+  return static_cast<std::uint16_t>(d.bytes[d.size - 2u] | (d.bytes[d.size - 1u] << 8));
+}
+
+TEST(Intranet, TheChecksumIsCrc16CcittFalse) {
+  const std::uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  EXPECT_EQ(reference_crc16(check, sizeof check), 0x29b1);  // the standard check value
+
+  // Every length a datagram can have, so both the eight-byte steps and the tail are covered.
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 400; ++trial) {
+    PlayerWorldData world;
+    world.ball_seen = (rng() & 1) != 0;
+    world.ball = {static_cast<double>(rng() % 1200) / 100.0, static_cast<double>(rng() % 360) - 180.0};
+    for (LineSighting& line : world.lines) line.nearest = {static_cast<double>(rng() % 900) / 100.0, 12.5};
+    const RawDatagram samples[] = {
+        encode_datagram(PlayerDatagram{static_cast<std::uint8_t>(1 + rng() % 5), world}),
+        encode_datagram(PlayerDatagram{2, BallOwningData{(rng() & 1) != 0}}),
+        encode_datagram(CoachDatagram{3, StrategyData{static_cast<std::uint8_t>(rng())}}),
+        encode_datagram(CoachDatagram{0, BravityCoeffData{static_cast<double>(rng() % 100) / 10.0, 1.0}}),
+    };
+    for (const RawDatagram& d : samples) {
+      ASSERT_GE(d.size, 7u);
+      EXPECT_EQ(trailer(d), reference_crc16(d.bytes.data(), d.size - 2u)) << "size " << d.size;
+    }
+  }
+}
 
 TEST(Intranet, PlayerDatagramsRoundTrip) {
   PlayerDatagram d{3, DecisionVectorData{7, {1.25, -33.5}}};

@@ -10,6 +10,18 @@ namespace coulomb {
 template <typename T, std::size_t N>
 class BoundedVector {
  public:
+  BoundedVector() = default;
+  // Copies move the live items only: messages of several KiB (a percept frame holds 24
+  // datagram buffers) cross three layers every cycle for every robot, most of them near empty.
+  BoundedVector(const BoundedVector& other) : size_(other.size_) { copy_items(other); }
+  BoundedVector& operator=(const BoundedVector& other) {
+    if (this != &other) {
+      copy_items(other);
+      size_ = other.size_;
+    }
+    return *this;
+  }
+
   static constexpr std::size_t capacity() { return N; }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
@@ -42,6 +54,10 @@ class BoundedVector {
   T& back() { return items_[size_ - 1]; }
 
  private:
+  void copy_items(const BoundedVector& other) {
+    for (std::size_t i = 0; i < other.size_; ++i) items_[i] = other.items_[i];
+  }
+
   std::array<T, N> items_{};
   std::size_t size_{0};
 };

@@ -40,4 +40,8 @@ struct RawPercepts {
   KickerStatus kicker{KickerStatus::Ready};
 };
 
+// An empty frame to reset one from: `p = kNoPercepts` copies its scalars and empty lists,
+// where `p = RawPercepts{}` would first zero a temporary's 4 KiB of buffers.
+inline const RawPercepts kNoPercepts{};
+
 }  // namespace coulomb
