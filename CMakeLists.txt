@@ -7,6 +7,7 @@ option(COULOMB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 option(COULOMB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COULOMB_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(COULOMB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(COULOMB_MPI "Spread matches over Open MPI ranks under mpirun (never in the robot build)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

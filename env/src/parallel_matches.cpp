@@ -10,9 +10,8 @@
 #include <stdexcept>
 
 namespace coulomb {
-namespace {
 
-MatchOutcome play(const MatchSpec& s, const SceneConfig& scene, double minutes, std::map<std::string, TeamFile>& teams) {
+MatchOutcome play_match(const MatchSpec& s, const SceneConfig& scene, double minutes, std::map<std::string, TeamFile>& teams) {
   auto team = [&](const std::string& path) -> const TeamFile& {
     auto it = teams.find(path);
     if (it == teams.end()) it = teams.emplace(path, load_team_file(path)).first;
@@ -28,6 +27,8 @@ MatchOutcome play(const MatchSpec& s, const SceneConfig& scene, double minutes, 
   return {r.teams[0].goals, r.teams[1].goals};
 }
 
+namespace {
+
 struct Record {
   int index, home, away;
 };
@@ -39,7 +40,7 @@ std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, cons
   std::vector<MatchOutcome> out(specs.size());
   std::map<std::string, TeamFile> teams;
   if (jobs <= 1) {
-    for (std::size_t i = 0; i < specs.size(); ++i) out[i] = play(specs[i], scene, minutes, teams);
+    for (std::size_t i = 0; i < specs.size(); ++i) out[i] = play_match(specs[i], scene, minutes, teams);
     return out;
   }
   struct Worker {
@@ -57,7 +58,7 @@ std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, cons
       int status = 0;
       try {
         for (std::size_t i = static_cast<std::size_t>(j); i < specs.size(); i += static_cast<std::size_t>(jobs)) {
-          const MatchOutcome o = play(specs[i], scene, minutes, teams);
+          const MatchOutcome o = play_match(specs[i], scene, minutes, teams);
           const Record r{static_cast<int>(i), o.home_goals, o.away_goals};
           if (write(fds[1], &r, sizeof r) != static_cast<ssize_t>(sizeof r)) {
             status = 3;

@@ -128,7 +128,12 @@ SceneConfig parse(const XmlFile& f) {
 
 }  // namespace
 
-SceneConfig load_scene_config(const std::string& path) { return parse(XmlFile::load(path)); }
-SceneConfig parse_scene_config(const std::string& text, const std::string& name) { return parse(XmlFile::parse(text, name)); }
+SceneConfig load_scene_config(const std::string& path) { return parse_scene_config(XmlFile::read(path), path); }
+SceneConfig parse_scene_config(const std::string& text, const std::string& name) {
+  SceneConfig s = parse(XmlFile::parse(text, name));
+  s.source = text;
+  s.source_name = name;
+  return s;
+}
 
 }  // namespace coulomb

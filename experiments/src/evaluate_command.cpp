@@ -1,5 +1,7 @@
 #include "evaluate_command.h"
 
+#include "mpi_matches.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -64,7 +66,7 @@ std::string evaluate(const EvaluateOptions& o, nlohmann::json* headline) {
       specs.push_back({teams[p.a], teams[p.b], seed});
       specs.push_back({teams[p.b], teams[p.a], seed});
     }
-  const std::vector<MatchOutcome> outcomes = play_matches(specs, scene, o.minutes, o.jobs);
+  const std::vector<MatchOutcome> outcomes = play_matches_anywhere(specs, scene, o.minutes, o.jobs);
 
   std::ostringstream csv;
   csv << "match,seed,home,away,home_goals,away_goals\n";

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "coulomb/core/errors.h"
 #include "coulomb/decision/tree.h"
@@ -29,6 +30,8 @@
 #include "run_program.h"
 #include "report_command.h"
 #include "run_registry.h"
+#include "mpi_matches.h"
+#include "sweep_command.h"
 
 namespace {
 
@@ -96,7 +99,33 @@ void refused_input_leaves_no_row(coulomb::RegisteredRun& run, Body&& body, Refus
 
 }  // namespace
 
+namespace {
+int run_command(int argc, char** argv);
+}  // namespace
+
 int main(int argc, char** argv) {
+  // Under mpirun every rank starts here: rank 0 runs the command, the others play the matches
+  // it hands out (mpi_matches.h).
+  std::optional<coulomb::MpiSession> mpi;
+  try {
+    mpi.emplace(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "coulomb: error: " << e.what() << "\n";
+    return 1;
+  }
+  if (mpi->active() && !mpi->coordinator()) {
+    try {
+      return mpi->serve();
+    } catch (const std::exception& e) {
+      std::cerr << "coulomb: error: rank " << mpi->rank() << ": " << e.what() << "\n";
+      return 1;
+    }
+  }
+  return run_command(argc, argv);
+}
+
+namespace {
+int run_command(int argc, char** argv) {
   CLI::App app{"coulomb: layered multi-agent robot soccer (RoboCup MSL) research platform"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("coulomb ") + COULOMB_VERSION);
@@ -194,6 +223,20 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--results", training.results, "Folder for new runs (default results)");
   train_cmd->add_option("--stop-after", training.stop_after, "Stop after this many new evaluations (CMA-ES) or training matches (online learners); resumable");
 
+  coulomb::SweepOptions sweeping;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Train an experiment with several training seeds (and a grid of learner options), evaluate every learned team");
+  sweep_cmd->add_option("experiment", sweeping.experiment, "Experiment file (configs/experiments/)")->required();
+  sweep_cmd->add_option("--training-seeds", sweeping.training_seeds, "Trainings per setting, seed k moving the learner's and the training matches' seeds")
+      ->check(CLI::Range(1, 1000));
+  sweep_cmd->add_option("--set", sweeping.sets, "A grid axis: learner.OPTION=v1,v2,... (repeatable)");
+  sweep_cmd->add_option("--budget", sweeping.budget, "Named budget of each training");
+  sweep_cmd->add_option("--out", sweeping.out, "Sweep folder (default results/sweep-<experiment>); an existing one is continued");
+  sweep_cmd->add_option("--matches", sweeping.matches, "Held-out evaluation matches per learned team and opponent (even)");
+  sweep_cmd->add_option("--minutes", sweeping.minutes, "Length of each evaluation match")->check(kFinitePositive);
+  sweep_cmd->add_option("--seed", sweeping.seed, "First held-out evaluation seed (above every training seed)")->check(kSeed);
+  sweep_cmd->add_option("--jobs", sweeping.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));
+
   coulomb::CheckOptions check;
   CLI::App* check_cmd = app.add_subcommand("check", "Validate coulomb XML files: their schema, then coulomb's reader");
   check_cmd->add_option("files", check.files, "Team, tree, snapshot, scene, experiment, MDP or policy files")->required();
@@ -214,7 +257,7 @@ int main(int argc, char** argv) {
   runs_cmd->add_option("--experiment", runs_experiment, "Only runs whose experiment (or teams) contain this text");
   runs_cmd->add_option("--status", runs_status, "Only runs with this status")
       ->check(CLI::IsMember({"running", "finished", "failed", "interrupted"}));
-  runs_cmd->add_option("--kind", runs_kind, "Only runs of this kind")->check(CLI::IsMember({"train", "evaluate", "match"}));
+  runs_cmd->add_option("--kind", runs_kind, "Only runs of this kind")->check(CLI::IsMember({"train", "evaluate", "sweep", "match"}));
   runs_cmd->add_flag("--json", runs_json, "Print a JSON array");
   runs_cmd->add_option("--registry", runs_registry, "The registry file (default $COULOMB_REGISTRY, else results/registry.sqlite; "
                                                     "train records into its --results folder's)");
@@ -285,6 +328,17 @@ int main(int argc, char** argv) {
       const std::string folder = headline.value("folder", std::string());
       if (headline.value("stopped", false)) run.interrupted(headline, folder);
       else run.finished(headline, folder);
+    } else if (*sweep_cmd) {
+      coulomb::check_sweep_inputs(sweeping);
+      const coulomb::ExperimentConfig experiment = coulomb::load_experiment(sweeping.experiment);
+      const coulomb::RunStart start{"sweep", sweeping.experiment, file_sha256(sweeping.experiment), coulomb::current_git_commit(),
+                                    command_line, std::to_string(sweeping.training_seeds) + " training seeds", ""};
+      coulomb::RegisteredRun run(coulomb::registry_path(), start, std::cerr);
+      sweeping.on_folder = [&](const std::string& folder) { run.folder(folder); };
+      nlohmann::json headline;
+      refused_input_leaves_no_row(
+          run, [&] { output = coulomb::sweep(sweeping, &headline); }, [] { return true; });
+      run.finished(headline, headline.value("folder", std::string()));
     } else if (*export_cmd) {
       output = coulomb::export_bundle(exporting);
     } else if (*evaluate_cmd) {
@@ -362,3 +416,4 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+}  // namespace

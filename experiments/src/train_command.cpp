@@ -1,5 +1,7 @@
 #include "train_command.h"
 
+#include "mpi_matches.h"
+
 #include "run_records.h"
 #include "run_lock.h"
 #include "run_program.h"
@@ -171,7 +173,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
         specs.push_back({"", "", seed, &candidate, &opponent});
         specs.push_back({"", "", seed, &opponent, &candidate});
       }
-    const std::vector<MatchOutcome> outcomes = play_matches(specs, scene, e.minutes, o.jobs);
+    const std::vector<MatchOutcome> outcomes = play_matches_anywhere(specs, scene, e.minutes, o.jobs);
     double gd = 0.0;
     for (std::size_t i = 0; i < outcomes.size(); ++i)
       gd += i % 2 == 0 ? outcomes[i].home_goals - outcomes[i].away_goals : outcomes[i].away_goals - outcomes[i].home_goals;

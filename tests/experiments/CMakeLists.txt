@@ -1,7 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)  # the registry test reads the file as SQLite
-coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
+coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp sweep_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
   PkgConfig::SQLITE)
 
 # The command line itself: exit codes and the one-line error for bad input.
@@ -93,3 +93,9 @@ add_test(NAME cli_check_reports_every_problem
   COMMAND sh -c "sed -e 's|<coulomb-team format=\"1\"|<coulomb-team format=\"1\" colour=\"x\"|' -e 's|<psi |<bogus/><psi |' ${configs}/teams/baseline.xml > check-bad-team.xml; ${coulomb_cli} check check-bad-team.xml ${configs}/scenes/msl.xml; echo exit=$?")
 set_tests_properties(cli_check_reports_every_problem PROPERTIES
   PASS_REGULAR_EXPRESSION "coulomb: error: check-bad-team.xml:[0-9]+: [^\n]*'colour'[^\n]*\ncoulomb: error: check-bad-team.xml:[0-9]+: [^\n]*'bogus'.*msl.xml: ok \\(scene\\)\nexit=2")
+if(COULOMB_MPI)
+  add_test(NAME mpi_ranks_write_what_one_process_writes
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_matches.sh ${coulomb_cli} ${configs})
+endif()
+add_test(NAME sweep_trains_seeds_evaluates_and_resumes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh ${coulomb_cli} ${configs})

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 #include <sys/stat.h>
 
@@ -56,7 +57,7 @@ void refuse_doctype(const std::string& name, const tinyxml2::XMLDocument& doc) {
 
 }  // namespace
 
-XmlFile XmlFile::load(const std::string& path) {
+std::string XmlFile::read(const std::string& path) {
   // Only a regular file of sane size is read: a FIFO would block the reader forever, a
   // directory or a device is not a config.
   struct stat st {};
@@ -64,12 +65,21 @@ XmlFile XmlFile::load(const std::string& path) {
   if (!S_ISREG(st.st_mode)) throw ConfigError(path, 0, "not a regular file");
   if (st.st_size > kMaxXmlFileBytes)
     throw ConfigError(path, 0, "larger than " + std::to_string(kMaxXmlFileBytes >> 20) + " MiB: not a config file");
-  auto doc = std::make_unique<tinyxml2::XMLDocument>();
-  const auto err = doc->LoadFile(path.c_str());
-  if (err != tinyxml2::XML_SUCCESS) throw_parse_error(path, *doc, err);
-  refuse_doctype(path, *doc);
-  return XmlFile(path, std::move(doc));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    // It may have grown since stat(): the bound holds for what is read.
+    if (text.size() > static_cast<std::size_t>(kMaxXmlFileBytes))
+      throw ConfigError(path, 0, "larger than " + std::to_string(kMaxXmlFileBytes >> 20) + " MiB: not a config file");
+  }
+  if (in.bad()) throw ConfigError(path, 0, "cannot read");
+  return text;
 }
+
+XmlFile XmlFile::load(const std::string& path) { return parse(read(path), path); }
 
 XmlFile XmlFile::parse(const std::string& text, const std::string& name) {
   auto doc = std::make_unique<tinyxml2::XMLDocument>();

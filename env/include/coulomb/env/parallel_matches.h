@@ -1,5 +1,6 @@
 #pragma once
 // Independent matches in worker processes: a match owns a whole core, and nothing is shared.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,10 @@ struct MatchSpec {
 struct MatchOutcome {
   int home_goals{0}, away_goals{0};
 };
+
+// One match: its teams from memory, or from files loaded once into `teams`.
+MatchOutcome play_match(const MatchSpec& spec, const SceneConfig& scene, double minutes,
+                        std::map<std::string, TeamFile>& teams);
 
 // Plays every spec with `jobs` processes; outcomes come back in the order of `specs`.
 // Throws std::runtime_error if a worker fails.

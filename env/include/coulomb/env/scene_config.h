@@ -79,6 +79,10 @@ struct SceneConfig {
   double penalty_distance{3.0};      // penalty mark from the goal line
   double stalemate_seconds{15.0};    // ball stuck this long: dropped ball
 
+  // The file this was parsed from, so that another process (an MPI rank) rebuilds exactly this
+  // scene: empty for a scene built in code.
+  std::string source, source_name;
+
   double control_period() const { return physics.timestep * physics.control_steps; }
 };
 

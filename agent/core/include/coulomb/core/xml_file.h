@@ -21,6 +21,8 @@ std::string xml_escape(const std::string& text);
 class XmlFile {
  public:
   static XmlFile load(const std::string& path);
+  // The text of a regular file of at most kMaxXmlFileBytes, or ConfigError.
+  static std::string read(const std::string& path);
   static XmlFile parse(const std::string& text, const std::string& name);
 
   const std::string& name() const { return name_; }

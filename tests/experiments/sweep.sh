@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# coulomb sweep: a grid of two settings x two training seeds trains four teams with distinct
+# seeds and evaluates each on the same held-out seeds; run again it redoes nothing; a lost
+# evaluation and an interrupted training are redone or resumed to the same table.
+set -euo pipefail
+coulomb=$1 configs=$2 work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+export COULOMB_REGISTRY="$work/registry.sqlite"
+sed -e 's/population="8"/population="5"/' -e 's/per_evaluation="4" minutes="1"/per_evaluation="2" minutes="0.2"/' \
+    -e 's/generations="4"/generations="1"/' -e "s#\.\./#$configs/#g" "$configs/experiments/cmaes-vs-chaser.xml" > tiny.xml
+args=(tiny.xml --training-seeds 2 --set learner.sigma=0.3,0.6 --matches 2 --minutes 0.2 --out sw)
+"$coulomb" sweep "${args[@]}" > first.txt 2> /dev/null
+grep -q 'trained 4 and evaluated 4 this time' first.txt || { cat first.txt; echo "not four trainings"; exit 1; }
+grep -q '^setting 1 (sigma=0.6) vs chaser: mean goal difference' first.txt || { cat first.txt; echo "no row for sigma 0.6"; exit 1; }
+[ "$(wc -l < sw/sweep.csv)" -eq 3 ] || { cat sw/sweep.csv; echo "sweep.csv is not two rows"; exit 1; }
+# Each training its own learner seed and match seeds; the setting's value in its experiment.
+grep -q 'seed="8"' sw/setting-1/seed-1/experiment.xml || { echo "seed 1 kept the learner's seed"; exit 1; }
+grep -q 'seed="2"' sw/setting-1/seed-1/experiment.xml || { echo "seed 1 kept the match seeds"; exit 1; }
+grep -q 'sigma="0.6"' sw/setting-1/seed-1/experiment.xml || { echo "setting 1's sigma is not in its experiment"; exit 1; }
+test -s sw/learning-curves.svg || { echo "no learning curves"; exit 1; }
+cp sw/sweep.csv first.csv
+
+"$coulomb" sweep "${args[@]}" > again.txt 2> /dev/null
+grep -q 'trained 0 and evaluated 0 this time' again.txt || { cat again.txt; echo "a finished sweep was redone"; exit 1; }
+rm sw/setting-0/seed-1/evaluation-0.json
+rm "$(cat sw/setting-1/seed-0/run-folder.txt)/summary.json"
+"$coulomb" sweep "${args[@]}" > resumed.txt 2> /dev/null
+grep -q 'trained 1 and evaluated 1 this time' resumed.txt || { cat resumed.txt; echo "not exactly the lost work redone"; exit 1; }
+cmp first.csv sw/sweep.csv || { echo "the resumed sweep's table differs"; exit 1; }
+"$coulomb" runs --kind sweep | grep -q finished || { echo "the sweep is not in the registry"; exit 1; }
+
+# Bad input: one line, exit 2, nothing written.
+if "$coulomb" sweep tiny.xml --set learner.nosuch=1 --out never 2> bad.err; then echo "an unknown option was swept"; exit 1; fi
+grep -q "coulomb: error: --set: cmaes has no option 'nosuch'" bad.err || { cat bad.err; exit 1; }
+if "$coulomb" sweep tiny.xml --set learner.sigma=0.3 --out sw 2> other.err; then echo "another sweep took the folder"; exit 1; fi
+grep -q 'holds another sweep' other.err || { cat other.err; exit 1; }
+test ! -e never || { echo "a refused sweep wrote its folder"; exit 1; }
+echo "sweep OK"

@@ -1,0 +1,33 @@
+#include "sweep_command.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace coulomb {
+namespace {
+
+TEST(SweepAxis, ReadsALearnerOptionAndItsValues) {
+  const SweepAxis a = parse_sweep_axis("learner.rate=0.01,0.02,0.05");
+  EXPECT_EQ(a.option, "rate");
+  ASSERT_EQ(a.values.size(), 3u);
+  EXPECT_EQ(a.values[0], 0.01);
+  EXPECT_EQ(a.values[2], 0.05);
+}
+
+TEST(SweepAxis, RefusesWhatIsNoAxis) {
+  for (const char* bad : {"rate=0.1", "learner.=1", "learner.rate", "learner.rate=", "learner.rate=1,,2", "learner.rate=nan",
+                          "learner.rate=1,1", "learner.rate=0.1x"})
+    EXPECT_THROW(parse_sweep_axis(bad), std::invalid_argument) << bad;
+}
+
+TEST(StudentT, MatchesTheTableAndApproachesTheNormal) {
+  EXPECT_NEAR(student_t_95(1), 12.706, 1e-3);
+  EXPECT_NEAR(student_t_95(7), 2.365, 1e-3);   // eight training seeds
+  EXPECT_NEAR(student_t_95(40), 2.021, 2e-3);  // beyond the table
+  EXPECT_NEAR(student_t_95(120), 1.980, 1e-3);
+  EXPECT_GT(student_t_95(31), student_t_95(60));
+}
+
+}  // namespace
+}  // namespace coulomb
