@@ -117,8 +117,7 @@ int main(int argc, char** argv) {
     try {
       return mpi->serve();
     } catch (const std::exception& e) {
-      std::cerr << "coulomb: error: rank " << mpi->rank() << ": " << e.what() << "\n";
-      return 1;
+      mpi->abort("rank " + std::to_string(mpi->rank()) + ": " + e.what());
     }
   }
   return run_command(argc, argv);
@@ -330,14 +329,17 @@ int run_command(int argc, char** argv) {
       else run.finished(headline, folder);
     } else if (*sweep_cmd) {
       coulomb::check_sweep_inputs(sweeping);
-      const coulomb::ExperimentConfig experiment = coulomb::load_experiment(sweeping.experiment);
       const coulomb::RunStart start{"sweep", sweeping.experiment, file_sha256(sweeping.experiment), coulomb::current_git_commit(),
                                     command_line, std::to_string(sweeping.training_seeds) + " training seeds", ""};
       coulomb::RegisteredRun run(coulomb::registry_path(), start, std::cerr);
-      sweeping.on_folder = [&](const std::string& folder) { run.folder(folder); };
+      bool made_its_folder = false;
+      sweeping.on_folder = [&](const std::string& folder) {
+        made_its_folder = true;
+        run.folder(folder);
+      };
       nlohmann::json headline;
       refused_input_leaves_no_row(
-          run, [&] { output = coulomb::sweep(sweeping, &headline); }, [] { return true; });
+          run, [&] { output = coulomb::sweep(sweeping, &headline); }, [&] { return !made_its_folder; });
       run.finished(headline, headline.value("folder", std::string()));
     } else if (*export_cmd) {
       output = coulomb::export_bundle(exporting);

@@ -28,13 +28,12 @@ MpiSession* g_session = nullptr;
 
 }  // namespace
 
-// What rank 0 has sent every other rank already: a scene and teams go once per run, not
-// once per batch (CMA-ES sends a batch per candidate, two teams and a scene of 10 KiB).
+// What every other rank holds already: the scene goes once per run, not once per batch (CMA-ES
+// sends a batch per candidate). Teams go with each batch and are dropped after it, so nothing
+// grows with the number of candidates.
 struct SentToRanks {
   std::string scene, scene_name;
-  std::map<std::string, int> team_ids;  // team XML -> id
 };
-
 
 #ifndef COULOMB_HAS_MPI
 
@@ -42,6 +41,10 @@ bool built_with_mpi() { return false; }
 MpiSession::MpiSession(int&, char**&) : sent_(std::make_unique<SentToRanks>()) { g_session = this; }
 MpiSession::~MpiSession() { g_session = nullptr; }
 int MpiSession::serve() { return 0; }
+void MpiSession::abort(const std::string& why) {
+  std::fprintf(stderr, "coulomb: error: %s\n", why.c_str());
+  std::exit(1);
+}
 
 std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>& specs, const SceneConfig& scene,
                                                     double minutes) {
@@ -56,12 +59,21 @@ enum Tag : int { kBatch = 1, kJob = 2, kResult = 3, kFailure = 4, kStop = 5 };
 constexpr std::int64_t kBatchDone = -1;
 // A batch is a scene, a few teams and the match list: far below this unless it is not ours.
 constexpr int kMaxBatchBytes = 64 << 20;
-constexpr int kMaxFailureBytes = 4096;
+// Below Open MPI's eager limits: a failing rank's report never waits for a receiver.
+constexpr int kMaxFailureBytes = 1024;
 // Open MPI's blocking receive spins a core while it waits; a rank that polls and sleeps leaves
 // that core to the matches. The sleep grows while nothing comes, to a few milliseconds: nothing
 // against a match of seconds, and the idle polling of rank 0 stays far below 1 % of a core.
 constexpr auto kFirstPoll = std::chrono::microseconds(50);
 constexpr auto kLongestPoll = std::chrono::milliseconds(4);
+
+// The ranks no longer agree on what is in flight: end the whole job, as a killed rank does,
+// rather than leave one waiting forever.
+[[noreturn]] void abort_job(const std::string& why) {
+  std::fprintf(stderr, "coulomb: error: mpi: %s\n", why.c_str());
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::abort();
+}
 
 bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
@@ -102,16 +114,14 @@ std::string receive_text(const MPI_Status& status, int limit) {
   return text;
 }
 
-// The batch as rank 0 sends it: the scene if it changed, teams the ranks do not hold yet, and
-// each match as (home id, away id, seed).
-std::string batch_text(const std::vector<MatchSpec>& specs, const SceneConfig& scene, double minutes, SentToRanks& sent) {
+// The batch as rank 0 sends it: the scene if the ranks do not hold it, every team of the
+// batch once, and each match as (home id, away id, seed).
+std::string batch_text(const std::vector<MatchSpec>& specs, const SceneConfig& scene, double minutes, const SentToRanks& sent) {
   if (scene.source.empty()) throw std::logic_error("mpi: a scene built in code cannot be sent to other ranks");
   nlohmann::json batch = {{"minutes", minutes}};
   if (scene.source != sent.scene || scene.source_name != sent.scene_name) {
     batch["scene"] = scene.source;
     batch["scene_name"] = scene.source_name;
-    sent.scene = scene.source;
-    sent.scene_name = scene.source_name;
   }
   nlohmann::json teams = nlohmann::json::array(), matches = nlohmann::json::array();
   std::map<std::string, int> by_path;
@@ -123,13 +133,13 @@ std::string batch_text(const std::vector<MatchSpec>& specs, const SceneConfig& s
       return it->second;
     }
     const TeamFile team = in_memory != nullptr ? *in_memory : load_team_file(path);
-    const std::string tree = std::filesystem::absolute(team.tree_path).lexically_normal().string();
-    const std::string xml = team_file_to_xml(team, tree);
-    auto [it, added] = sent.team_ids.emplace(xml, static_cast<int>(sent.team_ids.size()));
-    if (added) teams.push_back({{"id", it->second}, {"name", in_memory != nullptr ? team.name : path}, {"xml", xml}});
-    if (in_memory != nullptr) by_address[in_memory] = it->second;
-    else by_path[path] = it->second;
-    return it->second;
+    // absolute(), not a normalised path: through a symlinked folder "a/link/.." is not "a".
+    const std::string tree = std::filesystem::absolute(team.tree_path).string();
+    const int id = static_cast<int>(teams.size());
+    teams.push_back({{"id", id}, {"name", in_memory != nullptr ? team.name : path}, {"xml", team_file_to_xml(team, tree)}});
+    if (in_memory != nullptr) by_address[in_memory] = id;
+    else by_path[path] = id;
+    return id;
   };
   for (const MatchSpec& s : specs) matches.push_back({team_id(s.home, s.home_team), team_id(s.away, s.away_team), s.seed});
   batch["teams"] = teams;
@@ -137,16 +147,17 @@ std::string batch_text(const std::vector<MatchSpec>& specs, const SceneConfig& s
   return batch.dump();
 }
 
-// A rank's copy of what rank 0 sent: the scene and teams persist from batch to batch.
+// A rank's copy of what rank 0 sent: the scene persists from batch to batch.
 struct RankState {
   std::optional<SceneConfig> scene;
-  std::map<int, TeamFile> teams;
+  std::map<int, TeamFile> teams;  // the current batch's
   double minutes{0.0};
   std::vector<MatchSpec> specs;  // the current batch; empty between batches
 };
 
 void read_batch(const std::string& text, RankState& state) {
   state.specs.clear();
+  state.teams.clear();
   const nlohmann::json j = nlohmann::json::parse(text);
   if (j.contains("scene"))
     state.scene = parse_scene_config(j.at("scene").get<std::string>(), j.at("scene_name").get<std::string>());
@@ -165,6 +176,8 @@ void read_batch(const std::string& text, RankState& state) {
 }  // namespace
 
 bool built_with_mpi() { return true; }
+
+void MpiSession::abort(const std::string& why) { abort_job(why); }
 
 MpiSession::MpiSession(int& argc, char**& argv) : sent_(std::make_unique<SentToRanks>()) {
   g_session = this;
@@ -208,7 +221,12 @@ int MpiSession::serve() {
         MPI_Recv(nullptr, 0, MPI_BYTE, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         return 0;
       case kBatch: {
-        const std::string text = receive_text(status, kMaxBatchBytes);
+        std::string text;
+        try {
+          text = receive_text(status, kMaxBatchBytes);
+        } catch (const std::exception& e) {
+          abort_job("rank " + std::to_string(rank_) + ": " + e.what());  // the batch is still in flight
+        }
         batch_error.clear();
         // A batch this rank cannot read fails each of its matches, back to rank 0.
         try {
@@ -243,7 +261,7 @@ int MpiSession::serve() {
         break;
       }
       default:
-        throw std::runtime_error("mpi: rank 0 sent a message of unknown kind " + std::to_string(status.MPI_TAG));
+        abort_job("rank 0 sent a message of unknown kind " + std::to_string(status.MPI_TAG));
     }
   }
 }
@@ -260,6 +278,8 @@ std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>
     MPI_Send(batch.data(), static_cast<int>(batch.size()), MPI_BYTE, r, kBatch, MPI_COMM_WORLD);
     cost_.bytes_sent += batch.size();
   }
+  sent_->scene = scene.source;  // held by every rank from now on
+  sent_->scene_name = scene.source_name;
 
   // The next match to hand out, shared with rank 0's own match thread.
   std::mutex mutex;
@@ -321,7 +341,7 @@ std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>
       MPI_Recv(result, 3, MPI_INT64_T, status.MPI_SOURCE, kResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       cost_.bytes_received += sizeof result;
       if (result[0] < 0 || static_cast<std::size_t>(result[0]) >= out.size())
-        throw std::runtime_error("mpi: rank " + std::to_string(status.MPI_SOURCE) + " returned a match it was not given");
+        abort_job("rank " + std::to_string(status.MPI_SOURCE) + " returned a match it was not given");
       {
         std::lock_guard<std::mutex> lock(mutex);
         out[static_cast<std::size_t>(result[0])] = {static_cast<int>(result[1]), static_cast<int>(result[2])};
@@ -334,7 +354,7 @@ std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>
       std::lock_guard<std::mutex> lock(mutex);
       next = specs.size();  // hand out nothing more: the batch has failed
     } else {
-      throw std::runtime_error("mpi: rank " + std::to_string(status.MPI_SOURCE) + " sent a message of unknown kind");
+      abort_job("rank " + std::to_string(status.MPI_SOURCE) + " sent a message of unknown kind");
     }
     // The rank that answered is free: its next match, or the end of the batch.
     const std::int64_t i = take();

@@ -43,6 +43,9 @@ class MpiSession {
   int size() const { return size_; }
   // Ranks other than 0: play what rank 0 hands out until it says stop. The exit status.
   int serve();
+  // Ends every rank of the job with `why` on stderr: for a rank that cannot go on while others
+  // wait on it (MPI_Finalize would leave them waiting).
+  [[noreturn]] void abort(const std::string& why);
   const MpiCoordinatorCost& cost() const { return cost_; }
 
  private:

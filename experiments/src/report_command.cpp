@@ -172,10 +172,38 @@ std::string csp_hash(const std::string& script) {
   return "'sha256-" + base64(digest, sizeof digest) + "'";
 }
 
+// The page's head, its content policy and its error hook; the body is open after it.
+std::string page_head(const std::string& title) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+    << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'; "
+       "script-src " << csp_hash(kErrorScript) << " " << csp_hash(kFiguresScript) << "; base-uri 'none'; form-action 'none'\">\n"
+    << "<title>" << esc(title) << "</title>\n<style>\n"
+    << "body{font-family:sans-serif;margin:2em;max-width:70em}table{border-collapse:collapse;margin:.5em 0}"
+       "td,th{border:1px solid #bbb;padding:.2em .6em;text-align:left}td.num{text-align:right}"
+       "pre{background:#f4f4f4;padding:.6em;overflow:auto}img.figure{max-width:100%;border:1px solid #ddd}\n"
+    << "</style></head>\n<body data-errors=\"\">\n"
+    << "<script>" << kErrorScript << "</script>\n"
+    << "<h1>" << esc(title) << "</h1>\n";
+  return h.str();
+}
+
+// A JSON file of the folder, bounded in depth like summary.json.
+json folder_json(const std::string& path) {
+  const std::string text = read_bundle_file(path);
+  if (!nested_within(text, kMaxJsonDepth)) throw ConfigError(path, 0, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw ConfigError(path, 0, "not a JSON object");
+  return j;
+}
+
+double number_or_nan(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
+
 // A folder's evaluations beyond this many are listed by name only; the page stays bounded.
 constexpr std::size_t kMaxEvaluations = 32;
 constexpr std::size_t kMaxShownText = 64 * 1024;  // of a report shown as it is
 constexpr std::size_t kMaxReplays = 256;
+constexpr std::size_t kMaxSweepRows = 512;
 
 }  // namespace
 
@@ -189,16 +217,7 @@ std::string run_report_html(const std::string& dir, const std::string& page_dir)
 
   std::ostringstream h;
   const std::string title = "coulomb run: " + text_of(summary.value("experiment", json("?")));
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-    << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'; "
-       "script-src " << csp_hash(kErrorScript) << " " << csp_hash(kFiguresScript) << "; base-uri 'none'; form-action 'none'\">\n"
-    << "<title>" << esc(title) << "</title>\n<style>\n"
-    << "body{font-family:sans-serif;margin:2em;max-width:70em}table{border-collapse:collapse;margin:.5em 0}"
-       "td,th{border:1px solid #bbb;padding:.2em .6em;text-align:left}td.num{text-align:right}"
-       "pre{background:#f4f4f4;padding:.6em;overflow:auto}img.figure{max-width:100%;border:1px solid #ddd}\n"
-    << "</style></head>\n<body data-errors=\"\">\n"
-    << "<script>" << kErrorScript << "</script>\n"
-    << "<h1>" << esc(title) << "</h1>\n<table>\n";
+  h << page_head(title) << "<table>\n";
   for (const char* key : {"experiment_file", "learner", "budget", "evaluations", "learner_seed", "training_seeds",
                           "matches_per_evaluation", "minutes_per_match", "start_team", "opponents", "best_mean_goal_difference",
                           "git_commit"})
@@ -278,10 +297,55 @@ std::string run_report_html(const std::string& dir, const std::string& page_dir)
   return h.str();
 }
 
+std::string sweep_report_html(const std::string& dir) {
+  const json plan = folder_json(dir + "/sweep.json");
+  const json summary = folder_json(dir + "/summary.json");
+  std::ostringstream h;
+  h << page_head("coulomb sweep: " + text_of(plan.value("experiment", json("?")))) << "<table>\n";
+  for (const char* key : {"experiment_file", "budget", "training_seeds", "sets", "matches", "minutes", "seed"})
+    if (plan.contains(key)) h << "<tr><th>" << key << "</th><td>" << esc(text_of(plan[key])) << "</td></tr>\n";
+  if (summary.contains("learner")) h << "<tr><th>learner</th><td>" << esc(text_of(summary["learner"])) << "</td></tr>\n";
+  h << "</table>\n<h2>Held-out results across training seeds</h2>\n";
+  const json table = summary.value("table", json::array());
+  if (!table.is_array() || table.empty()) {
+    h << "<p>No results in summary.json yet.</p>\n";
+  } else {
+    h << "<table><tr><th>setting</th><th>values</th><th>opponent</th><th>training seeds</th><th>mean goal difference</th>"
+         "<th>95 % interval (across seeds)</th><th>seeds ahead</th><th>ahead, own interval above 0</th></tr>\n";
+    std::size_t rows = 0;
+    for (const json& r : table) {
+      if (!r.is_object() || ++rows > kMaxSweepRows) break;
+      const json interval = r.value("interval", json());
+      const bool has_interval = interval.is_array() && interval.size() == 2;
+      h << "<tr><td class=\"num\">" << esc(text_of(r.value("setting", json()))) << "</td><td>" << esc(text_of(r.value("values", json())))
+        << "</td><td>" << esc(text_of(r.value("opponent", json()))) << "</td><td class=\"num\">"
+        << esc(text_of(r.value("training_seeds", json()))) << "</td><td class=\"num\">"
+        << number(number_or_nan(r.value("mean_goal_difference", json())), "%+.3f") << "</td><td class=\"num\">"
+        << (has_interval ? "[" + number(number_or_nan(interval[0]), "%+.3f") + ", " + number(number_or_nan(interval[1]), "%+.3f") + "]"
+                         : std::string("(one seed)"))
+        << "</td><td class=\"num\">" << esc(text_of(r.value("seeds_ahead", json()))) << "</td><td class=\"num\">"
+        << esc(text_of(r.value("seeds_significantly_ahead", json()))) << "</td></tr>\n";
+    }
+    h << "</table>\n";
+    if (table.size() > kMaxSweepRows) h << "<p>" << table.size() - kMaxSweepRows << " more rows in sweep.csv.</p>\n";
+  }
+  h << "<h2>Learning curves: mean and range over training seeds</h2>\n";
+  const std::string curves = dir + "/learning-curves.svg";
+  if (fs::is_regular_file(fs::symlink_status(curves)))
+    h << "<img class=\"figure\" alt=\"learning curves\" src=\"data:image/svg+xml;base64," << base64(read_bundle_file(curves)) << "\">\n";
+  else
+    h << "<p>No learning-curves.svg in the folder (gnuplot was missing, or the learner writes no curve).</p>\n";
+  h << "<p>Each training's own folder (<code>setting-N/seed-K/runs/</code>) has its own report: <code>coulomb report</code> on it.</p>\n";
+  h << "<script>" << kFiguresScript << "</script>\n</body></html>\n";
+  return h.str();
+}
+
 std::string report_command(const ReportOptions& o) {
   if (!fs::is_directory(o.run_dir)) throw ConfigError(o.run_dir, 0, "not a run folder");
   const fs::path page_dir = fs::path(o.html).parent_path().empty() ? fs::path(".") : fs::path(o.html).parent_path();
-  const std::string page = run_report_html(o.run_dir, page_dir.string());
+  // A sweep's folder is told by its plan, sweep.json.
+  const bool sweep = fs::is_regular_file(fs::symlink_status(o.run_dir + "/sweep.json"));
+  const std::string page = sweep ? sweep_report_html(o.run_dir) : run_report_html(o.run_dir, page_dir.string());
   write_file_atomically(o.html, page);
   return "wrote " + o.html + "\n";
 }

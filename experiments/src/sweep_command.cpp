@@ -1,5 +1,6 @@
 #include "sweep_command.h"
 
+#include <sodium.h>
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -40,6 +42,18 @@ std::string exact(double v) {
     if (std::strtod(buf, nullptr) == v) break;
   }
   return buf;
+}
+
+std::string sha256_hex(const std::string& text) {
+  unsigned char digest[crypto_hash_sha256_BYTES];
+  crypto_hash_sha256(digest, reinterpret_cast<const unsigned char*>(text.data()), text.size());
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned char b : digest) {
+    out += hex[b >> 4];
+    out += hex[b & 15];
+  }
+  return out;
 }
 
 std::string read_text(const std::string& path) {
@@ -102,11 +116,11 @@ std::string variant_text(const std::string& original, const ExperimentConfig& e,
       for (std::size_t i = 0; i < axes.size(); ++i) c->SetAttribute(axes[i].option.c_str(), exact(s[i]).c_str());
       c->SetAttribute("seed", std::to_string(e.seed + static_cast<std::uint64_t>(k)).c_str());
     } else if (tag == "team") {
-      c->SetAttribute("file", fs::absolute(e.team).lexically_normal().c_str());
+      c->SetAttribute("file", fs::absolute(e.team).c_str());
     } else if (tag == "opponent" && opponent < e.opponents.size()) {
-      c->SetAttribute("file", fs::absolute(e.opponents[opponent++]).lexically_normal().c_str());
+      c->SetAttribute("file", fs::absolute(e.opponents[opponent++]).c_str());
     } else if (tag == "scene") {
-      c->SetAttribute("file", fs::absolute(e.scene).lexically_normal().c_str());
+      c->SetAttribute("file", fs::absolute(e.scene).c_str());
     } else if (tag == "matches") {
       c->SetAttribute("seed", std::to_string(e.training_seed + stride * static_cast<std::uint64_t>(k)).c_str());
     }
@@ -234,10 +248,10 @@ double student_t_95(int df) {
                                  2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   if (df < 1) return NAN;
   if (df <= 30) return table[df - 1];
-  // Beyond the table, the first two terms of the Cornish-Fisher expansion: within 0.001 of the
-  // exact quantile from 31 degrees of freedom on.
-  const double z = 1.959964;
-  return z + (z * z * z + z) / (4.0 * df);
+  // Beyond the table, three terms of the Cornish-Fisher expansion: within 0.0002 of the exact
+  // quantile from 31 degrees of freedom on (2.0394 against 2.0395 there).
+  const double z = 1.959964, d = static_cast<double>(df);
+  return z + (z * z * z + z) / (4.0 * d) + (5.0 * std::pow(z, 5) + 16.0 * z * z * z + 3.0 * z) / (96.0 * d * d);
 }
 
 void check_sweep_inputs(const SweepOptions& o) {
@@ -251,6 +265,13 @@ void check_sweep_inputs(const SweepOptions& o) {
   const std::uint64_t last = e.training_seed + stride * static_cast<std::uint64_t>(o.training_seeds) - 1;
   if (last >= o.seed)
     throw std::invalid_argument("the training seeds reach " + std::to_string(last) + ": give evaluation seeds above them (--seed)");
+  if (o.seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(o.matches / 2))
+    throw std::invalid_argument("--seed: the evaluation seeds would pass 2^64 - 1");
+  // The last training's experiment, read as train will read it: its seeds must still be ones
+  // an experiment file can hold, now rather than hours into the sweep.
+  const std::string original = XmlFile::read(o.experiment);
+  for (const Setting& s : grid(axes))
+    (void)parse_experiment(variant_text(original, e, axes, s, o.training_seeds - 1, stride), o.experiment);
 }
 
 std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
@@ -316,6 +337,10 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
       SeedResult& r = results[si][static_cast<std::size_t>(k)];
       for (std::size_t j = 0; j < e.opponents.size(); ++j) {
         const std::string stem = seed_dir + "/evaluation-" + std::to_string(j);
+        const std::string team_sha = sha256_hex(read_text(run_dir + "/params.xml"));
+        // A saved evaluation counts only for the team it played: a training redone since is not it.
+        if (fs::exists(stem + ".json") && nlohmann::json::parse(read_text(stem + ".json")).value("team_sha256", "") != team_sha)
+          fs::remove(stem + ".json");
         if (!fs::exists(stem + ".json")) {
           EvaluateOptions ev;
           ev.candidate = run_dir + "/params.xml";
@@ -328,6 +353,7 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
           ev.csv = stem + ".csv";
           nlohmann::json figures;
           const std::string report = evaluate(ev, &figures);
+          figures["team_sha256"] = team_sha;
           write_file_atomically(stem + ".txt", report);
           write_file_atomically(stem + ".json", figures.dump(2) + "\n");  // last: it marks the evaluation done
           ++evaluated;
@@ -382,6 +408,7 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
     std::ostringstream data;
     data << "x,mean,low,high\n";
     for (const auto& [row, ys] : by_row) {
+      if (ys.size() < run_dirs[si].size()) break;  // the band ends where the shortest run ends
       double sum = 0.0;
       for (double y : ys) sum += y;
       data << exact(x_of_row[row]) << "," << exact(sum / static_cast<double>(ys.size())) << ","

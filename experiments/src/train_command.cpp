@@ -131,9 +131,9 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   if (o.resume.empty()) {
     dir = new_results_dir(o, e);
     lock.emplace(dir);
-    if (o.on_folder) o.on_folder(dir);
     write_file_atomically(dir + "/checkpoint.csv", kCheckpointHeader);
     write_file_atomically(dir + "/metrics.csv", metrics_header);
+    if (o.on_folder) o.on_folder(dir);  // once it can be resumed
   } else {
     lock.emplace(resumable_folder(dir));
     check_resumable(o, dir);
@@ -273,9 +273,9 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
   if (o.resume.empty()) {
     dir = new_results_dir(o, e);
     lock.emplace(dir);
-    if (o.on_folder) o.on_folder(dir);
     write_file_atomically(dir + "/metrics.csv", header);
     write_file_atomically(dir + "/matches.csv", matches_header);
+    if (o.on_folder) o.on_folder(dir);  // once it can be resumed
   } else {
     lock.emplace(resumable_folder(dir));
     check_resumable(o, dir);

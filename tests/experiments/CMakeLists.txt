@@ -96,6 +96,8 @@ set_tests_properties(cli_check_reports_every_problem PROPERTIES
 if(COULOMB_MPI)
   add_test(NAME mpi_ranks_write_what_one_process_writes
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_matches.sh ${coulomb_cli} ${configs})
+  add_test(NAME mpi_run_with_a_killed_rank_resumes_to_the_same_files
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_rank_killed.sh ${coulomb_cli} ${configs})
 endif()
 add_test(NAME sweep_trains_seeds_evaluates_and_resumes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh ${coulomb_cli} ${configs})

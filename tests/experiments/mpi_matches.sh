@@ -3,12 +3,11 @@
 # byte those of --jobs 1 and --jobs 2; a batch a rank cannot play fails the command with the
 # rank's reason, and no rank is left waiting.
 set -euo pipefail
+source "$(dirname "$0")/script_helpers.sh"
 coulomb=$1 configs=$2 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-# CI runs as root; Open MPI refuses that unless told (its documented variables). The shared
-# memory transport only: the test needs no network.
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
+use_local_mpi
 export COULOMB_REGISTRY=off
 mpi=(mpirun -n 3 --oversubscribe)
 
@@ -27,8 +26,7 @@ league=(--league "$configs/teams/chaser.xml" "$configs/teams/baseline.xml" "$con
 cmp league-one.csv league-ranks.csv || { echo "the league differs under mpirun"; exit 1; }
 
 # CMA-ES: every file of the run folder, the learned team and its curve included.
-sed -e 's/population="8"/population="5"/' -e 's/per_evaluation="4" minutes="1"/per_evaluation="2" minutes="0.2"/' \
-    -e 's/generations="4"/generations="1"/' -e "s#\.\./#$configs/#g" "$configs/experiments/cmaes-vs-chaser.xml" > tiny.xml
+tiny_cmaes_experiment "$configs" 1 > tiny.xml
 "$coulomb" train tiny.xml --jobs 1 --results one > /dev/null 2>&1
 "$coulomb" train tiny.xml --jobs 2 --results two > /dev/null 2>&1
 "${mpi[@]}" "$coulomb" train tiny.xml --results ranks > /dev/null 2>&1

@@ -3,12 +3,12 @@
 # seeds and evaluates each on the same held-out seeds; run again it redoes nothing; a lost
 # evaluation and an interrupted training are redone or resumed to the same table.
 set -euo pipefail
+source "$(dirname "$0")/script_helpers.sh"
 coulomb=$1 configs=$2 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 export COULOMB_REGISTRY="$work/registry.sqlite"
-sed -e 's/population="8"/population="5"/' -e 's/per_evaluation="4" minutes="1"/per_evaluation="2" minutes="0.2"/' \
-    -e 's/generations="4"/generations="1"/' -e "s#\.\./#$configs/#g" "$configs/experiments/cmaes-vs-chaser.xml" > tiny.xml
+tiny_cmaes_experiment "$configs" 1 > tiny.xml
 args=(tiny.xml --training-seeds 2 --set learner.sigma=0.3,0.6 --matches 2 --minutes 0.2 --out sw)
 "$coulomb" sweep "${args[@]}" > first.txt 2> /dev/null
 grep -q 'trained 4 and evaluated 4 this time' first.txt || { cat first.txt; echo "not four trainings"; exit 1; }
@@ -29,6 +29,12 @@ rm "$(cat sw/setting-1/seed-0/run-folder.txt)/summary.json"
 grep -q 'trained 1 and evaluated 1 this time' resumed.txt || { cat resumed.txt; echo "not exactly the lost work redone"; exit 1; }
 cmp first.csv sw/sweep.csv || { echo "the resumed sweep's table differs"; exit 1; }
 "$coulomb" runs --kind sweep | grep -q finished || { echo "the sweep is not in the registry"; exit 1; }
+
+# Its page: the plan, a row per setting with the interval across seeds, the curves inlined.
+"$coulomb" report sw --html sweep.html > /dev/null
+grep -q '<title>coulomb sweep: cmaes-vs-chaser</title>' sweep.html || { echo "the sweep page has no title"; exit 1; }
+grep -q '<td>\[0.6\]</td><td>chaser</td><td class="num">2</td>' sweep.html || { echo "no row for sigma 0.6 over 2 seeds"; exit 1; }
+grep -q 'src="data:image/svg+xml;base64,' sweep.html || { echo "the curves are not on the page"; exit 1; }
 
 # Bad input: one line, exit 2, nothing written.
 if "$coulomb" sweep tiny.xml --set learner.nosuch=1 --out never 2> bad.err; then echo "an unknown option was swept"; exit 1; fi

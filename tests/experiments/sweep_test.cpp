@@ -24,8 +24,9 @@ TEST(SweepAxis, RefusesWhatIsNoAxis) {
 TEST(StudentT, MatchesTheTableAndApproachesTheNormal) {
   EXPECT_NEAR(student_t_95(1), 12.706, 1e-3);
   EXPECT_NEAR(student_t_95(7), 2.365, 1e-3);   // eight training seeds
-  EXPECT_NEAR(student_t_95(40), 2.021, 2e-3);  // beyond the table
-  EXPECT_NEAR(student_t_95(120), 1.980, 1e-3);
+  EXPECT_NEAR(student_t_95(31), 2.0395, 3e-4);  // beyond the table
+  EXPECT_NEAR(student_t_95(40), 2.0211, 3e-4);
+  EXPECT_NEAR(student_t_95(120), 1.9799, 3e-4);
   EXPECT_GT(student_t_95(31), student_t_95(60));
 }
 
