@@ -232,7 +232,9 @@ int MpiSession::serve() {
         try {
           read_batch(text, state);
         } catch (const std::exception& e) {
+          // Forget the scene too: a later batch that assumes this one's must fail, not play an older one.
           state.specs.clear();
+          state.scene.reset();
           batch_error = e.what();
         }
         break;
@@ -278,8 +280,6 @@ std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>
     MPI_Send(batch.data(), static_cast<int>(batch.size()), MPI_BYTE, r, kBatch, MPI_COMM_WORLD);
     cost_.bytes_sent += batch.size();
   }
-  sent_->scene = scene.source;  // held by every rank from now on
-  sent_->scene_name = scene.source_name;
 
   // The next match to hand out, shared with rank 0's own match thread.
   std::mutex mutex;
@@ -369,6 +369,10 @@ std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>
   cost_.handling_cpu_seconds += handling;
   if (failure.empty()) failure = local_failure;
   if (!failure.empty()) throw std::runtime_error("a match failed on " + failure);
+  // Every rank read the batch (a rank that could not would have failed its matches): its
+  // scene is held everywhere from now on.
+  sent_->scene = scene.source;
+  sent_->scene_name = scene.source_name;
   if (remote_done + static_cast<long>(local_done) != static_cast<long>(specs.size()))
     throw std::runtime_error("mpi: not every match came back");
   return out;

@@ -4,10 +4,10 @@
 // every other rank only plays the matches it is handed and writes nothing. Without mpirun, or
 // in a build without MPI (-DCOULOMB_MPI=OFF), nothing changes: `--jobs` forks processes.
 //
-// What crosses the wire per batch of matches: the scene file's text, each distinct team as
-// its team XML (θ in full precision; the tree by absolute path, so the ranks share a file
-// system, as a cluster's nodes do), and (home, away, seed) per match. Per match: its index
-// out, (index, home goals, away goals) back.
+// What crosses the wire: the scene file's text once per run; with each batch of matches, every
+// team it plays as its team XML (θ in full precision; the tree by absolute path, so the ranks
+// share a file system, as a cluster's nodes do) and (home, away, seed) per match; per match,
+// its index out and (index, home goals, away goals) back.
 #include <cstdint>
 #include <memory>
 #include <string>

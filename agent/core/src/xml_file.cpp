@@ -65,8 +65,12 @@ std::string XmlFile::read(const std::string& path) {
   if (!S_ISREG(st.st_mode)) throw ConfigError(path, 0, "not a regular file");
   if (st.st_size > kMaxXmlFileBytes)
     throw ConfigError(path, 0, "larger than " + std::to_string(kMaxXmlFileBytes >> 20) + " MiB: not a config file");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  if (!in) {
+    const int why = errno;  // saved at once: the stream does not promise to keep it
+    throw ConfigError(path, 0, std::string("cannot read: ") + (why != 0 ? std::strerror(why) : "the file cannot be opened"));
+  }
   std::string text;
   char buffer[65536];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
@@ -75,7 +79,7 @@ std::string XmlFile::read(const std::string& path) {
     if (text.size() > static_cast<std::size_t>(kMaxXmlFileBytes))
       throw ConfigError(path, 0, "larger than " + std::to_string(kMaxXmlFileBytes >> 20) + " MiB: not a config file");
   }
-  if (in.bad()) throw ConfigError(path, 0, "cannot read");
+  if (in.bad()) throw ConfigError(path, 0, "cannot read: an input error in the middle of the file");
   return text;
 }
 

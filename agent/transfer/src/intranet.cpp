@@ -36,7 +36,9 @@ constexpr std::array<std::array<std::uint16_t, 256>, 8> kCrcTables = [] {
   return t;
 }();
 
-std::uint16_t crc16(const std::uint8_t* data, std::size_t n) {
+}  // namespace
+
+std::uint16_t intranet_crc16(const std::uint8_t* data, std::size_t n) {
   std::uint16_t crc = 0xffff;
   std::size_t i = 0;
   for (; i + 8 <= n; i += 8) {
@@ -49,6 +51,8 @@ std::uint16_t crc16(const std::uint8_t* data, std::size_t n) {
   return crc;
 }
 
+namespace {
+
 class Writer : public ByteWriter {
  public:
   explicit Writer(RawDatagram& d) : ByteWriter(d.bytes.data(), d.bytes.size()), d_(d) {}
@@ -59,7 +63,7 @@ class Writer : public ByteWriter {
   // Every datagram is laid out to fit kMaxDatagramBytes: one that did not is this codec's bug,
   // and a truncated datagram must never go out as if whole.
   void finish() {
-    u16(crc16(d_.bytes.data(), size()));
+    u16(intranet_crc16(d_.bytes.data(), size()));
     if (!ok()) throw std::logic_error("intranet codec: a datagram overflowed its buffer");
     d_.size = static_cast<std::uint16_t>(size());
   }
@@ -179,7 +183,7 @@ std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const cha
   if (raw.bytes[1] != kProtocolVersion) return refuse("protocol version mismatch");
   const std::size_t body_end = raw.size - 2u;
   const std::uint16_t sum = static_cast<std::uint16_t>(raw.bytes[body_end] | (raw.bytes[body_end + 1] << 8));
-  if (sum != crc16(raw.bytes.data(), body_end)) return refuse("checksum mismatch");
+  if (sum != intranet_crc16(raw.bytes.data(), body_end)) return refuse("checksum mismatch");
   if (raw.bytes[2] > static_cast<std::uint8_t>(AgentType::Goalie)) return refuse("unknown sender type");
   const auto sender = static_cast<AgentType>(raw.bytes[2]);
   const std::uint8_t type = raw.bytes[3];

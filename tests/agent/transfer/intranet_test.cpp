@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -28,8 +29,15 @@ TEST(Intranet, TheChecksumIsCrc16CcittFalse) {
   const std::uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
   EXPECT_EQ(reference_crc16(check, sizeof check), 0x29b1);  // the standard check value
 
-  // Every length a datagram can have, so both the eight-byte steps and the tail are covered.
+  // Every length up to a whole datagram, so every tail after the eight-byte steps is covered.
   std::mt19937_64 rng(7);
+  std::array<std::uint8_t, kMaxDatagramBytes> bytes{};
+  for (int trial = 0; trial < 50; ++trial) {
+    for (std::uint8_t& b : bytes) b = static_cast<std::uint8_t>(rng());
+    for (std::size_t n = 0; n <= bytes.size(); ++n)
+      ASSERT_EQ(intranet_crc16(bytes.data(), n), reference_crc16(bytes.data(), n)) << "length " << n;
+  }
+  // And what the codec sends ends in it.
   for (int trial = 0; trial < 400; ++trial) {
     PlayerWorldData world;
     world.ball_seen = (rng() & 1) != 0;

@@ -11,8 +11,9 @@ template <typename T, std::size_t N>
 class BoundedVector {
  public:
   BoundedVector() = default;
-  // Copies move the live items only: messages of several KiB (a percept frame holds 24
-  // datagram buffers) cross three layers every cycle for every robot, most of them near empty.
+  // Assignment copies the live items only: messages of several KiB (a percept frame holds 24
+  // datagram buffers) are reassigned three times every cycle for every robot, most of them
+  // near empty. (A copy-constructed one still zeroes its storage first.)
   BoundedVector(const BoundedVector& other) : size_(other.size_) { copy_items(other); }
   BoundedVector& operator=(const BoundedVector& other) {
     if (this != &other) {

@@ -4,6 +4,8 @@
 //   [5..n-3] payload, little-endian (u8, u16, f64)    [n-2..n-1] CRC-16/CCITT of bytes 0..n-3
 // decode() checks magic, version, length, checksum, enum ranges and that every number is
 // finite: a corrupt datagram is refused, never half-used.
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -12,6 +14,9 @@
 #include "coulomb/protocol/raw_percepts.h"
 
 namespace coulomb {
+
+// The trailer's checksum: CRC-16/CCITT-FALSE (poly 0x1021, init 0xffff, no reflection).
+std::uint16_t intranet_crc16(const std::uint8_t* data, std::size_t n);
 
 RawDatagram encode_datagram(const PlayerDatagram& datagram, AgentType sender = AgentType::Player);
 RawDatagram encode_datagram(const CoachDatagram& datagram);
