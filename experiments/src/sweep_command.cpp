@@ -1,6 +1,5 @@
 #include "sweep_command.h"
 
-#include <sodium.h>
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -14,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coulomb/bundle/manifest.h"
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/core/xml_file.h"
 #include "coulomb/learning/experiment.h"
@@ -42,18 +42,6 @@ std::string exact(double v) {
     if (std::strtod(buf, nullptr) == v) break;
   }
   return buf;
-}
-
-std::string sha256_hex(const std::string& text) {
-  unsigned char digest[crypto_hash_sha256_BYTES];
-  crypto_hash_sha256(digest, reinterpret_cast<const unsigned char*>(text.data()), text.size());
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned char b : digest) {
-    out += hex[b >> 4];
-    out += hex[b & 15];
-  }
-  return out;
 }
 
 std::string read_text(const std::string& path) {
@@ -335,9 +323,9 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
 
       // The learned team against every opponent, on the same held-out seeds.
       SeedResult& r = results[si][static_cast<std::size_t>(k)];
+      const std::string team_sha = sha256_hex(read_text(run_dir + "/params.xml"));
       for (std::size_t j = 0; j < e.opponents.size(); ++j) {
         const std::string stem = seed_dir + "/evaluation-" + std::to_string(j);
-        const std::string team_sha = sha256_hex(read_text(run_dir + "/params.xml"));
         // A saved evaluation counts only for the team it played: a training redone since is not it.
         if (fs::exists(stem + ".json") && nlohmann::json::parse(read_text(stem + ".json")).value("team_sha256", "") != team_sha)
           fs::remove(stem + ".json");

@@ -28,6 +28,11 @@ rm "$(cat sw/setting-1/seed-0/run-folder.txt)/summary.json"
 "$coulomb" sweep "${args[@]}" > resumed.txt 2> /dev/null
 grep -q 'trained 1 and evaluated 1 this time' resumed.txt || { cat resumed.txt; echo "not exactly the lost work redone"; exit 1; }
 cmp first.csv sw/sweep.csv || { echo "the resumed sweep's table differs"; exit 1; }
+# A learned team changed since it was evaluated (here only by a comment): evaluated again.
+echo '<!-- edited -->' >> "$(cat sw/setting-0/seed-0/run-folder.txt)/params.xml"
+"$coulomb" sweep "${args[@]}" > edited.txt 2> /dev/null
+grep -q 'trained 0 and evaluated 1 this time' edited.txt || { cat edited.txt; echo "a changed team kept its old evaluation"; exit 1; }
+cmp first.csv sw/sweep.csv || { echo "the same play gave another table"; exit 1; }
 "$coulomb" runs --kind sweep | grep -q finished || { echo "the sweep is not in the registry"; exit 1; }
 
 # Its page: the plan, a row per setting with the interval across seeds, the curves inlined.
