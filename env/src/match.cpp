@@ -87,12 +87,29 @@ Match::Match(MatchConfig config)
       match_seconds_(config_.minutes > 0 ? config_.minutes * 60.0 : 2 * config_.scene.half_minutes * 60.0),
       sim_(config_.scene),
       referee_(sim_.scene(), match_seconds_),
-      coaches_{CoachAgent(config_.home.theta, coach_model(sim_.scene())), CoachAgent(config_.away.theta, coach_model(sim_.scene()))},
       intranet_rng_(splitmix(config_.seed ^ 0x1a7e)),
       kicker_rng_(splitmix(config_.seed ^ 0x6b1c)),
       stats_(StatsRules::from(sim_.scene())) {
   config_.home.color = TeamColor::Magenta;
   config_.away.color = TeamColor::Cyan;
+  for (int team = 0; team < 2; ++team) {
+    // Each team's base station as the robots run it (coulomb-robot --coach), its intranet the
+    // match's: the referee's commands reach the players only through its relay, as in MSL.
+    const TeamFile& file = team == 0 ? config_.home : config_.away;
+    CoachConfig station;
+    station.team_name = file.name;
+    auto gate = std::make_unique<Gate>();
+    auto in = std::make_unique<SimIntranetInput>();
+    auto out = std::make_unique<SimIntranetOutput>();
+    station_in_[static_cast<std::size_t>(team)] = in.get();
+    station_out_[static_cast<std::size_t>(team)] = out.get();
+    gate->add_input(std::move(in));
+    gate->add_output(std::move(out));
+    const auto session = static_cast<std::uint32_t>(splitmix(config_.seed ^ (0x5e55ULL + static_cast<std::uint64_t>(team))));
+    stations_[static_cast<std::size_t>(team)] =
+        std::make_unique<BaseStation>(station, file, coach_model(sim_.scene()).field, std::move(gate), session);
+    stations_[static_cast<std::size_t>(team)]->open();
+  }
   for (int r = 0; r < kRobots; ++r) {
     bodies_.emplace_back(sim_.scene(), r);
     auto gate = std::make_unique<Gate>();
@@ -113,6 +130,15 @@ Match::Match(MatchConfig config)
     stacks_.push_back(std::make_unique<AgentStack>(agent, team_of(r) == 0 ? config_.home : config_.away, std::move(gate)));
     sensor_rng_.emplace_back(splitmix(config_.seed * 1000003ULL + static_cast<std::uint64_t>(r)));
   }
+  for (int r = 0; r < kRobots; ++r)
+    traces_[static_cast<std::size_t>(r)] = config_.remote ? &remote_traces_[static_cast<std::size_t>(r)]
+                                                          : &stacks_[static_cast<std::size_t>(r)]->trace();
+  if (config_.remote)
+    for (const FaultWindow& f : config_.faults)
+      if (f.type == FaultType::LayerException || f.type == FaultType::CorruptVision)
+        throw std::invalid_argument(
+            "robots in other processes take no exception or corrupt-vision faults (a corrupt frame is refused "
+            "whole on the wire)");
   exception_fired_.assign(config_.faults.size(), 0);
   if (!config_.log_path.empty()) {
     // A regular file (or none) is written beside and renamed into place; a FIFO or a device
@@ -154,7 +180,7 @@ int Match::possessor() const {
   return best;
 }
 
-void Match::sense(int r, double t, const RefereeCommands& issued) {
+void Match::sense(int r, double t) {
   RawPercepts& p = inputs_[static_cast<std::size_t>(r)]->next();
   p = kNoPercepts;
   std::mt19937_64& rng = sensor_rng_[static_cast<std::size_t>(r)];
@@ -168,10 +194,6 @@ void Match::sense(int r, double t, const RefereeCommands& issued) {
   }
   p.encoders.fresh = true;
   p.encoders.speeds = bodies_[static_cast<std::size_t>(r)].encoders(sim_, rng);
-  auto& pending = pending_referee_[static_cast<std::size_t>(r)];
-  for (RefereeCommand c : issued) pending.push_back(c);
-  while (pending.size() > p.referee.capacity()) pending.erase(pending.begin());  // keep the newest
-  for (RefereeCommand c : pending) p.referee.push_back(c);
   p.ball_in_handler = bodies_[static_cast<std::size_t>(r)].holding();
   p.kicker = bodies_[static_cast<std::size_t>(r)].kicker_ready(t) ? KickerStatus::Ready : KickerStatus::Pending;
 }
@@ -272,30 +294,34 @@ bool Match::step() {
   const int nearest = possessor();
   const int possessing = holder_ >= 0 ? holder_ : nearest;
   if (possessing >= 0 && referee_.playing()) possession_[static_cast<std::size_t>(team_of(possessing))] += sim_.scene().control_period();
-  // Each coach hears the reports that have reached it, then speaks to its players; both ways
-  // over the intranet's latency and loss.
+  // Each base station hears the reports that have reached it and the referee's new commands,
+  // then speaks to its players; both ways over the intranet's latency and loss.
   while (!reports_.empty() && reports_.front().deliver_at <= t + 1e-9) {
-    coaches_[static_cast<std::size_t>(team_of(reports_.front().robot))].receive(reports_.front().datagram, now);
+    station_in_[static_cast<std::size_t>(team_of(reports_.front().robot))]->deliver(reports_.front().datagram);
     reports_.pop_front();
   }
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int team = 0; team < 2; ++team) {
-    coach_out_.clear();
-    coaches_[static_cast<std::size_t>(team)].decide(now, coach_out_);
-    for (const CoachDatagram& m : coach_out_) {
+    BaseStation& station = *stations_[static_cast<std::size_t>(team)];
+    for (RefereeCommand c : issued) station.relay(c, now);
+    station.cycle(now);
+    std::vector<RawDatagram>& sent = station_out_[static_cast<std::size_t>(team)]->sent();
+    for (const RawDatagram& m : sent) {
       // Target 0 addresses every player of the team; each copy is lost or not on its own.
-      const int first = m.target_player == 0 ? 0 : m.target_player - 1;
-      const int last = m.target_player == 0 ? kPlayersPerTeam - 1 : first;
+      const int target = datagram_player(m);
+      const int first = target <= 0 ? 0 : target - 1;
+      const int last = target <= 0 ? kPlayersPerTeam - 1 : first;
       for (int p = first; p <= last && p < kPlayersPerTeam; ++p) {
         const int robot = team * kPlayersPerTeam + p;
         const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, robot, t);
-        if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, robot, encode_datagram(m)});
+        if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, robot, m});
       }
     }
+    sent.clear();
   }
 
   for (int r = 0; r < kRobots; ++r) {
-    sense(r, t, issued);
+    sense(r, t);
     RawPercepts& p = inputs_[static_cast<std::size_t>(r)]->next();
     for (const Pending& m : intranet_)
       if (m.robot == r && m.deliver_at <= t + 1e-9) p.datagrams.push_back(m.datagram);
@@ -310,14 +336,19 @@ bool Match::step() {
         exception_fired_[i] |= bit;
       }
     }
-    const CycleTrace& trace = stacks_[static_cast<std::size_t>(r)]->cycle(now);
+    if (!config_.remote) stacks_[static_cast<std::size_t>(r)]->cycle(now);
+  }
+  if (config_.remote) {
+    std::array<const RawPercepts*, kRobots> percepts{};
+    for (int r = 0; r < kRobots; ++r) percepts[static_cast<std::size_t>(r)] = &inputs_[static_cast<std::size_t>(r)]->next();
+    config_.remote->exchange(now, percepts, remote_);
+    for (int r = 0; r < kRobots; ++r) take_remote_cycle(r);
+  }
+  for (int r = 0; r < kRobots; ++r) {
     for (const RawDatagram& report : outputs_[static_cast<std::size_t>(r)]->take_intranet()) {
       const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, r, t);
       if (!lost) reports_.push_back({t + config_.scene.intranet_latency, r, report});
     }
-    // A refbox command counts as delivered once the robot's gate and transfer took it in.
-    if (trace.layer_ok[static_cast<int>(LayerId::Gate)] && trace.layer_ok[static_cast<int>(LayerId::Transfer)])
-      pending_referee_[static_cast<std::size_t>(r)].clear();
   }
   while (!intranet_.empty() && intranet_.front().deliver_at <= t + 1e-9) intranet_.pop_front();
   // The queue is in send order and every message has the same latency, so the delivered ones
@@ -341,6 +372,23 @@ bool Match::step() {
   return true;
 }
 
+void Match::take_remote_cycle(int r) {
+  const RemoteCycle& c = remote_[static_cast<std::size_t>(r)];
+  SimOutput& out = *outputs_[static_cast<std::size_t>(r)];
+  // A robot that did not write its motors this cycle leaves its last command standing, as an
+  // in-process stack whose gate wrote nothing does.
+  ActuatorCommand command = c.answered && c.commanded ? c.command : out.last();
+  command.intranet = c.answered ? c.command.intranet : decltype(command.intranet){};
+  if (!c.answered) {
+    command.kick = false;  // a lost command kicks nothing
+    ++lost_commands_[static_cast<std::size_t>(r)];
+  } else {
+    remote_traces_[static_cast<std::size_t>(r)] = c.trace;
+    remote_faults_[static_cast<std::size_t>(team_of(r))] += c.trace.faults.size();
+  }
+  out.write(command);
+}
+
 MatchResult Match::run() {
   while (step()) {
   }
@@ -361,6 +409,11 @@ MatchResult Match::result() const {
     s.kicks = kicks_[static_cast<std::size_t>(team)];
     s.shots = shots_[static_cast<std::size_t>(team)];
     s.set_pieces = referee_.stats().set_pieces[static_cast<std::size_t>(team)];
+    for (int p = 0; p < kPlayersPerTeam; ++p) s.lost_commands += lost_commands_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
+    if (config_.remote) {  // what the robots' traces said; their restarts stay in their own logs
+      s.faults = remote_faults_[static_cast<std::size_t>(team)];
+      continue;
+    }
     for (int p = 0; p < kPlayersPerTeam; ++p) {
       const AgentStack& a = *stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
       s.faults += a.events().count(EventKind::Fault);
@@ -413,7 +466,7 @@ void Match::record_frame(const RefereeCommands& issued, const RefereeCalls& call
     const Pose2 p = sim_.robot_pose(r);
     const Vec2 v = sim_.robot_velocity_world(r);
     RobotFrame& rf = f.robots[static_cast<std::size_t>(r)];
-    rf = {p.x, p.y, p.yaw, v.x(), v.y(), stacks_[static_cast<std::size_t>(r)]->trace().motion.speed};
+    rf = {p.x, p.y, p.yaw, v.x(), v.y(), traces_[static_cast<std::size_t>(r)]->motion.speed};
   }
   quantize(f);
   stats_.add(f);
@@ -421,10 +474,8 @@ void Match::record_frame(const RefereeCommands& issued, const RefereeCalls& call
 
 void Match::write_log_cycle() {
   if (!log_.is_open()) return;
-  std::array<const CycleTrace*, kFrameRobots> traces{};
-  for (int r = 0; r < kRobots; ++r) traces[static_cast<std::size_t>(r)] = &stacks_[static_cast<std::size_t>(r)]->trace();
   line_.clear();
-  append_replay_record(frame_, traces, line_);
+  append_replay_record(frame_, traces_, line_);
   log_ << line_;
 }
 

@@ -46,6 +46,16 @@ bool occluded(const RobotCentres& centres, int self, int target, const Pose2& me
 
 }  // namespace
 
+void SimIntranetInput::read(Stamp, RawPercepts& into, FaultReports&) {
+  std::size_t taken = 0;
+  while (taken < waiting_.size() && into.datagrams.push_back(waiting_[taken])) ++taken;
+  waiting_.erase(waiting_.begin(), waiting_.begin() + static_cast<std::ptrdiff_t>(taken));
+}
+
+void SimIntranetOutput::write(const ActuatorCommand& command) {
+  for (const RawDatagram& d : command.intranet) sent_.push_back(d);
+}
+
 void sense_vision(const Simulation& sim, const SceneConfig& scene, const TeamFrame& frame, int self,
                   std::mt19937_64& rng, RawPercepts& out) {
   const VisionSpec& v = scene.vision;

@@ -14,6 +14,7 @@
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/env/mjcf.h"
 #include "bench_match.h"
+#include "serve_command.h"
 #include "export_command.h"
 #include "render_command.h"
 #include "replay_html.h"
@@ -162,6 +163,28 @@ int run_command(int argc, char** argv) {
   match_cmd->add_option("--fault", match.faults,
                         "Inject a fault: camera-loss|corrupt-vision|motor-fault|intranet-loss:ROBOT:FROM-TO or "
                         "exception:ROBOT:LAYER:FROM-TO (ROBOT m1..m5, c1..c5, all)");
+
+  coulomb::ServeOptions serving;
+  serving.match.scene = default_scene;
+  CLI::App* serve_cmd = app.add_subcommand(
+      "serve", "Play a match whose ten robots are coulomb-robot processes, stepped in lockstep over loopback");
+  serve_cmd->add_option("--home", serving.match.home, "Home team file (plays Magenta)")->required();
+  serve_cmd->add_option("--away", serving.match.away, "Away team file (plays Cyan)")->required();
+  serve_cmd->add_option("--scene", serving.match.scene, "Scene file");
+  serve_cmd->add_option("--seed", serving.match.seed, "Seed of every random draw")->check(kSeed);
+  serve_cmd->add_option("--minutes", serving.match.minutes, "Match length (both halves); default two scene halves")
+      ->check(kFinitePositive);
+  serve_cmd->add_option("--log", serving.match.log, "Replay log to write (JSON lines)");
+  serve_cmd->add_flag("--quiet", serving.match.quiet, "Print only the score line");
+  serve_cmd->add_option("--fault", serving.match.faults,
+                        "Inject a fault the simulator plays: camera-loss|motor-fault|intranet-loss:ROBOT:FROM-TO");
+  serve_cmd->add_option("--robots", serving.robots, "Folder for the robot files (m1.xml .. c5.xml) and team keys")
+      ->required();
+  serve_cmd->add_option("--address", serving.address, "IPv4 address of every socket (loopback by default)");
+  serve_cmd->add_option("--deadline", serving.deadline, "Seconds a cycle waits for a robot before its command is lost")
+      ->check(kFinitePositive);
+  serve_cmd->add_option("--start-timeout", serving.start_timeout, "Seconds to wait for all ten robots to come up")
+      ->check(kFinitePositive);
 
   coulomb::StatsOptions stats;
   CLI::App* stats_cmd = app.add_subcommand("stats", "Soccer measures of replay logs: goals by kind, shots, passes, fouls, restarts, kinematics");
@@ -387,6 +410,22 @@ int run_command(int argc, char** argv) {
         const auto runs = registry.list(filter);
         output = runs_json ? coulomb::runs_to_json(runs).dump(2) + "\n" : coulomb::format_runs(runs);
       }
+    } else if (*serve_cmd) {
+      // Bad files are refused before the run is recorded, as for a match.
+      coulomb::match_config(serving.match);
+      std::unique_ptr<coulomb::RegisteredRun> run;
+      if (!serving.match.log.empty())
+        run = std::make_unique<coulomb::RegisteredRun>(
+            coulomb::registry_path(),
+            coulomb::RunStart{"match", serving.match.home + " vs " + serving.match.away, "", coulomb::current_git_commit(),
+                              command_line, std::to_string(serving.match.seed), serving.match.log},
+            std::cerr);
+      const coulomb::MatchResult result = coulomb::serve_match(serving, std::cout);
+      if (run)
+        run->finished({{"summary", "score " + std::to_string(result.teams[0].goals) + ":" + std::to_string(result.teams[1].goals)},
+                       {"goals", {result.teams[0].goals, result.teams[1].goals}}, {"seconds", result.seconds}});
+      output = coulomb::format_result(result);
+      if (serving.match.quiet) output = output.substr(0, output.find('\n') + 1);
     } else if (*match_cmd) {
       // A logged match is a run worth finding again; a quick look at a score is not.
       // Built (its log opened) before it is recorded: an unwritable log is bad input.

@@ -52,6 +52,8 @@ std::string format_result(const MatchResult& r) {
   row("faults reported", static_cast<double>(h.faults), static_cast<double>(a.faults), "%.0f");
   row("layer restarts", static_cast<double>(h.restarts), static_cast<double>(a.restarts), "%.0f");
   row("stack restarts", static_cast<double>(h.escalations), static_cast<double>(a.escalations), "%.0f");
+  if (h.lost_commands + a.lost_commands > 0)  // robots in other processes only (coulomb serve)
+    row("commands lost", static_cast<double>(h.lost_commands), static_cast<double>(a.lost_commands), "%.0f");
   std::snprintf(buf, sizeof buf, "dropped balls: %d\n\n", r.dropped_balls);
   out << buf;
   out << format_statistics(r.play, {h.name, a.name});

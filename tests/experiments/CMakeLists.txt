@@ -101,3 +101,9 @@ if(COULOMB_MPI)
 endif()
 add_test(NAME sweep_trains_seeds_evaluates_and_resumes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh ${coulomb_cli} ${configs})
+
+# The simulator over the wire: ten coulomb-robot processes stepped in lockstep by coulomb serve
+# write the in-process match's replay log, byte for byte.
+add_test(NAME serve_lockstep_writes_the_in_process_log
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_lockstep.sh ${coulomb_cli} $<TARGET_FILE:coulomb-robot> ${configs})
+set_tests_properties(serve_lockstep_writes_the_in_process_log PROPERTIES TIMEOUT 300 PROCESSORS 2)

@@ -77,7 +77,7 @@ void rename_and_sync_folder(const std::string& tmp, const std::string& file, con
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& contents) {
+void write_file_atomically(const std::string& path, const std::string& contents, unsigned mode) {
   const OutputPath out = resolve_output_path(path);
   if (!out.atomic) {
     // A FIFO or a device: opened as it is (no create, no truncate) and written through.
@@ -88,7 +88,8 @@ void write_file_atomically(const std::string& path, const std::string& contents)
     return;
   }
   const std::string tmp = out.file + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  ::unlink(tmp.c_str());  // O_EXCL below: a stale temp of this pid must not keep its mode
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, static_cast<mode_t>(mode));
   if (fd < 0) fail(path, "cannot create temp file");
   write_all(fd, path, contents, tmp);
   if (::fsync(fd) != 0 || ::close(fd) != 0) {

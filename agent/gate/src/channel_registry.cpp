@@ -80,6 +80,10 @@ ChannelRegistry ChannelRegistry::with_builtin_channels() {
     const double per_read = o.number_or("max_datagrams_per_read", c.max_datagrams_per_read, 1, 4096);
     if (per_read != static_cast<int>(per_read)) throw std::invalid_argument("option 'max_datagrams_per_read' must be whole");
     c.max_datagrams_per_read = static_cast<int>(per_read);
+    // "lockstep": the robot is stepped by a simulator's cycle ticks (coulomb serve).
+    const std::string clock = o.text_or("clock", "wall");
+    if (clock != "wall" && clock != "lockstep") throw std::invalid_argument("option 'clock' must be wall or lockstep");
+    c.lockstep = clock == "lockstep";
     return std::make_unique<UdpDeviceInput>(c);
   });
   r.add_input("udp-intranet", [](const ChannelOptions& o) -> std::unique_ptr<InputChannel> {

@@ -63,6 +63,12 @@ DeviceDatagram encode_device(const ActuatorCommand& command, std::uint32_t seque
   return finish(d, w);
 }
 
+DeviceDatagram encode_device(CycleTick, std::uint32_t sequence, Stamp stamp) {
+  DeviceDatagram d;
+  ByteWriter w = header(d, DeviceKind::CycleTick, sequence, stamp);
+  return finish(d, w);
+}
+
 std::optional<DecodedDevice> decode_device(const std::uint8_t* data, std::size_t size, const char** error) {
   auto refuse = [&](const char* why) -> std::optional<DecodedDevice> {
     if (error != nullptr) *error = why;
@@ -123,6 +129,11 @@ std::optional<DecodedDevice> decode_device(const std::uint8_t* data, std::size_t
       out.payload = command;
       break;
     }
+    case static_cast<std::uint8_t>(DeviceKind::CycleTick):
+      out.kind = DeviceKind::CycleTick;
+      if (r.remaining() != 0) return refuse("a cycle tick has no payload");
+      out.payload = CycleTick{};
+      break;
     default:
       return refuse("unknown device datagram kind");
   }

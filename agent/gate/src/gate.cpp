@@ -21,6 +21,18 @@ void Gate::read(Stamp now, RawPercepts& into, FaultReports& faults) {
   for (auto& c : inputs_) c->read(now, into, faults);
 }
 
+bool Gate::has_cycle_clock() const {
+  for (const auto& c : inputs_)
+    if (c->is_cycle_clock()) return true;
+  return false;
+}
+
+std::optional<Stamp> Gate::wait_for_cycle(double seconds) {
+  for (auto& c : inputs_)
+    if (c->is_cycle_clock()) return c->wait_for_cycle(seconds);
+  return std::nullopt;
+}
+
 void Gate::write(const ActuatorCommand& command) {
   for (auto& c : outputs_) c->write(command);
 }

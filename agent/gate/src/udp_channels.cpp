@@ -3,10 +3,12 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -107,6 +109,14 @@ std::optional<std::size_t> UdpSocket::receive(std::uint8_t* buffer, std::size_t 
   return truncated ? capacity : static_cast<std::size_t>(n);
 }
 
+bool UdpSocket::wait_readable(double seconds) {
+  pollfd p{fd_, POLLIN, 0};
+  const int ms = seconds <= 0.0 ? 0 : static_cast<int>(std::min(seconds, 3600.0) * 1000.0) + 1;
+  const int n = ::poll(&p, 1, ms);
+  if (n < 0 && errno != EINTR) throw socket_error("udp poll");
+  return n > 0;
+}
+
 void UdpSocket::send_to(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {
   const sockaddr_in a = to_sockaddr(to);
   const ssize_t n = ::sendto(fd_, data, size, 0, reinterpret_cast<const sockaddr*>(&a), sizeof a);
@@ -123,6 +133,8 @@ void UdpDeviceInput::open() {
   socket_.emplace(UdpSocket::bound(config_.listen));
   vision_ = Stream{};
   encoders_ = Stream{};
+  held_.clear();
+  held_dropped_ = 0;
 }
 
 std::uint16_t UdpDeviceInput::local_port() const {
@@ -132,21 +144,65 @@ std::uint16_t UdpDeviceInput::local_port() const {
 
 void UdpDeviceInput::read(Stamp now, RawPercepts& into, FaultReports& faults) {
   if (!socket_) open();
+  if (config_.lockstep) {
+    // The cycle is the tick's: what came before it, and nothing after (the next cycle's).
+    for (const Held& h : held_) take_or_refuse(now, h.datagram.bytes.data(), h.datagram.size, h.truncated, into, faults);
+    if (held_dropped_ > 0)
+      faults.push_back(device_fault(now, Channel::Vision, FaultKind::Overflow, static_cast<double>(held_dropped_)));
+    held_.clear();
+    held_dropped_ = 0;
+    return;
+  }
   for (int i = 0; i < config_.max_datagrams_per_read; ++i) {
     bool truncated = false;
     const std::optional<std::size_t> n = socket_->receive(buffer_.data(), buffer_.size(), truncated);
     if (!n) break;
-    if (truncated) {
-      faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(*n)));
+    take_or_refuse(now, buffer_.data(), *n, truncated, into, faults);
+  }
+}
+
+std::optional<Stamp> UdpDeviceInput::wait_for_cycle(double seconds) {
+  if (!config_.lockstep) return std::nullopt;
+  if (!socket_) open();
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    bool truncated = false;
+    const std::optional<std::size_t> n = socket_->receive(buffer_.data(), buffer_.size(), truncated);
+    if (n) {
+      if (!truncated) {
+        const std::optional<DecodedDevice> d = decode_device(buffer_.data(), *n);
+        if (d && d->kind == DeviceKind::CycleTick) return d->stamp;
+      }
+      if (held_.size() < static_cast<std::size_t>(config_.max_datagrams_per_read)) {
+        Held h;
+        h.truncated = truncated;
+        h.datagram.size = static_cast<std::uint16_t>(std::min(*n, h.datagram.bytes.size()));
+        std::copy_n(buffer_.begin(), h.datagram.size, h.datagram.bytes.begin());
+        held_.push_back(h);
+      } else {
+        ++held_dropped_;  // a flood between two ticks: reported with the cycle
+      }
       continue;
     }
-    take(now, buffer_.data(), *n, into, faults);
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (left <= 0.0 || !socket_->wait_readable(left)) return std::nullopt;
   }
+}
+
+void UdpDeviceInput::take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated,
+                                    RawPercepts& into, FaultReports& faults) {
+  if (truncated) {
+    faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(size)));
+    return;
+  }
+  take(now, data, size, into, faults);
 }
 
 void UdpDeviceInput::take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into,
                           FaultReports& faults) {
   const std::optional<DecodedDevice> d = decode_device(data, size);
+  if (d && d->kind == DeviceKind::CycleTick) return;  // a clock's, read by wait_for_cycle
   if (!d || d->kind == DeviceKind::Actuators) {  // the camera's port takes no motor commands
     faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(size)));
     return;

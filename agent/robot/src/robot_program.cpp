@@ -17,6 +17,7 @@
 #include "coulomb/stack/drive_spec_file.h"
 #include "coulomb/stack/robot_config.h"
 #include "coulomb/stack/robot_driver.h"
+#include "coulomb/stack/trace_wire.h"
 #include "stop_signal.h"
 
 namespace coulomb {
@@ -42,6 +43,10 @@ AgentConfig agent_config(const RobotConfig& robot, const DriveSpec& drive) {
 // Runs the stack on the wall clock until a stop signal or `o.seconds`, then stops it.
 static int drive_until_stopped(const RobotProgramOptions& o, const RobotConfig& robot, AgentStack& stack,
                                std::ostream& out, std::ostream& err);
+// Runs a cycle at each of the simulator's ticks, with the tick's stamp, and sends the cycle's
+// trace to the simulator, until a stop signal or `o.seconds`.
+static int step_in_lockstep(const RobotProgramOptions& o, const RobotConfig& robot, AgentStack& stack,
+                            std::ostream& out);
 
 int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err) {
   const ChannelRegistry registry = ChannelRegistry::with_builtin_channels();
@@ -64,7 +69,8 @@ int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err
       if (*o.player < 1 || *o.player > 5) throw std::invalid_argument("--player must be 1..5 (1 keeps goal)");
       robot.player_number = *o.player;
     }
-    const TeamFile team = load_team_file(o.bundle + "/" + kBundleTeam);
+    TeamFile team = load_team_file(o.bundle + "/" + kBundleTeam);
+    if (robot.color) team.color = *robot.color;
     // The drive comes from the scene the team was trained in; a bundle without it is refused
     // rather than run on default motors.
     const std::string scene = o.bundle + "/scene.xml";
@@ -81,11 +87,52 @@ int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err
       << 1.0 / robot.period << " Hz" << std::endl;
 
   try {
+    if (stack->stepped_by_clock()) return step_in_lockstep(o, robot, *stack, out);
     return drive_until_stopped(o, robot, *stack, out, err);
   } catch (const std::exception& e) {  // a thread that cannot start, a checkpoint that cannot be taken
     err << "coulomb-robot: error: " << e.what() << "\n";
     return 1;
   }
+}
+
+static int step_in_lockstep(const RobotProgramOptions& o, const RobotConfig& robot, AgentStack& stack,
+                            std::ostream& out) {
+  using Clock = std::chrono::steady_clock;
+  UdpSocket telemetry = UdpSocket::bound({"0.0.0.0", 0});
+  const auto started = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  std::size_t cycles = 0, escaped = 0;
+  bool stepped = false;
+  double last_hello = -1.0;
+  int signal = 0;
+  while (signal == 0 && (o.seconds <= 0.0 || elapsed() < o.seconds)) {
+    // Until the first tick the simulator does not know this robot is up: it says so, ten
+    // times a second (a robot restarted mid-match too).
+    if (!stepped && (last_hello < 0.0 || elapsed() - last_hello >= 0.1)) {
+      const TraceDatagram hello = encode_hello(robot.player_number, Stamp{});
+      telemetry.send_to(*robot.telemetry, hello.bytes.data(), hello.size);
+      last_hello = elapsed();
+    }
+    if (const std::optional<Stamp> stamp = stack.wait_for_cycle(0.05)) {
+      try {
+        stack.cycle(*stamp);
+      } catch (...) {
+        ++escaped;  // as on the wall clock (RobotDriver): the robot keeps its control loop
+      }
+      const TraceDatagram trace = encode_trace(stack.trace(), robot.player_number);
+      telemetry.send_to(*robot.telemetry, trace.bytes.data(), trace.size);
+      stepped = true;
+      ++cycles;
+    }
+    signal = wait_for_stop_signal(0.0);
+  }
+  unblock_stop_signals();
+  stack.stop_motors();
+  stack.checkpoint_now();
+  out << "coulomb-robot: stopped" << (signal != 0 ? (signal == SIGTERM ? " by SIGTERM" : " by SIGINT") : "") << " after "
+      << cycles << " lockstep cycles" << (escaped > 0 ? ", " + std::to_string(escaped) + " escaped exceptions" : "")
+      << "; checkpoint " << (robot.checkpoint_path.empty() ? "kept in memory" : robot.checkpoint_path) << std::endl;
+  return 0;
 }
 
 static int drive_until_stopped(const RobotProgramOptions& o, const RobotConfig& robot, AgentStack& stack,

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "coulomb/core/xml_file.h"
+#include "coulomb/protocol/names.h"
 
 namespace coulomb {
 namespace {
@@ -19,9 +20,13 @@ RobotConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
     const std::string tag = e->Name();
     if (tag != "input" && tag != "output" && !seen.insert(tag).second) f.fail(*e, "<" + tag + "> given twice");
     if (tag == "player") {
-      f.only_attrs(*e, {"number"});
+      f.only_attrs(*e, {"number", "color"});
       c.player_number = f.integer(*e, "number");
       if (c.player_number < 1 || c.player_number > 5) f.fail(*e, "player number must be 1..5 (1 keeps goal)");
+      if (const auto color = f.optional_attr(*e, "color")) {
+        c.color = from_string<TeamColor>(*color);
+        if (!c.color) f.fail(*e, "unknown team color '" + *color + "' (Magenta or Cyan)");
+      }
     } else if (tag == "cycle") {
       f.only_attrs(*e, {"period", "watchdog"});
       if (const auto p = f.optional_number(*e, "period")) c.period = *p;
@@ -37,14 +42,29 @@ RobotConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
       if (const auto i = f.optional_number(*e, "interval")) c.checkpoint_interval = *i;
       if (!(c.checkpoint_interval >= 0.1 && c.checkpoint_interval <= 3600.0))
         f.fail(*e, "checkpoint interval must be 0.1 .. 3600 s");
+    } else if (tag == "telemetry") {
+      f.only_attrs(*e, {"address"});
+      try {
+        c.telemetry = parse_endpoint(f.attr(*e, "address"));
+      } catch (const std::invalid_argument& err) {
+        f.fail(*e, std::string("telemetry address: ") + err.what());
+      }
+      if (c.telemetry->port == 0) f.fail(*e, "telemetry address needs a port");
     } else if (tag == "input" || tag == "output") {
       (tag == "input" ? c.inputs : c.outputs).push_back(read_channel_spec(f, *e, registry));
     } else {
-      f.fail(*e, "unknown element <" + tag + "> (allowed: player, cycle, checkpoint, input, output)");
+      f.fail(*e, "unknown element <" + tag + "> (allowed: player, cycle, checkpoint, telemetry, input, output)");
     }
   }
   if (c.inputs.empty() || c.outputs.empty()) f.fail(root, "a robot needs at least one <input> and one <output> channel");
   if (seen.count("player") == 0) f.fail(root, "<player number=\"N\"/> is required");
+  bool lockstep = false;
+  for (const ChannelSpec& in : c.inputs) {
+    const auto clock = in.options.find("clock");
+    lockstep = lockstep || (clock != in.options.end() && clock->second == "lockstep");
+  }
+  if (lockstep && !c.telemetry) f.fail(root, "a lockstep robot needs <telemetry address=\"HOST:PORT\"/>: where its simulator listens");
+  if (!lockstep && c.telemetry) f.fail(root, "<telemetry> is for a lockstep robot (an input with clock=\"lockstep\")");
   return c;
 }
 

@@ -10,10 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "coulomb/coach/coach_agent.h"
+#include "coulomb/coach/base_station.h"
 #include "coulomb/env/match_stats.h"
 #include "coulomb/env/play_frame.h"
 #include "coulomb/env/referee.h"
+#include "coulomb/env/remote_robots.h"
 #include "coulomb/env/robot_body.h"
 #include "coulomb/env/sim_gate.h"
 #include "coulomb/stack/agent_stack.h"
@@ -43,6 +44,9 @@ struct MatchConfig {
   std::string log_path;  // empty: no replay log
   std::vector<FaultWindow> faults;
   AgentConfig agent;
+  // Robots in other processes (coulomb serve) instead of the match's own stacks; no layer
+  // exception or corrupt frame can be injected into them (std::invalid_argument).
+  RemoteRobots* remote{nullptr};
 };
 
 struct TeamStats {
@@ -55,6 +59,7 @@ struct TeamStats {
   std::size_t faults{0};
   std::size_t restarts{0};
   std::size_t escalations{0};
+  std::size_t lost_commands{0};  // remote robots: cycles with no answer by the deadline
 };
 
 struct MatchResult {
@@ -90,8 +95,9 @@ class Match {
 
  private:
   bool fault_active(FaultType type, int robot, double t) const;
-  void sense(int robot, double t, const RefereeCommands& issued);
+  void sense(int robot, double t);
   void act(double dt);
+  void take_remote_cycle(int robot);
   void update_handlers();
   int possessor() const;
   void record_frame(const RefereeCommands& issued, const RefereeCalls& calls);
@@ -102,11 +108,18 @@ class Match {
   double match_seconds_;
   Simulation sim_;
   Referee referee_;
-  std::array<CoachAgent, 2> coaches_;  // each team's base station, fed by its players' reports
+  std::array<std::unique_ptr<BaseStation>, 2> stations_;  // fed by its players' reports and the referee
+  std::array<SimIntranetInput*, 2> station_in_{};
+  std::array<SimIntranetOutput*, 2> station_out_{};
   std::vector<RobotBody> bodies_;
   std::vector<SimInput*> inputs_;
   std::vector<SimOutput*> outputs_;
-  std::vector<std::unique_ptr<AgentStack>> stacks_;
+  std::vector<std::unique_ptr<AgentStack>> stacks_;  // remote robots: their teams' trees and θ only
+  std::array<const CycleTrace*, kRobots> traces_{};  // each robot's last cycle, as the log records it
+  std::array<RemoteCycle, kRobots> remote_{};
+  std::array<CycleTrace, kRobots> remote_traces_{};
+  std::array<std::size_t, 2> remote_faults_{};
+  std::array<std::size_t, kRobots> lost_commands_{};
   std::vector<std::mt19937_64> sensor_rng_;
   std::mt19937_64 intranet_rng_;
   std::mt19937_64 kicker_rng_;
@@ -117,9 +130,7 @@ class Match {
   };
   std::deque<Pending> intranet_;  // coach -> player
   std::deque<Pending> reports_;   // player -> its coach (`robot` is the sender)
-  std::vector<CoachDatagram> coach_out_;
   std::vector<std::uint16_t> exception_fired_;  // per exception window: the robots it has hit (bit r)
-  std::array<std::vector<RefereeCommand>, kRobots> pending_referee_{};
   int last_touch_team_{-1};
   int holder_{-1};
   int cycle_touch_{-1};   // robot that touched the ball last in this cycle's physics steps

@@ -4,6 +4,7 @@
 // friends below) into the robot's SimInput; the agent reads it through its Gate like any
 // device, and its commands land in SimOutput for the robot's body to execute.
 #include <random>
+#include <vector>
 
 #include "coulomb/env/field_frame.h"
 #include "coulomb/env/robot_body.h"
@@ -43,6 +44,28 @@ class SimOutput : public OutputChannel {
 
  private:
   ActuatorCommand last_;
+};
+
+// A base station's intranet in the simulated match: the players' reports the match delivered
+// in, the coach's datagrams out for the match to carry over its lossy, late intranet.
+class SimIntranetInput : public InputChannel {
+ public:
+  std::string name() const override { return "sim-intranet"; }
+  void read(Stamp, RawPercepts& into, FaultReports&) override;
+  void deliver(const RawDatagram& datagram) { waiting_.push_back(datagram); }
+
+ private:
+  std::vector<RawDatagram> waiting_;  // what a full frame could not take waits for the next
+};
+
+class SimIntranetOutput : public OutputChannel {
+ public:
+  std::string name() const override { return "sim-intranet"; }
+  void write(const ActuatorCommand& command) override;
+  std::vector<RawDatagram>& sent() { return sent_; }
+
+ private:
+  std::vector<RawDatagram> sent_;
 };
 
 // The VisionTunnel object list robot `self` sees: ball, teammates, opponents, goal posts,

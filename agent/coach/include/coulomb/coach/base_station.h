@@ -42,6 +42,9 @@ class BaseStation {
 
   void open();
   void cycle(Stamp now);
+  // A command heard from a referee other than the box's TCP link (the simulated match's):
+  // sent to the players by the station's next cycle, exactly as one from the box.
+  void relay(RefereeCommand command, Stamp now);
 
   const CoachAgent& coach() const { return coach_; }
   const BaseStationStats& stats() const { return stats_; }
@@ -49,7 +52,6 @@ class BaseStation {
   std::uint16_t relay_serial() const { return serial_; }
 
  private:
-  void relay(RefereeCommand command, Stamp now);
   void send(const std::vector<CoachDatagram>& datagrams);
   RefboxWorldState worldstate() const;
 

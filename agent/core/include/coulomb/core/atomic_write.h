@@ -16,8 +16,9 @@ OutputPath resolve_output_path(const std::string& path);
 // Writes `contents` to `path` crash-safely where the target allows (see resolve_output_path):
 // a temp file beside it, fsync, rename, fsync of the folder, so readers see the old file or the
 // new one, never half of either; through a FIFO or device, straight. Throws std::runtime_error
-// naming the path on failure and leaves no temp file behind.
-void write_file_atomically(const std::string& path, const std::string& contents);
+// naming the path on failure and leaves no temp file behind. The file gets `mode` less the umask
+// (0600 for a secret: never readable by others, not even while it is being written).
+void write_file_atomically(const std::string& path, const std::string& contents, unsigned mode = 0644);
 
 // For a file streamed to `temp` (closed, beside `target`, which resolve_output_path called
 // atomic): fsync, rename over `target`, fsync of the folder, as write_file_atomically does.

@@ -30,7 +30,9 @@ constexpr double kMaxWireAngle = 360.0;      // degrees
 // Stamps are µs of the sender's clock, 0 .. about 31 years: differences never overflow.
 constexpr std::int64_t kMaxWireStamp = 1'000'000'000'000'000;
 
-enum class DeviceKind : std::uint8_t { Vision = 1, Encoders = 2, Actuators = 3 };
+// CycleTick: a lockstep simulator's "this cycle's sensor datagrams have all been sent"
+// (coulomb serve); a robot on its own clock never gets one.
+enum class DeviceKind : std::uint8_t { Vision = 1, Encoders = 2, Actuators = 3, CycleTick = 4 };
 
 struct VisionFrame {
   BoundedVector<VisionObject, kMaxVisionObjects> objects;
@@ -42,6 +44,8 @@ struct EncoderFrame {
   bool kicker_ready{true};
 };
 
+struct CycleTick {};
+
 struct DeviceDatagram {
   std::array<std::uint8_t, kMaxDeviceDatagramBytes> bytes{};
   std::uint16_t size{0};
@@ -50,12 +54,13 @@ struct DeviceDatagram {
 DeviceDatagram encode_device(const VisionFrame& frame, std::uint32_t sequence, Stamp stamp);
 DeviceDatagram encode_device(const EncoderFrame& frame, std::uint32_t sequence, Stamp stamp);
 DeviceDatagram encode_device(const ActuatorCommand& command, std::uint32_t sequence, Stamp stamp);
+DeviceDatagram encode_device(CycleTick tick, std::uint32_t sequence, Stamp stamp);
 
 struct DecodedDevice {
   DeviceKind kind{DeviceKind::Vision};
   std::uint32_t sequence{0};
   Stamp stamp{};
-  std::variant<VisionFrame, EncoderFrame, ActuatorCommand> payload;
+  std::variant<VisionFrame, EncoderFrame, ActuatorCommand, CycleTick> payload;
 };
 
 // nullopt on any defect; `error` (if given) says which.

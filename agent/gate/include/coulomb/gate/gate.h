@@ -3,6 +3,7 @@
 // (vision, encoders, refbox, intranet, ...) fill the raw percepts; output channels (motor
 // drivers, kicker, intranet) execute commands. Swapping a device means swapping one channel.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@ class InputChannel {
   // Adds what arrived since the last call; a datagram it refuses is a FaultReport (reporter
   // Gate) in `faults`. Throws when the device has failed.
   virtual void read(Stamp now, RawPercepts& into, FaultReports& faults) = 0;
+  // A lockstep clock (a simulator that steps the robot, coulomb serve): waits up to `seconds`
+  // for the next cycle's tick and gives its stamp, keeping what came before it for read().
+  // nullopt when no tick came in time.
+  virtual bool is_cycle_clock() const { return false; }
+  virtual std::optional<Stamp> wait_for_cycle(double /*seconds*/) { return std::nullopt; }
 };
 
 class OutputChannel {
@@ -42,6 +48,10 @@ class Gate {
   void read(Stamp now, RawPercepts& into, FaultReports& faults);
   void write(const ActuatorCommand& command);
   void restart() { open(); }
+  // The first input channel that is a lockstep clock waits for its tick (InputChannel);
+  // nullopt at once when no channel is one.
+  bool has_cycle_clock() const;
+  std::optional<Stamp> wait_for_cycle(double seconds);
 
   std::vector<std::string> channel_names() const;
 

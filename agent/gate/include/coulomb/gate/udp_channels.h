@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "coulomb/gate/device_wire.h"
 #include "coulomb/gate/gate.h"
@@ -33,11 +34,14 @@ class UdpSocket {
   ~UdpSocket();
 
   std::uint16_t local_port() const;
+  int native_handle() const { return fd_; }  // for poll() over several sockets
   // Lets it send to a broadcast address (SO_BROADCAST); throws std::runtime_error if refused.
   void allow_broadcast();
   // One waiting datagram into `buffer`, nullopt when none waits. A datagram longer than
   // `capacity` is consumed whole and reported with `truncated`.
   std::optional<std::size_t> receive(std::uint8_t* buffer, std::size_t capacity, bool& truncated);
+  // Waits up to `seconds` for a datagram to arrive; false when none did.
+  bool wait_readable(double seconds);
   // Throws std::runtime_error when the datagram cannot be handed to the network.
   void send_to(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
 
@@ -54,20 +58,28 @@ class UdpSocket {
 // exceeds it by more than `max_age` waited too long somewhere, and is late.
 // Datagrams are not authenticated: the device port must be reachable from the robot's own
 // devices only.
+// With `lockstep` a simulator steps the robot (coulomb serve): the channel is the robot's
+// clock, a cycle starting at each CycleTick with the tick's stamp; the datagrams before the
+// tick are that cycle's.
 class UdpDeviceInput : public InputChannel {
  public:
   struct Config {
     UdpEndpoint listen;
     Stamp max_age{Stamp::from_seconds(0.1)};
     int max_datagrams_per_read{256};  // a flood is drained over several cycles, never all at once
+    bool lockstep{false};
   };
   explicit UdpDeviceInput(Config config);
   std::string name() const override { return "udp-devices"; }
   void open() override;
   void read(Stamp now, RawPercepts& into, FaultReports& faults) override;
+  bool is_cycle_clock() const override { return config_.lockstep; }
+  std::optional<Stamp> wait_for_cycle(double seconds) override;
   std::uint16_t local_port() const;
 
  private:
+  void take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated, RawPercepts& into,
+                      FaultReports& faults);
   void take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into, FaultReports& faults);
   Config config_;
   std::optional<UdpSocket> socket_;
@@ -77,6 +89,12 @@ class UdpDeviceInput : public InputChannel {
   };
   Stream vision_, encoders_;
   std::array<std::uint8_t, kMaxDeviceDatagramBytes + 1> buffer_{};
+  struct Held {
+    DeviceDatagram datagram;
+    bool truncated{false};
+  };
+  std::vector<Held> held_;  // lockstep: what came before the tick, at most max_datagrams_per_read
+  std::size_t held_dropped_{0};
 };
 
 // Actuator commands to the motor and kicker driver at `motors`, numbered in sequence.

@@ -81,6 +81,11 @@ class AgentStack {
   // With no layer known (the overrun happened between layer calls) it is only logged.
   void report_overrun(std::optional<LayerId> layer, double seconds);
 
+  // A robot stepped by a simulator (coulomb serve): its gate's lockstep clock gives each
+  // cycle's stamp (Gate::wait_for_cycle). Between cycles only.
+  bool stepped_by_clock() const { return gate_->has_cycle_clock(); }
+  std::optional<Stamp> wait_for_cycle(double seconds) { return gate_->wait_for_cycle(seconds); }
+
   // Writes the checkpoint now, as a robot shutting down does; call it between cycles only.
   void checkpoint_now() { save_checkpoint(trace_.stamp); }
   // Commands the wheels to stand still and the kicker and handler off, through the gate's

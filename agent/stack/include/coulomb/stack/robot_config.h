@@ -4,12 +4,15 @@
 // looked up by name in the ChannelRegistry. The team (θ, tree) and the drive come from the
 // bundle; this file is what differs from one robot of the team to the next.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "coulomb/gate/channel_registry.h"
 #include "coulomb/gate/channel_spec.h"
 #include "coulomb/gate/gate.h"
+#include "coulomb/gate/udp_channels.h"
+#include "coulomb/protocol/referee.h"
 
 namespace coulomb {
 
@@ -18,10 +21,16 @@ constexpr int kRobotConfigFormatVersion = 1;
 struct RobotConfig {
   std::string file;
   int player_number{1};  // 1..5; player 1 keeps goal
+  // The colour the team plays in this match (the referee box assigns one per match); none:
+  // the team file's.
+  std::optional<TeamColor> color;
   double period{1.0 / 30.0};      // s between cycle starts
   double watchdog_timeout{0.2};   // s a cycle may run before the watchdog trips (RobotDriver)
   std::string checkpoint_path;    // absolute, or relative to the robot file's folder
   double checkpoint_interval{1.0};  // s
+  // Where a lockstep robot sends its decision trace after each cycle (trace_wire.h): the
+  // simulator that steps it. Required with a lockstep clock, refused without one.
+  std::optional<UdpEndpoint> telemetry;
   std::vector<ChannelSpec> inputs, outputs;
 };
 

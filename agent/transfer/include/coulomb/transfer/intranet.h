@@ -29,4 +29,8 @@ struct DecodedDatagram {
 // nullopt on any defect; `error` (if given) says which.
 std::optional<DecodedDatagram> decode_datagram(const RawDatagram& raw, const char** error = nullptr);
 
+// The header's player byte without decoding the rest: a player's own number, or the player a
+// coach datagram is for (0: every player). -1 for a datagram too short to have one.
+inline int datagram_player(const RawDatagram& raw) { return raw.size > 4 ? raw.bytes[4] : -1; }
+
 }  // namespace coulomb

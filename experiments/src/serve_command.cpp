@@ -1,0 +1,80 @@
+#include "serve_command.h"
+
+#include <filesystem>
+#include <ostream>
+#include <random>
+#include <stdexcept>
+
+#include "coulomb/core/atomic_write.h"
+#include "served_robots.h"
+
+namespace coulomb {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh team key per served match: a secret, so from the system's entropy, not from the
+// match's seeded generators (which decide the game and are known to anyone with the seed).
+IntranetKey fresh_key() {
+  std::random_device entropy;
+  IntranetKey key;
+  for (std::uint8_t& b : key.bytes) b = static_cast<std::uint8_t>(entropy() & 0xff);
+  return key;
+}
+
+std::string hex(const IntranetKey& key) {
+  static const char* digits = "0123456789abcdef";
+  std::string s;
+  for (std::uint8_t b : key.bytes) {
+    s += digits[b >> 4];
+    s += digits[b & 0xf];
+  }
+  return s + "\n";
+}
+
+std::string robot_name(int r) { return std::string(team_of(r) == 0 ? "m" : "c") + std::to_string(r % kPlayersPerTeam + 1); }
+
+}  // namespace
+
+MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
+  if (o.robots.empty()) throw std::invalid_argument("--robots FOLDER is required: the robot files are written there");
+  if (!(o.deadline > 0.0 && o.deadline <= 60.0)) throw std::invalid_argument("--deadline must be in (0, 60] s");
+  parse_endpoint(o.address + ":0");  // a dotted quad, or std::invalid_argument
+  MatchConfig config = match_config(o.match);
+
+  ServedRobotsConfig net_config;
+  net_config.address = o.address;
+  net_config.deadline = o.deadline;
+  net_config.keys = {fresh_key(), fresh_key()};
+  ServedRobots robots(net_config);
+  config.remote = &robots;
+  Match game(config);  // refuses faults the robots cannot take, and opens the log, before any file is written
+
+  fs::create_directories(o.robots);
+  const char* key_files[2] = {"magenta.key", "cyan.key"};
+  for (int team = 0; team < 2; ++team)
+    write_file_atomically((fs::path(o.robots) / key_files[team]).string(), hex(net_config.keys[static_cast<std::size_t>(team)]),
+                          0600);
+  for (int r = 0; r < kRobots; ++r) {
+    const std::string name = robot_name(r);
+    // A checkpoint of an earlier served match would restore that game's state into this one.
+    fs::remove(fs::path(o.robots) / (name + ".checkpoint"));
+    write_file_atomically((fs::path(o.robots) / (name + ".xml")).string(),
+                          robots.robot_file(r, config.scene.control_period(), key_files[team_of(r)], name + ".checkpoint"));
+  }
+  out << "coulomb serve: robot files in " << o.robots << " (m1.xml .. c5.xml); waiting up to " << o.start_timeout
+      << " s for the robots" << std::endl;
+  const std::vector<int> missing = robots.wait_for_robots(o.start_timeout);
+  if (!missing.empty()) {
+    std::string names;
+    for (int r : missing) names += (names.empty() ? "" : ", ") + robot_name(r);
+    throw std::runtime_error("robots not up after " + std::to_string(o.start_timeout) + " s: " + names);
+  }
+  out << "coulomb serve: all ten robots up; playing in lockstep" << std::endl;
+  MatchResult result = game.run();
+  out << "coulomb serve: " << robots.lost() << " robot-cycles lost (no trace by the deadline), " << robots.refused()
+      << " datagrams refused" << std::endl;
+  return result;
+}
+
+}  // namespace coulomb

@@ -1,0 +1,25 @@
+#pragma once
+// `coulomb serve`: the MuJoCo match with its ten robots as coulomb-robot processes, stepped in
+// lockstep over loopback (served_robots.h). It writes each robot's robot file and the two team
+// keys into a folder, waits for the robots, plays the match and writes the same replay log
+// `coulomb match` writes with the same seed. The base stations and the referee run inside it.
+#include <iosfwd>
+#include <string>
+
+#include "match_command.h"
+
+namespace coulomb {
+
+struct ServeOptions {
+  MatchOptions match;
+  std::string robots;  // folder for the robot files (m1.xml .. c5.xml), team keys and checkpoints
+  std::string address{"127.0.0.1"};
+  double deadline{2.0};        // s a cycle waits for a robot
+  double start_timeout{60.0};  // s to wait for every robot to come up
+};
+
+// Throws ConfigError / std::invalid_argument for bad input (before anything is written) and
+// std::runtime_error for robots that do not come up.
+MatchResult serve_match(const ServeOptions& options, std::ostream& out);
+
+}  // namespace coulomb

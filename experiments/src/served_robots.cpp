@@ -1,0 +1,200 @@
+#include "served_robots.h"
+
+#include <poll.h>
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "coulomb/gate/device_wire.h"
+#include "coulomb/gate/udp_intranet.h"
+#include "coulomb/stack/trace_wire.h"
+
+namespace coulomb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string endpoint_text(const UdpEndpoint& e) { return e.address + ":" + std::to_string(e.port); }
+
+// A port the kernel calls free now. The robot binds it a moment later; on loopback, with
+// ports picked from the ephemeral range, another process taking it between is unlikely, and
+// then the robot fails to start with the port named, not silently.
+std::uint16_t free_port(const std::string& address) { return UdpSocket::bound({address, 0}).local_port(); }
+
+std::uint64_t system_micros() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+}  // namespace
+
+ServedRobots::ServedRobots(ServedRobotsConfig config) : config_(std::move(config)) {
+  sender_.emplace(UdpSocket::bound({config_.address, 0}));
+  for (int team = 0; team < 2; ++team) {
+    team_intranet_[static_cast<std::size_t>(team)].emplace(UdpSocket::bound({config_.address, 0}));
+    openers_[static_cast<std::size_t>(team)].emplace(config_.keys[static_cast<std::size_t>(team)]);
+    // As a base station started again is newer than anything its players took before.
+    coach_sequence_[static_cast<std::size_t>(team)] = system_micros();
+  }
+  for (Robot& r : robots_) {
+    r.motors.emplace(UdpSocket::bound({config_.address, 0}));
+    r.telemetry.emplace(UdpSocket::bound({config_.address, 0}));
+    r.devices = {config_.address, free_port(config_.address)};
+    r.intranet = {config_.address, free_port(config_.address)};
+  }
+}
+
+std::string ServedRobots::robot_file(int robot, double period, const std::string& key_file,
+                                     const std::string& checkpoint_file) const {
+  const Robot& r = robots_[static_cast<std::size_t>(robot)];
+  const int team = team_of(robot);
+  char period_text[40];
+  std::snprintf(period_text, sizeof period_text, "%.17g", period);  // the scene's, to the last bit
+  std::string x;
+  x += "<?xml version=\"1.0\"?>\n";
+  x += "<!-- Written by coulomb serve: this robot stepped in lockstep by the simulator on loopback. -->\n";
+  x += "<coulomb-robot format=\"1\">\n";
+  x += "  <player number=\"" + std::to_string(robot % kPlayersPerTeam + 1) + "\" color=\"" +
+       (team == 0 ? "Magenta" : "Cyan") + "\"/>\n";
+  x += std::string("  <cycle period=\"") + period_text + "\"/>\n";
+  if (!checkpoint_file.empty()) x += "  <checkpoint file=\"" + checkpoint_file + "\" interval=\"1\"/>\n";
+  x += "  <telemetry address=\"" + endpoint_text({config_.address, r.telemetry->local_port()}) + "\"/>\n";
+  x += "  <input channel=\"udp-devices\" listen=\"" + endpoint_text(r.devices) + "\" clock=\"lockstep\"/>\n";
+  x += "  <input channel=\"udp-intranet\" listen=\"" + endpoint_text(r.intranet) + "\" key=\"" + key_file + "\"/>\n";
+  x += "  <output channel=\"udp-intranet\" peers=\"" +
+       endpoint_text({config_.address, team_intranet_[static_cast<std::size_t>(team)]->local_port()}) + "\" key=\"" +
+       key_file + "\"/>\n";
+  x += "  <output channel=\"udp-motors\" local=\"" + config_.address + ":0\" motors=\"" +
+       endpoint_text({config_.address, r.motors->local_port()}) + "\"/>\n";
+  x += "</coulomb-robot>\n";
+  return x;
+}
+
+std::vector<int> ServedRobots::wait_for_robots(double seconds) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    std::vector<int> missing;
+    std::array<pollfd, kRobots> fds{};
+    for (int r = 0; r < kRobots; ++r) {
+      Robot& robot = robots_[static_cast<std::size_t>(r)];
+      bool truncated = false;
+      while (const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated)) {
+        const auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
+        if (d && d->kind == TraceKind::Hello && d->player == r % kPlayersPerTeam + 1) robot.heard = true;
+        else ++refused_;
+      }
+      if (!robot.heard) missing.push_back(r);
+      fds[static_cast<std::size_t>(r)] = {robot.telemetry->native_handle(), POLLIN, 0};
+    }
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (missing.empty() || left <= 0.0) return missing;
+    ::poll(fds.data(), fds.size(), static_cast<int>(left * 1000.0) + 1);
+  }
+}
+
+void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
+                            std::array<RemoteCycle, kRobots>& out) {
+  // The intranet first, every robot's, then the devices: the intranet datagrams have the most
+  // time to land in their sockets before a robot's tick starts its cycle.
+  for (int r = 0; r < kRobots; ++r) {
+    const int team = team_of(r);
+    for (const RawDatagram& d : percepts[static_cast<std::size_t>(r)]->datagrams) {
+      const std::size_t n = seal_datagram(config_.keys[static_cast<std::size_t>(team)], 0,
+                                          ++coach_sequence_[static_cast<std::size_t>(team)], d, sealed_);
+      sender_->send_to(robots_[static_cast<std::size_t>(r)].intranet, sealed_.data(), n);
+    }
+  }
+  for (int r = 0; r < kRobots; ++r) {
+    const RawPercepts& p = *percepts[static_cast<std::size_t>(r)];
+    Robot& robot = robots_[static_cast<std::size_t>(r)];
+    EncoderFrame encoders;
+    encoders.wheel_speeds = p.encoders.speeds;
+    encoders.ball_in_handler = p.ball_in_handler;
+    encoders.kicker_ready = p.kicker == KickerStatus::Ready;
+    DeviceDatagram d = encode_device(encoders, robot.encoder_sequence++, now);
+    sender_->send_to(robot.devices, d.bytes.data(), d.size);
+    if (p.vision_fresh) {
+      VisionFrame frame;
+      frame.objects = p.vision;
+      d = encode_device(frame, robot.vision_sequence++, now);
+      sender_->send_to(robot.devices, d.bytes.data(), d.size);
+    }
+    d = encode_device(CycleTick{}, robot.tick_sequence++, now);
+    sender_->send_to(robot.devices, d.bytes.data(), d.size);
+  }
+
+  for (RemoteCycle& c : out) {
+    c.answered = false;
+    c.commanded = false;
+    c.command = ActuatorCommand{};
+  }
+  const auto deadline = Clock::now() + std::chrono::duration<double>(config_.deadline);
+  for (;;) {
+    std::array<pollfd, 2 * kRobots> fds{};
+    int waiting = 0;
+    for (int r = 0; r < kRobots; ++r) {
+      drain_robot(r, now, out[static_cast<std::size_t>(r)]);
+      if (out[static_cast<std::size_t>(r)].answered) continue;
+      const Robot& robot = robots_[static_cast<std::size_t>(r)];
+      fds[static_cast<std::size_t>(2 * waiting)] = {robot.telemetry->native_handle(), POLLIN, 0};
+      fds[static_cast<std::size_t>(2 * waiting + 1)] = {robot.motors->native_handle(), POLLIN, 0};
+      ++waiting;
+    }
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (waiting == 0 || left <= 0.0) break;
+    ::poll(fds.data(), static_cast<nfds_t>(2 * waiting), static_cast<int>(left * 1000.0) + 1);
+  }
+  for (const RemoteCycle& c : out)
+    if (!c.answered) ++lost_;
+  for (int team = 0; team < 2; ++team) drain_intranet(team, out);
+}
+
+// The robot's motor command and trace of this cycle; an older one (a robot that answered after
+// an earlier deadline) is dropped.
+void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
+  Robot& robot = robots_[static_cast<std::size_t>(r)];
+  bool truncated = false;
+  // Motors first: a robot sends its command inside its cycle and its trace after it.
+  while (const auto n = robot.motors->receive(buffer_.data(), buffer_.size(), truncated)) {
+    const auto d = truncated ? std::nullopt : decode_device(buffer_.data(), *n);
+    if (!d || d->kind != DeviceKind::Actuators) {
+      ++refused_;
+      continue;
+    }
+    if (d->stamp != now) continue;
+    const auto intranet = out.command.intranet;
+    out.command = std::get<ActuatorCommand>(d->payload);
+    out.command.intranet = intranet;
+    out.commanded = true;
+  }
+  while (const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated)) {
+    auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
+    if (!d || d->player != r % kPlayersPerTeam + 1) {
+      ++refused_;
+      continue;
+    }
+    if (d->kind != TraceKind::Trace || d->stamp != now) continue;  // a hello of a robot started again, a late trace
+    out.trace = std::move(d->trace);
+    out.answered = true;
+  }
+}
+
+void ServedRobots::drain_intranet(int team, std::array<RemoteCycle, kRobots>& out) {
+  UdpSocket& socket = *team_intranet_[static_cast<std::size_t>(team)];
+  IntranetOpener& opener = *openers_[static_cast<std::size_t>(team)];
+  bool truncated = false;
+  while (const auto n = socket.receive(buffer_.data(), buffer_.size(), truncated)) {
+    RawDatagram datagram;
+    int sender = -1;
+    if (truncated || opener.open(buffer_.data(), *n, datagram, sender) != SealVerdict::Accepted ||
+        intranet_sender(datagram) != sender || sender < 1) {
+      ++refused_;
+      continue;
+    }
+    RemoteCycle& c = out[static_cast<std::size_t>(team * kPlayersPerTeam + sender - 1)];
+    if (!c.command.intranet.push_back(datagram)) ++refused_;
+  }
+}
+
+}  // namespace coulomb

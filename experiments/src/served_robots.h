@@ -1,0 +1,66 @@
+#pragma once
+// coulomb serve's side of the wire: the match's ten robots as coulomb-robot processes on
+// loopback, stepped in lockstep. Each cycle every robot gets, over exactly the channels a
+// real robot has (configs/README.md, "Device datagrams", "Team intranet"), the coach's
+// datagrams the match delivers to it (sealed with its team's key), its encoder reading and
+// camera frame, then the cycle's tick; the cycle ends when every robot's trace for it has come
+// back, or at the deadline (that robot's command is lost). What the robots tell their team is
+// opened with the team key and handed to the match, which carries it over its seeded intranet.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coulomb/env/remote_robots.h"
+#include "coulomb/gate/intranet_seal.h"
+#include "coulomb/gate/udp_channels.h"
+
+namespace coulomb {
+
+struct ServedRobotsConfig {
+  std::string address{"127.0.0.1"};  // every socket's, serve's and the robots'
+  double deadline{2.0};               // s a cycle waits for a robot's trace
+  std::array<IntranetKey, 2> keys;    // Magenta's, Cyan's
+};
+
+class ServedRobots : public RemoteRobots {
+ public:
+  // Binds serve's sockets and picks a free port for each robot's devices and intranet.
+  explicit ServedRobots(ServedRobotsConfig config);
+
+  // robot.xml of robot r (0..4 Magenta, 5..9 Cyan) in lockstep with this server; `key_file`
+  // and `checkpoint_file` as the file should name them.
+  std::string robot_file(int robot, double period, const std::string& key_file, const std::string& checkpoint_file) const;
+
+  // Waits until every robot has said it is up, at most `seconds`; the robots not heard from.
+  std::vector<int> wait_for_robots(double seconds);
+
+  void exchange(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
+                std::array<RemoteCycle, kRobots>& out) override;
+
+  std::uint64_t refused() const { return refused_; }  // datagrams that were not what they should be
+  std::uint64_t lost() const { return lost_; }        // robot-cycles without a trace by the deadline
+
+ private:
+  struct Robot {
+    UdpEndpoint devices, intranet;  // the robot's own ports
+    std::optional<UdpSocket> motors, telemetry;  // serve's, one pair per robot
+    std::uint32_t vision_sequence{0}, encoder_sequence{0}, tick_sequence{0};
+    bool heard{false};
+  };
+  void drain_robot(int r, Stamp now, RemoteCycle& out);
+  void drain_intranet(int team, std::array<RemoteCycle, kRobots>& out);
+
+  ServedRobotsConfig config_;
+  std::array<Robot, kRobots> robots_;
+  std::array<std::optional<UdpSocket>, 2> team_intranet_;  // where each team's players report
+  std::array<std::optional<IntranetOpener>, 2> openers_;
+  std::optional<UdpSocket> sender_;  // serve's datagrams to the robots
+  std::array<std::uint64_t, 2> coach_sequence_{};
+  SealedDatagram sealed_{};
+  std::array<std::uint8_t, 512> buffer_{};
+  std::uint64_t refused_{0}, lost_{0};
+};
+
+}  // namespace coulomb
