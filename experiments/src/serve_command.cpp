@@ -1,5 +1,6 @@
 #include "serve_command.h"
 
+#include <chrono>
 #include <filesystem>
 #include <ostream>
 #include <random>
@@ -71,9 +72,11 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
     throw std::runtime_error("robots not up after " + std::to_string(o.start_timeout) + " s: " + names);
   }
   out << "coulomb serve: all ten robots up; playing in lockstep" << std::endl;
+  const auto started = std::chrono::steady_clock::now();
   MatchResult result = game.run();
-  out << "coulomb serve: " << robots.lost() << " robot-cycles lost (no trace by the deadline), " << robots.refused()
-      << " datagrams refused" << std::endl;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out << "coulomb serve: " << result.cycles << " cycles in " << wall << " s of wall time; " << robots.lost()
+      << " robot-cycles lost (no trace by the deadline), " << robots.refused() << " datagrams refused" << std::endl;
   return result;
 }
 

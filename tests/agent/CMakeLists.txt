@@ -19,7 +19,7 @@ coulomb_test(agent_coach_tests SOURCES coach/line_pose_test.cpp coach/coach_agen
 coulomb_test(agent_supervisor_tests SOURCES supervisor/supervisor_test.cpp supervisor/checkpoint_test.cpp
   LIBS coulomb_agent_supervisor)
 coulomb_test(agent_stack_tests SOURCES stack/agent_stack_test.cpp stack/snapshot_test.cpp stack/robot_driver_test.cpp stack/drive_spec_test.cpp
-                                    stack/robot_config_test.cpp
+                                    stack/robot_config_test.cpp stack/trace_wire_test.cpp
   LIBS coulomb_agent_stack)
 coulomb_test(agent_stack_allocation_tests SOURCES stack/allocation_test.cpp LIBS coulomb_agent_stack)
 

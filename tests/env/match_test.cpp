@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -152,6 +153,68 @@ TEST(Match, AnExceptionWindowThrowsOnceInEachRobotItNamesAllAsMuchAsOne) {
   for (int r = 0; r < kRobots; ++r) {
     EXPECT_EQ(m.agent(r).events().count(EventKind::Exception, LayerId::Decision), 1u) << r;
     EXPECT_EQ(m.agent(r).supervisor().restarts(LayerId::Decision), 1u) << r;
+  }
+}
+
+TEST(Match, ThePlayersLearnTheRefereesCommandsThroughTheirBaseStationOverTheIntranet) {
+  // The kick-off at t = 0 reaches the players after the intranet's latency (0.05 s: the
+  // second cycle after it), not at once; a player cut off from the intranet never hears it.
+  MatchConfig c = config("chaser", 2, 0.2);
+  c.faults.push_back(parse_fault("intranet-loss:c2:0-12"));
+  Match m(c);
+  const auto heard_kickoff = [&](int robot) { return m.agent(robot).trace().world.game.set_piece == SetPiece::KickOff; };
+  ASSERT_TRUE(m.step());
+  EXPECT_FALSE(heard_kickoff(0));
+  std::array<int, kRobots> heard_at{};
+  heard_at.fill(-1);
+  for (int cycle = 2; cycle <= 10 && m.step(); ++cycle)
+    for (int r = 0; r < kRobots; ++r)
+      if (heard_at[static_cast<std::size_t>(r)] < 0 && heard_kickoff(r)) heard_at[static_cast<std::size_t>(r)] = cycle;
+  const double latency_cycles = c.scene.intranet_latency / c.scene.control_period();
+  for (int r = 0; r < kRobots; ++r) {
+    if (r == kPlayersPerTeam + 1) {
+      EXPECT_EQ(heard_at[static_cast<std::size_t>(r)], -1) << "c2 heard the kick-off with its intranet down";
+      continue;
+    }
+    // The relay repeats the command every cycle for a second: a lost copy costs a cycle.
+    EXPECT_GE(heard_at[static_cast<std::size_t>(r)], 1 + static_cast<int>(std::ceil(latency_cycles))) << r;
+    EXPECT_LE(heard_at[static_cast<std::size_t>(r)], 6) << r;
+  }
+}
+
+// Robots in other processes that never answer: every command is lost, counted per team, and
+// a body with no command never drives.
+struct SilentRobots : RemoteRobots {
+  int exchanges{0};
+  void exchange(Stamp, const std::array<const RawPercepts*, kRobots>& percepts, std::array<RemoteCycle, kRobots>& out) override {
+    ++exchanges;
+    for (const RawPercepts* p : percepts) EXPECT_TRUE(p->encoders.fresh);  // the devices' side is played
+    for (RemoteCycle& cycle : out) cycle.answered = false;
+  }
+};
+
+TEST(Match, ARemoteRobotThatNeverAnswersLosesEachCommandAndItsBodyCoasts) {
+  MatchConfig c = config("chaser", 2, 0.1);
+  SilentRobots silent;
+  c.remote = &silent;
+  Match m(c);
+  double fastest = 0.0;  // the referee may carry a robot to its place; its wheels never drive it
+  while (m.step())
+    for (int robot = 0; robot < kRobots; ++robot) fastest = std::max(fastest, m.simulation().robot_velocity_world(robot).norm());
+  const MatchResult r = m.result();
+  EXPECT_EQ(silent.exchanges, r.cycles);
+  EXPECT_EQ(r.teams[0].lost_commands, static_cast<std::size_t>(r.cycles) * kPlayersPerTeam);
+  EXPECT_EQ(r.teams[1].lost_commands, static_cast<std::size_t>(r.cycles) * kPlayersPerTeam);
+  EXPECT_LT(fastest, 0.05);
+}
+
+TEST(Match, RobotsInOtherProcessesTakeNoInjectedExceptionNorCorruptFrame) {
+  SilentRobots silent;
+  for (const char* fault : {"exception:m1:Decision:1-2", "corrupt-vision:c3:1-2"}) {
+    MatchConfig c = config("chaser", 2, 0.1);
+    c.remote = &silent;
+    c.faults.push_back(parse_fault(fault));
+    EXPECT_THROW(Match m(c), std::invalid_argument) << fault;
   }
 }
 

@@ -105,5 +105,11 @@ add_test(NAME sweep_trains_seeds_evaluates_and_resumes
 # The simulator over the wire: ten coulomb-robot processes stepped in lockstep by coulomb serve
 # write the in-process match's replay log, byte for byte.
 add_test(NAME serve_lockstep_writes_the_in_process_log
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_lockstep.sh ${coulomb_cli} $<TARGET_FILE:coulomb-robot> ${configs})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_lockstep.sh ${coulomb_cli} $<TARGET_FILE:coulomb-robot> ${configs}
+    ${PROJECT_SOURCE_DIR}/experiments/scripts)
 set_tests_properties(serve_lockstep_writes_the_in_process_log PROPERTIES TIMEOUT 300 PROCESSORS 2)
+# A fault the robots in other processes cannot take is refused before anything is written.
+add_test(NAME cli_serve_refuses_what_remote_robots_cannot_take
+  COMMAND sh -c "rm -rf serve-refused; COULOMB_REGISTRY=off ${coulomb_cli} serve --home ${configs}/teams/baseline.xml --away ${configs}/teams/chaser.xml --robots serve-refused --fault exception:m1:Decision:1-2; echo exit=$?; test ! -e serve-refused && echo nothing-written")
+set_tests_properties(cli_serve_refuses_what_remote_robots_cannot_take PROPERTIES
+  PASS_REGULAR_EXPRESSION "coulomb: error: robots in other processes take no exception.*exit=2.*nothing-written")

@@ -52,6 +52,24 @@ TEST(AtomicWrite, ASymlinkIsFollowedAndStaysALink) {
   EXPECT_EQ(read_all(dir / "later.txt"), "made");
 }
 
+TEST(AtomicWrite, ASecretIsOwnerOnlyEvenOverAStaleTempFile) {
+  TempDir d;
+  const std::string key = (d.path / "team.key").string();
+  write_file_atomically(key, "open\n");  // 0644 less the umask
+  const std::string stale = key + ".tmp." + std::to_string(::getpid());
+  { std::ofstream(stale) << "a stale temp, readable by all"; }
+  ::chmod(stale.c_str(), 0644);
+  write_file_atomically(key, "secret\n", 0600);
+  struct stat st{};
+  ASSERT_EQ(::stat(key.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 077, 0u);
+  std::ifstream in(key);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "secret");
+  EXPECT_FALSE(std::filesystem::exists(stale));
+}
+
 TEST(AtomicWrite, AFifoIsWrittenThroughNotReplacedByAFile) {
   TempDir dir;
   const std::string fifo = dir / "pipe";

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -72,6 +74,20 @@ TEST(DeviceWire, EncoderAndActuatorDatagramsRoundTrip) {
   EXPECT_EQ(got_c.kick_elevation_deg, 30.0);
   EXPECT_FALSE(got_c.handler_on);
   EXPECT_EQ(got_c.stamp, Stamp{6});
+}
+
+TEST(DeviceWire, ACycleTickIsAHeaderWithItsStampAndNothingElse) {
+  const DeviceDatagram d = encode_device(CycleTick{}, 9, Stamp{1234567});
+  EXPECT_EQ(d.size, kDeviceHeaderBytes);
+  const auto got = decode_device(d.bytes.data(), d.size);
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->kind, DeviceKind::CycleTick);
+  EXPECT_EQ(got->sequence, 9u);
+  EXPECT_EQ(got->stamp, Stamp{1234567});
+  std::array<std::uint8_t, kDeviceHeaderBytes + 1> longer{};
+  std::copy_n(d.bytes.begin(), d.size, longer.begin());
+  longer[20] = 1;  // a payload byte a tick cannot have
+  EXPECT_FALSE(decode_device(longer.data(), longer.size()).has_value());
 }
 
 TEST(DeviceWire, AFullFrameFitsAndEveryCutOfItIsRefused) {

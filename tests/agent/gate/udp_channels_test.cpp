@@ -135,6 +135,56 @@ TEST(UdpDeviceInput, AFloodIsDrainedABoundedNumberPerCycle) {
   EXPECT_TRUE(faults.empty());
 }
 
+TEST(UdpDeviceInput, InLockstepACycleIsWhatCameBeforeItsTickAndRunsOnTheTicksClock) {
+  UdpDeviceInput input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 256, true});
+  input.open();
+  ASSERT_TRUE(input.is_cycle_clock());
+  Device simulator;
+  const std::uint16_t port = input.local_port();
+  EXPECT_FALSE(input.wait_for_cycle(0.01).has_value());  // no tick yet
+  const Stamp first = Stamp::from_seconds(0.5), second = Stamp::from_seconds(0.5 + 1.0 / 30.0);
+  EncoderFrame e;
+  e.wheel_speeds = {0.1, 0.2, 0.3};
+  simulator.send(encode_device(e, 0, first), port);
+  simulator.send(encode_device(ball_at(2.0), 0, first), port);
+  simulator.send(encode_device(CycleTick{}, 0, first), port);
+  simulator.send(encode_device(ball_at(3.0), 1, second), port);  // the next cycle's
+  simulator.send(encode_device(CycleTick{}, 1, second), port);
+  const std::optional<Stamp> tick = input.wait_for_cycle(1.0);
+  ASSERT_TRUE(tick.has_value());
+  EXPECT_EQ(*tick, first);
+  RawPercepts p;
+  FaultReports faults;
+  input.read(*tick, p, faults);
+  EXPECT_TRUE(faults.empty());
+  ASSERT_TRUE(p.vision_fresh);
+  ASSERT_EQ(p.vision.size(), 1u);
+  EXPECT_EQ(p.vision[0].distance, 2.0);  // not the next cycle's frame, already in the socket
+  EXPECT_TRUE(p.encoders.fresh);
+  EXPECT_EQ(p.encoders.speeds[2], 0.3);
+  const std::optional<Stamp> next = input.wait_for_cycle(1.0);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(*next, second);
+  p = RawPercepts{};
+  input.read(*next, p, faults);
+  ASSERT_EQ(p.vision.size(), 1u);
+  EXPECT_EQ(p.vision[0].distance, 3.0);
+  EXPECT_FALSE(p.encoders.fresh);  // none came in that cycle
+}
+
+TEST(UdpDeviceInput, OnItsOwnClockARobotIgnoresCycleTicks) {
+  Robot robot;
+  Device simulator;
+  EXPECT_FALSE(robot.input.is_cycle_clock());
+  EXPECT_FALSE(robot.input.wait_for_cycle(0.0).has_value());
+  simulator.send(encode_device(CycleTick{}, 0, Stamp::from_seconds(1.0)), robot.input.local_port());
+  simulator.send(encode_device(ball_at(2.0), 0, Stamp::from_seconds(1.0)), robot.input.local_port());
+  robot.settle();
+  robot.read(Stamp::from_seconds(1.0));
+  EXPECT_TRUE(robot.faults.empty());
+  EXPECT_EQ(robot.percepts.vision.size(), 1u);
+}
+
 TEST(UdpActuatorOutput, SendsEachCommandInSequenceToTheMotorDriver) {
   UdpSocket driver = UdpSocket::bound({"127.0.0.1", 0});
   UdpActuatorOutput out(UdpActuatorOutput::Config{{"127.0.0.1", 0}, {"127.0.0.1", driver.local_port()}});

@@ -70,6 +70,21 @@ TEST(RobotConfig, TheIntranetKeyIsFoundBesideTheRobotFileAndMustBeTheOwnersOnly)
 }
 
 // Each defect is one ConfigError naming the file and the line it is on.
+TEST(RobotConfig, ALockstepRobotIsSteppedByItsDevicesClockAndReportsToItsSimulator) {
+  const RobotConfig c = parse_robot_config(
+      robot_file("  <player number=\"3\" color=\"Cyan\"/>\n  <telemetry address=\"127.0.0.1:7000\"/>\n"
+                 "  <input channel=\"udp-devices\" listen=\"127.0.0.1:0\" clock=\"lockstep\"/>\n"
+                 "  <output channel=\"udp-motors\" motors=\"127.0.0.1:5001\"/>\n"),
+      "robot.xml", registry());
+  EXPECT_EQ(c.color, TeamColor::Cyan);
+  ASSERT_TRUE(c.telemetry.has_value());
+  EXPECT_EQ(c.telemetry->port, 7000);
+  EXPECT_TRUE(make_gate(c, registry())->has_cycle_clock());
+  const RobotConfig wall = parse_robot_config(robot_file("  <player number=\"3\"/>\n" + kChannels), "robot.xml", registry());
+  EXPECT_FALSE(wall.color.has_value());  // the team file's colour
+  EXPECT_FALSE(make_gate(wall, registry())->has_cycle_clock());
+}
+
 TEST(RobotConfig, EachDefectNamesTheFileAndLine) {
   struct Case {
     std::string body;
@@ -110,6 +125,16 @@ TEST(RobotConfig, EachDefectNamesTheFileAndLine) {
       {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" max_datagrams_per_read=\"1.5\"/>\n"
        "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
        4, "must be whole"},
+      {"  <player number=\"2\" color=\"Red\"/>\n" + kChannels, 3, "unknown team color 'Red'"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" clock=\"lockstep\"/>\n"
+       "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
+       2, "a lockstep robot needs <telemetry"},
+      {"  <player number=\"2\"/>\n  <telemetry address=\"127.0.0.1:7000\"/>\n" + kChannels, 2,
+       "<telemetry> is for a lockstep robot"},
+      {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" clock=\"simulated\"/>\n"
+       "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
+       4, "option 'clock' must be wall or lockstep"},
+      {"  <player number=\"2\"/>\n  <telemetry address=\"127.0.0.1:0\"/>\n" + kChannels, 4, "telemetry address needs a port"},
   };
   for (const Case& c : cases) {
     try {

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Plays `coulomb serve` with its ten robots as coulomb-robot processes on this machine: starts
+# serve, waits for the robot files it writes, starts one coulomb-robot per file (Magenta's from
+# the home bundle, Cyan's from the away bundle), waits for serve, stops the robots.
+#   serve_with_robots.sh COULOMB COULOMB_ROBOT HOME_BUNDLE AWAY_BUNDLE ROBOTS_DIR SERVE_ARGS...
+# serve's output goes to stdout, each robot's to ROBOTS_DIR/<robot>.out. Exit: serve's.
+set -euo pipefail
+coulomb=$1 robot=$2 home=$3 away=$4 dir=$5
+shift 5
+pids=()
+stop_robots() {
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+}
+trap stop_robots EXIT
+rm -f "$dir/c5.xml"
+"$coulomb" serve --robots "$dir" "$@" &
+server=$!
+for _ in $(seq 1 600); do [ -f "$dir/c5.xml" ] || ! kill -0 "$server" 2>/dev/null && break; sleep 0.05; done
+if [ -f "$dir/c5.xml" ]; then
+  for team in m c; do
+    bundle=$home
+    [ "$team" = c ] && bundle=$away
+    for n in 1 2 3 4 5; do
+      "$robot" --bundle "$bundle" --config "$dir/$team$n.xml" > "$dir/$team$n.out" 2>&1 &
+      pids+=($!)
+    done
+  done
+fi
+status=0
+wait "$server" || status=$?
+exit "$status"
