@@ -266,6 +266,7 @@ void Match::act(double dt) {
 
 bool Match::step() {
   if (referee_.ended()) return false;
+  cycle_lost_ = 0;
   const double t = sim_.time();
   const Stamp now = Stamp::from_seconds(t);
   RefereeCommands issued;
@@ -382,6 +383,7 @@ void Match::take_remote_cycle(int r) {
   if (!c.answered) {
     command.kick = false;  // a lost command kicks nothing
     ++lost_commands_[static_cast<std::size_t>(r)];
+    cycle_lost_ = static_cast<std::uint16_t>(cycle_lost_ | (1u << r));
   } else {
     remote_traces_[static_cast<std::size_t>(r)] = c.trace;
     remote_faults_[static_cast<std::size_t>(team_of(r))] += c.trace.faults.size();
@@ -458,6 +460,7 @@ void Match::record_frame(const RefereeCommands& issued, const RefereeCalls& call
   f.last_command = referee_.last_command();
   for (RefereeCommand c : issued) f.issued.push_back(c);
   for (const RefereeCall& c : calls) f.calls.push_back(c);
+  f.lost = cycle_lost_;
   f.holder = holder_;
   f.touch = cycle_touch_;
   f.kicker = cycle_kicker_;

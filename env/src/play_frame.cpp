@@ -145,6 +145,17 @@ void append_frame_json(const PlayFrame& f, std::string& out) {
     out += '}';
   }
   out += ']';
+  if (f.lost != 0) {
+    out += ",\"lost\":[";
+    bool first_lost = true;
+    for (int r = 0; r < kFrameRobots; ++r)
+      if ((f.lost >> r) & 1u) {
+        if (!first_lost) out += ',';
+        first_lost = false;
+        append_int(out, r);
+      }
+    out += ']';
+  }
 }
 
 void append_robot_json(const RobotFrame& r, std::string& out) {
@@ -201,6 +212,11 @@ PlayFrame parse_frame_json(const nlohmann::json& r) {
     call.restart = enum_named<SetPiece>(c.at("restart").get<std::string>(), "restart");
     call.impulse = finite(c.at("impulse"));
     if (!f.calls.push_back(call)) throw std::invalid_argument("too many calls in one cycle");
+  }
+  if (r.contains("lost")) {
+    if (!r.at("lost").is_array()) throw std::invalid_argument("lost must be an array");
+    for (const nlohmann::json& robot : r.at("lost"))
+      f.lost = static_cast<std::uint16_t>(f.lost | (1u << robot_index(robot, false)));
   }
   const nlohmann::json& robots = r.at("robots");
   if (!robots.is_array() || robots.size() != static_cast<std::size_t>(kFrameRobots))

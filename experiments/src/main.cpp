@@ -185,6 +185,8 @@ int run_command(int argc, char** argv) {
       ->check(kFinitePositive);
   serve_cmd->add_option("--start-timeout", serving.start_timeout, "Seconds to wait for all ten robots to come up")
       ->check(kFinitePositive);
+  serve_cmd->add_option("--checkpoint-interval", serving.checkpoint_interval,
+                        "Match seconds between each robot's checkpoints (0: none), as robot.xml's <checkpoint>");
 
   coulomb::StatsOptions stats;
   CLI::App* stats_cmd = app.add_subcommand("stats", "Soccer measures of replay logs: goals by kind, shots, passes, fouls, restarts, kinematics");

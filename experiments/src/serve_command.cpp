@@ -40,6 +40,8 @@ std::string robot_name(int r) { return std::string(team_of(r) == 0 ? "m" : "c") 
 MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   if (o.robots.empty()) throw std::invalid_argument("--robots FOLDER is required: the robot files are written there");
   if (!(o.deadline > 0.0 && o.deadline <= 60.0)) throw std::invalid_argument("--deadline must be in (0, 60] s");
+  if (!(o.checkpoint_interval == 0.0 || (o.checkpoint_interval >= 0.1 && o.checkpoint_interval <= 3600.0)))
+    throw std::invalid_argument("--checkpoint-interval must be 0 (none) or 0.1 .. 3600 s");
   parse_endpoint(o.address + ":0");  // a dotted quad, or std::invalid_argument
   MatchConfig config = match_config(o.match);
 
@@ -60,8 +62,10 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
     const std::string name = robot_name(r);
     // A checkpoint of an earlier served match would restore that game's state into this one.
     fs::remove(fs::path(o.robots) / (name + ".checkpoint"));
+    const std::string checkpoint = o.checkpoint_interval > 0.0 ? name + ".checkpoint" : "";
     write_file_atomically((fs::path(o.robots) / (name + ".xml")).string(),
-                          robots.robot_file(r, config.scene.control_period(), key_files[team_of(r)], name + ".checkpoint"));
+                          robots.robot_file(r, config.scene.control_period(), key_files[team_of(r)], checkpoint,
+                                            o.checkpoint_interval));
   }
   out << "coulomb serve: robot files in " << o.robots << " (m1.xml .. c5.xml); waiting up to " << o.start_timeout
       << " s for the robots" << std::endl;

@@ -17,11 +17,6 @@ using Clock = std::chrono::steady_clock;
 
 std::string endpoint_text(const UdpEndpoint& e) { return e.address + ":" + std::to_string(e.port); }
 
-// A port the kernel calls free now. The robot binds it a moment later; on loopback, with
-// ports picked from the ephemeral range, another process taking it between is unlikely, and
-// then the robot fails to start with the port named, not silently.
-std::uint16_t free_port(const std::string& address) { return UdpSocket::bound({address, 0}).local_port(); }
-
 std::uint64_t system_micros() {
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
@@ -40,13 +35,12 @@ ServedRobots::ServedRobots(ServedRobotsConfig config) : config_(std::move(config
   for (Robot& r : robots_) {
     r.motors.emplace(UdpSocket::bound({config_.address, 0}));
     r.telemetry.emplace(UdpSocket::bound({config_.address, 0}));
-    r.devices = {config_.address, free_port(config_.address)};
-    r.intranet = {config_.address, free_port(config_.address)};
+    r.devices = r.intranet = {config_.address, 0};
   }
 }
 
 std::string ServedRobots::robot_file(int robot, double period, const std::string& key_file,
-                                     const std::string& checkpoint_file) const {
+                                     const std::string& checkpoint_file, double checkpoint_interval) const {
   const Robot& r = robots_[static_cast<std::size_t>(robot)];
   const int team = team_of(robot);
   char period_text[40];
@@ -58,10 +52,13 @@ std::string ServedRobots::robot_file(int robot, double period, const std::string
   x += "  <player number=\"" + std::to_string(robot % kPlayersPerTeam + 1) + "\" color=\"" +
        (team == 0 ? "Magenta" : "Cyan") + "\"/>\n";
   x += std::string("  <cycle period=\"") + period_text + "\"/>\n";
-  if (!checkpoint_file.empty()) x += "  <checkpoint file=\"" + checkpoint_file + "\" interval=\"1\"/>\n";
+  char interval_text[40];
+  std::snprintf(interval_text, sizeof interval_text, "%.17g", checkpoint_interval);
+  if (!checkpoint_file.empty())
+    x += "  <checkpoint file=\"" + checkpoint_file + "\" interval=\"" + interval_text + "\"/>\n";
   x += "  <telemetry address=\"" + endpoint_text({config_.address, r.telemetry->local_port()}) + "\"/>\n";
-  x += "  <input channel=\"udp-devices\" listen=\"" + endpoint_text(r.devices) + "\" clock=\"lockstep\"/>\n";
-  x += "  <input channel=\"udp-intranet\" listen=\"" + endpoint_text(r.intranet) + "\" key=\"" + key_file + "\"/>\n";
+  x += "  <input channel=\"udp-devices\" listen=\"" + config_.address + ":0\" clock=\"lockstep\"/>\n";
+  x += "  <input channel=\"udp-intranet\" listen=\"" + config_.address + ":0\" key=\"" + key_file + "\"/>\n";
   x += "  <output channel=\"udp-intranet\" peers=\"" +
        endpoint_text({config_.address, team_intranet_[static_cast<std::size_t>(team)]->local_port()}) + "\" key=\"" +
        key_file + "\"/>\n";
@@ -81,8 +78,7 @@ std::vector<int> ServedRobots::wait_for_robots(double seconds) {
       bool truncated = false;
       while (const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated)) {
         const auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
-        if (d && d->kind == TraceKind::Hello && d->player == r % kPlayersPerTeam + 1) robot.heard = true;
-        else ++refused_;
+        if (!d || d->kind != TraceKind::Hello || !take_hello(r, *d)) ++refused_;
       }
       if (!robot.heard) missing.push_back(r);
       fds[static_cast<std::size_t>(r)] = {robot.telemetry->native_handle(), POLLIN, 0};
@@ -91,6 +87,21 @@ std::vector<int> ServedRobots::wait_for_robots(double seconds) {
     if (missing.empty() || left <= 0.0) return missing;
     ::poll(fds.data(), fds.size(), static_cast<int>(left * 1000.0) + 1);
   }
+}
+
+bool ServedRobots::take_hello(int r, const DecodedTrace& hello) {
+  if (hello.player != r % kPlayersPerTeam + 1 || hello.ports.intranet == 0) return false;  // not this robot's, or deaf
+  Robot& robot = robots_[static_cast<std::size_t>(r)];
+  robot.devices.port = hello.ports.devices;
+  robot.intranet.port = hello.ports.intranet;
+  robot.heard = true;
+  return true;
+}
+
+// A robot not heard from yet has no port to send to: what it misses, it misses as a robot
+// switched off does.
+void ServedRobots::send(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {
+  if (to.port != 0) sender_->send_to(to, data, size);
 }
 
 void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
@@ -102,7 +113,7 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
     for (const RawDatagram& d : percepts[static_cast<std::size_t>(r)]->datagrams) {
       const std::size_t n = seal_datagram(config_.keys[static_cast<std::size_t>(team)], 0,
                                           ++coach_sequence_[static_cast<std::size_t>(team)], d, sealed_);
-      sender_->send_to(robots_[static_cast<std::size_t>(r)].intranet, sealed_.data(), n);
+      send(robots_[static_cast<std::size_t>(r)].intranet, sealed_.data(), n);
     }
   }
   for (int r = 0; r < kRobots; ++r) {
@@ -113,15 +124,15 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
     encoders.ball_in_handler = p.ball_in_handler;
     encoders.kicker_ready = p.kicker == KickerStatus::Ready;
     DeviceDatagram d = encode_device(encoders, robot.encoder_sequence++, now);
-    sender_->send_to(robot.devices, d.bytes.data(), d.size);
+    send(robot.devices, d.bytes.data(), d.size);
     if (p.vision_fresh) {
       VisionFrame frame;
       frame.objects = p.vision;
       d = encode_device(frame, robot.vision_sequence++, now);
-      sender_->send_to(robot.devices, d.bytes.data(), d.size);
+      send(robot.devices, d.bytes.data(), d.size);
     }
     d = encode_device(CycleTick{}, robot.tick_sequence++, now);
-    sender_->send_to(robot.devices, d.bytes.data(), d.size);
+    send(robot.devices, d.bytes.data(), d.size);
   }
 
   for (RemoteCycle& c : out) {
@@ -130,20 +141,25 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
     c.command = ActuatorCommand{};
   }
   const auto deadline = Clock::now() + std::chrono::duration<double>(config_.deadline);
+  std::array<pollfd, 2 * kRobots> fds{};
+  std::array<int, 2 * kRobots> robot_of{};
   for (;;) {
-    std::array<pollfd, 2 * kRobots> fds{};
-    int waiting = 0;
+    nfds_t n = 0;
     for (int r = 0; r < kRobots; ++r) {
-      drain_robot(r, now, out[static_cast<std::size_t>(r)]);
       if (out[static_cast<std::size_t>(r)].answered) continue;
       const Robot& robot = robots_[static_cast<std::size_t>(r)];
-      fds[static_cast<std::size_t>(2 * waiting)] = {robot.telemetry->native_handle(), POLLIN, 0};
-      fds[static_cast<std::size_t>(2 * waiting + 1)] = {robot.motors->native_handle(), POLLIN, 0};
-      ++waiting;
+      fds[n] = {robot.motors->native_handle(), POLLIN, 0};
+      robot_of[n++] = r;
+      fds[n] = {robot.telemetry->native_handle(), POLLIN, 0};
+      robot_of[n++] = r;
     }
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
-    if (waiting == 0 || left <= 0.0) break;
-    ::poll(fds.data(), static_cast<nfds_t>(2 * waiting), static_cast<int>(left * 1000.0) + 1);
+    if (n == 0 || left <= 0.0) break;
+    if (::poll(fds.data(), n, static_cast<int>(left * 1000.0) + 1) <= 0) continue;
+    // Only the robots that sent something are read: ten robots answer one by one.
+    for (nfds_t i = 0; i < n; i += 2)
+      if ((fds[i].revents | fds[i + 1].revents) != 0)
+        drain_robot(robot_of[i], now, out[static_cast<std::size_t>(robot_of[i])]);
   }
   for (const RemoteCycle& c : out)
     if (!c.answered) ++lost_;
@@ -174,7 +190,11 @@ void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
       ++refused_;
       continue;
     }
-    if (d->kind != TraceKind::Trace || d->stamp != now) continue;  // a hello of a robot started again, a late trace
+    if (d->kind == TraceKind::Hello) {  // a robot started again, or whose gate moved a port: its next cycle goes there
+      if (!take_hello(r, *d)) ++refused_;
+      continue;
+    }
+    if (d->stamp != now) continue;  // a late trace, of a cycle whose deadline passed
     out.trace = std::move(d->trace);
     out.answered = true;
   }

@@ -15,6 +15,7 @@
 #include "coulomb/env/remote_robots.h"
 #include "coulomb/gate/intranet_seal.h"
 #include "coulomb/gate/udp_channels.h"
+#include "coulomb/stack/trace_wire.h"
 
 namespace coulomb {
 
@@ -26,12 +27,14 @@ struct ServedRobotsConfig {
 
 class ServedRobots : public RemoteRobots {
  public:
-  // Binds serve's sockets and picks a free port for each robot's devices and intranet.
+  // Binds serve's sockets. The robots bind their own ports (any free one) and say which in
+  // their hello, so no port is promised to a robot that another process could take first.
   explicit ServedRobots(ServedRobotsConfig config);
 
   // robot.xml of robot r (0..4 Magenta, 5..9 Cyan) in lockstep with this server; `key_file`
-  // and `checkpoint_file` as the file should name them.
-  std::string robot_file(int robot, double period, const std::string& key_file, const std::string& checkpoint_file) const;
+  // and `checkpoint_file` (empty: none) as the file should name them.
+  std::string robot_file(int robot, double period, const std::string& key_file, const std::string& checkpoint_file,
+                         double checkpoint_interval) const;
 
   // Waits until every robot has said it is up, at most `seconds`; the robots not heard from.
   std::vector<int> wait_for_robots(double seconds);
@@ -44,12 +47,14 @@ class ServedRobots : public RemoteRobots {
 
  private:
   struct Robot {
-    UdpEndpoint devices, intranet;  // the robot's own ports
+    UdpEndpoint devices, intranet;  // the robot's own ports, from its latest hello (0: not heard)
     std::optional<UdpSocket> motors, telemetry;  // serve's, one pair per robot
     std::uint32_t vision_sequence{0}, encoder_sequence{0}, tick_sequence{0};
     bool heard{false};
   };
   void drain_robot(int r, Stamp now, RemoteCycle& out);
+  bool take_hello(int r, const DecodedTrace& hello);
+  void send(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
   void drain_intranet(int team, std::array<RemoteCycle, kRobots>& out);
 
   ServedRobotsConfig config_;

@@ -113,3 +113,7 @@ add_test(NAME cli_serve_refuses_what_remote_robots_cannot_take
   COMMAND sh -c "rm -rf serve-refused; COULOMB_REGISTRY=off ${coulomb_cli} serve --home ${configs}/teams/baseline.xml --away ${configs}/teams/chaser.xml --robots serve-refused --fault exception:m1:Decision:1-2; echo exit=$?; test ! -e serve-refused && echo nothing-written")
 set_tests_properties(cli_serve_refuses_what_remote_robots_cannot_take PROPERTIES
   PASS_REGULAR_EXPRESSION "coulomb: error: robots in other processes take no exception.*exit=2.*nothing-written")
+add_test(NAME serve_robot_killed_resumes_from_its_checkpoint
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_robot_killed.sh ${coulomb_cli} $<TARGET_FILE:coulomb-robot> ${configs}
+    ${PROJECT_SOURCE_DIR}/experiments/scripts)
+set_tests_properties(serve_robot_killed_resumes_from_its_checkpoint PROPERTIES TIMEOUT 300 PROCESSORS 2)

@@ -27,6 +27,13 @@ bool Gate::has_cycle_clock() const {
   return false;
 }
 
+std::optional<std::uint16_t> Gate::listening_port(const std::string& channel) const {
+  for (const auto& c : inputs_)
+    if (c->name() == channel)
+      if (const auto port = c->listening_port()) return port;
+  return std::nullopt;
+}
+
 std::optional<Stamp> Gate::wait_for_cycle(double seconds) {
   for (auto& c : inputs_)
     if (c->is_cycle_clock()) return c->wait_for_cycle(seconds);

@@ -104,14 +104,22 @@ static int step_in_lockstep(const RobotProgramOptions& o, const RobotConfig& rob
   std::size_t cycles = 0, escaped = 0;
   bool stepped = false;
   double last_hello = -1.0;
+  RobotPorts announced;
   int signal = 0;
+  // The ports the robot listens on, which its robot file may leave to the kernel (port 0).
+  const auto ports = [&] {
+    return RobotPorts{stack.listening_port("udp-devices").value_or(0), stack.listening_port("udp-intranet").value_or(0)};
+  };
   while (signal == 0 && (o.seconds <= 0.0 || elapsed() < o.seconds)) {
-    // Until the first tick the simulator does not know this robot is up: it says so, ten
-    // times a second (a robot restarted mid-match too).
-    if (!stepped && (last_hello < 0.0 || elapsed() - last_hello >= 0.1)) {
-      const TraceDatagram hello = encode_hello(robot.player_number, Stamp{});
+    // Until the first tick the simulator does not know this robot is up, nor where it
+    // listens: it says so ten times a second (a robot restarted mid-match too), and again
+    // at once when a restarted gate moved a port.
+    const RobotPorts now_listening = ports();
+    if ((!stepped && (last_hello < 0.0 || elapsed() - last_hello >= 0.1)) || (stepped && !(now_listening == announced))) {
+      const TraceDatagram hello = encode_hello(robot.player_number, Stamp{}, now_listening);
       telemetry.send_to(*robot.telemetry, hello.bytes.data(), hello.size);
       last_hello = elapsed();
+      announced = now_listening;
     }
     if (const std::optional<Stamp> stamp = stack.wait_for_cycle(0.05)) {
       try {

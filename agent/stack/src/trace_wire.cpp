@@ -59,9 +59,11 @@ TraceDatagram encode_trace(const CycleTrace& t, int player) {
   return d;
 }
 
-TraceDatagram encode_hello(int player, Stamp stamp) {
+TraceDatagram encode_hello(int player, Stamp stamp, RobotPorts ports) {
   TraceDatagram d;
-  const ByteWriter w = header(d, TraceKind::Hello, player, stamp);
+  ByteWriter w = header(d, TraceKind::Hello, player, stamp);
+  w.u16(ports.devices);
+  w.u16(ports.intranet);
   d.size = static_cast<std::uint16_t>(w.size());
   return d;
 }
@@ -86,7 +88,13 @@ std::optional<DecodedTrace> decode_trace(const std::uint8_t* data, std::size_t s
   if (d.stamp.micros < 0) return refuse("negative stamp");
   CycleTrace& t = d.trace;
   t.stamp = d.stamp;
-  if (d.kind == TraceKind::Hello) return r.ok() && r.at_end() ? std::optional<DecodedTrace>(d) : refuse("wrong length");
+  if (d.kind == TraceKind::Hello) {
+    d.ports.devices = r.u16();
+    d.ports.intranet = r.u16();
+    if (!r.ok() || !r.at_end()) return refuse("wrong length");
+    if (d.ports.devices == 0) return refuse("no devices port");  // the intranet's may be 0: none
+    return d;
+  }
   t.decision.strategy = r.i16();
   t.decision.local = r.i16();
   const std::uint8_t atomic = r.u8(), reason = r.u8(), kick = r.u8(), up = r.u8();

@@ -62,13 +62,18 @@ TEST(TraceWire, WhatTheReplayLogRecordsRoundTripsBitForBit) {
   EXPECT_EQ(r.decision.path[47], 215);
 }
 
-TEST(TraceWire, AHelloIsItsHeaderOnly) {
-  const TraceDatagram d = encode_hello(5, Stamp{});
-  EXPECT_EQ(d.size, 16);
+TEST(TraceWire, AHelloSaysWhereTheRobotListens) {
+  const TraceDatagram d = encode_hello(5, Stamp{}, {40001, 40002});
+  EXPECT_EQ(d.size, 20);
   const auto got = decode_trace(d.bytes.data(), d.size);
   ASSERT_TRUE(got.has_value());
   EXPECT_EQ(got->kind, TraceKind::Hello);
   EXPECT_EQ(got->player, 5);
+  EXPECT_EQ(got->ports, (RobotPorts{40001, 40002}));
+  const TraceDatagram deaf = encode_hello(5, Stamp{}, {40001, 0});  // no intranet: still a hello
+  EXPECT_TRUE(decode_trace(deaf.bytes.data(), deaf.size).has_value());
+  const TraceDatagram nowhere = encode_hello(5, Stamp{}, {0, 40002});
+  EXPECT_FALSE(decode_trace(nowhere.bytes.data(), nowhere.size).has_value());
 }
 
 TEST(TraceWire, EveryCutAndEachDefectIsRefusedWhole) {

@@ -120,6 +120,7 @@ class Match {
   std::array<CycleTrace, kRobots> remote_traces_{};
   std::array<std::size_t, 2> remote_faults_{};
   std::array<std::size_t, kRobots> lost_commands_{};
+  std::uint16_t cycle_lost_{0};  // bit r: robot r's command lost this cycle
   std::vector<std::mt19937_64> sensor_rng_;
   std::mt19937_64 intranet_rng_;
   std::mt19937_64 kicker_rng_;

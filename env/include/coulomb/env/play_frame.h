@@ -58,6 +58,9 @@ struct PlayFrame {
   int kicker{-1};   // robot whose kick left this cycle
   std::uint64_t contacts{0};  // bit pair_index(a, b): robots a and b in contact at the cycle's end
   BoundedVector<RefereeCall, 4> calls;
+  // Bit r: robot r's command for this cycle was lost (a robot in another process that did not
+  // answer by the deadline, coulomb serve); logged as "lost" only when there is one.
+  std::uint16_t lost{0};
   std::array<RobotFrame, kFrameRobots> robots{};
 };
 

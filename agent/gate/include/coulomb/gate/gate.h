@@ -2,6 +2,7 @@
 // The Gate layer (thesis §2.1, §5.1): the only layer that touches the world. Input channels
 // (vision, encoders, refbox, intranet, ...) fill the raw percepts; output channels (motor
 // drivers, kicker, intranet) execute commands. Swapping a device means swapping one channel.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,8 @@ class InputChannel {
   // for the next cycle's tick and gives its stamp, keeping what came before it for read().
   // nullopt when no tick came in time.
   virtual bool is_cycle_clock() const { return false; }
+  // The UDP port it listens on once open (a robot file may leave the kernel to pick one).
+  virtual std::optional<std::uint16_t> listening_port() const { return std::nullopt; }
   virtual std::optional<Stamp> wait_for_cycle(double /*seconds*/) { return std::nullopt; }
 };
 
@@ -51,6 +54,8 @@ class Gate {
   // The first input channel that is a lockstep clock waits for its tick (InputChannel);
   // nullopt at once when no channel is one.
   bool has_cycle_clock() const;
+  // The listening port of the first input channel named `channel` that has one.
+  std::optional<std::uint16_t> listening_port(const std::string& channel) const;
   std::optional<Stamp> wait_for_cycle(double seconds);
 
   std::vector<std::string> channel_names() const;

@@ -76,6 +76,9 @@ class UdpDeviceInput : public InputChannel {
   bool is_cycle_clock() const override { return config_.lockstep; }
   std::optional<Stamp> wait_for_cycle(double seconds) override;
   std::uint16_t local_port() const;
+  std::optional<std::uint16_t> listening_port() const override {
+    return socket_ ? std::optional<std::uint16_t>(local_port()) : std::nullopt;
+  }
 
  private:
   void take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated, RawPercepts& into,

@@ -36,6 +36,9 @@ class UdpIntranetInput : public InputChannel {
   // in a cycle, the last to arrive replaces the others: the Transfer layer wants the news.
   void read(Stamp now, RawPercepts& into, FaultReports& faults) override;
   std::uint16_t local_port() const;
+  std::optional<std::uint16_t> listening_port() const override {
+    return socket_ ? std::optional<std::uint16_t>(local_port()) : std::nullopt;
+  }
   int count(SealVerdict v) const { return opener_.count(v); }
 
  private:

@@ -85,6 +85,7 @@ class AgentStack {
   // cycle's stamp (Gate::wait_for_cycle). Between cycles only.
   bool stepped_by_clock() const { return gate_->has_cycle_clock(); }
   std::optional<Stamp> wait_for_cycle(double seconds) { return gate_->wait_for_cycle(seconds); }
+  std::optional<std::uint16_t> listening_port(const std::string& channel) const { return gate_->listening_port(channel); }
 
   // Writes the checkpoint now, as a robot shutting down does; call it between cycles only.
   void checkpoint_now() { save_checkpoint(trace_.stamp); }

@@ -5,6 +5,7 @@
 // networked match logs what the robots decided. Format version kTraceWireVersion,
 // little-endian, documented in configs/README.md ("Trace datagrams"):
 //   [0..3] "CLTR"  [4..5] version  [6] kind (1 trace, 2 hello)  [7] player  [8..15] stamp (µs)
+//   hello: the ports the robot's devices and intranet inputs listen on (u16 each)
 //   trace: strategy i16, local i16, atomic u8, psi reason u8, kick u8, layers up (bit l) u8,
 //          F_move, F_kick, F_T (2 f64 each), speed f64, faults n u8 + n × (kind u8, channel u8),
 //          path n u8 + n × i16
@@ -28,14 +29,20 @@ struct TraceDatagram {
 };
 
 TraceDatagram encode_trace(const CycleTrace& trace, int player);
-// A lockstep robot's "ready for the first cycle", sent until that cycle comes.
-TraceDatagram encode_hello(int player, Stamp stamp);
+// A lockstep robot's "I am up, and listen here": sent until its first cycle comes, and again
+// whenever a restarted gate moved a port.
+struct RobotPorts {
+  std::uint16_t devices{0}, intranet{0};
+  bool operator==(const RobotPorts& o) const { return devices == o.devices && intranet == o.intranet; }
+};
+TraceDatagram encode_hello(int player, Stamp stamp, RobotPorts ports);
 
 struct DecodedTrace {
   TraceKind kind{TraceKind::Trace};
   int player{0};
   Stamp stamp{};
   CycleTrace trace;  // only what the wire carries; the rest stays default
+  RobotPorts ports;  // a hello's
 };
 
 std::optional<DecodedTrace> decode_trace(const std::uint8_t* data, std::size_t size, const char** error = nullptr);
