@@ -11,8 +11,10 @@ export COULOMB_REGISTRY=off
 "$coulomb" export "$configs/teams/chaser.xml" --out away > /dev/null
 teams=(--home "$configs/teams/baseline.xml" --away "$configs/teams/chaser.xml" --seed 5 --minutes 0.3333333333)
 "$coulomb" match "${teams[@]}" --log in-process.jsonl --quiet > in-process.txt
+# A generous deadline: a robot process stalled on this shared machine (once for over 2 s in
+# about 100 000 robot-cycles) must not lose a command and change the log.
 if ! "$scripts/serve_with_robots.sh" "$coulomb" "$robot" home away robots "${teams[@]}" --log served.jsonl --quiet \
-     > served.txt 2> served.err; then
+     --deadline 10 > served.txt 2> served.err; then
   echo "serve failed"; cat served.err; tail -n 3 robots/*.out; exit 1
 fi
 cmp in-process.jsonl served.jsonl || { echo "the served match's log differs from the in-process match's"; exit 1; }

@@ -1,7 +1,8 @@
 # libFuzzer targets, one per parser (DESIGN §7). Configure with clang:
 #   CXX=clang++ cmake -B build-fuzz -DCOULOMB_FUZZ=ON -DCOULOMB_ROBOT_BUILD=ON -DCOULOMB_BUILD_TESTS=OFF
 # and run e.g. build-fuzz/fuzz/tree_fuzz -max_total_time=60 configs/trees (`./dev fuzz` does all).
-foreach(target team_file tree snapshot condition datagram device_datagram robot_config checkpoint refbox_stream intranet_seal)
+foreach(target team_file tree snapshot condition datagram device_datagram trace_datagram robot_config checkpoint refbox_stream
+               intranet_seal)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)
   target_link_libraries(${target}_fuzz PRIVATE coulomb_agent_stack)
   target_include_directories(${target}_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -224,6 +224,16 @@ void AgentStack::stop_motors() {
   supervisor_.run(LayerId::Gate, [&] { gate_->write(still); });
 }
 
+void AgentStack::checkpoint_now() {
+  save_checkpoint(trace_.stamp);
+  try {
+    checkpoints_.flush();
+  } catch (const std::exception& e) {
+    events_.record({cycles_, trace_.stamp, EventKind::Exception, LayerId::Gate, Channel::None, FaultKind::Exception, -1,
+                    0.0, std::string("checkpoint not written: ") + e.what()});
+  }
+}
+
 void AgentStack::save_checkpoint(Stamp now) {
   last_checkpoint_ = now;
   try {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/core/number_text.h"
@@ -115,9 +116,66 @@ std::optional<AgentCheckpoint> decode_checkpoint(const std::string& text, std::s
   return c;
 }
 
+CheckpointStore::CheckpointStore(std::string path) : path_(std::move(path)) {
+  if (!path_.empty()) writer_ = std::thread([this] { write_in_background(); });
+}
+
+CheckpointStore::~CheckpointStore() {
+  if (!writer_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  writer_.join();  // it writes what is waiting first
+}
+
+void CheckpointStore::throw_failure() {
+  if (failure_.empty()) return;
+  const std::string why = std::move(failure_);
+  failure_.clear();
+  throw std::runtime_error(why);
+}
+
 void CheckpointStore::save(const AgentCheckpoint& checkpoint) {
   latest_ = checkpoint;
-  if (!path_.empty()) write_file_atomically(path_, encode_checkpoint(checkpoint));
+  if (path_.empty()) return;
+  std::string text = encode_checkpoint(checkpoint);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    waiting_ = std::move(text);
+    throw_failure();
+  }
+  changed_.notify_all();
+}
+
+void CheckpointStore::flush() {
+  if (path_.empty()) return;
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [this] { return !waiting_ && !writing_; });
+  throw_failure();
+}
+
+void CheckpointStore::write_in_background() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [this] { return waiting_ || stopping_; });
+    if (!waiting_) return;  // stopping, and nothing left to write
+    std::string text = std::move(*waiting_);
+    waiting_.reset();
+    writing_ = true;
+    lock.unlock();
+    std::string error;
+    try {
+      write_file_atomically(path_, text);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    lock.lock();
+    writing_ = false;
+    if (!error.empty()) failure_ = error;
+    changed_.notify_all();
+  }
 }
 
 std::optional<AgentCheckpoint> CheckpointStore::load(std::string* error) const {

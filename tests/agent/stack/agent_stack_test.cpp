@@ -175,12 +175,14 @@ TEST(AgentStack, ARebootedRobotResumesFromTheCheckpointOnDisk) {
     for (int c = 0; c < 40; ++c) first.step(c);  // Start at cycle 0; checkpoints at 0 and ~1 s
     ASSERT_EQ(first.stack->trace().world.game.play, PlayState::Running);
   }
-  Rig second(config);  // a new process: nothing in memory, and no Start in its frames
-  EXPECT_EQ(second.stack->events().count(EventKind::CheckpointRestored), 1u);
-  second.input->push(frame(1, false));
-  const CycleTrace& t = second.stack->cycle(Stamp::from_seconds(0.0));
-  EXPECT_EQ(t.world.game.play, PlayState::Running);
-  EXPECT_EQ(t.world.game.half, Half::First);
+  {
+    Rig second(config);  // a new process: nothing in memory, and no Start in its frames
+    EXPECT_EQ(second.stack->events().count(EventKind::CheckpointRestored), 1u);
+    second.input->push(frame(1, false));
+    const CycleTrace& t = second.stack->cycle(Stamp::from_seconds(0.0));
+    EXPECT_EQ(t.world.game.play, PlayState::Running);
+    EXPECT_EQ(t.world.game.half, Half::First);
+  }  // its checkpoint writer is done once it is gone
   std::filesystem::remove_all(dir);
 }
 

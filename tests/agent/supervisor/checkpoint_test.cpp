@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 namespace coulomb {
 namespace {
@@ -86,6 +87,39 @@ TEST(Checkpoint, AGameLineWithTooFewOrTooManyNumbersIsRefused) {
     EXPECT_FALSE(decode_checkpoint(bad + checksum_line(bad), &why).has_value()) << instead;
     EXPECT_NE(why.find("game"), std::string::npos) << why;
   }
+}
+
+TEST(CheckpointStore, WritesInTheBackgroundAndFlushWaitsForTheNewest) {
+  const auto dir = std::filesystem::temp_directory_path() / ("coulomb-ckpt-bg-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "agent.ckpt").string();
+  CheckpointStore store(path);
+  AgentCheckpoint c = sample();
+  for (int i = 0; i < 50; ++i) {  // a burst: the writer may skip to the newest
+    c.cycle = i;
+    store.save(c);
+  }
+  EXPECT_EQ(store.load()->cycle, 49);  // from memory at once
+  store.flush();
+  const auto on_disk = CheckpointStore(path).load();
+  ASSERT_TRUE(on_disk.has_value());
+  EXPECT_EQ(on_disk->cycle, 49);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CheckpointStore, AWriteThatFailedIsReportedByTheNextSaveOrFlush) {
+  CheckpointStore store("/nonexistent-folder-coulomb/agent.ckpt");
+  store.save(sample());
+  EXPECT_THROW(store.flush(), std::runtime_error);
+  store.save(sample());  // failed again, in the background
+  try {
+    store.flush();
+    ADD_FAILURE() << "the second failed write was not reported";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("nonexistent-folder-coulomb"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(store.flush());  // each failure once
+  EXPECT_TRUE(store.load().has_value());  // the checkpoint is still taken, in memory
 }
 
 TEST(CheckpointStore, WritesCrashSafelyAndReloadsFromDisk) {

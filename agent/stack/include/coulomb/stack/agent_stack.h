@@ -87,8 +87,9 @@ class AgentStack {
   std::optional<Stamp> wait_for_cycle(double seconds) { return gate_->wait_for_cycle(seconds); }
   std::optional<std::uint16_t> listening_port(const std::string& channel) const { return gate_->listening_port(channel); }
 
-  // Writes the checkpoint now, as a robot shutting down does; call it between cycles only.
-  void checkpoint_now() { save_checkpoint(trace_.stamp); }
+  // Writes the checkpoint now and waits until it is on disk, as a robot shutting down does;
+  // call it between cycles only.
+  void checkpoint_now();
   // Commands the wheels to stand still and the kicker and handler off, through the gate's
   // outputs: the last command of a robot shutting down. Between cycles only.
   void stop_motors();

@@ -2,8 +2,11 @@
 // The agent's "last recorded state" (thesis §2): what a restarted stack resumes from —
 // the referee's game state, what the coach last said, the ball's last estimate and the last
 // decision. Stored crash-safely (temp file + fsync + rename) as versioned text with a checksum.
+#include <condition_variable>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "coulomb/core/stamp.h"
 #include "coulomb/protocol/datagrams.h"
@@ -35,18 +38,38 @@ std::string encode_checkpoint(const AgentCheckpoint& checkpoint);
 // nullopt (with a reason) for a wrong version, a missing field or a checksum mismatch.
 std::optional<AgentCheckpoint> decode_checkpoint(const std::string& text, std::string* error = nullptr);
 
-// Keeps the newest checkpoint in memory and, when a path is given, on disk.
+// Keeps the newest checkpoint in memory and, when a path is given, on disk. The file is written
+// by a thread of its own: a write (fsync included) took over 2 s on a loaded disk here, and a
+// robot's 30 Hz cycle must not wait for its disk. A save while one is being written replaces
+// the one still waiting; a robot killed during a write keeps the file before it (the write is
+// atomic, coulomb/core/atomic_write.h).
 class CheckpointStore {
  public:
-  explicit CheckpointStore(std::string path = "") : path_(std::move(path)) {}
+  explicit CheckpointStore(std::string path = "");
+  ~CheckpointStore();  // the newest checkpoint is on disk before it goes
+  CheckpointStore(const CheckpointStore&) = delete;
+  CheckpointStore& operator=(const CheckpointStore&) = delete;
+
+  // Throws std::runtime_error with the reason when an earlier write failed (each failure once).
   void save(const AgentCheckpoint& checkpoint);
+  // Waits until the newest checkpoint saved is on disk; throws when its write failed.
+  void flush();
   // The newest checkpoint: from memory, else from the file (e.g. after a process restart).
   std::optional<AgentCheckpoint> load(std::string* error = nullptr) const;
   const std::string& path() const { return path_; }
 
  private:
+  void write_in_background();
+  void throw_failure();  // under mutex_
+
   std::string path_;
   std::optional<AgentCheckpoint> latest_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::optional<std::string> waiting_;  // encoded, not yet being written
+  bool writing_{false}, stopping_{false};
+  std::string failure_;  // the last write's error, until reported
+  std::thread writer_;
 };
 
 }  // namespace coulomb
