@@ -80,7 +80,8 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   MatchResult result = game.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out << "coulomb serve: " << result.cycles << " cycles in " << wall << " s of wall time; " << robots.lost()
-      << " robot-cycles lost (no trace by the deadline), " << robots.refused() << " datagrams refused" << std::endl;
+      << " robot-cycles lost (no trace by the deadline; " << robots.late() << " came later), " << robots.refused()
+      << " datagrams refused, " << robots.unsent() << " not sent" << std::endl;
   return result;
 }
 

@@ -100,8 +100,11 @@ bool ServedRobots::take_hello(int r, const DecodedTrace& hello) {
 
 // A robot not heard from yet has no port to send to: what it misses, it misses as a robot
 // switched off does.
+// Every datagram is delivered: under load the kernel's send buffer fills (loopback frees it only
+// once the receiver has the datagram), and a dropped tick cost its robot the cycle.
 void ServedRobots::send(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {
-  if (to.port != 0) sender_->send_to(to, data, size);
+  if (to.port == 0) return;
+  if (!sender_->send_waiting(to, data, size, config_.deadline)) ++unsent_;
 }
 
 void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
@@ -153,8 +156,15 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
       fds[n] = {robot.telemetry->native_handle(), POLLIN, 0};
       robot_of[n++] = r;
     }
+    if (n == 0) break;
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
-    if (n == 0 || left <= 0.0) break;
+    if (left <= 0.0) {
+      // What arrived counts, however late serve itself looks: a stall of this process (a
+      // page fault, the host) must not lose a robot's answer that is waiting in its socket.
+      for (int r = 0; r < kRobots; ++r)
+        if (!out[static_cast<std::size_t>(r)].answered) drain_robot(r, now, out[static_cast<std::size_t>(r)]);
+      break;
+    }
     if (::poll(fds.data(), n, static_cast<int>(left * 1000.0) + 1) <= 0) continue;
     // Only the robots that sent something are read: ten robots answer one by one.
     for (nfds_t i = 0; i < n; i += 2)
@@ -194,7 +204,10 @@ void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
       if (!take_hello(r, *d)) ++refused_;
       continue;
     }
-    if (d->stamp != now) continue;  // a late trace, of a cycle whose deadline passed
+    if (d->stamp != now) {  // a late trace, of a cycle whose deadline passed
+      ++late_;
+      continue;
+    }
     out.trace = std::move(d->trace);
     out.answered = true;
   }

@@ -44,6 +44,8 @@ class ServedRobots : public RemoteRobots {
 
   std::uint64_t refused() const { return refused_; }  // datagrams that were not what they should be
   std::uint64_t lost() const { return lost_; }        // robot-cycles without a trace by the deadline
+  std::uint64_t unsent() const { return unsent_; }    // datagrams the kernel had no room for within the deadline
+  std::uint64_t late() const { return late_; }        // traces that came after their cycle's deadline
 
  private:
   struct Robot {
@@ -65,7 +67,7 @@ class ServedRobots : public RemoteRobots {
   std::array<std::uint64_t, 2> coach_sequence_{};
   SealedDatagram sealed_{};
   std::array<std::uint8_t, 512> buffer_{};
-  std::uint64_t refused_{0}, lost_{0};
+  std::uint64_t refused_{0}, lost_{0}, unsent_{0}, late_{0};
 };
 
 }  // namespace coulomb

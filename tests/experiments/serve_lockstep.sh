@@ -1,24 +1,33 @@
 #!/usr/bin/env bash
 # coulomb serve with ten coulomb-robot processes on loopback, in lockstep, writes the replay log
 # `coulomb match` writes in one process with the same seed, byte for byte: the robots run
-# what was trained and evaluated. $1 coulomb, $2 coulomb-robot, $3 configs, $4 the scripts folder.
+# what was trained and evaluated. Twice: a 20-second match against the chaser, and a 2-minute
+# baseline match in which the supervisor restarts a layer in three robots (with the ports left
+# to the kernel, a Gate restart once moved a robot's port and cost it a cycle). $1 coulomb, $2 coulomb-robot, $3 configs, $4 the scripts folder.
 set -euo pipefail
 coulomb=$1 robot=$2 configs=$3 scripts=$4 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 export COULOMB_REGISTRY=off
-"$coulomb" export "$configs/teams/baseline.xml" --out home > /dev/null
-"$coulomb" export "$configs/teams/chaser.xml" --out away > /dev/null
-teams=(--home "$configs/teams/baseline.xml" --away "$configs/teams/chaser.xml" --seed 5 --minutes 0.3333333333)
-"$coulomb" match "${teams[@]}" --log in-process.jsonl --quiet > in-process.txt
-# A generous deadline: a robot process stalled on this shared machine (once for over 2 s in
-# about 100 000 robot-cycles) must not lose a command and change the log.
-if ! "$scripts/serve_with_robots.sh" "$coulomb" "$robot" home away robots "${teams[@]}" --log served.jsonl --quiet \
-     --deadline 10 > served.txt 2> served.err; then
-  echo "serve failed"; cat served.err; tail -n 3 robots/*.out; exit 1
-fi
-cmp in-process.jsonl served.jsonl || { echo "the served match's log differs from the in-process match's"; exit 1; }
-grep -q " 0 robot-cycles lost" served.txt || { echo "robot cycles were lost"; cat served.txt; exit 1; }
-diff <(head -1 in-process.txt) <(grep -v "^coulomb serve:" served.txt | head -1)
-grep -q "stopped by SIGTERM after 601 lockstep cycles" robots/m1.out || { echo "m1 did not step every cycle"; cat robots/m1.out; exit 1; }
-echo "served match = in-process match: $(wc -l < served.jsonl) log lines, $(head -1 in-process.txt)"
+"$coulomb" export "$configs/teams/baseline.xml" --out baseline > /dev/null
+"$coulomb" export "$configs/teams/chaser.xml" --out chaser > /dev/null
+
+same_log() {  # away seed minutes
+  local away=$1 seed=$2 minutes=$3 name="$1-$2"
+  local teams=(--home "$configs/teams/baseline.xml" --away "$configs/teams/$away.xml" --seed "$seed" --minutes "$minutes")
+  "$coulomb" match "${teams[@]}" --log "$name-in-process.jsonl" > "$name-in-process.txt"
+  # A generous deadline: a robot process stalled on this shared machine must not lose a
+  # command and change the log.
+  if ! "$scripts/serve_with_robots.sh" "$coulomb" "$robot" baseline "$away" "robots-$name" "${teams[@]}" \
+       --log "$name-served.jsonl" --deadline 10 > "$name-served.txt" 2> "$name-served.err"; then
+    echo "serve failed"; cat "$name-served.err"; tail -n 3 "robots-$name"/*.out; exit 1
+  fi
+  cmp "$name-in-process.jsonl" "$name-served.jsonl" || { echo "$name: the served log differs from the in-process one"; exit 1; }
+  grep -q " 0 robot-cycles lost" "$name-served.txt" || { echo "$name: robot cycles were lost"; cat "$name-served.txt"; exit 1; }
+  diff <(head -1 "$name-in-process.txt") <(grep -v "^coulomb serve:" "$name-served.txt" | head -1)
+  echo "$name: served = in-process, $(wc -l < "$name-served.jsonl") log lines, $(head -1 "$name-in-process.txt"); layer restarts: $(grep '^layer restarts' "$name-in-process.txt" | tr -s ' ')"
+}
+same_log chaser 5 0.3333333333
+grep -q "stopped by SIGTERM after 601 lockstep cycles" robots-chaser-5/m1.out || { echo "m1 did not step every cycle"; cat robots-chaser-5/m1.out; exit 1; }
+same_log baseline 7 2
+grep -q "^layer restarts *1 *2" baseline-7-in-process.txt || { echo "the 2-minute match no longer restarts three Gates: pick another"; exit 1; }

@@ -117,6 +117,20 @@ bool UdpSocket::wait_readable(double seconds) {
   return n > 0;
 }
 
+bool UdpSocket::send_waiting(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size, double seconds) {
+  const sockaddr_in a = to_sockaddr(to);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    if (::sendto(fd_, data, size, 0, reinterpret_cast<const sockaddr*>(&a), sizeof a) >= 0) return true;
+    if (errno == ECONNREFUSED || errno == EINTR) continue;  // an earlier datagram's ICMP; a signal
+    if (errno != EAGAIN && errno != EWOULDBLOCK) throw socket_error("udp send");
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0.0) return false;
+    pollfd p{fd_, POLLOUT, 0};
+    ::poll(&p, 1, static_cast<int>(std::min(left, 1.0) * 1000.0) + 1);
+  }
+}
+
 void UdpSocket::send_to(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {
   const sockaddr_in a = to_sockaddr(to);
   const ssize_t n = ::sendto(fd_, data, size, 0, reinterpret_cast<const sockaddr*>(&a), sizeof a);
@@ -127,10 +141,23 @@ UdpDeviceInput::UdpDeviceInput(Config config) : config_(std::move(config)) {
   to_sockaddr(config_.listen);  // a bad address is a config error now, not at the first cycle
 }
 
+UdpSocket rebind(const UdpEndpoint& configured, std::optional<UdpSocket>& socket) {
+  // A port the kernel picked (0 in the robot file) is kept across restarts: its devices, or
+  // the simulator stepping it, still send there.
+  UdpEndpoint at = configured;
+  if (at.port == 0 && socket) at.port = socket->local_port();
+  socket.reset();
+  try {
+    return UdpSocket::bound(at);
+  } catch (const std::runtime_error&) {
+    if (at.port == configured.port) throw;
+    return UdpSocket::bound(configured);  // taken meanwhile: a new one (a lockstep robot says where)
+  }
+}
+
 void UdpDeviceInput::open() {
   // A restarted gate rebinds: the old socket's queue may hold what broke it.
-  socket_.reset();
-  socket_.emplace(UdpSocket::bound(config_.listen));
+  socket_.emplace(rebind(config_.listen, socket_));
   vision_ = Stream{};
   encoders_ = Stream{};
   held_.clear();

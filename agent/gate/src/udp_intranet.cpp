@@ -46,10 +46,7 @@ UdpIntranetInput::UdpIntranetInput(Config config) : config_(std::move(config)), 
   parse_endpoint(config_.listen.address + ":" + std::to_string(config_.listen.port));  // a bad address fails now
 }
 
-void UdpIntranetInput::open() {
-  socket_.reset();
-  socket_.emplace(UdpSocket::bound(config_.listen));
-}
+void UdpIntranetInput::open() { socket_.emplace(rebind(config_.listen, socket_)); }
 
 std::uint16_t UdpIntranetInput::local_port() const {
   if (!socket_) throw std::logic_error("udp-intranet: not open");

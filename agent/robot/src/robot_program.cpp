@@ -127,6 +127,13 @@ static int step_in_lockstep(const RobotProgramOptions& o, const RobotConfig& rob
       } catch (...) {
         ++escaped;  // as on the wall clock (RobotDriver): the robot keeps its control loop
       }
+      // A port moved by a gate restart in this cycle is told before the trace: the simulator
+      // reads both at once and sends the next cycle to the new port.
+      if (stepped && !(ports() == announced)) {
+        announced = ports();
+        const TraceDatagram hello = encode_hello(robot.player_number, Stamp{}, announced);
+        telemetry.send_to(*robot.telemetry, hello.bytes.data(), hello.size);
+      }
       const TraceDatagram trace = encode_trace(stack.trace(), robot.player_number);
       telemetry.send_to(*robot.telemetry, trace.bytes.data(), trace.size);
       stepped = true;

@@ -172,6 +172,18 @@ TEST(UdpDeviceInput, InLockstepACycleIsWhatCameBeforeItsTickAndRunsOnTheTicksClo
   EXPECT_FALSE(p.encoders.fresh);  // none came in that cycle
 }
 
+TEST(UdpDeviceInput, ARestartedInputListensWhereTheKernelFirstPutIt) {
+  Robot robot;  // listen 127.0.0.1:0
+  const std::uint16_t port = robot.input.local_port();
+  robot.input.open();  // what the supervisor's Gate restart does
+  EXPECT_EQ(robot.input.local_port(), port);  // its devices (or its simulator) still reach it
+  Device camera;
+  camera.send(encode_device(ball_at(2.0), 0, Stamp{}), port);
+  robot.settle();
+  robot.read(Stamp{});
+  EXPECT_EQ(robot.percepts.vision.size(), 1u);
+}
+
 TEST(UdpDeviceInput, OnItsOwnClockARobotIgnoresCycleTicks) {
   Robot robot;
   Device simulator;

@@ -42,13 +42,22 @@ class UdpSocket {
   std::optional<std::size_t> receive(std::uint8_t* buffer, std::size_t capacity, bool& truncated);
   // Waits up to `seconds` for a datagram to arrive; false when none did.
   bool wait_readable(double seconds);
-  // Throws std::runtime_error when the datagram cannot be handed to the network.
+  // Throws std::runtime_error when the datagram cannot be handed to the network. A datagram
+  // the kernel has no room for now is dropped, as the network would: a robot's cycle never
+  // waits for its socket.
   void send_to(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
+  // As send_to, but waits up to `seconds` for room rather than drop the datagram (a simulator
+  // that must deliver every datagram, coulomb serve); false when there was none in time.
+  bool send_waiting(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size, double seconds);
 
  private:
   explicit UdpSocket(int fd) : fd_(fd) {}
   int fd_{-1};
 };
+
+// A socket bound to `configured` in place of `socket` (closed first); a port the kernel picked
+// for `socket` is bound again when `configured` leaves the port to it (port 0).
+UdpSocket rebind(const UdpEndpoint& configured, std::optional<UdpSocket>& socket);
 
 // Vision frames and encoder readings, as the devices send them to `listen`. Each cycle takes
 // the newest frame of each kind that arrived in sequence and on time; every other datagram is
