@@ -1,8 +1,5 @@
 // coulomb-robot --bundle DIR [--player N] [--config ROBOT.xml] [--seconds S]
 // coulomb-robot --bundle DIR --coach [--config COACH.xml] [--seconds S]
-#include <sys/mman.h>
-#include <sys/resource.h>
-
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -15,12 +12,6 @@ int main(int argc, char** argv) {
   // Blocked before any thread starts, so every thread inherits it and only the program's
   // sigtimedwait takes the stop signal.
   coulomb::block_stop_signals();
-  // A control loop must not wait for its own pages to be read back in. Only where locking has
-  // no ceiling (RLIMIT_MEMLOCK unlimited, e.g. root): under a ceiling, memory locked for the
-  // future would turn the program's later allocations into failures.
-  rlimit memlock{};
-  if (::getrlimit(RLIMIT_MEMLOCK, &memlock) == 0 && memlock.rlim_cur == RLIM_INFINITY)
-    ::mlockall(MCL_CURRENT | MCL_FUTURE);
 
   std::string bundle, config;
   double seconds = 0.0;

@@ -39,8 +39,9 @@ std::string encode_checkpoint(const AgentCheckpoint& checkpoint);
 std::optional<AgentCheckpoint> decode_checkpoint(const std::string& text, std::string* error = nullptr);
 
 // Keeps the newest checkpoint in memory and, when a path is given, on disk. The file is written
-// by a thread of its own: a write (fsync included) took over 2 s on a loaded disk here, and a
-// robot's 30 Hz cycle must not wait for its disk. A save while one is being written replaces
+// by a thread of its own: a write ends in two fsyncs, whose time the disk decides (here, idle:
+// 0.6 ms median, 1.8 ms worst of 200; more on a busy disk or a worn card), and a robot's
+// 30 Hz cycle must not wait for its disk. A save while one is being written replaces
 // the one still waiting; a robot killed during a write keeps the file before it (the write is
 // atomic, coulomb/core/atomic_write.h).
 class CheckpointStore {
