@@ -403,6 +403,7 @@ MatchResult Match::result() const {
   m.cycles = cycles_;
   m.dropped_balls = referee_.stats().dropped_balls;
   m.play = stats_.result();
+  m.remote = config_.remote != nullptr;
   for (int team = 0; team < 2; ++team) {
     TeamStats& s = m.teams[static_cast<std::size_t>(team)];
     s.name = (team == 0 ? config_.home : config_.away).name;

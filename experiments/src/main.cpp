@@ -185,8 +185,8 @@ int run_command(int argc, char** argv) {
       ->check(kFinitePositive);
   serve_cmd->add_option("--start-timeout", serving.start_timeout, "Seconds to wait for all ten robots to come up")
       ->check(kFinitePositive);
-  serve_cmd->add_option("--checkpoint-interval", serving.checkpoint_interval,
-                        "Match seconds between each robot's checkpoints (0: none), as robot.xml's <checkpoint>");
+  bool no_checkpoints = false;
+  serve_cmd->add_flag("--no-checkpoints", no_checkpoints, "The robots keep their checkpoints in memory, not in files");
 
   coulomb::StatsOptions stats;
   CLI::App* stats_cmd = app.add_subcommand("stats", "Soccer measures of replay logs: goals by kind, shots, passes, fouls, restarts, kinematics");
@@ -415,6 +415,7 @@ int run_command(int argc, char** argv) {
     } else if (*serve_cmd) {
       // Bad files are refused before the run is recorded, as for a match.
       coulomb::match_config(serving.match);
+      serving.checkpoints = !no_checkpoints;
       std::unique_ptr<coulomb::RegisteredRun> run;
       if (!serving.match.log.empty())
         run = std::make_unique<coulomb::RegisteredRun>(

@@ -50,8 +50,14 @@ std::string format_result(const MatchResult& r) {
     row(name.c_str(), h.set_pieces[static_cast<std::size_t>(p)], a.set_pieces[static_cast<std::size_t>(p)], "%.0f");
   }
   row("faults reported", static_cast<double>(h.faults), static_cast<double>(a.faults), "%.0f");
-  row("layer restarts", static_cast<double>(h.restarts), static_cast<double>(a.restarts), "%.0f");
-  row("stack restarts", static_cast<double>(h.escalations), static_cast<double>(a.escalations), "%.0f");
+  if (r.remote) {  // the robots' own processes know their restarts; serve does not
+    std::snprintf(buf, sizeof buf, "%-22s %12s %12s\n%-22s %12s %12s\n", "layer restarts", "n/a", "n/a", "stack restarts", "n/a",
+                  "n/a");
+    out << buf;
+  } else {
+    row("layer restarts", static_cast<double>(h.restarts), static_cast<double>(a.restarts), "%.0f");
+    row("stack restarts", static_cast<double>(h.escalations), static_cast<double>(a.escalations), "%.0f");
+  }
   if (h.lost_commands + a.lost_commands > 0)  // robots in other processes only (coulomb serve)
     row("commands lost", static_cast<double>(h.lost_commands), static_cast<double>(a.lost_commands), "%.0f");
   std::snprintf(buf, sizeof buf, "dropped balls: %d\n\n", r.dropped_balls);

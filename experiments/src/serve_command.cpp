@@ -40,8 +40,7 @@ std::string robot_name(int r) { return std::string(team_of(r) == 0 ? "m" : "c") 
 MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   if (o.robots.empty()) throw std::invalid_argument("--robots FOLDER is required: the robot files are written there");
   if (!(o.deadline > 0.0 && o.deadline <= 60.0)) throw std::invalid_argument("--deadline must be in (0, 60] s");
-  if (!(o.checkpoint_interval == 0.0 || (o.checkpoint_interval >= 0.1 && o.checkpoint_interval <= 3600.0)))
-    throw std::invalid_argument("--checkpoint-interval must be 0 (none) or 0.1 .. 3600 s");
+  if (!(o.start_timeout > 0.0 && o.start_timeout <= 3600.0)) throw std::invalid_argument("--start-timeout must be in (0, 3600] s");
   parse_endpoint(o.address + ":0");  // a dotted quad, or std::invalid_argument
   MatchConfig config = match_config(o.match);
 
@@ -53,19 +52,27 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   config.remote = &robots;
   Match game(config);  // refuses faults the robots cannot take, and opens the log, before any file is written
 
-  fs::create_directories(o.robots);
+  if (!fs::exists(o.robots)) {
+    fs::create_directories(o.robots);
+    fs::permissions(o.robots, fs::perms::owner_all);  // the team keys live here
+  } else if (!fs::is_directory(o.robots)) {
+    throw std::invalid_argument("--robots " + o.robots + ": not a folder");
+  }
   const char* key_files[2] = {"magenta.key", "cyan.key"};
-  for (int team = 0; team < 2; ++team)
-    write_file_atomically((fs::path(o.robots) / key_files[team]).string(), hex(net_config.keys[static_cast<std::size_t>(team)]),
-                          0600);
+  for (int team = 0; team < 2; ++team) {
+    const fs::path key = fs::path(o.robots) / key_files[team];
+    // A secret goes into a regular file of its own, never through a link or into a FIFO.
+    if (fs::exists(fs::symlink_status(key)) && !fs::is_regular_file(fs::symlink_status(key)))
+      throw std::invalid_argument(key.string() + ": not a regular file; the team key is not written through it");
+    write_file_atomically(key.string(), hex(net_config.keys[static_cast<std::size_t>(team)]), 0600);
+  }
   for (int r = 0; r < kRobots; ++r) {
     const std::string name = robot_name(r);
     // A checkpoint of an earlier served match would restore that game's state into this one.
     fs::remove(fs::path(o.robots) / (name + ".checkpoint"));
-    const std::string checkpoint = o.checkpoint_interval > 0.0 ? name + ".checkpoint" : "";
     write_file_atomically((fs::path(o.robots) / (name + ".xml")).string(),
-                          robots.robot_file(r, config.scene.control_period(), key_files[team_of(r)], checkpoint,
-                                            o.checkpoint_interval));
+                          robots.robot_file(r, config.scene.control_period(), key_files[team_of(r)],
+                                            o.checkpoints ? name + ".checkpoint" : ""));
   }
   out << "coulomb serve: robot files in " << o.robots << " (m1.xml .. c5.xml); waiting up to " << o.start_timeout
       << " s for the robots" << std::endl;

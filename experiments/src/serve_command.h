@@ -16,8 +16,9 @@ struct ServeOptions {
   std::string address{"127.0.0.1"};
   double deadline{2.0};        // s a cycle waits for a robot
   double start_timeout{60.0};  // s to wait for every robot to come up
-  // s of match time between a robot's checkpoints (written and fsynced, as on a robot); 0: none
-  double checkpoint_interval{1.0};
+  // Each robot writes its checkpoint (every match second, as the in-process stacks take theirs)
+  // to the robots folder, to resume from after a restart; false: in memory only.
+  bool checkpoints{true};
 };
 
 // Throws ConfigError / std::invalid_argument for bad input (before anything is written) and

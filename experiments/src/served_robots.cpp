@@ -15,6 +15,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Datagrams of one kind read from one robot's socket per call (a cycle's are 1 to 4).
+constexpr int kMaxPerDrain = 64;
+
 std::string endpoint_text(const UdpEndpoint& e) { return e.address + ":" + std::to_string(e.port); }
 
 std::uint64_t system_micros() {
@@ -27,7 +30,6 @@ std::uint64_t system_micros() {
 ServedRobots::ServedRobots(ServedRobotsConfig config) : config_(std::move(config)) {
   sender_.emplace(UdpSocket::bound({config_.address, 0}));
   for (int team = 0; team < 2; ++team) {
-    team_intranet_[static_cast<std::size_t>(team)].emplace(UdpSocket::bound({config_.address, 0}));
     openers_[static_cast<std::size_t>(team)].emplace(config_.keys[static_cast<std::size_t>(team)]);
     // As a base station started again is newer than anything its players took before.
     coach_sequence_[static_cast<std::size_t>(team)] = system_micros();
@@ -35,12 +37,15 @@ ServedRobots::ServedRobots(ServedRobotsConfig config) : config_(std::move(config
   for (Robot& r : robots_) {
     r.motors.emplace(UdpSocket::bound({config_.address, 0}));
     r.telemetry.emplace(UdpSocket::bound({config_.address, 0}));
+    // A port per robot: a report is taken only from the player whose socket it came to, so a
+    // teammate (who holds the same key) cannot speak for it, as none can in the in-process match.
+    r.reports.emplace(UdpSocket::bound({config_.address, 0}));
     r.devices = r.intranet = {config_.address, 0};
   }
 }
 
 std::string ServedRobots::robot_file(int robot, double period, const std::string& key_file,
-                                     const std::string& checkpoint_file, double checkpoint_interval) const {
+                                     const std::string& checkpoint_file) const {
   const Robot& r = robots_[static_cast<std::size_t>(robot)];
   const int team = team_of(robot);
   char period_text[40];
@@ -52,15 +57,12 @@ std::string ServedRobots::robot_file(int robot, double period, const std::string
   x += "  <player number=\"" + std::to_string(robot % kPlayersPerTeam + 1) + "\" color=\"" +
        (team == 0 ? "Magenta" : "Cyan") + "\"/>\n";
   x += std::string("  <cycle period=\"") + period_text + "\"/>\n";
-  char interval_text[40];
-  std::snprintf(interval_text, sizeof interval_text, "%.17g", checkpoint_interval);
-  if (!checkpoint_file.empty())
-    x += "  <checkpoint file=\"" + checkpoint_file + "\" interval=\"" + interval_text + "\"/>\n";
+  if (!checkpoint_file.empty()) x += "  <checkpoint file=\"" + checkpoint_file + "\"/>\n";
   x += "  <telemetry address=\"" + endpoint_text({config_.address, r.telemetry->local_port()}) + "\"/>\n";
   x += "  <input channel=\"udp-devices\" listen=\"" + config_.address + ":0\" clock=\"lockstep\"/>\n";
   x += "  <input channel=\"udp-intranet\" listen=\"" + config_.address + ":0\" key=\"" + key_file + "\"/>\n";
   x += "  <output channel=\"udp-intranet\" peers=\"" +
-       endpoint_text({config_.address, team_intranet_[static_cast<std::size_t>(team)]->local_port()}) + "\" key=\"" +
+       endpoint_text({config_.address, r.reports->local_port()}) + "\" key=\"" +
        key_file + "\"/>\n";
   x += "  <output channel=\"udp-motors\" local=\"" + config_.address + ":0\" motors=\"" +
        endpoint_text({config_.address, r.motors->local_port()}) + "\"/>\n";
@@ -149,7 +151,7 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
   for (;;) {
     nfds_t n = 0;
     for (int r = 0; r < kRobots; ++r) {
-      if (out[static_cast<std::size_t>(r)].answered) continue;
+      if (out[static_cast<std::size_t>(r)].answered || robots_[static_cast<std::size_t>(r)].absent) continue;
       const Robot& robot = robots_[static_cast<std::size_t>(r)];
       fds[n] = {robot.motors->native_handle(), POLLIN, 0};
       robot_of[n++] = r;
@@ -171,9 +173,15 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
       if ((fds[i].revents | fds[i + 1].revents) != 0)
         drain_robot(robot_of[i], now, out[static_cast<std::size_t>(robot_of[i])]);
   }
-  for (const RemoteCycle& c : out)
-    if (!c.answered) ++lost_;
-  for (int team = 0; team < 2; ++team) drain_intranet(team, out);
+  for (int r = 0; r < kRobots; ++r) {
+    RemoteCycle& c = out[static_cast<std::size_t>(r)];
+    if (robots_[static_cast<std::size_t>(r)].absent) drain_robot(r, now, c);  // what it said meanwhile
+    if (!c.answered) {
+      ++lost_;
+      robots_[static_cast<std::size_t>(r)].absent = true;
+    }
+    drain_reports(r, c);
+  }
 }
 
 // The robot's motor command and trace of this cycle; an older one (a robot that answered after
@@ -181,8 +189,12 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
 void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
   Robot& robot = robots_[static_cast<std::size_t>(r)];
   bool truncated = false;
-  // Motors first: a robot sends its command inside its cycle and its trace after it.
-  while (const auto n = robot.motors->receive(buffer_.data(), buffer_.size(), truncated)) {
+  // Motors first: a robot sends its command inside its cycle and its trace after it. At most
+  // kMaxPerDrain of each a call: a flood is read over the cycle's polls, never without end.
+  int budget = kMaxPerDrain;
+  while (budget-- > 0) {
+    const auto n = robot.motors->receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) break;
     const auto d = truncated ? std::nullopt : decode_device(buffer_.data(), *n);
     if (!d || d->kind != DeviceKind::Actuators) {
       ++refused_;
@@ -194,7 +206,10 @@ void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
     out.command.intranet = intranet;
     out.commanded = true;
   }
-  while (const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated)) {
+  budget = kMaxPerDrain;
+  while (budget-- > 0) {
+    const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) break;
     auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
     if (!d || d->player != r % kPlayersPerTeam + 1) {
       ++refused_;
@@ -202,8 +217,10 @@ void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
     }
     if (d->kind == TraceKind::Hello) {  // a robot started again, or whose gate moved a port: its next cycle goes there
       if (!take_hello(r, *d)) ++refused_;
+      else robot.absent = false;
       continue;
     }
+    robot.absent = false;  // it speaks again: waited for from the next cycle on
     if (d->stamp != now) {  // a late trace, of a cycle whose deadline passed
       ++late_;
       continue;
@@ -213,20 +230,21 @@ void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
   }
 }
 
-void ServedRobots::drain_intranet(int team, std::array<RemoteCycle, kRobots>& out) {
-  UdpSocket& socket = *team_intranet_[static_cast<std::size_t>(team)];
-  IntranetOpener& opener = *openers_[static_cast<std::size_t>(team)];
+void ServedRobots::drain_reports(int r, RemoteCycle& out) {
+  UdpSocket& socket = *robots_[static_cast<std::size_t>(r)].reports;
+  IntranetOpener& opener = *openers_[static_cast<std::size_t>(team_of(r))];
   bool truncated = false;
-  while (const auto n = socket.receive(buffer_.data(), buffer_.size(), truncated)) {
+  for (int budget = kMaxPerDrain; budget > 0; --budget) {
+    const auto n = socket.receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) break;
     RawDatagram datagram;
     int sender = -1;
     if (truncated || opener.open(buffer_.data(), *n, datagram, sender) != SealVerdict::Accepted ||
-        intranet_sender(datagram) != sender || sender < 1) {
+        intranet_sender(datagram) != sender || sender != r % kPlayersPerTeam + 1) {
       ++refused_;
       continue;
     }
-    RemoteCycle& c = out[static_cast<std::size_t>(team * kPlayersPerTeam + sender - 1)];
-    if (!c.command.intranet.push_back(datagram)) ++refused_;
+    if (!out.command.intranet.push_back(datagram)) ++refused_;
   }
 }
 

@@ -32,9 +32,9 @@ class ServedRobots : public RemoteRobots {
   explicit ServedRobots(ServedRobotsConfig config);
 
   // robot.xml of robot r (0..4 Magenta, 5..9 Cyan) in lockstep with this server; `key_file`
-  // and `checkpoint_file` (empty: none) as the file should name them.
-  std::string robot_file(int robot, double period, const std::string& key_file, const std::string& checkpoint_file,
-                         double checkpoint_interval) const;
+  // and `checkpoint_file` (empty: none) as the file should name them. The checkpoint interval
+  // stays the default (1 s), the in-process stacks' too: a layer restart restores the same state.
+  std::string robot_file(int robot, double period, const std::string& key_file, const std::string& checkpoint_file) const;
 
   // Waits until every robot has said it is up, at most `seconds`; the robots not heard from.
   std::vector<int> wait_for_robots(double seconds);
@@ -50,19 +50,21 @@ class ServedRobots : public RemoteRobots {
  private:
   struct Robot {
     UdpEndpoint devices, intranet;  // the robot's own ports, from its latest hello (0: not heard)
-    std::optional<UdpSocket> motors, telemetry;  // serve's, one pair per robot
+    std::optional<UdpSocket> motors, telemetry, reports;  // serve's, for this robot alone
     std::uint32_t vision_sequence{0}, encoder_sequence{0}, tick_sequence{0};
     bool heard{false};
+    // Lost a cycle, and silent since: the next cycles do not wait for it (a dead robot would
+    // cost every cycle the deadline) until it speaks again (a trace, a hello).
+    bool absent{false};
   };
   void drain_robot(int r, Stamp now, RemoteCycle& out);
   bool take_hello(int r, const DecodedTrace& hello);
   void send(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
-  void drain_intranet(int team, std::array<RemoteCycle, kRobots>& out);
+  void drain_reports(int robot, RemoteCycle& out);
 
   ServedRobotsConfig config_;
   std::array<Robot, kRobots> robots_;
-  std::array<std::optional<UdpSocket>, 2> team_intranet_;  // where each team's players report
-  std::array<std::optional<IntranetOpener>, 2> openers_;
+  std::array<std::optional<IntranetOpener>, 2> openers_;  // each team's senders' replay windows
   std::optional<UdpSocket> sender_;  // serve's datagrams to the robots
   std::array<std::uint64_t, 2> coach_sequence_{};
   SealedDatagram sealed_{};

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A robot process killed (kill -9) in the middle of a served match and started again resumes
 # from its checkpoint; the match finishes, and the log counts that robot's lost commands (and
-# no other's). $1 coulomb, $2 coulomb-robot, $3 configs, $4 the scripts folder.
+# no other's): the cycle that waited the deadline, and those while it was down, which serve
+# no longer waits for until it speaks again. $1 coulomb, $2 coulomb-robot, $3 configs, $4 the scripts folder.
 set -euo pipefail
 coulomb=$1 robot=$2 configs=$3 scripts=$4 work=$(mktemp -d)
 restarted=""
@@ -14,18 +15,18 @@ trap cleanup EXIT
 cd "$work"
 export COULOMB_REGISTRY=off
 "$coulomb" export "$configs/teams/baseline.xml" --out team > /dev/null
-"$scripts/serve_with_robots.sh" "$coulomb" "$robot" team team robots --home "$configs/teams/baseline.xml" \
+"$scripts/serve_with_robots.sh" "$coulomb" "$robot" team team "$work/robots" --home "$configs/teams/baseline.xml" \
   --away "$configs/teams/baseline.xml" --seed 4 --minutes 0.5 --log served.jsonl > served.txt 2> served.err &
 served=$!
 # m3 is killed once it has written a checkpoint (after a second of match time) and the match is
 # well under way.
-for _ in $(seq 1 600); do [ -s robots/m3.checkpoint ] && [ -s robots/m3.xml ] && break; sleep 0.05; done
+for _ in $(seq 1 600); do [ -s "$work/robots/m3.checkpoint" ] && [ -s "$work/robots/m3.xml" ] && break; sleep 0.05; done
 sleep 1
-victim=$(pgrep -f -- "--config robots/m3.xml" || true)
+victim=$(pgrep -f -- "--config $work/robots/m3.xml" || true)  # this run's m3, not another test's
 [ -n "$victim" ] || { echo "m3 was not found running"; cat served.err; exit 1; }
 kill -9 "$victim"
 sleep 0.5
-"$robot" --bundle team --config robots/m3.xml > m3-again.out 2>&1 &
+"$robot" --bundle team --config "$work/robots/m3.xml" > m3-again.out 2>&1 &
 restarted=$!
 wait "$served" || { echo "serve failed"; cat served.err; exit 1; }
 kill "$restarted"
@@ -37,5 +38,5 @@ steps=$(sed -n 's/.*after \([0-9]*\) lockstep cycles.*/\1/p' m3-again.out)
 lost_m3=$(grep -c '"lost":\[2\]' served.jsonl || true)
 lost_any=$(grep -c '"lost"' served.jsonl || true)
 [ "$lost_m3" -ge 1 ] && [ "$lost_m3" -eq "$lost_any" ] || { echo "lost: m3 $lost_m3, any $lost_any"; exit 1; }
-grep -q "commands lost.*$lost_m3" served.txt || { echo "the summary does not count m3's $lost_m3 lost commands"; cat served.txt; exit 1; }
+grep -Eq "^commands lost +$lost_m3 +0$" served.txt || { echo "the summary does not count m3's $lost_m3 lost commands"; cat served.txt; exit 1; }
 echo "m3 killed and resumed: $lost_m3 commands lost, $steps cycles after its restart; $(grep '^coulomb serve: [0-9]* cycles' served.txt)"

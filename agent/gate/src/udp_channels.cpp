@@ -201,6 +201,8 @@ std::optional<Stamp> UdpDeviceInput::wait_for_cycle(double seconds) {
         const std::optional<DecodedDevice> d = decode_device(buffer_.data(), *n);
         if (d && d->kind == DeviceKind::CycleTick) return d->stamp;
       }
+      // A flood without a tick ends the wait on time, as silence does.
+      if (Clock::now() >= deadline) return std::nullopt;
       if (held_.size() < static_cast<std::size_t>(config_.max_datagrams_per_read)) {
         Held h;
         h.truncated = truncated;

@@ -87,7 +87,13 @@ int run_robot(const RobotProgramOptions& o, std::ostream& out, std::ostream& err
       << 1.0 / robot.period << " Hz" << std::endl;
 
   try {
-    if (stack->stepped_by_clock()) return step_in_lockstep(o, robot, *stack, out);
+    if (stack->stepped_by_clock()) {
+      if (!robot.telemetry) {  // a clock channel a build registered without the lockstep option
+        err << "coulomb-robot: error: " << robot.file << ": a lockstep robot needs <telemetry address=\"HOST:PORT\"/>\n";
+        return 2;
+      }
+      return step_in_lockstep(o, robot, *stack, out);
+    }
     return drive_until_stopped(o, robot, *stack, out, err);
   } catch (const std::exception& e) {  // a thread that cannot start, a checkpoint that cannot be taken
     err << "coulomb-robot: error: " << e.what() << "\n";
@@ -129,7 +135,7 @@ static int step_in_lockstep(const RobotProgramOptions& o, const RobotConfig& rob
       }
       // A port moved by a gate restart in this cycle is told before the trace: the simulator
       // reads both at once and sends the next cycle to the new port.
-      if (stepped && !(ports() == announced)) {
+      if (!(ports() == announced)) {
         announced = ports();
         const TraceDatagram hello = encode_hello(robot.player_number, Stamp{}, announced);
         telemetry.send_to(*robot.telemetry, hello.bytes.data(), hello.size);

@@ -1,5 +1,6 @@
 #include "coulomb/stack/trace_wire.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "coulomb/core/byte_codec.h"
@@ -10,9 +11,13 @@ namespace {
 constexpr std::uint8_t kMagic[4] = {'C', 'L', 'T', 'R'};
 constexpr std::size_t kHeaderBytes = 16;
 
+// As the replay log writes them (replay_log.cpp): a value that is not a number is 0, and the
+// datagram still decodes.
+double finite(double v) { return std::isfinite(v) ? v : 0.0; }
+
 void vec(ByteWriter& w, const Vec2& v) {
-  w.f64(v.x());
-  w.f64(v.y());
+  w.f64(finite(v.x()));
+  w.f64(finite(v.y()));
 }
 
 Vec2 vec(ByteReader& r) {
@@ -47,7 +52,7 @@ TraceDatagram encode_trace(const CycleTrace& t, int player) {
   vec(w, t.fields[static_cast<int>(VectorType::Move)].vector);
   vec(w, t.fields[static_cast<int>(VectorType::Kick)].vector);
   vec(w, t.motion.decision_vector);
-  w.f64(t.motion.speed);
+  w.f64(finite(t.motion.speed));
   w.u8(static_cast<std::uint8_t>(t.faults.size()));
   for (const FaultReport& f : t.faults) {
     w.u8(static_cast<std::uint8_t>(f.kind));

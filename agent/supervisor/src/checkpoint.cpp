@@ -173,7 +173,7 @@ void CheckpointStore::write_in_background() {
     }
     lock.lock();
     writing_ = false;
-    if (!error.empty()) failure_ = error;
+    failure_ = error;  // a later write that succeeded makes an earlier failure moot
     changed_.notify_all();
   }
 }

@@ -68,6 +68,7 @@ struct MatchResult {
   std::int64_t cycles{0};
   int dropped_balls{0};
   MatchStatistics play;  // what `coulomb stats` computes from this match's log
+  bool remote{false};    // robots in other processes: their restarts are in their own logs, not here
 };
 
 class Match {
