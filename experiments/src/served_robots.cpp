@@ -101,9 +101,8 @@ bool ServedRobots::take_hello(int r, const DecodedTrace& hello) {
 }
 
 // A robot not heard from yet has no port to send to: what it misses, it misses as a robot
-// switched off does.
-// Every datagram is delivered: under load the kernel's send buffer fills (loopback frees it only
-// once the receiver has the datagram), and a dropped tick cost its robot the cycle.
+// switched off does. Should the kernel have no room for a datagram, serve waits for room
+// rather than drop it: a robot's missing tick costs it the cycle.
 void ServedRobots::send(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {
   if (to.port == 0) return;
   if (!sender_->send_waiting(to, data, size, config_.deadline)) ++unsent_;
@@ -145,6 +144,7 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
     c.commanded = false;
     c.command = ActuatorCommand{};
   }
+  for (Robot& robot : robots_) robot.spoke = false;
   const auto deadline = Clock::now() + std::chrono::duration<double>(config_.deadline);
   std::array<pollfd, 2 * kRobots> fds{};
   std::array<int, 2 * kRobots> robot_of{};
@@ -178,7 +178,11 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
     if (robots_[static_cast<std::size_t>(r)].absent) drain_robot(r, now, c);  // what it said meanwhile
     if (!c.answered) {
       ++lost_;
-      robots_[static_cast<std::size_t>(r)].absent = true;
+      // Silent through the whole cycle: not waited for until it speaks. One that spoke late (a
+      // trace of an earlier cycle, a hello) is alive, and waited for again.
+      robots_[static_cast<std::size_t>(r)].absent = !robots_[static_cast<std::size_t>(r)].spoke;
+    } else {
+      robots_[static_cast<std::size_t>(r)].absent = false;
     }
     drain_reports(r, c);
   }
@@ -217,10 +221,10 @@ void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
     }
     if (d->kind == TraceKind::Hello) {  // a robot started again, or whose gate moved a port: its next cycle goes there
       if (!take_hello(r, *d)) ++refused_;
-      else robot.absent = false;
+      else robot.spoke = true;
       continue;
     }
-    robot.absent = false;  // it speaks again: waited for from the next cycle on
+    robot.spoke = true;  // alive, however late
     if (d->stamp != now) {  // a late trace, of a cycle whose deadline passed
       ++late_;
       continue;

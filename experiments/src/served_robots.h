@@ -53,9 +53,10 @@ class ServedRobots : public RemoteRobots {
     std::optional<UdpSocket> motors, telemetry, reports;  // serve's, for this robot alone
     std::uint32_t vision_sequence{0}, encoder_sequence{0}, tick_sequence{0};
     bool heard{false};
-    // Lost a cycle, and silent since: the next cycles do not wait for it (a dead robot would
-    // cost every cycle the deadline) until it speaks again (a trace, a hello).
+    // Lost a cycle without a word: the next cycles do not wait for it (a dead robot would cost
+    // every cycle the deadline) until it speaks again (a trace, a hello).
     bool absent{false};
+    bool spoke{false};  // a valid trace or hello came in this cycle
   };
   void drain_robot(int r, Stamp now, RemoteCycle& out);
   bool take_hello(int r, const DecodedTrace& hello);
