@@ -3,37 +3,16 @@
 #include <chrono>
 #include <filesystem>
 #include <ostream>
-#include <random>
 #include <stdexcept>
 
 #include "coulomb/core/atomic_write.h"
+#include "coulomb/env/mjcf.h"
 #include "served_robots.h"
 
 namespace coulomb {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh team key per served match: a secret, so from the system's entropy, not from the
-// match's seeded generators (which decide the game and are known to anyone with the seed).
-IntranetKey fresh_key() {
-  std::random_device entropy;
-  IntranetKey key;
-  for (std::uint8_t& b : key.bytes) b = static_cast<std::uint8_t>(entropy() & 0xff);
-  return key;
-}
-
-std::string hex(const IntranetKey& key) {
-  static const char* digits = "0123456789abcdef";
-  std::string s;
-  for (std::uint8_t b : key.bytes) {
-    s += digits[b >> 4];
-    s += digits[b & 0xf];
-  }
-  return s + "\n";
-}
-
-std::string robot_name(int r) { return std::string(team_of(r) == 0 ? "m" : "c") + std::to_string(r % kPlayersPerTeam + 1); }
 
 }  // namespace
 
@@ -47,7 +26,7 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   ServedRobotsConfig net_config;
   net_config.address = o.address;
   net_config.deadline = o.deadline;
-  net_config.keys = {fresh_key(), fresh_key()};
+  net_config.keys = {IntranetKey::generate(), IntranetKey::generate()};  // fresh secrets per match
   ServedRobots robots(net_config);
   config.remote = &robots;
   Match game(config);  // refuses faults the robots cannot take, and opens the log, before any file is written
@@ -64,10 +43,10 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
     // A secret goes into a regular file of its own, never through a link or into a FIFO.
     if (fs::exists(fs::symlink_status(key)) && !fs::is_regular_file(fs::symlink_status(key)))
       throw std::invalid_argument(key.string() + ": not a regular file; the team key is not written through it");
-    write_file_atomically(key.string(), hex(net_config.keys[static_cast<std::size_t>(team)]), 0600);
+    write_file_atomically(key.string(), net_config.keys[static_cast<std::size_t>(team)].file_text(), 0600);
   }
   for (int r = 0; r < kRobots; ++r) {
-    const std::string name = robot_name(r);
+    const std::string name = robot_name(team_of(r), r % kPlayersPerTeam);
     // A checkpoint of an earlier served match would restore that game's state into this one.
     fs::remove(fs::path(o.robots) / (name + ".checkpoint"));
     write_file_atomically((fs::path(o.robots) / (name + ".xml")).string(),
@@ -79,7 +58,7 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   const std::vector<int> missing = robots.wait_for_robots(o.start_timeout);
   if (!missing.empty()) {
     std::string names;
-    for (int r : missing) names += (names.empty() ? "" : ", ") + robot_name(r);
+    for (int r : missing) names += (names.empty() ? "" : ", ") + robot_name(team_of(r), r % kPlayersPerTeam);
     throw std::runtime_error("robots not up after " + std::to_string(o.start_timeout) + " s: " + names);
   }
   out << "coulomb serve: all ten robots up; playing in lockstep" << std::endl;

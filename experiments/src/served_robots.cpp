@@ -20,10 +20,6 @@ constexpr int kMaxPerDrain = 64;
 
 std::string endpoint_text(const UdpEndpoint& e) { return e.address + ":" + std::to_string(e.port); }
 
-std::uint64_t system_micros() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-}
 
 }  // namespace
 
@@ -32,7 +28,7 @@ ServedRobots::ServedRobots(ServedRobotsConfig config) : config_(std::move(config
   for (int team = 0; team < 2; ++team) {
     openers_[static_cast<std::size_t>(team)].emplace(config_.keys[static_cast<std::size_t>(team)]);
     // As a base station started again is newer than anything its players took before.
-    coach_sequence_[static_cast<std::size_t>(team)] = system_micros();
+    coach_sequence_[static_cast<std::size_t>(team)] = intranet_sequence_clock();
   }
   for (Robot& r : robots_) {
     r.motors.emplace(UdpSocket::bound({config_.address, 0}));

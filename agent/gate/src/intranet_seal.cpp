@@ -57,6 +57,23 @@ IntranetKey IntranetKey::load(const std::string& path) {
   return key;
 }
 
+IntranetKey IntranetKey::generate() {
+  init_sodium();
+  IntranetKey key;
+  randombytes_buf(key.bytes.data(), key.bytes.size());
+  return key;
+}
+
+std::string IntranetKey::file_text() const {
+  static const char* digits = "0123456789abcdef";
+  std::string text;
+  for (std::uint8_t b : bytes) {
+    text += digits[b >> 4];
+    text += digits[b & 0xf];
+  }
+  return text + "\n";
+}
+
 std::vector<std::uint8_t> seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram) {
   SealedDatagram sealed;
   const std::size_t size = seal_datagram(key, sender, sequence, datagram, sealed);

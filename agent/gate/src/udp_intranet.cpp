@@ -27,12 +27,12 @@ bool same_news(const RawDatagram& a, const RawDatagram& b) {
          a.bytes[kTypeByte] == b.bytes[kTypeByte] && a.bytes[kPlayerByte] == b.bytes[kPlayerByte];
 }
 
-std::uint64_t system_micros() {
+}  // namespace
+
+std::uint64_t intranet_sequence_clock() {
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
-
-}  // namespace
 
 int intranet_sender(const RawDatagram& d) {
   if (d.size < kHeaderBytes) return -1;
@@ -91,7 +91,7 @@ UdpIntranetOutput::UdpIntranetOutput(Config config) : config_(std::move(config))
       if (config_.peers[j].address == p.address && config_.peers[j].port == p.port)
         throw std::invalid_argument("udp-intranet: peer " + p.address + ":" + std::to_string(p.port) + " named twice");
   }
-  if (!config_.sequence_clock) config_.sequence_clock = system_micros;
+  if (!config_.sequence_clock) config_.sequence_clock = intranet_sequence_clock;
 }
 
 void UdpIntranetOutput::open() {

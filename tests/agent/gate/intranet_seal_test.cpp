@@ -118,5 +118,12 @@ TEST_F(KeyFile, AKeyIs64HexDigitsReadableByItsOwnerOnly) {
   EXPECT_THROW(IntranetKey::load(dir_.string()), ConfigError);  // a folder
 }
 
+TEST_F(KeyFile, AGeneratedKeyIsFreshAndItsFileTextLoadsBackToIt) {
+  const IntranetKey a = IntranetKey::generate(), b = IntranetKey::generate();
+  EXPECT_NE(a.bytes, b.bytes);  // 2^-256 to fail by chance
+  EXPECT_EQ(a.file_text().size(), 65u);
+  EXPECT_EQ(IntranetKey::load(write(a.file_text(), 0600)).bytes, a.bytes);
+}
+
 }  // namespace
 }  // namespace coulomb

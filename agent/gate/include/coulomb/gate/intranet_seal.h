@@ -33,6 +33,11 @@ constexpr int kReplayWindow = 64;
 struct IntranetKey {
   std::array<std::uint8_t, kIntranetKeyBytes> bytes{};
   static IntranetKey load(const std::string& path);
+  // A fresh secret from libsodium's generator (the system's entropy): never from a seeded
+  // generator, whose draws anyone with the seed could repeat.
+  static IntranetKey generate();
+  // The key file's text, as load reads it: 64 hexadecimal digits and a newline.
+  std::string file_text() const;
 };
 
 // The sealed bytes of one datagram; throws std::invalid_argument for a sender out of range.

@@ -21,6 +21,10 @@ namespace coulomb {
 // (the codec's header, intranet.h: [2] sender AgentType, [4] player number); -1 if neither.
 int intranet_sender(const RawDatagram& datagram);
 
+// The system clock in µs: where a sender's sequence starts at each open, so a sender started
+// again is newer than anything its receivers took before (UdpIntranetOutput, coulomb serve).
+std::uint64_t intranet_sequence_clock();
+
 class UdpIntranetInput : public InputChannel {
  public:
   struct Config {
