@@ -102,11 +102,14 @@
   </strategy>
 
   <!-- Our restart: the robot nearest the ball stands behind it and, after Start, passes to a
-       free teammate (or shoots); the others take their places, in the own half at a kick-off. -->
+       free teammate (or shoots); the others take their places, in the own half at a kick-off.
+       The taker's place may lie 0.3 m from a line (a goal kick's ball is 1 m from the goal
+       line) and stays 0.7 m from the ball: kept 0.7 m inside the line, it came 0.3 m from the
+       ball, and the keeper pushed the ball toward its own goal while arriving. -->
   <strategy name="OwnSetPiece">
     <if test="role == Goalie">
       <if test="setpiece == GoalKick and ball_rank == 0">
-        <if test="play == Stopped"><local name="TakeRestart" anchor="ball" toward="opp_goal" offset="-0.8"/></if>
+        <if test="play == Stopped"><local name="TakeRestart" anchor="ball" toward="opp_goal" offset="-0.8" line_margin="0.3" ball_clearance="0.7"/></if>
         <if test="owner == Me and ball.abs_angle &lt; 30"><local name="Clear"/></if>
       <if test="owner == Me"><local name="GotoBall"/></if>
         <local name="GotoBall"/>
@@ -114,7 +117,7 @@
       <local name="KeepGoal" anchor="own_goal" toward="ball.ahead" offset="0.05" guard="0.75" line_margin="0.05"/>
     </if>
     <if test="ball_rank == 0">
-      <if test="play == Stopped"><local name="TakeRestart" anchor="ball" toward="opp_goal" offset="-0.8"/></if>
+      <if test="play == Stopped"><local name="TakeRestart" anchor="ball" toward="opp_goal" offset="-0.8" line_margin="0.3" ball_clearance="0.7"/></if>
       <if test="owner == Me and pass_target.known"><local name="Pass" anchor="pass_target" toward="opp_goal" offset="0.3"/></if>
       <if test="owner == Me"><local name="Shoot"/></if>
       <local name="GotoBall"/>

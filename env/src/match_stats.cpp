@@ -334,8 +334,11 @@ void StatsAccumulator::add(const PlayFrame& f) {
       if (f.kicker != last_touch_) on_touch(f, f.kicker);
       on_kick(f, f.kicker);
     }
-    // A defender holding the ball, or 2 s, ends a shot.
-    if (shot_team_ >= 0 && ((f.holder >= 0 && team_of_robot(f.holder) != shot_team_) || f.t - shot_at_ > 2.0)) shot_team_ = -1;
+    // A defender holding the ball, or 2 s, ends a shot. Not the kick's own frame: a ball shot
+    // point-blank past a defender's mouth is still touching it when that frame is taken.
+    if (shot_team_ >= 0 && ((f.holder >= 0 && team_of_robot(f.holder) != shot_team_ && f.t > shot_at_) ||
+                            f.t - shot_at_ > 2.0))
+      shot_team_ = -1;
     const int toucher = f.holder >= 0 ? f.holder : f.touch;
     if (toucher >= 0 && toucher != last_touch_) on_touch(f, toucher);
     // The pass distance runs from where the last toucher let the ball go.

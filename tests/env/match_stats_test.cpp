@@ -109,6 +109,36 @@ TEST(MatchStats, AShotOnTargetThatADefenderDeflectsInIsTheShootersGoalNotAnOwnGo
   EXPECT_EQ(m.teams[0].own_goals_for, 1);
 }
 
+TEST(MatchStats, AShotKickedPointBlankPastADefendersMouthIsStillTheShootersOnceItIsOff) {
+  Script s;
+  s.next.holder = 1;
+  s.cycle(7.3, 0.0, 1);
+  // Kicked with the defender's mouth against the ball: the kick's frame finds it held there.
+  s.next.holder = 6;
+  PlayFrame& kick = s.cycle(7.6, 0.0, 6);
+  kick.kicker = 1;
+  kick.ball = {7.6, 0.0, 0.11, 5.0, 0.5, 0.0};
+  s.next.holder = -1;
+  s.cycle(8.2, 0.1, 7);  // off another defender ...
+  s.next.issued.push_back(RefereeCommand::GoalMagenta);
+  s.cycle(9.2, 0.2);  // ... and in
+  // Held by a defender in a later cycle, the shot is over: what goes in then is theirs.
+  s.next.holder = 1;
+  s.cycle(6.0, 0.0, 1);
+  PlayFrame& second = s.cycle(6.0, 0.0, 1);
+  second.kicker = 1;
+  second.ball = {6.0, 0.0, 0.11, 5.0, 0.0, 0.0};
+  s.next.holder = 6;
+  s.cycle(7.0, 0.0, 6);
+  s.next.holder = -1;
+  s.next.issued.push_back(RefereeCommand::GoalMagenta);
+  s.cycle(9.2, 0.0);
+  const MatchStatistics m = s.stats();
+  EXPECT_EQ(m.teams[0].goals, 2);
+  EXPECT_EQ(m.teams[0].goals_scramble, 1);  // from 1.4 m: the shooter's, a scramble
+  EXPECT_EQ(m.teams[0].own_goals_for, 1);
+}
+
 TEST(MatchStats, AShotFromBesideTheLineThatCrossesItInTheCycleItIsKickedIsStillAShot) {
   Script s;
   s.cycle(8.85, 0.5, 1);

@@ -29,5 +29,5 @@ same_log() {  # away seed minutes
 }
 same_log chaser 5 0.3333333333
 grep -q "stopped by SIGTERM after 601 lockstep cycles" robots-chaser-5/m1.out || { echo "m1 did not step every cycle"; cat robots-chaser-5/m1.out; exit 1; }
-same_log baseline 7 2
-grep -Eq "^layer restarts +1 +2$" baseline-7-in-process.txt || { echo "the 2-minute match no longer restarts three Gates: pick another"; exit 1; }
+same_log baseline 1 2
+grep -Eq "^layer restarts +2 +1$" baseline-1-in-process.txt || { echo "the 2-minute match no longer restarts three Gates: pick another"; exit 1; }

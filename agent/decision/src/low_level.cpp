@@ -52,6 +52,27 @@ Vec2 round_ball(const Vec2& velocity, const ArplObject& ball, const ArplWorld& w
   return waypoint.normalized() * speed;
 }
 
+// The way to `place` (agent frame) passes within `keep_off` of the ball: the velocity turns to
+// the tangent of that circle on the place's side, keeping its speed. A place straight behind
+// the ball (a restart taker's) is gone round to the left: once the robot is on its way there
+// the place lies left of the ball, so the choice holds without memory. A place itself that
+// near the ball is the tree's to choose and is gone to.
+Vec2 skirt_ball(const Vec2& velocity, const Vec2& ball_at, const Vec2& place, double keep_off) {
+  const double speed = velocity.norm(), distance = ball_at.norm();
+  if (speed == 0.0 || distance < 1e-6 || velocity.dot(ball_at) <= 0.0 || place.squaredNorm() < 1e-12) return velocity;
+  if ((place - ball_at).norm() < keep_off) return velocity;
+  const double along = std::clamp(ball_at.dot(place) / place.squaredNorm(), 0.0, 1.0);
+  if ((ball_at - along * place).norm() >= keep_off) return velocity;
+  const Vec2 toward_ball = ball_at / distance;
+  const double lateral = toward_ball.x() * place.y() - toward_ball.y() * place.x();
+  // +1: the place lies left of the line to the ball (or within a tenth of the circle of it).
+  const double side = lateral >= -0.1 * keep_off ? 1.0 : -1.0;
+  const Vec2 left_normal(-toward_ball.y(), toward_ball.x());
+  if (distance <= keep_off) return (side * left_normal - toward_ball).normalized() * speed;  // round and out
+  const double swing = std::asin(keep_off / distance);
+  return (std::cos(swing) * toward_ball + side * std::sin(swing) * left_normal) * speed;
+}
+
 // Cuts the velocity's component along `toward` (a unit vector) to `allowed`.
 void limit_closing(Vec2& velocity, const Vec2& toward, double allowed) {
   const double closing = velocity.dot(toward);
@@ -141,6 +162,11 @@ MotionCommand make_motion(AtomicDecision atomic, const PsiResult& psi, const Arp
     if (!world.status.ball_in_handler && ball.distance < model.round_range)
       velocity = round_ball(velocity, ball, world, lines(), model);
     const Vec2 ball_at = polar_to_vec(ball.distance, ball.angle);
+    // The keeper in play guards its goal with its body: it is not kept off the ball.
+    const bool guarding = world.role == Role::Goalie && world.game.play == PlayState::Running;
+    if (atomic == AtomicDecision::Move && place && !guarding && !world.status.ball_in_handler &&
+        world.owner != BallOwner::Me && ball.distance < model.round_range)
+      velocity = skirt_ball(velocity, ball_at, *place, model.ball_keep_off);
     const bool with_ball = world.status.ball_in_handler || world.owner == BallOwner::Me;
     if (with_ball || (ball.distance < model.round_range && velocity.dot(ball_at) > 0.0))
       velocity = keep_ball_in(velocity, ball_at, aiming && with_ball, world, lines(), model);

@@ -15,6 +15,11 @@ constexpr double kClearanceRange = 3.0;      // m from the own goal ...
 constexpr double kClearanceBehind = 110.0;   // ... with it this far behind: clear straight ahead
 constexpr double kWideStep = 5.0;            // degrees between the directions tried for a wide clearance
 constexpr double kSweepGuardRange = 4.0;     // m from the own goal within which a turn with the ball is checked
+// A clearance at full power into a robot this near deflects anywhere, seen twice into the own
+// net off a teammate crossing 1-2 m ahead of the keeper: it goes over that robot or not at all.
+constexpr double kClearanceBlockRange = 3.0;  // m, robot centres
+constexpr double kClearanceBlockWidth = 0.5;  // m either side of the ball's line: a robot's radius, the ball's, a margin
+constexpr double kClearanceLandBeyond = 3.0;  // m past the robot the lob may come down
 
 // Kick power whose rolling ball still has `speed` after `distance` metres.
 double power_to_arrive(double speed, double distance, const KickerModel& lob) {
@@ -69,6 +74,46 @@ bool turn_sweeps_own_goal(const ArplWorld& world, double direction_deg) {
   return false;
 }
 
+// The nearest robot of either team, within kClearanceBlockRange, whose body the ball's line
+// straight ahead would hit; -1 when the way is clear.
+int clearance_blocker(const ArplWorld& world) {
+  int nearest = -1;
+  double nearest_distance = kClearanceBlockRange;
+  for (ObjectKind kind : {ObjectKind::Teammate, ObjectKind::Opponent, ObjectKind::Obstacle}) {
+    for (int i = 0; i < slot_count(kind); ++i) {
+      const ArplObject& o = world.object(kind, i);
+      if (!o.known() || o.distance >= nearest_distance) continue;
+      const Vec2 at = polar_to_vec(o.distance, o.angle);
+      if (at.x() <= 0.0 || std::abs(at.y()) > kClearanceBlockWidth) continue;
+      nearest = slot_of(kind, i);
+      nearest_distance = o.distance;
+    }
+  }
+  return nearest;
+}
+
+// A clearance straight ahead at full power: flat when nothing is in the way, lobbed over the
+// nearest robot that is, none when no lob clears it (the robot then aims as for any kick).
+std::optional<PsiResult> clear_straight_ahead(const ArplWorld& world, const Vec2& kick, const KickerModel& lob) {
+  PsiResult r;
+  r.chosen = VectorType::Kick;
+  r.decision_vector = Vec2(std::max(kick.norm(), 1.0), 0.0);
+  r.kick_power = 1.0;
+  r.kick = true;
+  r.reason = PsiReason::Clearance;
+  r.blocking_slot = clearance_blocker(world);
+  if (r.blocking_slot < 0) return r;
+  LobGeometry g;
+  g.blocker_distance = world.objects[static_cast<std::size_t>(r.blocking_slot)].distance;
+  g.target_distance = g.blocker_distance + kClearanceLandBeyond;
+  g.under_bar = 10.0;  // no bar to come under: only the robot to clear
+  const std::optional<LobShot> over = plan_lob(g, lob);
+  if (!over) return std::nullopt;
+  r.kick_power = std::min(1.0, over->speed / lob.max_speed);
+  r.kick_elevation_deg = over->elevation_deg;
+  return r;
+}
+
 }  // namespace
 
 PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta,
@@ -109,12 +154,7 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
   const Vec2 ball_at = ball.known() ? polar_to_vec(ball.distance, ball.angle) : Vec2(0.0, 0.0);
   if (atomic == AtomicDecision::Kick && own_goal.known() && own_goal.distance < kClearanceRange &&
       std::abs(own_goal.angle) > kClearanceBehind && !path_enters_own_goal(world, ball_at, 0.0)) {
-    r.chosen = VectorType::Kick;
-    r.decision_vector = Vec2(std::max(kick.norm(), 1.0), 0.0);
-    r.kick_power = 1.0;
-    r.kick = true;
-    r.reason = PsiReason::Clearance;
-    return r;
+    if (const std::optional<PsiResult> cleared = clear_straight_ahead(world, kick, lob)) return *cleared;
   }
   if (toward_own_goal(world, direction)) {
     // Cleared to the side instead: turning with the ball to the nearest safe direction.
@@ -133,14 +173,10 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
   if (std::abs(direction) > theta.psi(PsiParam::AimTolerance) && turn_sweeps_own_goal(world, direction)) {
     // Near the own goal the ball is not turned past it: cleared straight ahead if that is safe,
     // else turned the other way, away from the goal, to the nearest safe direction.
+    if (!toward_own_goal(world, 0.0))
+      if (const std::optional<PsiResult> cleared = clear_straight_ahead(world, kick, lob)) return *cleared;
     r.chosen = VectorType::Kick;
     r.kick_power = 1.0;
-    if (!toward_own_goal(world, 0.0)) {
-      r.decision_vector = Vec2(std::max(kick.norm(), 1.0), 0.0);
-      r.kick = true;
-      r.reason = PsiReason::Clearance;
-      return r;
-    }
     const std::optional<double> away = nearest_safe_direction(world, 0.0, direction < 0.0 ? 1.0 : -1.0);
     if (!away) {
       r.reason = PsiReason::TowardOwnGoal;

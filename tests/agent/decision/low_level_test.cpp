@@ -259,3 +259,68 @@ TEST(LowLevel, AtTheirRestartTheKeeperInItsGoalMouthMayStayWithinTheDistance) {
 
 }  // namespace
 }  // namespace coulomb
+
+namespace coulomb {
+namespace {
+
+// Where the straight line along `v` from the robot comes nearest `at`.
+double miss_distance(const Vec2& v, const Vec2& at) {
+  const Vec2 d = v.normalized();
+  return (at - std::max(0.0, at.dot(d)) * d).norm();
+}
+
+TEST(LowLevel, ATakerWalkingToItsPlaceBehindTheBallGoesRoundItNotThroughIt) {
+  // A free kick in midfield: the taker's place 0.8 m behind the ball, the taker coming from
+  // the far side, all in a line.
+  const test::FieldPose me{1.2, 0.0, 180.0};
+  ArplWorld w = test::on_field(me);
+  test::place_at(w, ObjectKind::Ball, 0, me, 0.0, 0.0);
+  test::place_at(w, ObjectKind::VirtualPoint, 0, me, -0.8, 0.0);
+  const ArplObject& point = w.object(ObjectKind::VirtualPoint);
+  const Vec2 place = polar_to_vec(point.distance, point.angle);
+  const LowLevelModel model;
+  const MotionCommand m = make_motion(AtomicDecision::Move, moving(place * 10.0), w, test::small_theta(), model, place);
+  const ArplObject& ball = w.object(ObjectKind::Ball);
+  const Vec2 ball_at = polar_to_vec(ball.distance, ball.angle);
+  EXPECT_GE(miss_distance(m.velocity, ball_at), model.ball_keep_off - 1e-6);
+  EXPECT_GT(m.speed, 2.0);  // round it at speed, not stopped before it
+  // Going for the ball itself (MoveNHandleOn), or as the keeper in play, nothing is skirted;
+  // the keeper walking to take a goal kick is kept off the ball like any taker.
+  const MotionCommand collect =
+      make_motion(AtomicDecision::MoveNHandleOn, moving(ball_at * 10.0), w, test::small_theta(), model, place);
+  EXPECT_LT(miss_distance(collect.velocity, ball_at), 1e-6);
+  ArplWorld keeper = w;
+  keeper.role = Role::Goalie;
+  keeper.game.play = PlayState::Running;
+  const MotionCommand guard = make_motion(AtomicDecision::Move, moving(place * 10.0), keeper, test::small_theta(), model, place);
+  EXPECT_LT(miss_distance(guard.velocity, ball_at), 1e-6);
+  keeper.game.play = PlayState::Stopped;
+  const MotionCommand taker = make_motion(AtomicDecision::Move, moving(place * 10.0), keeper, test::small_theta(), model, place);
+  EXPECT_GE(miss_distance(taker.velocity, ball_at), model.ball_keep_off - 1e-6);
+}
+
+TEST(LowLevel, ADefenderCrossingToItsPlaceKeepsClearOfALooseBallOnItsWay) {
+  // Running across its half to a place 6 m away, the ball 1.5 m ahead, 0.3 m off its way.
+  const test::FieldPose me{-4.0, 3.0, -90.0};
+  ArplWorld w = test::on_field(me);
+  test::place_at(w, ObjectKind::Ball, 0, me, -4.3, 1.5);
+  test::place_at(w, ObjectKind::VirtualPoint, 0, me, -4.0, -3.0);
+  const ArplObject& point = w.object(ObjectKind::VirtualPoint);
+  const Vec2 place = polar_to_vec(point.distance, point.angle);
+  const LowLevelModel model;
+  const MotionCommand m = make_motion(AtomicDecision::Move, moving(place), w, test::small_theta(), model, place);
+  const ArplObject& ball = w.object(ObjectKind::Ball);
+  const Vec2 ball_at = polar_to_vec(ball.distance, ball.angle);
+  EXPECT_GE(miss_distance(m.velocity, ball_at), model.ball_keep_off - 1e-6);
+  // It passes on its place's side: the ball lies right of its way, so it goes left of the ball.
+  EXPECT_LT(ball_at.y(), 0.0);
+  EXPECT_GT(ball_at.x() * m.velocity.y() - ball_at.y() * m.velocity.x(), 0.0);
+  // A place beside the ball, within the keep-off, is the tree's choice and is gone to straight.
+  test::place_at(w, ObjectKind::VirtualPoint, 0, me, -4.3, 1.1);
+  const Vec2 beside = polar_to_vec(w.object(ObjectKind::VirtualPoint).distance, w.object(ObjectKind::VirtualPoint).angle);
+  const MotionCommand there = make_motion(AtomicDecision::Move, moving(beside), w, test::small_theta(), model, beside);
+  EXPECT_NEAR(normalize_deg(vec_angle_deg(there.velocity) - vec_angle_deg(beside)), 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace coulomb

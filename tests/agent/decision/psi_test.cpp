@@ -121,6 +121,38 @@ TEST(Psi, NearTheOwnGoalWithTheGoalBehindTheBallIsClearedAtOnceStraightAhead) {
   EXPECT_GE(std::abs(normalize_deg(vec_angle_deg(wide.decision_vector) - 80.0)), 35.0);
 }
 
+TEST(Psi, AClearanceGoesOverARobotInItsWayOrIsNotKicked) {
+  const Theta theta = test::small_theta();
+  const KickerModel kicker;
+  ArplWorld w;
+  w.owner = BallOwner::Me;
+  test::place(w, ObjectKind::OwnGoal, 0, 1.0, 170.0);
+  FieldSet f;
+  f[static_cast<int>(VectorType::Kick)].vector = {0.0, 3.0};
+  // A teammate crossing 1.5 m straight ahead: a flat clearance would hit it. A lob clears it.
+  test::place(w, ObjectKind::Teammate, 0, 1.5, 5.0);
+  const PsiResult over = select_vector(AtomicDecision::Kick, f, w, theta, kicker);
+  EXPECT_EQ(over.reason, PsiReason::Clearance);
+  EXPECT_TRUE(over.kick);
+  EXPECT_EQ(over.blocking_slot, slot_of(ObjectKind::Teammate, 0));
+  ASSERT_GT(over.kick_elevation_deg, 0.0);
+  const LobShot flight{over.kick_elevation_deg, over.kick_power * kicker.max_speed};
+  const LobGeometry clear_of;
+  EXPECT_GE(lob_height(flight, 1.5 - clear_of.blocker_radius, clear_of.launch_height, kicker.gravity),
+            clear_of.clear_height - 0.05);
+  // Right against the robot no flight clears it: no clearance is kicked into it.
+  test::place(w, ObjectKind::Teammate, 0, 0.3, 0.0);
+  const PsiResult held = select_vector(AtomicDecision::Kick, f, w, theta, kicker);
+  EXPECT_NE(held.reason, PsiReason::Clearance);
+  // An opponent 1 m to the side of the line, or 3.5 m ahead, is not in the way: flat and hard.
+  test::place(w, ObjectKind::Teammate, 0, 2.0, 40.0);
+  test::place(w, ObjectKind::Opponent, 0, 3.5, 0.0);
+  const PsiResult flat = select_vector(AtomicDecision::Kick, f, w, theta, kicker);
+  EXPECT_EQ(flat.reason, PsiReason::Clearance);
+  EXPECT_EQ(flat.kick_elevation_deg, 0.0);
+  EXPECT_EQ(flat.kick_power, 1.0);
+}
+
 TEST(Psi, AKickWhosePathEntersTheOwnGoalIsRefusedEvenOutsideTheGoalsCone) {
   const Theta theta = test::small_theta();
   // Beside the own goal, facing up-left: the goal's centre is 66° off, but the ball's path

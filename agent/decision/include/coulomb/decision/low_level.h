@@ -36,6 +36,11 @@ struct LowLevelModel {
   double round_range{3.0};
   double out_guard{1.0};
   double round_distance{0.7};
+  // Moving to a place (not to the ball), a robot (but the keeper in play) whose way runs within `ball_keep_off`
+  // of the ball (centres) goes round it on its place's side: a defender running back through
+  // the ball played it toward its own goal, a taker walking round the ball to its restart place
+  // brushed it and then pushed it into its own net.
+  double ball_keep_off{0.6};
   // Keeping the ball in: with the ball held or just ahead, the speed toward a line is cut so
   // the robot could stop before the ball is within `line_margin` of it (momentum after a
   // touch, or a turn while aiming, carried balls over the touch line into throw-ins); a

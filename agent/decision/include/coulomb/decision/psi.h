@@ -9,6 +9,8 @@
 //     power |F_kick| / kick_full, capped at 1;
 //   - Kick within 3 m of the own goal with the goal more than 110° behind: a clearance, at
 //     once, straight ahead, full power (unless straight ahead runs the ball into the goal);
+//     lobbed over the nearest robot of either team within 3 m in its way, and not taken when
+//     no lob clears that robot;
 //   - never toward the own goal (within 35° of it, nearer than 9 m, or along a path from the
 //     ball that enters its mouth: own_goal_guard.h): the robot turns with the ball to the
 //     nearest direction that does not, and clears there (ClearedWide);
