@@ -167,7 +167,7 @@ int run_command(int argc, char** argv) {
   coulomb::ServeOptions serving;
   serving.match.scene = default_scene;
   CLI::App* serve_cmd = app.add_subcommand(
-      "serve", "Play a match whose ten robots are coulomb-robot processes, stepped in lockstep over loopback");
+      "serve", "Play a match whose ten robots are coulomb-robot processes, stepped in lockstep over loopback (or in real time)");
   serve_cmd->add_option("--home", serving.match.home, "Home team file (plays Magenta)")->required();
   serve_cmd->add_option("--away", serving.match.away, "Away team file (plays Cyan)")->required();
   serve_cmd->add_option("--scene", serving.match.scene, "Scene file");
@@ -187,6 +187,8 @@ int run_command(int argc, char** argv) {
       ->check(kFinitePositive);
   bool no_checkpoints = false;
   serve_cmd->add_flag("--no-checkpoints", no_checkpoints, "The robots keep their checkpoints in memory, not in files");
+  serve_cmd->add_flag("--realtime", serving.realtime,
+                      "Real time (1x): the robots on their own clocks, a cycle every control period of wall time");
 
   coulomb::StatsOptions stats;
   CLI::App* stats_cmd = app.add_subcommand("stats", "Soccer measures of replay logs: goals by kind, shots, passes, fouls, restarts, kinematics");

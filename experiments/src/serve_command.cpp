@@ -27,6 +27,8 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   net_config.address = o.address;
   net_config.deadline = o.deadline;
   net_config.keys = {IntranetKey::generate(), IntranetKey::generate()};  // fresh secrets per match
+  net_config.realtime = o.realtime;
+  net_config.period = config.scene.control_period();
   ServedRobots robots(net_config);
   config.remote = &robots;
   Match game(config);  // refuses faults the robots cannot take, and opens the log, before any file is written
@@ -61,10 +63,16 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
     for (int r : missing) names += (names.empty() ? "" : ", ") + robot_name(team_of(r), r % kPlayersPerTeam);
     throw std::runtime_error("robots not up after " + std::to_string(o.start_timeout) + " s: " + names);
   }
-  out << "coulomb serve: all ten robots up; playing in lockstep" << std::endl;
+  out << "coulomb serve: all ten robots up; playing " << (o.realtime ? "in real time" : "in lockstep") << std::endl;
   const auto started = std::chrono::steady_clock::now();
   MatchResult result = game.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (o.realtime) {
+    out << "coulomb serve: " << result.cycles << " cycles in " << wall << " s of wall time (real time); " << robots.lost()
+        << " robot-cycles without a new command, " << robots.overruns() << " cycles started late, " << robots.crowded() << " team reports without room, " << robots.refused()
+        << " datagrams refused, " << robots.unsent() << " not sent" << std::endl;
+    return result;
+  }
   out << "coulomb serve: " << result.cycles << " cycles in " << wall << " s of wall time; " << robots.lost()
       << " robot-cycles lost (no trace by the deadline; " << robots.late() << " came later), " << robots.refused()
       << " datagrams refused, " << robots.unsent() << " not sent" << std::endl;

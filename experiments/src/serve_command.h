@@ -1,6 +1,6 @@
 #pragma once
 // `coulomb serve`: the MuJoCo match with its ten robots as coulomb-robot processes, stepped in
-// lockstep over loopback (served_robots.h). It writes each robot's robot file and the two team
+// lockstep over loopback, or in real time on their own clocks (served_robots.h). It writes each robot's robot file and the two team
 // keys into a folder, waits for the robots, plays the match and writes the same replay log
 // `coulomb match` writes with the same seed. The base stations and the referee run inside it.
 #include <iosfwd>
@@ -19,6 +19,9 @@ struct ServeOptions {
   // Each robot writes its checkpoint (every match second, as the in-process stacks take theirs)
   // to the robots folder, to resume from after a restart; false: in memory only.
   bool checkpoints{true};
+  // Real time (1x): the robots on their own clocks, a cycle every control period of wall time
+  // (served_robots.h); the log is then the robots' own timing's, not the in-process match's.
+  bool realtime{false};
 };
 
 // Throws ConfigError / std::invalid_argument for bad input (before anything is written) and

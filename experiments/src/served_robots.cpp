@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
@@ -48,14 +49,16 @@ std::string ServedRobots::robot_file(int robot, double period, const std::string
   std::snprintf(period_text, sizeof period_text, "%.17g", period);  // the scene's, to the last bit
   std::string x;
   x += "<?xml version=\"1.0\"?>\n";
-  x += "<!-- Written by coulomb serve: this robot stepped in lockstep by the simulator on loopback. -->\n";
+  x += config_.realtime ? "<!-- Written by coulomb serve --realtime: this robot on its own clock, its simulator on loopback. -->\n"
+                        : "<!-- Written by coulomb serve: this robot stepped in lockstep by the simulator on loopback. -->\n";
   x += "<coulomb-robot format=\"1\">\n";
   x += "  <player number=\"" + std::to_string(robot % kPlayersPerTeam + 1) + "\" color=\"" +
        (team == 0 ? "Magenta" : "Cyan") + "\"/>\n";
   x += std::string("  <cycle period=\"") + period_text + "\"/>\n";
   if (!checkpoint_file.empty()) x += "  <checkpoint file=\"" + checkpoint_file + "\"/>\n";
   x += "  <telemetry address=\"" + endpoint_text({config_.address, r.telemetry->local_port()}) + "\"/>\n";
-  x += "  <input channel=\"udp-devices\" listen=\"" + config_.address + ":0\" clock=\"lockstep\"/>\n";
+  x += "  <input channel=\"udp-devices\" listen=\"" + config_.address + ":0\"" +
+       (config_.realtime ? "" : " clock=\"lockstep\"") + "/>\n";
   x += "  <input channel=\"udp-intranet\" listen=\"" + config_.address + ":0\" key=\"" + key_file + "\"/>\n";
   x += "  <output channel=\"udp-intranet\" peers=\"" +
        endpoint_text({config_.address, r.reports->local_port()}) + "\" key=\"" +
@@ -76,6 +79,8 @@ std::vector<int> ServedRobots::wait_for_robots(double seconds) {
       bool truncated = false;
       while (const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated)) {
         const auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
+        // A robot on its own clock (real time) already sends its traces: not refused, not used.
+        if (d && d->kind == TraceKind::Trace && config_.realtime && d->player == r % kPlayersPerTeam + 1) continue;
         if (!d || d->kind != TraceKind::Hello || !take_hello(r, *d)) ++refused_;
       }
       if (!robot.heard) missing.push_back(r);
@@ -104,8 +109,7 @@ void ServedRobots::send(const UdpEndpoint& to, const std::uint8_t* data, std::si
   if (!sender_->send_waiting(to, data, size, config_.deadline)) ++unsent_;
 }
 
-void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
-                            std::array<RemoteCycle, kRobots>& out) {
+void ServedRobots::send_percepts(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts, bool tick) {
   // The intranet first, every robot's, then the devices: the intranet datagrams have the most
   // time to land in their sockets before a robot's tick starts its cycle.
   for (int r = 0; r < kRobots; ++r) {
@@ -131,9 +135,19 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
       d = encode_device(frame, robot.vision_sequence++, now);
       send(robot.devices, d.bytes.data(), d.size);
     }
+    if (!tick) continue;
     d = encode_device(CycleTick{}, robot.tick_sequence++, now);
     send(robot.devices, d.bytes.data(), d.size);
   }
+}
+
+void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
+                            std::array<RemoteCycle, kRobots>& out) {
+  if (config_.realtime) {
+    exchange_in_real_time(now, percepts, out);
+    return;
+  }
+  send_percepts(now, percepts, true);
 
   for (RemoteCycle& c : out) {
     c.answered = false;
@@ -184,6 +198,67 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
   }
 }
 
+// The next motor command waiting in the robot's socket, within `budget` more reads; what is
+// not one is refused.
+std::optional<DecodedDevice> ServedRobots::next_command(Robot& robot, int& budget) {
+  bool truncated = false;
+  while (budget-- > 0) {
+    const auto n = robot.motors->receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) return std::nullopt;
+    auto d = truncated ? std::nullopt : decode_device(buffer_.data(), *n);
+    if (d && d->kind == DeviceKind::Actuators) return d;
+    ++refused_;
+  }
+  return std::nullopt;
+}
+
+// What each robot sent since the cycle before (its latest command and trace, on its own clock's
+// stamps), then this cycle's percepts. A robot that sent nothing in a cycle's time has lost that
+// cycle: its last command stands, without a kick, as in lockstep.
+void ServedRobots::exchange_in_real_time(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
+                                         std::array<RemoteCycle, kRobots>& out) {
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.period));
+  if (!next_cycle_) next_cycle_ = Clock::now();
+  const auto due = *next_cycle_;
+  if (Clock::now() > due + period) ++overruns_;
+  while (Clock::now() < due) {
+    // Sleeping in poll on the sockets would do as well; the robots' datagrams wait in them.
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(due - Clock::now()).count();
+    ::poll(nullptr, 0, static_cast<int>(std::max<std::int64_t>(0, left)));
+  }
+  // Late, the next cycle is due a period from now: real time catches up by waiting, never by
+  // bursting cycles the robots cannot follow.
+  next_cycle_ = std::max(due, Clock::now() - period) + period;
+  for (int r = 0; r < kRobots; ++r) {
+    RemoteCycle& c = out[static_cast<std::size_t>(r)];
+    Robot& robot = robots_[static_cast<std::size_t>(r)];
+    c.answered = false;
+    c.commanded = false;
+    c.command = ActuatorCommand{};
+    int budget = kMaxPerDrain;
+    while (const auto d = next_command(robot, budget)) {
+      c.command = std::get<ActuatorCommand>(d->payload);  // the latest wins
+      c.commanded = true;
+    }
+    bool truncated = false;
+    for (budget = kMaxPerDrain; budget > 0; --budget) {
+      const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated);
+      if (!n) break;
+      auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
+      if (!d || d->player != r % kPlayersPerTeam + 1 || (d->kind == TraceKind::Hello && !take_hello(r, *d))) {
+        ++refused_;
+        continue;
+      }
+      if (d->kind == TraceKind::Trace) robot.last_trace = std::move(d->trace);
+    }
+    c.answered = c.commanded;
+    c.trace = robot.last_trace;
+    if (!c.answered) ++lost_;
+    drain_reports(r, c);
+  }
+  send_percepts(now, percepts, false);
+}
+
 // The robot's motor command and trace of this cycle; an older one (a robot that answered after
 // an earlier deadline) is dropped.
 void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
@@ -192,14 +267,7 @@ void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
   // Motors first: a robot sends its command inside its cycle and its trace after it. At most
   // kMaxPerDrain of each a call: a flood is read over the cycle's polls, never without end.
   int budget = kMaxPerDrain;
-  while (budget-- > 0) {
-    const auto n = robot.motors->receive(buffer_.data(), buffer_.size(), truncated);
-    if (!n) break;
-    const auto d = truncated ? std::nullopt : decode_device(buffer_.data(), *n);
-    if (!d || d->kind != DeviceKind::Actuators) {
-      ++refused_;
-      continue;
-    }
+  while (const auto d = next_command(robot, budget)) {
     if (d->stamp != now) continue;
     const auto intranet = out.command.intranet;
     out.command = std::get<ActuatorCommand>(d->payload);
@@ -244,7 +312,9 @@ void ServedRobots::drain_reports(int r, RemoteCycle& out) {
       ++refused_;
       continue;
     }
-    if (!out.command.intranet.push_back(datagram)) ++refused_;
+    // In real time two of a robot's cycles can fall in one of the match's: what does not fit is
+    // not relayed, as a team radio drops what it has no slot for.
+    if (!out.command.intranet.push_back(datagram)) ++(config_.realtime ? crowded_ : refused_);
   }
 }
 

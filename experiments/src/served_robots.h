@@ -1,18 +1,20 @@
 #pragma once
 // coulomb serve's side of the wire: the match's ten robots as coulomb-robot processes on
-// loopback, stepped in lockstep. Each cycle every robot gets, over exactly the channels a
+// loopback, stepped in lockstep (or, with ServedRobotsConfig::realtime, on their own clocks). Each cycle every robot gets, over exactly the channels a
 // real robot has (configs/README.md, "Device datagrams", "Team intranet"), the coach's
 // datagrams the match delivers to it (sealed with its team's key), its encoder reading and
 // camera frame, then the cycle's tick; the cycle ends when every robot's trace for it has come
 // back, or at the deadline (that robot's command is lost). What the robots tell their team is
 // opened with the team key and handed to the match, which carries it over its seeded intranet.
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "coulomb/env/remote_robots.h"
+#include "coulomb/gate/device_wire.h"
 #include "coulomb/gate/intranet_seal.h"
 #include "coulomb/gate/udp_channels.h"
 #include "coulomb/stack/trace_wire.h"
@@ -23,6 +25,11 @@ struct ServedRobotsConfig {
   std::string address{"127.0.0.1"};  // every socket's, serve's and the robots'
   double deadline{2.0};               // s a cycle waits for a robot's trace
   std::array<IntranetKey, 2> keys;    // Magenta's, Cyan's
+  // Real time (1x): the robots keep their own wall clocks; a cycle starts every `period` s of
+  // wall time, takes the last command and trace each robot sent since the cycle before, and
+  // sends the new percepts. No tick, no waiting: the robots' own timing, for rehearsal.
+  bool realtime{false};
+  double period{1.0 / 30.0};
 };
 
 class ServedRobots : public RemoteRobots {
@@ -46,6 +53,10 @@ class ServedRobots : public RemoteRobots {
   std::uint64_t lost() const { return lost_; }        // robot-cycles without a trace by the deadline
   std::uint64_t unsent() const { return unsent_; }    // datagrams the kernel had no room for within the deadline
   std::uint64_t late() const { return late_; }        // traces that came after their cycle's deadline
+  // Real time: cycles that started later than their wall time (serve or the match overran).
+  std::uint64_t overruns() const { return overruns_; }
+  // Real time: team reports that did not fit a cycle's room (two robot cycles in one match cycle).
+  std::uint64_t crowded() const { return crowded_; }
 
  private:
   struct Robot {
@@ -57,8 +68,13 @@ class ServedRobots : public RemoteRobots {
     // every cycle the deadline) until it speaks again (a trace, a hello).
     bool absent{false};
     bool spoke{false};  // a valid trace or hello came in this cycle
+    CycleTrace last_trace;  // real time: the trace of its latest cycle, kept until a newer one comes
   };
   void drain_robot(int r, Stamp now, RemoteCycle& out);
+  std::optional<DecodedDevice> next_command(Robot& robot, int& budget);
+  void exchange_in_real_time(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
+                             std::array<RemoteCycle, kRobots>& out);
+  void send_percepts(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts, bool tick);
   bool take_hello(int r, const DecodedTrace& hello);
   void send(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
   void drain_reports(int robot, RemoteCycle& out);
@@ -70,7 +86,8 @@ class ServedRobots : public RemoteRobots {
   std::array<std::uint64_t, 2> coach_sequence_{};
   SealedDatagram sealed_{};
   std::array<std::uint8_t, 512> buffer_{};
-  std::uint64_t refused_{0}, lost_{0}, unsent_{0}, late_{0};
+  std::uint64_t refused_{0}, lost_{0}, unsent_{0}, late_{0}, overruns_{0}, crowded_{0};
+  std::optional<std::chrono::steady_clock::time_point> next_cycle_;  // real time: when the next cycle is due
 };
 
 }  // namespace coulomb

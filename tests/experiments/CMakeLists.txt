@@ -117,3 +117,8 @@ add_test(NAME serve_robot_killed_resumes_from_its_checkpoint
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_robot_killed.sh ${coulomb_cli} $<TARGET_FILE:coulomb-robot> ${configs}
     ${PROJECT_SOURCE_DIR}/experiments/scripts)
 set_tests_properties(serve_robot_killed_resumes_from_its_checkpoint PROPERTIES TIMEOUT 300 PROCESSORS 2)
+# Real time (1x): the robots on their own clocks, serve a cycle every period of wall time.
+add_test(NAME serve_realtime_plays_on_the_robots_own_clocks
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_realtime.sh ${coulomb_cli} $<TARGET_FILE:coulomb-robot> ${configs}
+    ${PROJECT_SOURCE_DIR}/experiments/scripts)
+set_tests_properties(serve_realtime_plays_on_the_robots_own_clocks PROPERTIES TIMEOUT 120 PROCESSORS 2)

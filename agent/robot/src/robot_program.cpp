@@ -163,9 +163,32 @@ static int drive_until_stopped(const RobotProgramOptions& o, const RobotConfig& 
   driver_config.watchdog_timeout = robot.watchdog_timeout;
   // The watchdog runs beside a hung cycle, which owns the gate: it can only say so; the motor
   // driver's own timeout stops the wheels when commands stop arriving.
-  RobotDriver driver(stack, driver_config, [&err](std::optional<LayerId>) {
-    err << "coulomb-robot: a cycle overran its watchdog\n";
-  });
+  // With a telemetry address (coulomb serve --realtime) the robot on its own clock says where
+  // it listens (once a second, and at once when a gate restart moved a port) and, after each
+  // cycle, what it decided: the simulator has no tick to learn either from.
+  std::optional<UdpSocket> telemetry;
+  if (robot.telemetry) telemetry = UdpSocket::bound({"0.0.0.0", 0});
+  RobotPorts announced;
+  std::size_t since_hello = 0;
+  const auto hello_every = static_cast<std::size_t>(std::max(1.0, 1.0 / robot.period));
+  RobotDriver::AfterCycle report;
+  if (telemetry) {
+    report = [&](const AgentStack& s) {
+      const RobotPorts ports{s.listening_port("udp-devices").value_or(0), s.listening_port("udp-intranet").value_or(0)};
+      if (since_hello == 0 || !(ports == announced)) {
+        const TraceDatagram hello = encode_hello(robot.player_number, Stamp{}, ports);
+        telemetry->send_to(*robot.telemetry, hello.bytes.data(), hello.size);
+        announced = ports;
+        since_hello = 0;
+      }
+      since_hello = (since_hello + 1) % hello_every;
+      const TraceDatagram trace = encode_trace(s.trace(), robot.player_number);
+      telemetry->send_to(*robot.telemetry, trace.bytes.data(), trace.size);
+    };
+  }
+  RobotDriver driver(
+      stack, driver_config, [&err](std::optional<LayerId>) { err << "coulomb-robot: a cycle overran its watchdog\n"; },
+      report);
   driver.start();
   const auto started = std::chrono::steady_clock::now();
   int signal = 0;

@@ -64,7 +64,6 @@ RobotConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
     lockstep = lockstep || (clock != in.options.end() && clock->second == "lockstep");
   }
   if (lockstep && !c.telemetry) f.fail(root, "a lockstep robot needs <telemetry address=\"HOST:PORT\"/>: where its simulator listens");
-  if (!lockstep && c.telemetry) f.fail(root, "<telemetry> is for a lockstep robot (an input with clock=\"lockstep\")");
   return c;
 }
 

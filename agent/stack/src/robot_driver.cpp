@@ -2,8 +2,9 @@
 
 namespace coulomb {
 
-RobotDriver::RobotDriver(AgentStack& stack, const RobotDriverConfig& config, Trip on_trip)
-    : stack_(stack), config_(config), on_trip_(std::move(on_trip)), epoch_(Clock::now()) {}
+RobotDriver::RobotDriver(AgentStack& stack, const RobotDriverConfig& config, Trip on_trip, AfterCycle after_cycle)
+    : stack_(stack), config_(config), on_trip_(std::move(on_trip)), after_cycle_(std::move(after_cycle)),
+      epoch_(Clock::now()) {}
 
 RobotDriver::~RobotDriver() { stop(); }
 
@@ -53,6 +54,13 @@ void RobotDriver::cycle_loop() {
     }
     // Only this thread touches the stack: the restart happens here, after the cycle returned.
     if (tripped) stack_.report_overrun(hung, (end - start).seconds());
+    if (after_cycle_) {
+      try {
+        after_cycle_(stack_);
+      } catch (...) {
+        ++escaped_;  // a report that could not be sent costs the report, not the control loop
+      }
+    }
     next += period;
     const auto now_time = Clock::now();
     if (next < now_time) next = now_time;  // overran: start the next cycle at once, don't burst

@@ -129,8 +129,6 @@ TEST(RobotConfig, EachDefectNamesTheFileAndLine) {
       {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" clock=\"lockstep\"/>\n"
        "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
        2, "a lockstep robot needs <telemetry"},
-      {"  <player number=\"2\"/>\n  <telemetry address=\"127.0.0.1:7000\"/>\n" + kChannels, 2,
-       "<telemetry> is for a lockstep robot"},
       {"  <player number=\"2\"/>\n  <input channel=\"udp-devices\" listen=\"127.0.0.1:1\" clock=\"simulated\"/>\n"
        "  <output channel=\"udp-motors\" motors=\"127.0.0.1:1\"/>\n",
        4, "option 'clock' must be wall or lockstep"},
@@ -146,6 +144,17 @@ TEST(RobotConfig, EachDefectNamesTheFileAndLine) {
       EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
     }
   }
+}
+
+
+TEST(RobotConfig, ARobotOnItsOwnClockMayReportToATelemetryAddress) {
+  // coulomb serve --realtime: the robot keeps its wall clock and tells the simulator its
+  // ports and decisions.
+  const RobotConfig c =
+      parse_robot_config(robot_file("  <player number=\"2\"/>\n  <telemetry address=\"127.0.0.1:7000\"/>\n" + kChannels),
+                         "robot.xml", registry());
+  ASSERT_TRUE(c.telemetry.has_value());
+  EXPECT_EQ(c.telemetry->port, 7000);
 }
 
 }  // namespace

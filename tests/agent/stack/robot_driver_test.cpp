@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 
 #include "coulomb/transfer/intranet.h"
@@ -65,6 +66,47 @@ TEST(RobotDriver, AHungLayerTripsTheWatchdogAndIsRestartedWhenItReturns) {
   EXPECT_EQ(stack.supervisor().restarts(LayerId::Decision), 0u);
   EXPECT_EQ(stack.events().count(EventKind::MissedHeartbeat, LayerId::Gate), 1u);
   EXPECT_EQ(out->writes.load(), static_cast<int>(driver.cycles()));
+}
+
+
+// A camera that always sees the ball: a stack that cycles without fault.
+class SteadyCamera : public InputChannel {
+ public:
+  std::string name() const override { return "steady"; }
+  void read(Stamp, RawPercepts& into, FaultReports&) override {
+    into.vision_fresh = true;
+    into.vision.push_back({VisionId::Ball, 2.0, 0.0});
+  }
+};
+
+TEST(RobotDriver, AfterEveryCycleItHandsTheStackAtRestToTheReport) {
+  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  auto gate = std::make_unique<Gate>();
+  gate->add_input(std::make_unique<SteadyCamera>());
+  auto output = std::make_unique<CountingOutput>();
+  CountingOutput* out = output.get();
+  gate->add_output(std::move(output));
+  AgentStack stack(AgentConfig{}, team, std::move(gate));
+
+  std::atomic<int> reports{0}, out_of_step{0};
+  std::atomic<bool> threw{false};
+  RobotDriver driver(
+      stack, {0.005, 0.3}, {},
+      [&](const AgentStack& s) {
+        // The cycle has written its command before the report runs, and no other cycle runs beside it.
+        if (out->writes.load() != reports.load() + 1) ++out_of_step;
+        if (&s != &stack) ++out_of_step;
+        ++reports;
+        if (reports == 3 && !threw.exchange(true)) throw std::runtime_error("a telemetry socket that failed");
+      });
+  driver.start();
+  for (int i = 0; i < 400 && driver.cycles() < 10; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  driver.stop();
+
+  EXPECT_GE(driver.cycles(), 10u);
+  EXPECT_EQ(reports.load(), static_cast<int>(driver.cycles()));
+  EXPECT_EQ(out_of_step.load(), 0);
+  EXPECT_EQ(driver.escaped_exceptions(), 1u);  // the report's own failure, and the loop went on
 }
 
 }  // namespace

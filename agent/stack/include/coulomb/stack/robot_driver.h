@@ -25,8 +25,11 @@ struct RobotDriverConfig {
 class RobotDriver {
  public:
   using Trip = std::function<void(std::optional<LayerId> hung_layer)>;
+  // Runs on the cycle thread after every cycle, the stack at rest (a robot telling its
+  // simulator what it decided, coulomb serve --realtime).
+  using AfterCycle = std::function<void(const AgentStack& stack)>;
 
-  RobotDriver(AgentStack& stack, const RobotDriverConfig& config, Trip on_trip = {});
+  RobotDriver(AgentStack& stack, const RobotDriverConfig& config, Trip on_trip = {}, AfterCycle after_cycle = {});
   ~RobotDriver();
   RobotDriver(const RobotDriver&) = delete;
   RobotDriver& operator=(const RobotDriver&) = delete;
@@ -47,6 +50,7 @@ class RobotDriver {
   AgentStack& stack_;
   RobotDriverConfig config_;
   Trip on_trip_;
+  AfterCycle after_cycle_;
   Clock::time_point epoch_;
   std::thread cycle_thread_, watchdog_thread_;
   std::atomic<bool> running_{false};
