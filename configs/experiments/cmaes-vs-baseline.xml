@@ -1,9 +1,12 @@
 <?xml version="1.0"?>
 <!-- CMA-ES (pagmo2) from the baseline θ against the baseline itself: can black-box search
      find charges and ψ that beat the hand-tuned team? short: ~5 min with the jobs option set to 2;
-     reference: the run behind results/reference/cmaes-vs-baseline; long: a proper run. -->
+     reference: the run behind results/reference/cmaes-vs-baseline; long: a proper run.
+     Each generation plays fresh seeds, and the 4 best candidates are played again on 4 times
+     an evaluation's matches before one is written (the best single noisy fitness is mostly
+     luck). The durations above were measured before both. -->
 <coulomb-experiment format="1" name="cmaes-vs-baseline">
-  <learner name="cmaes" population="8" sigma="0.5" seed="11"/>
+  <learner name="cmaes" population="8" sigma="0.5" fresh_seeds="1" reevaluate="4" seed="11"/>
   <team file="../teams/baseline.xml"/>
   <opponent file="../teams/baseline.xml"/>
   <scene file="../scenes/msl.xml"/>

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 
 #include "coulomb/gate/device_wire.h"
 #include "coulomb/gate/udp_intranet.h"
@@ -218,17 +219,19 @@ std::optional<DecodedDevice> ServedRobots::next_command(Robot& robot, int& budge
 void ServedRobots::exchange_in_real_time(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
                                          std::array<RemoteCycle, kRobots>& out) {
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.period));
-  if (!next_cycle_) next_cycle_ = Clock::now();
-  const auto due = *next_cycle_;
-  if (Clock::now() > due + period) ++overruns_;
-  while (Clock::now() < due) {
-    // Sleeping in poll on the sockets would do as well; the robots' datagrams wait in them.
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(due - Clock::now()).count();
-    ::poll(nullptr, 0, static_cast<int>(std::max<std::int64_t>(0, left)));
+  if (!next_cycle_) {
+    // The robots cycled while serve waited for the last of them: what they sent before the
+    // match began is not this match's (their hellos still count).
+    for (int r = 0; r < kRobots; ++r) discard_backlog(r);
+    next_cycle_ = Clock::now();
   }
-  // Late, the next cycle is due a period from now: real time catches up by waiting, never by
-  // bursting cycles the robots cannot follow.
-  next_cycle_ = std::max(due, Clock::now() - period) + period;
+  const auto due = *next_cycle_;
+  std::this_thread::sleep_until(due);
+  // Half a period late or more: the match (physics, the referee, serve) could not keep up.
+  if (Clock::now() >= due + period / 2) ++overruns_;
+  // Late by more than a period, the next cycle follows at once and real time resumes from
+  // there: no burst of cycles to catch up, which the robots could not follow.
+  next_cycle_ = std::max(due + period, Clock::now());
   for (int r = 0; r < kRobots; ++r) {
     RemoteCycle& c = out[static_cast<std::size_t>(r)];
     Robot& robot = robots_[static_cast<std::size_t>(r)];
@@ -240,7 +243,7 @@ void ServedRobots::exchange_in_real_time(Stamp now, const std::array<const RawPe
       c.command = std::get<ActuatorCommand>(d->payload);  // the latest wins
       c.commanded = true;
     }
-    bool truncated = false;
+    bool truncated = false, fresh_trace = false;
     for (budget = kMaxPerDrain; budget > 0; --budget) {
       const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated);
       if (!n) break;
@@ -249,14 +252,39 @@ void ServedRobots::exchange_in_real_time(Stamp now, const std::array<const RawPe
         ++refused_;
         continue;
       }
-      if (d->kind == TraceKind::Trace) robot.last_trace = std::move(d->trace);
+      if (d->kind == TraceKind::Trace) {
+        robot.last_trace = std::move(d->trace);
+        fresh_trace = true;
+      }
     }
     c.answered = c.commanded;
     c.trace = robot.last_trace;
-    if (!c.answered) ++lost_;
+    if (!fresh_trace) c.trace.faults.clear();  // a trace shown again: its faults were counted once
+    if (!c.answered) {
+      // The cycle is lost; the robot's reports stay in their socket for its next command's cycle.
+      ++lost_;
+      continue;
+    }
     drain_reports(r, c);
   }
   send_percepts(now, percepts, false);
+}
+
+// Empties robot r's motor, telemetry and report sockets (a few seconds of a robot's datagrams
+// at most: a flood does not hold the start up); hellos in them are taken.
+void ServedRobots::discard_backlog(int r) {
+  constexpr int kMaxBacklog = 4096;
+  Robot& robot = robots_[static_cast<std::size_t>(r)];
+  bool truncated = false;
+  for (UdpSocket* socket : {&*robot.motors, &*robot.reports})
+    for (int k = 0; k < kMaxBacklog && socket->receive(buffer_.data(), buffer_.size(), truncated); ++k) {
+    }
+  for (int k = 0; k < kMaxBacklog; ++k) {
+    const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) break;
+    const auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
+    if (d && d->kind == TraceKind::Hello && d->player == r % kPlayersPerTeam + 1) take_hello(r, *d);
+  }
 }
 
 // The robot's motor command and trace of this cycle; an older one (a robot that answered after

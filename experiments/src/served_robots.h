@@ -53,7 +53,7 @@ class ServedRobots : public RemoteRobots {
   std::uint64_t lost() const { return lost_; }        // robot-cycles without a trace by the deadline
   std::uint64_t unsent() const { return unsent_; }    // datagrams the kernel had no room for within the deadline
   std::uint64_t late() const { return late_; }        // traces that came after their cycle's deadline
-  // Real time: cycles that started later than their wall time (serve or the match overran).
+  // Real time: cycles that started half a period or more after their wall time (the match overran).
   std::uint64_t overruns() const { return overruns_; }
   // Real time: team reports that did not fit a cycle's room (two robot cycles in one match cycle).
   std::uint64_t crowded() const { return crowded_; }
@@ -72,6 +72,7 @@ class ServedRobots : public RemoteRobots {
   };
   void drain_robot(int r, Stamp now, RemoteCycle& out);
   std::optional<DecodedDevice> next_command(Robot& robot, int& budget);
+  void discard_backlog(int r);
   void exchange_in_real_time(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
                              std::array<RemoteCycle, kRobots>& out);
   void send_percepts(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts, bool tick);

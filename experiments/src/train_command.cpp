@@ -11,6 +11,7 @@
 #include <chrono>
 #include <algorithm>
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <cerrno>
@@ -30,6 +31,7 @@
 #include "coulomb/core/number_text.h"
 #include "coulomb/env/parallel_matches.h"
 #include "coulomb/learning/cmaes_learner.h"
+#include "coulomb/learning/theta_search_space.h"
 #include "coulomb/learning/online_learner.h"
 #include "coulomb/params/team_file.h"
 
@@ -39,6 +41,41 @@ namespace {
 namespace fs = std::filesystem;
 
 struct StopRequested {};
+
+// CMA-ES's re-evaluation of its leading candidates plays kValidationFactor times an
+// evaluation's seeds, from training_seed + kValidationSeedOffset: clear of the training seeds
+// (a run of 40 generations of fresh seeds uses a few hundred) and of evaluate's (100000 on).
+constexpr std::uint64_t kValidationSeedOffset = 500000;
+constexpr int kValidationFactor = 4;
+const char* const kReevaluationHeader = "evaluation,fitness\n";
+
+// The re-evaluations a stopped run finished: evaluation index -> fitness. A torn last line (no
+// newline) is not one.
+std::map<int, double> read_reevaluations(const std::string& path) {
+  std::map<int, double> done;
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t begin = text.find('\n');  // past the header
+  for (int line_number = 2; begin != std::string::npos && begin + 1 < text.size(); ++line_number) {
+    const std::size_t end = text.find('\n', begin + 1);
+    if (end == std::string::npos) break;
+    const std::string line = text.substr(begin + 1, end - begin - 1);
+    const std::size_t comma = line.find(',');
+    std::size_t used_index = 0, used_fitness = 0;
+    try {
+      if (comma == std::string::npos) throw std::invalid_argument("no comma");
+      const int index = std::stoi(line.substr(0, comma), &used_index);
+      const double fitness = std::stod(line.substr(comma + 1), &used_fitness);
+      if (used_index != comma || used_fitness != line.size() - comma - 1 || !std::isfinite(fitness) || index < 0)
+        throw std::invalid_argument("trailing text");
+      done[index] = fitness;
+    } catch (const std::exception&) {
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": not a re-evaluation record (evaluation,fitness)");
+    }
+    begin = end;
+  }
+  return done;
+}
 
 
 
@@ -161,15 +198,15 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   const auto started = std::chrono::steady_clock::now();
   const bool terminal = isatty(STDERR_FILENO) != 0;
 
-  // Fitness: minus the mean goal difference over every opponent and side-swapped seed.
-  const FitnessFunction fitness = [&](const Theta& theta) {
+  // Minus the mean goal difference over every opponent and `pairs` side-swapped seeds from `first`.
+  const auto play_fitness = [&](const Theta& theta, std::uint64_t first, int pairs) {
     if (o.stop_after >= 0 && fresh >= o.stop_after) throw StopRequested{};
     TeamFile candidate = start;
     candidate.theta = theta;
     std::vector<MatchSpec> specs;
     for (const TeamFile& opponent : opponents)
-      for (int k = 0; k < e.matches / 2; ++k) {
-        const std::uint64_t seed = e.training_seed + static_cast<std::uint64_t>(k);
+      for (int k = 0; k < pairs; ++k) {
+        const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
         specs.push_back({"", "", seed, &candidate, &opponent});
         specs.push_back({"", "", seed, &opponent, &candidate});
       }
@@ -180,7 +217,15 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
     ++fresh;
     return -gd / static_cast<double>(outcomes.size());
   };
+  const int pairs = e.matches / 2;
+  const bool fresh_seeds = e.option("fresh_seeds") != 0.0;
+  const FitnessFunction fitness = [&](const Theta& theta, int generation) {
+    const std::uint64_t block = fresh_seeds ? static_cast<std::uint64_t>(generation) * static_cast<std::uint64_t>(pairs) : 0;
+    return play_fitness(theta, e.training_seed + block, pairs);
+  };
+  std::vector<EvaluationRecord> records;  // every evaluation, replayed or new, in order
   const EvaluationObserver observer = [&](const EvaluationRecord& r, bool replayed) {
+    records.push_back(r);
     best = std::min(best, r.fitness);
     if (replayed) return;  // already in the record
     std::ofstream(dir + "/checkpoint.csv", std::ios::app) << checkpoint_row(r) << std::flush;
@@ -195,8 +240,44 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 
   CmaesResult result;
   bool stopped = false;
+  const int reevaluate = static_cast<int>(e.option("reevaluate"));
+  const std::uint64_t validation_seed = e.training_seed + kValidationSeedOffset;
+  const int validation_pairs = kValidationFactor * pairs;
+  nlohmann::json reevaluated = nlohmann::json::array();
+  std::optional<int> picked;  // the record whose θ is written, when candidates were played again
+  double picked_again = 0.0;  // its fitness on the re-evaluation seeds
   try {
     result = run_cmaes(e, start.theta, generations, fitness, replay, observer);
+    if (reevaluate > 0) {
+      // The leaders again, on seeds of their own; a resumed run takes the ones already played.
+      const ThetaSearchSpace space(start.theta, e.include);
+      const std::string file = dir + "/reevaluation.csv";
+      std::map<int, double> done = read_reevaluations(file);
+      if (!fs::exists(file)) write_file_atomically(file, kReevaluationHeader);
+      double best_again = std::numeric_limits<double>::infinity();
+      for (const std::size_t i : leading_candidates(records, reevaluate)) {
+        const EvaluationRecord& r = records[i];
+        auto found = done.find(r.index);
+        if (found == done.end()) {
+          const double f = play_fitness(space.to_theta(r.z), validation_seed, validation_pairs);
+          std::ofstream(file, std::ios::app) << r.index << "," << exact_number_text(f) << "\n" << std::flush;
+          found = done.emplace(r.index, f).first;
+        }
+        reevaluated.push_back({{"evaluation", r.index},
+                               {"generation", r.generation},
+                               {"training_goal_difference", -r.fitness},
+                               {"reevaluated_goal_difference", -found->second}});
+        if (found->second < best_again) {
+          best_again = found->second;
+          picked = static_cast<int>(i);
+          picked_again = found->second;
+        }
+      }
+      if (picked) {
+        result.best = space.to_theta(records[static_cast<std::size_t>(*picked)].z);
+        result.best_fitness = records[static_cast<std::size_t>(*picked)].fitness;
+      }
+    }
   } catch (const StopRequested&) {
     stopped = true;
   }
@@ -222,7 +303,16 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   summary["evaluations"] = result.evaluations;
   summary["matches_per_evaluation"] = e.matches * static_cast<int>(opponents.size());
   summary["minutes_per_match"] = e.minutes;
-  summary["training_seeds"] = {e.training_seed, e.training_seed + static_cast<std::uint64_t>(e.matches / 2) - 1};
+  const std::uint64_t seed_blocks = fresh_seeds ? static_cast<std::uint64_t>(generations) + 1 : 1;
+  summary["training_seeds"] = {e.training_seed, e.training_seed + seed_blocks * static_cast<std::uint64_t>(pairs) - 1};
+  summary["fresh_seeds_per_generation"] = fresh_seeds;
+  if (reevaluate > 0) {
+    summary["reevaluation"] = {{"seeds", {validation_seed, validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1}},
+                               {"matches_per_candidate", 2 * validation_pairs * static_cast<int>(opponents.size())},
+                               {"candidates", reevaluated},
+                               {"picked_evaluation", picked ? records[static_cast<std::size_t>(*picked)].index : -1},
+                               {"picked_reevaluated_goal_difference", -picked_again}};
+  }
   summary["learner_seed"] = e.seed;
   summary["start_team"] = e.team;
   summary["opponents"] = e.opponents;
@@ -248,6 +338,12 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
       << " evaluations, best mean goal difference " << exact_number_text(-result.best_fitness) << "\n";
+  if (picked)
+    out << "picked by re-evaluating the " << reevaluated.size() << " best on " << 2 * validation_pairs * opponents.size()
+        << " matches each (seeds " << validation_seed << ".."
+        << validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1 << "): evaluation "
+        << records[static_cast<std::size_t>(*picked)].index << ", mean goal difference there "
+        << exact_number_text(-picked_again) << "\n";
   out << "results: " << dir << "/ (params.xml, summary.json, metrics.csv, checkpoint.csv"
       << plotted << ")\n";
   return out.str();

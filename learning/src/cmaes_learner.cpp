@@ -35,7 +35,7 @@ struct MatchProblem {
       r.fitness = old.fitness;
       replayed = true;
     } else {
-      r.fitness = (*evaluate)(space->to_theta(z));
+      r.fitness = (*evaluate)(space->to_theta(z), r.generation);
     }
     if (!std::isfinite(r.fitness))
       throw std::runtime_error("fitness of evaluation " + std::to_string(index) + " is not finite; run stopped");
@@ -50,6 +50,19 @@ struct MatchProblem {
 };
 
 }  // namespace
+
+std::vector<std::size_t> leading_candidates(const std::vector<EvaluationRecord>& records, int n) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    bool repeat = false;
+    for (std::size_t j : order) repeat = repeat || records[j].z == records[i].z;
+    if (!repeat) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return records[a].fitness < records[b].fitness; });
+  if (n >= 0 && order.size() > static_cast<std::size_t>(n)) order.resize(static_cast<std::size_t>(n));
+  return order;
+}
 
 CmaesResult run_cmaes(const ExperimentConfig& e, const Theta& start, int generations, const FitnessFunction& fitness,
                       const std::vector<EvaluationRecord>& replay, const EvaluationObserver& observer) {

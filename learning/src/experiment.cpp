@@ -23,7 +23,10 @@ std::uint64_t seed_of(const XmlFile& f, const tinyxml2::XMLElement& e) {
 
 const std::vector<LearnerKind>& learner_kinds() {
   static const std::vector<LearnerKind> kinds = {
-      {"cmaes", BudgetUnit::Generations, {{"population", 8, 5, 200, true}, {"sigma", 0.5, 1e-6, 10.0}}, {}},
+      {"cmaes",
+       BudgetUnit::Generations,
+       {{"population", 8, 5, 200, true}, {"sigma", 0.5, 1e-6, 10.0}, {"fresh_seeds", 0, 0, 1, true}, {"reevaluate", 0, 0, 20, true}},
+       {}},
       {"error-correction",
        BudgetUnit::Matches,
        {{"rate", 0.02, 1e-6, 1.0}, {"batch_seconds", 1.0, 0.1, 60.0}},

@@ -254,7 +254,7 @@ reject experiment-unknown-element "$exp" 's|<scene |<referee file="x"/><scene |'
 reject experiment-unknown-method "$configs/experiments/soccer-mdp-vs-baseline.xml" 's/method="value-iteration"/method="policy-iteration"/'
 accept experiment-learner-late "$exp" '/<learner /{h;d;}; /<matches /{G;}'
 accept experiment-settings-after-budgets "$exp" '/<team /{h;d;}; /<\/coulomb-experiment>/{x;G;}'
-accept experiment-defaults "$exp" 's/<learner name="cmaes" population="8" sigma="0.5" seed="11"\/>/<learner name="cmaes"\/>/'
+accept experiment-defaults "$exp" 's/<learner name="cmaes" population="8" sigma="0.5" fresh_seeds="1" reevaluate="4" seed="11"\/>/<learner name="cmaes"\/>/'
 
 mdp="$configs/mdps/corridor.xml"
 reject mdp-unknown-state "$mdp" 's/to="goal"/to="finish"/'

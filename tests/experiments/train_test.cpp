@@ -93,6 +93,61 @@ TEST_F(TrainTest, AResumedRunEndsWithTheSameThetaAsAnUninterruptedOne) {
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 15);
 }
 
+TEST_F(TrainTest, FreshSeedsEachGenerationAndTheLeadersPlayedAgainPickTheTeamWritten) {
+  std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name="tiny-reevaluated">
+  <learner name="cmaes" population="5" sigma="0.5" fresh_seeds="1" reevaluate="2" seed="3"/>
+  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
+  <opponent file=")" << kConfigs << R"(teams/chaser.xml"/>
+  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
+  <tune parameters="charge.Shoot.kick.OppGoal"/>
+  <tune parameters="psi.kick_ratio"/>
+  <matches per_evaluation="2" minutes="0.2" seed="1"/>
+  <budget name="short" generations="1"/>
+</coulomb-experiment>
+)";
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string out = run("whole");
+  EXPECT_NE(out.find("picked by re-evaluating the 2 best on 8 matches each (seeds 500001..500004)"), std::string::npos)
+      << out;
+  const std::string whole = only_run_in(root_ / "whole");
+  const nlohmann::json s = nlohmann::json::parse(read(whole + "/summary.json"));
+  EXPECT_EQ(s["evaluations"], 10);
+  EXPECT_EQ(s["training_seeds"], nlohmann::json::array({1, 2}));  // one seed a generation, two generations
+  const nlohmann::json& again = s["reevaluation"];
+  ASSERT_EQ(again["candidates"].size(), 2u);
+  EXPECT_EQ(again["matches_per_candidate"], 8);
+  // The candidate written is the one that did best when played again, whatever its training luck.
+  const nlohmann::json& c = again["candidates"];
+  const int better = c[0]["reevaluated_goal_difference"].get<double>() >= c[1]["reevaluated_goal_difference"].get<double>() ? 0 : 1;
+  EXPECT_EQ(again["picked_evaluation"], c[better]["evaluation"]);
+  EXPECT_EQ(again["picked_reevaluated_goal_difference"], c[better]["reevaluated_goal_difference"]);
+  EXPECT_GE(c[0]["training_goal_difference"].get<double>(), c[1]["training_goal_difference"].get<double>());
+  const std::string record = read(whole + "/reevaluation.csv");
+  EXPECT_EQ(std::count(record.begin(), record.end(), '\n'), 3);  // the header and the two
+
+  // Stopped after the first re-evaluation, a bad record is refused naming its line, and the
+  // resumed run writes what the uninterrupted one wrote.
+  const std::string stopped = run("parts", "", 11);
+  EXPECT_NE(stopped.find("stopped after 11 new evaluations"), std::string::npos) << stopped;
+  const std::string dir = only_run_in(root_ / "parts");
+  const std::string first = read(dir + "/reevaluation.csv");
+  ASSERT_EQ(std::count(first.begin(), first.end(), '\n'), 2);
+  std::ofstream(dir + "/reevaluation.csv", std::ios::app) << "7,not-a-number\n";
+  try {
+    run("parts", dir);
+    ADD_FAILURE() << "a bad re-evaluation record was taken";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("reevaluation.csv:3: not a re-evaluation record"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir + "/reevaluation.csv", std::ios::trunc) << first;
+  run("parts", dir);
+  EXPECT_EQ(read(dir + "/reevaluation.csv"), record);
+  EXPECT_TRUE(load_team_file(dir + "/params.xml").theta == load_team_file(whole + "/params.xml").theta);
+}
+
 TEST(RunRecords, EveryNumberIsWrittenAtFullPrecision) {
   // Fitness is a mean over matches: thirds and sixths need every digit (the live metrics rows
   // once had six, the rows a resume rewrote all of them).

@@ -18,13 +18,19 @@ TEST(Cmaes, ImprovesASimpleFunctionOfTheta) {
   e.seed = 5;
   e.include = {"psi.kick_ratio", "psi.cone_half_angle"};
   // Minimum at kick_ratio 2.5, cone 20°: far from the baseline's 1.0 and 10°.
-  const FitnessFunction f = [](const Theta& t) {
+  std::vector<int> generations;
+  const FitnessFunction f = [&](const Theta& t, int generation) {
+    generations.push_back(generation);
     return std::pow(t.psi(PsiParam::KickRatio) - 2.5, 2) + std::pow((t.psi(PsiParam::ConeHalfAngle) - 20.0) / 10.0, 2);
   };
-  const double start = f(team.theta);
+  const double start = f(team.theta, 0);
+  generations.clear();
   int evaluations = 0;
   const CmaesResult r = run_cmaes(e, team.theta, 30, f, {}, [&](const EvaluationRecord&, bool) { ++evaluations; });
   EXPECT_EQ(evaluations, 31 * 8);
+  // The fitness is told each vector's generation: 8 of generation 0 (the first population), then 8 of each.
+  ASSERT_EQ(generations.size(), 31u * 8u);
+  for (std::size_t i = 0; i < generations.size(); ++i) EXPECT_EQ(generations[i], static_cast<int>(i / 8));
   EXPECT_LT(r.best_fitness, 0.01 * start);
   EXPECT_NEAR(r.best.psi(PsiParam::KickRatio), 2.5, 0.1);
   EXPECT_NEAR(r.best.psi(PsiParam::ConeHalfAngle), 20.0, 1.0);
@@ -38,7 +44,7 @@ TEST(Cmaes, ANonFiniteFitnessStopsTheRunNamingTheEvaluation) {
   e.options = {{"population", 8}, {"sigma", 0.5}};
   e.include = {"psi.kick_ratio"};
   int calls = 0;
-  const FitnessFunction f = [&](const Theta&) { return ++calls == 3 ? std::nan("") : 1.0; };
+  const FitnessFunction f = [&](const Theta&, int) { return ++calls == 3 ? std::nan("") : 1.0; };
   try {
     run_cmaes(e, team.theta, 2, f, {}, {});
     FAIL();
@@ -68,6 +74,19 @@ TEST(ThetaSearchSpace, SelectsLearnableNonZeroEntriesAndRespectsBounds) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'psi.kick_ratoi' matches no learnable"), std::string::npos) << e.what();
   }
+}
+
+
+TEST(Cmaes, TheLeadingCandidatesAreTheBestDistinctVectorsBestFirst) {
+  std::vector<EvaluationRecord> records = {
+      {0, 0, {0.0, 0.0}, -0.5}, {1, 0, {1.0, 0.0}, -1.0}, {2, 1, {0.0, 0.0}, -2.0},  // the start vector again
+      {3, 1, {2.0, 0.0}, -1.0}, {4, 1, {3.0, 0.0}, 0.5},
+  };
+  // Record 2 repeats record 0's vector: the vector counts once, as its first record.
+  EXPECT_EQ(leading_candidates(records, 3), (std::vector<std::size_t>{1, 3, 0}));
+  EXPECT_EQ(leading_candidates(records, 10), (std::vector<std::size_t>{1, 3, 0, 4}));
+  EXPECT_TRUE(leading_candidates(records, 0).empty());
+  EXPECT_TRUE(leading_candidates({}, 3).empty());
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ Vec2 round_ball(const Vec2& velocity, const ArplObject& ball, const ArplWorld& w
   return waypoint.normalized() * speed;
 }
 
-// The way to `place` (agent frame) passes within `keep_off` of the ball: the velocity turns to
+// The way to `place` (agent frame) and the velocity pass within `keep_off` of the ball: the velocity turns to
 // the tangent of that circle on the place's side, keeping its speed. A place straight behind
 // the ball (a restart taker's) is gone round to the left: once the robot is on its way there
 // the place lies left of the ball, so the choice holds without memory. A place itself that
@@ -63,6 +63,10 @@ Vec2 skirt_ball(const Vec2& velocity, const Vec2& ball_at, const Vec2& place, do
   if ((place - ball_at).norm() < keep_off) return velocity;
   const double along = std::clamp(ball_at.dot(place) / place.squaredNorm(), 0.0, 1.0);
   if ((ball_at - along * place).norm() >= keep_off) return velocity;
+  // A velocity that already misses the ball (steered round a robot, or round_ball's side away
+  // from the own goal) keeps its way.
+  const Vec2 heading = velocity / speed;
+  if ((ball_at - ball_at.dot(heading) * heading).norm() >= keep_off) return velocity;
   const Vec2 toward_ball = ball_at / distance;
   const double lateral = toward_ball.x() * place.y() - toward_ball.y() * place.x();
   // +1: the place lies left of the line to the ball (or within a tenth of the circle of it).

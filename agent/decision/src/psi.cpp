@@ -114,6 +114,15 @@ std::optional<PsiResult> clear_straight_ahead(const ArplWorld& world, const Vec2
   return r;
 }
 
+// A clearance no lob clears: not kicked at all (a flat kick at a robot right ahead is the
+// deflection the clearance rule exists to avoid); the robot keeps the ball and moves on F_move.
+PsiResult held_for_a_blocked_clearance(PsiResult r) {
+  r.chosen = VectorType::Move;
+  r.kick = false;
+  r.reason = PsiReason::ConeBlocked;
+  return r;
+}
+
 }  // namespace
 
 PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta,
@@ -155,6 +164,7 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
   if (atomic == AtomicDecision::Kick && own_goal.known() && own_goal.distance < kClearanceRange &&
       std::abs(own_goal.angle) > kClearanceBehind && !path_enters_own_goal(world, ball_at, 0.0)) {
     if (const std::optional<PsiResult> cleared = clear_straight_ahead(world, kick, lob)) return *cleared;
+    return held_for_a_blocked_clearance(r);
   }
   if (toward_own_goal(world, direction)) {
     // Cleared to the side instead: turning with the ball to the nearest safe direction.
@@ -173,8 +183,10 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
   if (std::abs(direction) > theta.psi(PsiParam::AimTolerance) && turn_sweeps_own_goal(world, direction)) {
     // Near the own goal the ball is not turned past it: cleared straight ahead if that is safe,
     // else turned the other way, away from the goal, to the nearest safe direction.
-    if (!toward_own_goal(world, 0.0))
+    if (!toward_own_goal(world, 0.0)) {
       if (const std::optional<PsiResult> cleared = clear_straight_ahead(world, kick, lob)) return *cleared;
+      return held_for_a_blocked_clearance(r);
+    }
     r.chosen = VectorType::Kick;
     r.kick_power = 1.0;
     const std::optional<double> away = nearest_safe_direction(world, 0.0, direction < 0.0 ? 1.0 : -1.0);

@@ -207,7 +207,9 @@ static int drive_until_stopped(const RobotProgramOptions& o, const RobotConfig& 
   stack.stop_motors();
   stack.checkpoint_now();
   out << "coulomb-robot: stopped" << (signal != 0 ? (signal == SIGTERM ? " by SIGTERM" : " by SIGINT") : "") << " after "
-      << driver.cycles() << " cycles, " << driver.trips() << " watchdog trips; checkpoint "
+      << driver.cycles() << " cycles, " << driver.trips() << " watchdog trips"
+      << (driver.escaped_exceptions() > 0 ? ", " + std::to_string(driver.escaped_exceptions()) + " escaped exceptions" : "")
+      << "; checkpoint "
       << (robot.checkpoint_path.empty() ? "kept in memory" : robot.checkpoint_path) << std::endl;
   return 0;
 }

@@ -140,10 +140,19 @@ TEST(Psi, AClearanceGoesOverARobotInItsWayOrIsNotKicked) {
   const LobGeometry clear_of;
   EXPECT_GE(lob_height(flight, 1.5 - clear_of.blocker_radius, clear_of.launch_height, kicker.gravity),
             clear_of.clear_height - 0.05);
-  // Right against the robot no flight clears it: no clearance is kicked into it.
+  // Right against the robot no flight clears it: nothing is kicked into it, whatever F_kick
+  // says (straight ahead too), and the robot keeps the ball on F_move.
   test::place(w, ObjectKind::Teammate, 0, 0.3, 0.0);
-  const PsiResult held = select_vector(AtomicDecision::Kick, f, w, theta, kicker);
-  EXPECT_NE(held.reason, PsiReason::Clearance);
+  f[static_cast<int>(VectorType::Move)].vector = {0.0, -1.0};
+  for (const Vec2 aim : {Vec2(0.0, 3.0), Vec2(3.0, 0.0)}) {
+    f[static_cast<int>(VectorType::Kick)].vector = aim;
+    const PsiResult held = select_vector(AtomicDecision::Kick, f, w, theta, kicker);
+    EXPECT_FALSE(held.kick);
+    EXPECT_EQ(held.reason, PsiReason::ConeBlocked);
+    EXPECT_EQ(held.chosen, VectorType::Move);
+    EXPECT_EQ(held.decision_vector, Vec2(0.0, -1.0));
+  }
+  f[static_cast<int>(VectorType::Kick)].vector = {0.0, 3.0};
   // An opponent 1 m to the side of the line, or 3.5 m ahead, is not in the way: flat and hard.
   test::place(w, ObjectKind::Teammate, 0, 2.0, 40.0);
   test::place(w, ObjectKind::Opponent, 0, 3.5, 0.0);

@@ -36,8 +36,8 @@ struct LowLevelModel {
   double round_range{3.0};
   double out_guard{1.0};
   double round_distance{0.7};
-  // Moving to a place (not to the ball), a robot (but the keeper in play) whose way runs within `ball_keep_off`
-  // of the ball (centres) goes round it on its place's side: a defender running back through
+  // Moving to a place (not to the ball), a robot (but the keeper in play) whose way and velocity run within
+  // `ball_keep_off` of a ball nearer than `round_range` (centres) goes round it on its place's side: a defender running back through
   // the ball played it toward its own goal, a taker walking round the ball to its restart place
   // brushed it and then pushed it into its own net.
   double ball_keep_off{0.6};
