@@ -2,8 +2,8 @@
 # coulomb serve with ten coulomb-robot processes on loopback, in lockstep, writes the replay log
 # `coulomb match` writes in one process with the same seed, byte for byte: the robots run
 # what was trained and evaluated. Twice: a 20-second match against the chaser, and a 2-minute
-# baseline match in which the supervisor restarts a layer in three robots (with the ports left
-# to the kernel, a Gate restart once moved a robot's port and cost it a cycle). $1 coulomb, $2 coulomb-robot, $3 configs, $4 the scripts folder.
+# baseline match with camera losses after which the supervisor restarts layers in both teams
+# (with the ports left to the kernel, a Gate restart once moved a robot's port and cost it a cycle). $1 coulomb, $2 coulomb-robot, $3 configs, $4 the scripts folder.
 set -euo pipefail
 coulomb=$1 robot=$2 configs=$3 scripts=$4 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -12,9 +12,10 @@ export COULOMB_REGISTRY=off
 "$coulomb" export "$configs/teams/baseline.xml" --out baseline > /dev/null
 "$coulomb" export "$configs/teams/chaser.xml" --out chaser > /dev/null
 
-same_log() {  # away seed minutes
+same_log() {  # away seed minutes [--fault ...]
   local away=$1 seed=$2 minutes=$3 name="$1-$2"
-  local teams=(--home "$configs/teams/baseline.xml" --away "$configs/teams/$away.xml" --seed "$seed" --minutes "$minutes")
+  shift 3
+  local teams=(--home "$configs/teams/baseline.xml" --away "$configs/teams/$away.xml" --seed "$seed" --minutes "$minutes" "$@")
   "$coulomb" match "${teams[@]}" --log "$name-in-process.jsonl" > "$name-in-process.txt"
   # A generous deadline: a robot process stalled on this shared machine must not lose a
   # command and change the log.
@@ -29,5 +30,8 @@ same_log() {  # away seed minutes
 }
 same_log chaser 5 0.3333333333
 grep -q "stopped by SIGTERM after 601 lockstep cycles" robots-chaser-5/m1.out || { echo "m1 did not step every cycle"; cat robots-chaser-5/m1.out; exit 1; }
-same_log baseline 1 2
-grep -Eq "^layer restarts +2 +1$" baseline-1-in-process.txt || { echo "the 2-minute match no longer restarts three Gates: pick another"; exit 1; }
+# Camera losses long enough for the supervisor to restart the Gate, in a robot of each team
+# (a match's own faults came and went with every change to the game).
+same_log baseline 1 2 --fault camera-loss:m2:10-13 --fault camera-loss:c4:40-43
+grep -Eq "^layer restarts +[1-9][0-9]* +[1-9][0-9]*$" baseline-1-in-process.txt ||
+  { echo "the 2-minute match restarts no layer in one team: make its camera losses longer"; exit 1; }
