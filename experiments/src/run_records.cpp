@@ -92,4 +92,32 @@ std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& tor
   return parse_checkpoint(text, path, torn);
 }
 
+std::string reevaluation_row(int evaluation, double fitness) {
+  return std::to_string(evaluation) + "," + exact_number_text(fitness) + "\n";
+}
+
+std::map<int, double> read_reevaluations(const std::string& path) {
+  std::map<int, double> done;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return done;  // none played yet
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.rfind(kReevaluationHeader, 0) != 0)
+    throw ConfigError(path, 1, std::string("not a re-evaluation record (expected the header '") + kReevaluationHeader + "')");
+  std::stringstream lines(text);
+  const std::size_t complete = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  std::string line;
+  for (std::size_t number = 1; std::getline(lines, line) && number <= complete; ++number) {
+    if (number == 1) continue;  // header
+    const std::size_t comma = line.find(',');
+    const int at = static_cast<int>(number);
+    try {
+      if (comma == std::string::npos) throw ConfigError(path, at, "no comma");
+      done[parse_count(line.substr(0, comma), path, at)] = parse_exact(line.substr(comma + 1), path, at);
+    } catch (const ConfigError&) {
+      throw ConfigError(path, at, "not a re-evaluation record (evaluation,fitness)");
+    }
+  }
+  return done;
+}
+
 }  // namespace coulomb

@@ -4,6 +4,7 @@
 // and read here only. Live rows and rows rewritten on resume come from one writer, so a
 // repaired record is byte for byte what an uninterrupted run writes; every number at full
 // precision (exact_number_text) and read back strictly.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,13 @@ std::string metrics_row(const EvaluationRecord& r, double best_fitness_so_far);
 // again. Throws ConfigError(path, line) for anything else that is not a checkpoint.
 std::vector<EvaluationRecord> parse_checkpoint(const std::string& text, const std::string& path, bool& torn);
 std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& torn);
+
+// CMA-ES's reevaluation.csv (evaluation,fitness): its leading candidates played again.
+constexpr const char* kReevaluationHeader = "evaluation,fitness\n";
+std::string reevaluation_row(int evaluation, double fitness);
+// Evaluation index -> fitness of the rows a stopped run finished; a torn last line (no newline)
+// is not one. Throws ConfigError(path, line) for a row that is not a re-evaluation record.
+std::map<int, double> read_reevaluations(const std::string& path);
 
 // A field of a hostile file as an error can show it: control bytes escaped, at most 40 chars.
 std::string printable(const std::string& text);

@@ -47,37 +47,6 @@ struct StopRequested {};
 // (a run of 40 generations of fresh seeds uses a few hundred) and of evaluate's (100000 on).
 constexpr std::uint64_t kValidationSeedOffset = 500000;
 constexpr int kValidationFactor = 4;
-const char* const kReevaluationHeader = "evaluation,fitness\n";
-
-// The re-evaluations a stopped run finished: evaluation index -> fitness. A torn last line (no
-// newline) is not one.
-std::map<int, double> read_reevaluations(const std::string& path) {
-  std::map<int, double> done;
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t begin = text.find('\n');  // past the header
-  for (int line_number = 2; begin != std::string::npos && begin + 1 < text.size(); ++line_number) {
-    const std::size_t end = text.find('\n', begin + 1);
-    if (end == std::string::npos) break;
-    const std::string line = text.substr(begin + 1, end - begin - 1);
-    const std::size_t comma = line.find(',');
-    std::size_t used_index = 0, used_fitness = 0;
-    try {
-      if (comma == std::string::npos) throw std::invalid_argument("no comma");
-      const int index = std::stoi(line.substr(0, comma), &used_index);
-      const double fitness = std::stod(line.substr(comma + 1), &used_fitness);
-      if (used_index != comma || used_fitness != line.size() - comma - 1 || !std::isfinite(fitness) || index < 0)
-        throw std::invalid_argument("trailing text");
-      done[index] = fitness;
-    } catch (const std::exception&) {
-      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": not a re-evaluation record (evaluation,fitness)");
-    }
-    begin = end;
-  }
-  return done;
-}
-
-
 
 std::string stamp() {
   const std::time_t now = std::time(nullptr);
@@ -260,7 +229,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
         auto found = done.find(r.index);
         if (found == done.end()) {
           const double f = play_fitness(space.to_theta(r.z), validation_seed, validation_pairs);
-          std::ofstream(file, std::ios::app) << r.index << "," << exact_number_text(f) << "\n" << std::flush;
+          std::ofstream(file, std::ios::app) << reevaluation_row(r.index, f) << std::flush;
           found = done.emplace(r.index, f).first;
         }
         reevaluated.push_back({{"evaluation", r.index},
