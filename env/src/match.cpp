@@ -140,16 +140,88 @@ Match::Match(MatchConfig config)
             "robots in other processes take no exception or corrupt-vision faults (a corrupt frame is refused "
             "whole on the wire)");
   exception_fired_.assign(config_.faults.size(), 0);
-  if (!config_.log_path.empty()) {
-    // A regular file (or none) is written beside and renamed into place; a FIFO or a device
-    // is written through, never replaced (coulomb/core/atomic_write.h).
-    const OutputPath out = resolve_output_path(config_.log_path);
-    log_file_ = out.file;
-    log_tmp_ = out.atomic ? out.file + ".partial" : std::string();
-    log_.open(out.atomic ? log_tmp_ : log_file_, std::ios::binary | std::ios::trunc);
-    if (!log_) throw std::runtime_error(config_.log_path + ": cannot create the replay log");
-    write_log_header();
+  open_log();
+}
+
+Match::Match(const Match& origin, const BranchOptions& options)
+    : config_(origin.config_),
+      match_seconds_(origin.match_seconds_),
+      sim_(origin.sim_),
+      referee_(origin.referee_, sim_.scene()),
+      lost_commands_(origin.lost_commands_),
+      cycle_lost_(origin.cycle_lost_),
+      sensor_rng_(origin.sensor_rng_),
+      intranet_rng_(origin.intranet_rng_),
+      kicker_rng_(origin.kicker_rng_),
+      intranet_(origin.intranet_),
+      reports_(origin.reports_),
+      exception_fired_(origin.exception_fired_),
+      last_touch_team_(origin.last_touch_team_),
+      holder_(origin.holder_),
+      cycle_touch_(origin.cycle_touch_),
+      cycle_kicker_(origin.cycle_kicker_),
+      frame_(origin.frame_),
+      stats_(origin.stats_),
+      cycles_(origin.cycles_),
+      possession_(origin.possession_),
+      kicks_(origin.kicks_),
+      shots_(origin.shots_) {
+  if (config_.remote) throw std::logic_error("a match with robots in other processes cannot be branched");
+  config_.log_path = options.log_path;
+  for (int team = 0; team < 2; ++team) {
+    const auto t = static_cast<std::size_t>(team);
+    auto gate = std::make_unique<Gate>();
+    auto in = std::make_unique<SimIntranetInput>(*origin.station_in_[t]);
+    auto out = std::make_unique<SimIntranetOutput>(*origin.station_out_[t]);
+    station_in_[t] = in.get();
+    station_out_[t] = out.get();
+    gate->add_input(std::move(in));
+    gate->add_output(std::move(out));
+    const TeamFile& file = team == 0 ? config_.home : config_.away;
+    CoachConfig station;
+    station.team_name = file.name;
+    stations_[t] = std::make_unique<BaseStation>(station, file, coach_model(sim_.scene()).field, std::move(gate), 0);
+    stations_[t]->open();
+    stations_[t]->continue_from(*origin.stations_[t]);
   }
+  for (int r = 0; r < kRobots; ++r) {
+    const auto i = static_cast<std::size_t>(r);
+    bodies_.emplace_back(origin.bodies_[i], sim_.scene());
+    auto gate = std::make_unique<Gate>();
+    auto in = std::make_unique<SimInput>(*origin.inputs_[i]);
+    auto out = std::make_unique<SimOutput>(*origin.outputs_[i]);
+    SimInput* input = in.get();
+    inputs_.push_back(input);
+    outputs_.push_back(out.get());
+    gate->add_input(std::move(in));
+    gate->add_output(std::move(out));
+    stacks_.push_back(std::make_unique<AgentStack>(*origin.stacks_[i], std::move(gate)));
+    *input = *origin.inputs_[i];  // the stack opened its new gate: the channel's own count is the origin's
+    traces_[i] = &stacks_[i]->trace();
+  }
+  if (options.noise_seed) {
+    const std::uint64_t n = splitmix(*options.noise_seed ^ 0xb7a2c4ULL);
+    for (int r = 0; r < kRobots; ++r) sensor_rng_[static_cast<std::size_t>(r)].seed(splitmix(n * 1000003ULL + static_cast<std::uint64_t>(r)));
+    intranet_rng_.seed(splitmix(n ^ 0x1a7e));
+    kicker_rng_.seed(splitmix(n ^ 0x6b1c));
+  }
+  open_log();
+}
+
+std::unique_ptr<Match> Match::branch(const BranchOptions& options) const {
+  return std::unique_ptr<Match>(new Match(*this, options));
+}
+
+void Match::open_log() {
+  if (config_.log_path.empty()) return;
+  // A regular file (or none) is written beside and renamed into place; a FIFO or a device
+  // is written through, never replaced (coulomb/core/atomic_write.h).
+  const OutputPath out = resolve_output_path(config_.log_path);
+  log_file_ = out.file;
+  log_tmp_ = out.atomic ? out.file + ".partial" : std::string();
+  log_.open(out.atomic ? log_tmp_ : log_file_, std::ios::binary | std::ios::trunc);
+  if (!log_) throw std::runtime_error(config_.log_path + ": cannot create the replay log");
+  write_log_header();
 }
 
 Match::~Match() {
@@ -279,12 +351,7 @@ bool Match::step() {
   if (referee_.ended()) {
     record_frame(issued, calls);
     write_log_cycle();
-    if (log_.is_open()) {
-      log_.close();
-      if (!log_) throw std::runtime_error(config_.log_path + ": cannot write the replay log");
-      // Committed like every other file coulomb writes: fsync, rename, fsync of the folder.
-      if (!log_tmp_.empty()) commit_streamed_file(log_tmp_, log_file_);
-    }
+    end_log();
     return false;
   }
   if (!referee_.playing() && holder_ >= 0) {
@@ -447,6 +514,14 @@ void Match::write_log_header() {
     t.locals = a.team().theta.locals();
   }
   log_ << replay_header_line(h);
+}
+
+void Match::end_log() {
+  if (!log_.is_open()) return;
+  log_.close();
+  if (!log_) throw std::runtime_error(config_.log_path + ": cannot write the replay log");
+  // Committed like every other file coulomb writes: fsync, rename, fsync of the folder.
+  if (!log_tmp_.empty()) commit_streamed_file(log_tmp_, log_file_);
 }
 
 void Match::record_frame(const RefereeCommands& issued, const RefereeCalls& calls) {

@@ -33,7 +33,7 @@ RefereeCommand command_for(SetPiece piece, int team) {
   return RefereeCommand::DroppedBall;
 }
 
-Referee::Referee(const SceneConfig& scene, double match_seconds) : scene_(scene), match_seconds_(match_seconds) {
+Referee::Referee(const SceneConfig& scene, double match_seconds) : scene_(&scene), match_seconds_(match_seconds) {
   in_area_since_.fill(-1.0);
 }
 
@@ -43,7 +43,7 @@ void Referee::issue(RefereeCommand c, RefereeCommands& issued) {
 }
 
 void Referee::kickoff_formation(int kicking_team, Simulation& sim) const {
-  const double L = scene_.field.length / 2;
+  const double L = scene_->field.length / 2;
   // Team frame, attacking +x; player 0 is the goalkeeper. Before each half the teams line up
   // by hand, as they are placed on a real field; every other restart they reach themselves.
   const Vec2 spots[kPlayersPerTeam] = {{-L + 0.5, 0.0}, {-1.5, 3.5}, {-1.5, -3.5}, {-4.5, 1.5}, {-4.5, -1.5}};
@@ -76,30 +76,30 @@ int Referee::nearest_robot(const Simulation& sim, int team, const Vec2& point) c
 bool Referee::robot_legal(const Simulation& sim, int r, double margin) const {
   const Pose2 pose = sim.robot_pose(r);
   const Vec2 p(pose.x, pose.y);
-  const double body = (p - spot_).norm() - scene_.robot.radius - margin;
+  const double body = (p - spot_).norm() - scene_->robot.radius - margin;
   const int team = team_of(r);
   switch (piece_) {
     case SetPiece::None: return true;
-    case SetPiece::DroppedBall: return body >= scene_.drop_ball_distance;
+    case SetPiece::DroppedBall: return body >= scene_->drop_ball_distance;
     case SetPiece::KickOff:
       // Law 8: every robot in its own half; the other team outside the distance (and so the circle).
       if (frame(team).to_team(p).x() > 0.0) return false;
-      return team == piece_team_ || body >= scene_.min_distance;
+      return team == piece_team_ || body >= scene_->min_distance;
     case SetPiece::Penalty: {
       // Law 14: only the taker and the defending keeper near the ball; the keeper on its line.
       if (r == nearest_robot(sim, piece_team_, spot_)) return true;
       if (team != piece_team_ && r % kPlayersPerTeam == 0) return keeper_on_its_line(r, p);
-      return body >= scene_.min_distance;
+      return body >= scene_->min_distance;
     }
     default:
       // Law 13: at a free kick nearer the goal than the distance, defenders may stand on their
       // goal line between the posts; here only the keeper may (the goal area is its own).
-      return team == piece_team_ || body >= scene_.min_distance || keeper_on_its_line(r, p);
+      return team == piece_team_ || body >= scene_->min_distance || keeper_on_its_line(r, p);
   }
 }
 
 bool Referee::keeper_on_its_line(int r, const Vec2& p) const {
-  return r % kPlayersPerTeam == 0 && on_own_goal_line(scene_.field, frame(team_of(r)), p);
+  return r % kPlayersPerTeam == 0 && on_own_goal_line(scene_->field, frame(team_of(r)), p);
 }
 
 bool Referee::positions_legal(const Simulation& sim) const {
@@ -109,7 +109,7 @@ bool Referee::positions_legal(const Simulation& sim) const {
 }
 
 void Referee::move_out_of_the_way(Simulation& sim, RefereeCalls& calls) {
-  const double L = scene_.field.length / 2, W = scene_.field.width / 2, R = scene_.robot.radius;
+  const double L = scene_->field.length / 2, W = scene_->field.width / 2, R = scene_->robot.radius;
   // Placed inside the lines: a robot put behind a goal line or in a corner's border stays out of play.
   const double x_limit = L - R, y_limit = W - R;
   for (int r = 0; r < kRobots; ++r) {
@@ -121,7 +121,7 @@ void Referee::move_out_of_the_way(Simulation& sim, RefereeCalls& calls) {
     // its own half at a kick-off, on its line at a penalty; then the nearest free place to it.
     Vec2 away = p - spot_;
     if (away.norm() < 1e-6) away = f.to_field({-1.0, 0.0});
-    const double distance = piece_ == SetPiece::DroppedBall ? scene_.drop_ball_distance : scene_.min_distance;
+    const double distance = piece_ == SetPiece::DroppedBall ? scene_->drop_ball_distance : scene_->min_distance;
     Vec2 wanted = spot_ + away.normalized() * (distance + R + kStartMargin + 0.1);
     if (piece_ == SetPiece::KickOff && f.to_team(wanted).x() > -R) {
       const Vec2 t = f.to_team(wanted);
@@ -141,7 +141,7 @@ void Referee::move_out_of_the_way(Simulation& sim, RefereeCalls& calls) {
         const double a = 2 * kPi * k / steps;
         const Vec2 c = wanted + 0.25 * ring * Vec2(std::cos(a), std::sin(a));
         if (std::abs(c.x()) > x_limit || std::abs(c.y()) > y_limit) continue;
-        if ((c - spot_).norm() < R + scene_.ball.radius + kClearance) continue;
+        if ((c - spot_).norm() < R + scene_->ball.radius + kClearance) continue;
         bool free = true;
         for (int o = 0; o < kRobots && free; ++o) {
           if (o == r) continue;
@@ -169,7 +169,7 @@ void Referee::move_out_of_the_way(Simulation& sim, RefereeCalls& calls) {
 }
 
 bool Referee::clear_of_robots(const Simulation& sim, const Vec2& c) const {
-  const double clear = scene_.robot.radius + scene_.ball.radius + kClearance;
+  const double clear = scene_->robot.radius + scene_->ball.radius + kClearance;
   for (int r = 0; r < kRobots; ++r) {
     const Pose2 q = sim.robot_pose(r);
     if ((Vec2(q.x, q.y) - c).norm() < clear) return false;
@@ -191,7 +191,7 @@ Vec2 Referee::free_ball_spot(const Simulation& sim, Vec2 spot) const {
         if ((std::abs(side) <= 2) != field_side) continue;  // within 60° of the inward direction first
         const double a = inward + 2 * kPi * side / 12;
         const Vec2 c = spot + 0.1 * ring * Vec2(std::cos(a), std::sin(a));
-        if (std::abs(c.x()) < scene_.field.length / 2 && std::abs(c.y()) < scene_.field.width / 2 && clear_of_robots(sim, c))
+        if (std::abs(c.x()) < scene_->field.length / 2 && std::abs(c.y()) < scene_->field.width / 2 && clear_of_robots(sim, c))
           return c;
       }
   return spot;
@@ -235,22 +235,22 @@ void Referee::call(const RefereeCall& c, Simulation& sim, RefereeCommands& issue
   ++stats_.fouls[static_cast<std::size_t>(team_of(c.offender))][static_cast<std::size_t>(c.foul)];
   calls.push_back(c);
   const int to = 1 - team_of(c.offender);
-  const double L = scene_.field.length / 2, W = scene_.field.width / 2;
+  const double L = scene_->field.length / 2, W = scene_->field.width / 2;
   Vec2 spot(std::clamp(c.x, -L + 0.5, L - 0.5), std::clamp(c.y, -W + 0.5, W - 0.5));
-  if (c.restart == SetPiece::Penalty) spot = frame(to).to_field({L - scene_.penalty_distance, 0.0});
+  if (c.restart == SetPiece::Penalty) spot = frame(to).to_field({L - scene_->penalty_distance, 0.0});
   if (c.restart == SetPiece::GoalKick) spot = frame(to).to_field({-L + 1.0, 0.0});
   if (c.restart == SetPiece::FreeKick) {
     // A free kick inside the defenders' own penalty area is taken from its edge.
     const Vec2 t = frame(to).to_team(spot);
-    if (t.x() > L - scene_.field.penalty_area_depth && std::abs(t.y()) < scene_.field.penalty_area_width / 2)
-      spot = frame(to).to_field({L - scene_.field.penalty_area_depth - 0.25, t.y()});
+    if (t.x() > L - scene_->field.penalty_area_depth && std::abs(t.y()) < scene_->field.penalty_area_width / 2)
+      spot = frame(to).to_field({L - scene_->field.penalty_area_depth - 0.25, t.y()});
   }
   award(c.restart, to, spot, sim, issued);
 }
 
 bool Referee::call_fouls(Simulation& sim, const RefereeInput& in, RefereeCommands& issued, RefereeCalls& calls) {
-  const double L = scene_.field.length / 2, t = sim.time();
-  const FieldSpec& field = scene_.field;
+  const double L = scene_->field.length / 2, t = sim.time();
+  const FieldSpec& field = scene_->field;
   auto position = [&](int r) {
     const Pose2 p = sim.robot_pose(r);
     return Vec2(p.x, p.y);
@@ -265,7 +265,7 @@ bool Referee::call_fouls(Simulation& sim, const RefereeInput& in, RefereeCommand
     carrier_ = in.holder;
     if (carrier_ >= 0) carry_start_ = position(carrier_);
   }
-  if (carrier_ >= 0 && (position(carrier_) - carry_start_).norm() > scene_.carry_limit) {
+  if (carrier_ >= 0 && (position(carrier_) - carry_start_).norm() > scene_->carry_limit) {
     const Vec2 b = sim.ball_position();
     call({Foul::Carrying, carrier_, -1, b.x(), b.y(), SetPiece::FreeKick, 0.0}, sim, issued, calls);
     return true;
@@ -291,23 +291,23 @@ bool Referee::call_fouls(Simulation& sim, const RefereeInput& in, RefereeCommand
         // A new contact: who drove into whom, and how fast (velocities before the contact).
         const double ca = last_velocity_[static_cast<std::size_t>(a)].dot(n);
         const double cb = -last_velocity_[static_cast<std::size_t>(b)].dot(n);
-        if (ca >= scene_.push_speed && ca >= kFoulSpeedRatio * std::max(cb, 0.0)) offender = a, victim = b, how_hard = ca;
-        if (cb >= scene_.push_speed && cb >= kFoulSpeedRatio * std::max(ca, 0.0)) offender = b, victim = a, how_hard = cb;
+        if (ca >= scene_->push_speed && ca >= kFoulSpeedRatio * std::max(cb, 0.0)) offender = a, victim = b, how_hard = ca;
+        if (cb >= scene_->push_speed && cb >= kFoulSpeedRatio * std::max(ca, 0.0)) offender = b, victim = a, how_hard = cb;
       } else {
         // A lasting contact: how far the one driving into the other has shoved it.
         const Vec2 va = sim.robot_velocity_world(a), vb = sim.robot_velocity_world(b);
         const double ca = va.dot(n), cb = -vb.dot(n);
         double& shove = pushed_[static_cast<std::size_t>(k)];  // > 0: a shoves b; < 0: b shoves a
-        const double dt = scene_.control_period();
+        const double dt = scene_->control_period();
         if (ca > kPushingSpeed && cb < kPushingSpeed) shove += std::max(0.0, vb.dot(n)) * dt;
         else if (cb > kPushingSpeed && ca < kPushingSpeed) shove -= std::max(0.0, -va.dot(n)) * dt;
-        if (shove >= scene_.push_distance) offender = a, victim = b, how_hard = shove;
-        if (shove <= -scene_.push_distance) offender = b, victim = a, how_hard = -shove;
+        if (shove >= scene_->push_distance) offender = a, victim = b, how_hard = shove;
+        if (shove <= -scene_->push_distance) offender = b, victim = a, how_hard = -shove;
       }
       if (offender < 0) continue;
       const Vec2 at = 0.5 * (position(a) + position(b));
       const SetPiece restart = in_own_penalty_area(offender) ? SetPiece::Penalty : SetPiece::FreeKick;
-      call({Foul::Pushing, offender, victim, at.x(), at.y(), restart, how_hard * scene_.robot.mass}, sim, issued, calls);
+      call({Foul::Pushing, offender, victim, at.x(), at.y(), restart, how_hard * scene_->robot.mass}, sim, issued, calls);
       return true;
     }
   contacts_ = now;
@@ -324,7 +324,7 @@ bool Referee::call_fouls(Simulation& sim, const RefereeInput& in, RefereeCommand
       continue;
     }
     if (since < 0.0) since = t;
-    if (t - since <= scene_.area_seconds) continue;
+    if (t - since <= scene_->area_seconds) continue;
     const Vec2 at = position(r);
     if (theirs) call({Foul::GoalAreaAttacker, r, -1, at.x(), at.y(), SetPiece::GoalKick, 0.0}, sim, issued, calls);
     else call({Foul::GoalAreaDefender, r, -1, at.x(), at.y(), SetPiece::FreeKick, 0.0}, sim, issued, calls);
@@ -334,8 +334,8 @@ bool Referee::call_fouls(Simulation& sim, const RefereeInput& in, RefereeCommand
 }
 
 bool Referee::ball_out(Simulation& sim, int last_touch_team, RefereeCommands& issued) {
-  const FieldSpec& f = scene_.field;
-  const double L = f.length / 2, W = f.width / 2, r = scene_.ball.radius;
+  const FieldSpec& f = scene_->field;
+  const double L = f.length / 2, W = f.width / 2, r = scene_->ball.radius;
   const Vec2 b = sim.ball_position();
   // Law 9: out when the whole ball is over the line.
   if (std::abs(b.x()) > L + r) {
@@ -388,10 +388,10 @@ void Referee::update(Simulation& sim, const RefereeInput& in, RefereeCommands& i
     const bool ball_on_spot = (sim.ball_position() - spot_).norm() <= kBallOnSpot;
     if (clear_of_robots(sim, spot_)) sim.set_ball(spot_, {0.0, 0.0});
     const double elapsed = t - phase_since_;
-    if (elapsed >= scene_.min_setup_seconds && positions_legal(sim) && ball_on_spot) {
+    if (elapsed >= scene_->min_setup_seconds && positions_legal(sim) && ball_on_spot) {
       start_play(sim, issued);
-    } else if (elapsed >= scene_.setup_seconds) {
-      if (!ball_on_spot && elapsed < scene_.setup_seconds + kBallPlacingSeconds) {
+    } else if (elapsed >= scene_->setup_seconds) {
+      if (!ball_on_spot && elapsed < scene_->setup_seconds + kBallPlacingSeconds) {
         // First the ball, beside a robot on its spot, then the distances from it; play starts
         // once it has lain there through a cycle.
         spot_ = free_ball_spot(sim, spot_);
@@ -412,7 +412,7 @@ void Referee::update(Simulation& sim, const RefereeInput& in, RefereeCommands& i
         ++stats_.fouls[static_cast<std::size_t>(team_of(in.touch))][static_cast<std::size_t>(Foul::Encroachment)];
         calls.push_back(c);
         award(piece_, piece_team_, spot_, sim, issued);
-      } else if ((b - spot_).norm() >= scene_.in_play_distance || t - phase_since_ >= scene_.restart_seconds) {
+      } else if ((b - spot_).norm() >= scene_->in_play_distance || t - phase_since_ >= scene_->restart_seconds) {
         protected_ = false;
       }
     }
@@ -420,8 +420,8 @@ void Referee::update(Simulation& sim, const RefereeInput& in, RefereeCommands& i
       if ((b - stall_anchor_).norm() > 0.5) {
         stall_anchor_ = b;
         stall_since_ = t;
-      } else if (t - stall_since_ >= scene_.stalemate_seconds) {
-        const double L = scene_.field.length / 2, W = scene_.field.width / 2;
+      } else if (t - stall_since_ >= scene_->stalemate_seconds) {
+        const double L = scene_->field.length / 2, W = scene_->field.width / 2;
         award(SetPiece::DroppedBall, -1, {std::clamp(b.x(), -L + 1.0, L - 1.0), std::clamp(b.y(), -W + 1.0, W - 1.0)}, sim,
               issued);
       }

@@ -49,6 +49,27 @@ Simulation::Simulation(const SceneConfig& scene) : scene_(scene), model_(compile
   mj_forward(model_.get(), data_.get());
 }
 
+Simulation::Simulation(const Simulation& other)
+    : scene_(other.scene_),
+      model_(mj_copyModel(nullptr, other.model_.get())),
+      ball_qpos_(other.ball_qpos_),
+      ball_qvel_(other.ball_qvel_),
+      ball_geom_(other.ball_geom_),
+      qpos_(other.qpos_),
+      qvel_(other.qvel_),
+      actuator_(other.actuator_),
+      geom_(other.geom_),
+      steps_(other.steps_),
+      state_touched_(other.state_touched_),
+      last_ctrl_(other.last_ctrl_),
+      last_ball_force_(other.last_ball_force_),
+      ball_body_(other.ball_body_) {
+  if (!model_) throw SimError("MuJoCo could not copy the model");
+  data_.reset(mj_makeData(model_.get()));
+  if (!data_) throw SimError("MuJoCo could not allocate the simulation data");
+  mj_copyData(data_.get(), model_.get(), other.data_.get());
+}
+
 Pose2 Simulation::robot_pose(int r) const {
   // Slide joints measure displacement from the body's initial position.
   const mjtNum* q = data_->qpos + qpos_[r];

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "coulomb/env/replay_log.h"
 #include "coulomb/protocol/names.h"
 #include "env_fixtures.h"
 
@@ -216,6 +218,116 @@ TEST(Match, RobotsInOtherProcessesTakeNoInjectedExceptionNorCorruptFrame) {
     c.faults.push_back(parse_fault(fault));
     EXPECT_THROW(Match m(c), std::invalid_argument) << fault;
   }
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// A match with faults in both teams, so the supervisors, event logs and checkpoints have
+// state worth branching.
+MatchConfig faulty(std::uint64_t seed) {
+  MatchConfig c = config("baseline", seed, 1.0);
+  c.faults = {parse_fault("camera-loss:m2:10-13"), parse_fault("exception:c3:Predict:12-13"),
+              parse_fault("intranet-loss:c1:8-16")};
+  return c;
+}
+
+TEST(MatchBranch, ABranchPlaysOnByteForByteAsTheMatchAndLeavesTheMatchUntouched) {
+  MatchConfig whole = faulty(3);
+  whole.log_path = temp("whole.jsonl");
+  Match(whole).run();
+  const std::vector<std::string> expected = lines(read(whole.log_path));
+
+  MatchConfig origin = faulty(3);
+  origin.log_path = temp("origin.jsonl");
+  Match m(origin);
+  constexpr int kAt = 350;  // 11.7 s: m2 blind, c3's Predict just restarted, c1 cut off
+  for (int i = 0; i < kAt; ++i) ASSERT_TRUE(m.step());
+  BranchOptions options;
+  options.log_path = temp("branch.jsonl");
+  std::unique_ptr<Match> branch = m.branch(options);
+  EXPECT_EQ(branch->cycles(), kAt);
+  const MatchResult branched = branch->run();
+  const MatchResult original = m.run();
+  const std::vector<std::string> played = lines(read(options.log_path));
+
+  ASSERT_GT(expected.size(), 1800u);  // a header and about 60 s at 30 Hz
+  ASSERT_EQ(played.size(), expected.size() - kAt);
+  EXPECT_EQ(played[0], expected[0]);  // the same header
+  for (std::size_t i = 1; i < played.size(); ++i) ASSERT_EQ(played[i], expected[kAt + i]) << "cycle " << kAt + i;
+  EXPECT_EQ(read(origin.log_path), read(whole.log_path));
+  const mjModel& model = m.simulation().model();
+  const mjData &a = m.simulation().data(), &b = branch->simulation().data();
+  EXPECT_EQ(a.time, b.time);
+  for (int i = 0; i < model.nq; ++i) ASSERT_EQ(a.qpos[i], b.qpos[i]) << "qpos " << i;  // unquantized, bit for bit
+  for (int i = 0; i < model.nv; ++i) ASSERT_EQ(a.qvel[i], b.qvel[i]) << "qvel " << i;
+  EXPECT_EQ(branched.teams[0].goals, original.teams[0].goals);
+  EXPECT_EQ(branched.teams[1].goals, original.teams[1].goals);
+  EXPECT_EQ(branched.teams[1].restarts, original.teams[1].restarts);
+  EXPECT_GT(original.teams[1].restarts, 0u);
+  EXPECT_EQ(branched.play.teams[0].passes_completed, original.play.teams[0].passes_completed);
+  for (const std::string& f : {whole.log_path, origin.log_path, options.log_path}) std::filesystem::remove(f);
+}
+
+TEST(MatchBranch, ANoiseSeedPlaysTheSameStateOnWithOtherNoiseTheSameWayEachTime) {
+  Match m(faulty(4));
+  for (int i = 0; i < 600; ++i) ASSERT_TRUE(m.step());
+  auto continuation = [&](std::optional<std::uint64_t> noise) {
+    BranchOptions o;
+    o.noise_seed = noise;
+    std::unique_ptr<Match> b = m.branch(o);
+    std::string frames;
+    for (int i = 0; i < 150 && b->step(); ++i) {
+      std::array<const CycleTrace*, kRobots> traces{};
+      for (int r = 0; r < kRobots; ++r) traces[static_cast<std::size_t>(r)] = &b->agent(r).trace();
+      append_replay_record(b->frame(), traces, frames);
+    }
+    return frames;
+  };
+  const std::string exact = continuation(std::nullopt);
+  const std::string noisy = continuation(11);
+  EXPECT_EQ(continuation(std::nullopt), exact);
+  EXPECT_EQ(continuation(11), noisy);
+  EXPECT_NE(noisy, exact);
+  EXPECT_NE(continuation(12), noisy);
+}
+
+TEST(MatchBranch, ALocalDecisionForcedInTheBranchChangesTheBranchOnly) {
+  Match m(config("baseline", 5, 0.5));
+  for (int i = 0; i < 300; ++i) ASSERT_TRUE(m.step());
+  std::unique_ptr<Match> forced = m.branch();
+  std::unique_ptr<Match> free = m.branch();
+  const int robot = 2;
+  const std::size_t locals = forced->agent(robot).team().theta.locals().size();
+  ASSERT_GT(locals, 1u);
+  // Every strategy, the local decision the robot is not taking now.
+  const int now = m.agent(robot).trace().decision.local;
+  forced->agent(robot).set_local_override({~0u, now == 0 ? 1 : 0});
+  double apart = 0.0;
+  for (int i = 0; i < 90; ++i) {
+    ASSERT_TRUE(forced->step());
+    ASSERT_TRUE(free->step());
+    ASSERT_TRUE(m.step());
+    const Pose2 a = forced->simulation().robot_pose(robot), b = free->simulation().robot_pose(robot);
+    apart = std::max(apart, std::hypot(a.x - b.x, a.y - b.y));
+    const Pose2 c = m.simulation().robot_pose(robot);
+    ASSERT_EQ(c.x, b.x);
+    ASSERT_EQ(c.y, b.y);
+  }
+  EXPECT_GT(apart, 0.05);
+}
+
+TEST(MatchBranch, AMatchWithRobotsInOtherProcessesIsNotBranched) {
+  MatchConfig c = config("chaser", 2, 0.1);
+  SilentRobots silent;
+  c.remote = &silent;
+  Match m(c);
+  ASSERT_TRUE(m.step());
+  EXPECT_THROW(m.branch(), std::logic_error);
 }
 
 TEST(Match, FaultSpecificationsAreParsedOrRejected) {

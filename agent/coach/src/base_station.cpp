@@ -1,6 +1,7 @@
 #include "coulomb/coach/base_station.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "coulomb/transfer/intranet.h"
 
@@ -27,6 +28,23 @@ BaseStation::BaseStation(CoachConfig config, const TeamFile& team, FieldSize fie
 }
 
 void BaseStation::open() { gate_->open(); }
+
+void BaseStation::continue_from(const BaseStation& other) {
+  if (refbox_ || other.refbox_) throw std::logic_error("a base station linked to a referee box cannot be branched");
+  color_ = other.color_;
+  coach_ = other.coach_;
+  strategy_names_ = other.strategy_names_;
+  heard_ = other.heard_;
+  faults_ = other.faults_;
+  messages_ = other.messages_;
+  out_ = other.out_;
+  recent_ = other.recent_;
+  serial_ = other.serial_;
+  last_relayed_ = other.last_relayed_;
+  last_repeat_ = other.last_repeat_;
+  next_worldstate_ = other.next_worldstate_;
+  stats_ = other.stats_;
+}
 
 void BaseStation::cycle(Stamp now) {
   ++stats_.cycles;

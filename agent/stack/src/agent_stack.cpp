@@ -41,13 +41,7 @@ AgentStack::AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr
       decision_(reloader_.load_initial(team_.theta), team_.theta, low_level_for(config.drive, config.low_level)) {
   if (!gate_) throw std::invalid_argument("AgentStack needs a gate");
   gate_->open();
-  supervisor_.add_layer(LayerId::Gate, [this] { gate_->restart(); });
-  // Predict's tracks are keyed by Transfer's slot assignment: they restart together.
-  supervisor_.add_layer(LayerId::Transfer, [this] { restore_layer(LayerId::Transfer, false); }, {LayerId::Predict});
-  supervisor_.add_layer(LayerId::Predict, [this] { restore_layer(LayerId::Predict, false); });
-  supervisor_.add_layer(LayerId::WorldModel, [this] { restore_layer(LayerId::WorldModel, false); });
-  supervisor_.add_layer(LayerId::Decision, [this] { restore_layer(LayerId::Decision, false); });
-  supervisor_.set_stack_restart([this] { restart_stack(); });
+  supervise_layers();
   // A robot that rebooted resumes from the last recorded state on disk, if it is intact.
   if (!config_.checkpoint_path.empty()) {
     std::string error;
@@ -57,6 +51,43 @@ AgentStack::AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr
                       0.0, "resumed from " + config_.checkpoint_path});
     }
   }
+}
+
+AgentStack::AgentStack(const AgentStack& origin, std::unique_ptr<Gate> gate)
+    : config_(origin.config_),
+      team_(origin.team_),
+      gate_(std::move(gate)),
+      events_(origin.events_),
+      supervisor_(origin.config_.supervisor, events_),
+      checkpoints_(),
+      reloader_(origin.reloader_),
+      transfer_(origin.transfer_),
+      predict_(origin.predict_),
+      world_model_(origin.world_model_),
+      decision_(origin.decision_, team_.theta),
+      percepts_(origin.percepts_),
+      fallback_observation_(origin.fallback_observation_),
+      trace_(origin.trace_),
+      injected_(origin.injected_),
+      last_stamp_(origin.last_stamp_),
+      last_checkpoint_(origin.last_checkpoint_),
+      cycles_(origin.cycles_),
+      faults_seen_(origin.faults_seen_) {
+  if (!gate_) throw std::invalid_argument("AgentStack needs a gate");
+  checkpoints_.continue_from(origin.checkpoints_);
+  gate_->open();
+  supervise_layers();
+  supervisor_.continue_from(origin.supervisor_);
+}
+
+void AgentStack::supervise_layers() {
+  supervisor_.add_layer(LayerId::Gate, [this] { gate_->restart(); });
+  // Predict's tracks are keyed by Transfer's slot assignment: they restart together.
+  supervisor_.add_layer(LayerId::Transfer, [this] { restore_layer(LayerId::Transfer, false); }, {LayerId::Predict});
+  supervisor_.add_layer(LayerId::Predict, [this] { restore_layer(LayerId::Predict, false); });
+  supervisor_.add_layer(LayerId::WorldModel, [this] { restore_layer(LayerId::WorldModel, false); });
+  supervisor_.add_layer(LayerId::Decision, [this] { restore_layer(LayerId::Decision, false); });
+  supervisor_.set_stack_restart([this] { restart_stack(); });
 }
 
 void AgentStack::maybe_throw(LayerId layer) {

@@ -178,6 +178,12 @@ void CheckpointStore::write_in_background() {
   }
 }
 
+void CheckpointStore::continue_from(const CheckpointStore& other) {
+  if (!path_.empty() || !other.path_.empty())
+    throw std::logic_error("a checkpoint store that writes to disk cannot be branched: " + (path_.empty() ? other.path_ : path_));
+  latest_ = other.latest_;
+}
+
 std::optional<AgentCheckpoint> CheckpointStore::load(std::string* error) const {
   if (latest_) return latest_;
   if (path_.empty()) {

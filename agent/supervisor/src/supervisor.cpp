@@ -128,4 +128,18 @@ void Supervisor::escalate(const std::string& why) {
   last_beat_.fill(now_);
 }
 
+void Supervisor::continue_from(const Supervisor& other) {
+  last_beat_ = other.last_beat_;
+  restarts_ = other.restarts_;
+  missed_streak_ = other.missed_streak_;
+  recent_restarts_ = other.recent_restarts_;
+  recent_faults_ = other.recent_faults_;
+  last_flood_restart_ = other.last_flood_restart_;
+  escalations_ = other.escalations_;
+  escalating_ = other.escalating_;
+  cycle_ = other.cycle_;
+  now_ = other.now_;
+  started_ = other.started_;
+}
+
 }  // namespace coulomb

@@ -6,6 +6,7 @@
 #include <deque>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -71,10 +72,26 @@ struct MatchResult {
   bool remote{false};    // robots in other processes: their restarts are in their own logs, not here
 };
 
+// How a branch of a match differs from the match it came from (Match::branch).
+struct BranchOptions {
+  // Reseeds the branch's sensor, intranet and kicker generators: the same state played on with
+  // other noise. Unset: the branch continues exactly as the match would.
+  std::optional<std::uint64_t> noise_seed;
+  std::string log_path;  // the branch's own replay log (from the branching cycle on); empty: none
+};
+
 class Match {
  public:
   explicit Match(MatchConfig config);
   ~Match();
+  Match(const Match&) = delete;
+  Match& operator=(const Match&) = delete;
+
+  // The whole match state copied between cycles: MuJoCo's data, every agent stack, both base
+  // stations and their intranet queues, the referee, the statistics and every generator.
+  // Without a noise seed the branch and this match step to the same states byte for byte.
+  // Matches with remote robots are not branched (std::logic_error).
+  std::unique_ptr<Match> branch(const BranchOptions& options = {}) const;
 
   // One agent cycle (and the physics steps under it); false once the game has ended.
   bool step();
@@ -93,8 +110,15 @@ class Match {
   const PlayFrame& frame() const { return frame_; }
   int holder() const { return holder_; }
   const RobotBody& body(int robot) const { return bodies_[static_cast<std::size_t>(robot)]; }
+  std::int64_t cycles() const { return cycles_; }
+  // Commits the replay log as it stands, for a match (a branch) stopped before its end; the
+  // match logs nothing more. A match dropped unfinished without it leaves no log.
+  void end_log();
+  const MatchConfig& config() const { return config_; }
 
  private:
+  Match(const Match& origin, const BranchOptions& options);
+  void open_log();
   bool fault_active(FaultType type, int robot, double t) const;
   void sense(int robot, double t);
   void act(double dt);

@@ -37,6 +37,8 @@ struct RefereeInput {
 class Referee {
  public:
   Referee(const SceneConfig& scene, double match_seconds);
+  // A branched match's referee: `other`'s state, judging by `scene` (the branch's own copy).
+  Referee(const Referee& other, const SceneConfig& scene) : Referee(other) { scene_ = &scene; }
 
   // One agent cycle: watches ball and robots, calls fouls, awards restarts, places the ball
   // and issues commands.
@@ -78,7 +80,7 @@ class Referee {
   int nearest_robot(const Simulation& sim, int team, const Vec2& point) const;
   void issue(RefereeCommand c, RefereeCommands& issued);
 
-  const SceneConfig& scene_;
+  const SceneConfig* scene_;
   double match_seconds_;
   Phase phase_{Phase::Setup};
   int half_{0};  // 0 before the first kick-off

@@ -14,6 +14,8 @@ namespace coulomb {
 class RobotBody {
  public:
   RobotBody(const SceneConfig& scene, int index);
+  // A branched match's body: `other`'s drivers, handler and kicker, in `scene`.
+  RobotBody(const RobotBody& other, const SceneConfig& scene) : RobotBody(other) { scene_ = &scene; }
 
   int index() const { return index_; }
   // Drives the velocity servos from the commanded wheel speeds; call once per agent cycle.
@@ -37,7 +39,7 @@ class RobotBody {
   double mouth_gap(const Simulation& sim) const;
 
  private:
-  const SceneConfig& scene_;
+  const SceneConfig* scene_;
   int index_;
   OmniKinematics kinematics_;
   WheelProfiler drivers_;

@@ -60,6 +60,10 @@ struct PhysicsScript {
 class Simulation {
  public:
   explicit Simulation(const SceneConfig& scene);
+  // A branch: the same model and an exact copy of the data (mj_copyData), so stepping both
+  // gives the same states bit for bit. It records nothing until asked.
+  Simulation(const Simulation& other);
+  Simulation& operator=(const Simulation&) = delete;
 
   const mjModel& model() const { return *model_; }
   mjData& data() { return *data_; }

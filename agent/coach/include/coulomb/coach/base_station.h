@@ -41,6 +41,9 @@ class BaseStation {
   BaseStation& operator=(const BaseStation&) = delete;
 
   void open();
+  // A branched match: this station goes on from `other`'s coach, relay and clocks, on its own
+  // gate. A station linked to a referee box is not branched (std::logic_error).
+  void continue_from(const BaseStation& other);
   void cycle(Stamp now);
   // A command heard from a referee other than the box's TCP link (the simulated match's):
   // sent to the players by the station's next cycle, exactly as one from the box.

@@ -28,11 +28,14 @@ class DecisionLayer {
   void set_tree(std::shared_ptr<const DecisionTree> tree) { tree_ = std::move(tree); }
   // A learner's command, not layer state: it survives restarts.
   void set_local_override(const LocalOverride& o) { override_ = o; }
+  // A branched match's layer: `other`'s tree, override and last outputs, reading `theta` (the
+  // branched stack's own).
+  DecisionLayer(const DecisionLayer& other, const Theta& theta) : DecisionLayer(other) { theta_ = &theta; }
   void restart();
 
  private:
   std::shared_ptr<const DecisionTree> tree_;
-  const Theta& theta_;
+  const Theta* theta_;
   LowLevelModel model_;
   LocalOverride override_;
   TreeDecision decision_;

@@ -59,6 +59,11 @@ class AgentStack {
  public:
   // Loads the team's tree (ConfigError if it does not load) and opens the gate.
   AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr<Gate> gate);
+  // A branch of `origin` (a branched match): every layer's state, θ, the supervisor's
+  // counters, the event log and the newest checkpoint copied, on `gate` (opened here; the
+  // caller copies its channels' state). Nothing is read from disk. A stack checkpointing to
+  // a file is not branched (std::logic_error).
+  AgentStack(const AgentStack& origin, std::unique_ptr<Gate> gate);
 
   const CycleTrace& cycle(Stamp now);
   const CycleTrace& trace() const { return trace_; }
@@ -98,6 +103,7 @@ class AgentStack {
   void inject_exception(LayerId layer, int count) { injected_[static_cast<std::size_t>(layer)] += count; }
 
  private:
+  void supervise_layers();
   void maybe_throw(LayerId layer);
   void poll_tree();
   TeamReport team_report(const CycleTrace& t) const;

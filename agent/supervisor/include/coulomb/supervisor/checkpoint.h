@@ -58,6 +58,9 @@ class CheckpointStore {
   // The newest checkpoint: from memory, else from the file (e.g. after a process restart).
   std::optional<AgentCheckpoint> load(std::string* error = nullptr) const;
   const std::string& path() const { return path_; }
+  // A branched match: the newest checkpoint of `other`, in memory. Stores that write to disk
+  // are not branched (two stacks would share one file): std::logic_error.
+  void continue_from(const CheckpointStore& other);
 
  private:
   void write_in_background();

@@ -77,6 +77,10 @@ class Supervisor {
   // Restarts one layer as if it had failed (fault injection, operator command).
   void restart(LayerId layer, const std::string& why);
 
+  // A branched match: this supervisor goes on from `other`'s counters, clocks and streaks,
+  // keeping its own log and restart actions (they act on its own stack). Between cycles only.
+  void continue_from(const Supervisor& other);
+
  private:
   void on_exception(LayerId layer, const std::string& what);
   void escalate(const std::string& why);
