@@ -13,6 +13,7 @@
 #include "coulomb/params/team_file.h"
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/env/mjcf.h"
+#include "audit_command.h"
 #include "bench_match.h"
 #include "serve_command.h"
 #include "export_command.h"
@@ -240,6 +241,24 @@ int run_command(int argc, char** argv) {
   evaluate_cmd->add_option("--scene", evaluation.scene, "Scene file");
   evaluate_cmd->add_option("--csv", evaluation.csv, "Write one CSV row per match");
 
+  coulomb::AuditOptions auditing;
+  auditing.scene = default_scene;
+  CLI::App* audit_cmd = app.add_subcommand(
+      "audit", "Judge sampled decisions against every alternative, each played from a branch of the match (thesis fig. 6.2)");
+  audit_cmd->add_option("--team", auditing.team, "Team file whose field players' decisions are judged (plays home)")->required();
+  audit_cmd->add_option("--opponent", auditing.opponent, "Team file it plays against")->required();
+  audit_cmd->add_option("--matches", auditing.matches, "Matches the decisions are drawn from")->check(CLI::Range(1, 1000));
+  audit_cmd->add_option("--decisions", auditing.decisions, "Decisions drawn uniformly from them")->check(CLI::Range(1, 100000));
+  audit_cmd->add_option("--seed", auditing.seed, "First match seed; also draws the decisions and the noise seeds")->check(kSeed);
+  audit_cmd->add_option("--minutes", auditing.minutes, "Length of each match")->check(kFinitePositive);
+  audit_cmd->add_option("--horizon", auditing.horizon, "Seconds of play that value an alternative")->check(kFinitePositive);
+  audit_cmd->add_option("--noise-seeds", auditing.noise_seeds, "Noise seeds per alternative (the first: the match's own)")
+      ->check(CLI::Range(1, 20));
+  audit_cmd->add_option("--margin", auditing.margin, "Within this of the best value a decision is acceptable");
+  audit_cmd->add_option("--jobs", auditing.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));
+  audit_cmd->add_option("--scene", auditing.scene, "Scene file");
+  audit_cmd->add_option("--out", auditing.out, "Folder for the CSVs, the figure and index.html")->required();
+
   coulomb::TrainOptions training;
   CLI::App* train_cmd = app.add_subcommand("train", "Run a learning experiment headless");
   train_cmd->add_option("experiment", training.experiment, "Experiment file (configs/experiments/)")->required();
@@ -392,6 +411,8 @@ int run_command(int argc, char** argv) {
     } else if (*render_cmd) {
       if (render.out.empty() && render.frames_dir.empty()) throw std::invalid_argument("render needs --out FILE.mp4 or --frames DIR");
       output = coulomb::render_command(render);
+    } else if (*audit_cmd) {
+      output = coulomb::audit_command(auditing);
     } else if (*stats_cmd) {
       output = coulomb::stats_command(stats);
     } else if (*replay_cmd) {

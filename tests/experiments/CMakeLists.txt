@@ -1,7 +1,8 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)  # the registry test reads the file as SQLite
-coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp sweep_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
+coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp sweep_test.cpp
+  decision_audit_test.cpp worker_processes_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
   PkgConfig::SQLITE)
 
 # The command line itself: exit codes and the one-line error for bad input.
@@ -122,3 +123,13 @@ add_test(NAME serve_realtime_plays_on_the_robots_own_clocks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_realtime.sh ${coulomb_cli} $<TARGET_FILE:coulomb-robot> ${configs}
     ${PROJECT_SOURCE_DIR}/experiments/scripts)
 set_tests_properties(serve_realtime_plays_on_the_robots_own_clocks PROPERTIES TIMEOUT 120 PROCESSORS 2)
+
+# coulomb audit: the same decisions judged the same way in one process and in two; bad input
+# writes nothing.
+add_test(NAME cli_audit_is_the_same_with_one_or_two_jobs
+  COMMAND sh -c "rm -rf audit1 audit2; for j in 1 2; do ${coulomb_cli} audit --team ${configs}/teams/baseline.xml --opponent ${configs}/teams/chaser.xml --scene ${configs}/scenes/msl.xml --matches 2 --decisions 3 --minutes 0.5 --horizon 1 --noise-seeds 2 --seed 5 --jobs $j --out audit$j || exit 1; done; cmp audit1/decisions.csv audit2/decisions.csv && cmp audit1/alternatives.csv audit2/alternatives.csv && test -s audit1/index.html && test $(wc -l < audit1/decisions.csv) -eq 4 && echo same")
+set_tests_properties(cli_audit_is_the_same_with_one_or_two_jobs PROPERTIES PASS_REGULAR_EXPRESSION "audited 3 decisions.*same")
+add_test(NAME cli_audit_of_a_missing_team_writes_nothing
+  COMMAND sh -c "rm -rf never-audited; ${coulomb_cli} audit --team ${configs}/teams/nosuch.xml --opponent ${configs}/teams/chaser.xml --out never-audited; echo exit=$?; test ! -e never-audited && echo nothing-written")
+set_tests_properties(cli_audit_of_a_missing_team_writes_nothing PROPERTIES
+  PASS_REGULAR_EXPRESSION "nosuch.xml: cannot open: No such file or directory.*exit=2.*nothing-written")

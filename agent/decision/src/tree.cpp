@@ -248,6 +248,20 @@ int DecisionTree::run_block(const std::vector<int>& block, const ArplWorld& worl
   return -1;
 }
 
+int DecisionTree::leaf_for(const std::vector<int>& block, int local, const ArplWorld& world) const {
+  for (const int id : block) {
+    const TreeNode& n = nodes_[static_cast<std::size_t>(id)];
+    if (n.type != TreeNodeType::If) {
+      if (n.target == local) return id;
+      continue;
+    }
+    if (!conditions_[static_cast<std::size_t>(n.condition)].evaluate(world)) continue;
+    const int leaf = leaf_for(n.children, local, world);  // nesting is bounded by the loader
+    if (leaf >= 0) return leaf;
+  }
+  return -1;
+}
+
 const TreeNode& DecisionTree::decide_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const {
   const int leaf = run_block(block, world, path);
   // The loader guarantees every top-level block ends in a leaf that needs no test.
@@ -270,15 +284,32 @@ void DecisionTree::decide(const ArplWorld& world, TreeDecision& out, const Local
     out.strategy = s.target;
   }
   // A learner's local must have a block of its own in this tree, or the tree decides.
-  const bool overridden = override_local.applies(out.strategy, world.role) &&
-                          static_cast<std::size_t>(override_local.local) < local_blocks_.size() &&
-                          !local_blocks_[static_cast<std::size_t>(override_local.local)].empty();
+  const bool may_override = override_local.applies(out.strategy, world.role) &&
+                            static_cast<std::size_t>(override_local.local) < local_blocks_.size() &&
+                            !local_blocks_[static_cast<std::size_t>(override_local.local)].empty();
+  const std::vector<int>& block = strategy_blocks_[static_cast<std::size_t>(out.strategy)];
+  bool overridden = may_override && override_local.while_tree_picks < 0;
+  out.tree_local = -1;
+  if (!overridden) {
+    const std::size_t depth = out.path.size();
+    const TreeNode& l = decide_block(block, world, out.path);
+    out.tree_local = l.target;
+    // Forcing the tree's own pick replaces nothing: its path and point stay the tree's.
+    overridden = may_override && l.target == override_local.while_tree_picks && override_local.local != l.target;
+    if (overridden) {
+      out.path.truncate(depth);  // the forced local's path, not the one the tree walked
+    } else {
+      out.local = l.target;
+      if (l.virtual_point.active) out.virtual_point = place_virtual_point(l.virtual_point, world);
+    }
+  }
   if (overridden) {
     out.local = override_local.local;
-  } else {
-    const TreeNode& l = decide_block(strategy_blocks_[static_cast<std::size_t>(out.strategy)], world, out.path);
-    out.local = l.target;
-    if (l.virtual_point.active) out.virtual_point = place_virtual_point(l.virtual_point, world);
+    if (override_local.with_virtual_point) {
+      const int leaf = leaf_for(block, out.local, world);
+      if (leaf >= 0 && nodes_[static_cast<std::size_t>(leaf)].virtual_point.active)
+        out.virtual_point = place_virtual_point(nodes_[static_cast<std::size_t>(leaf)].virtual_point, world);
+    }
   }
   const TreeNode& a = decide_block(local_blocks_[static_cast<std::size_t>(out.local)], world, out.path);
   out.atomic = static_cast<AtomicDecision>(a.target);

@@ -93,6 +93,59 @@ TEST(DecisionTree, ALocalOverrideReplacesTheStrategyBlockForItsStrategiesAndPlay
   EXPECT_EQ(d.local, theta.local_index("GotoBall"));
 }
 
+TEST(DecisionTree, AnOverrideWhileTheTreePicksALocalReplacesThatLocalOnlyAndSaysWhatTheTreePicked) {
+  const Theta theta = test::small_theta();
+  const auto tree = parse_tree(kTree, "t.xml", theta);
+  ArplWorld w;
+  w.game.play = PlayState::Running;
+  w.owner = BallOwner::Me;
+  w.coach_strategy = static_cast<std::uint8_t>(theta.strategy_index("Attack"));
+  test::place(w, ObjectKind::OppGoal, 0, 3.0, 0.0);
+  test::place(w, ObjectKind::Ball, 0, 0.1, 0.0);
+  LocalOverride o;
+  o.strategies = 1u << theta.strategy_index("Attack");
+  o.local = theta.local_index("Shoot");
+  o.while_tree_picks = theta.local_index("GotoBall");
+  TreeDecision d;
+  tree->decide(w, d, o);  // the tree shoots: not the local the override replaces
+  EXPECT_EQ(d.local, theta.local_index("Shoot"));
+  EXPECT_EQ(d.tree_local, theta.local_index("Shoot"));
+  w.owner = BallOwner::Opponent;  // the tree goes to the ball: replaced
+  tree->decide(w, d, o);
+  EXPECT_EQ(d.local, theta.local_index("Shoot"));
+  EXPECT_EQ(d.tree_local, theta.local_index("GotoBall"));
+  EXPECT_EQ(d.atomic, AtomicDecision::Kick);
+  EXPECT_THAT(labels(*tree, d), ::testing::ElementsAre("strategy from coach", "atomic Kick"));
+  LocalOverride always = o;
+  always.while_tree_picks = -1;
+  tree->decide(w, d, always);  // an unconditional override does not ask the strategy block
+  EXPECT_EQ(d.local, theta.local_index("Shoot"));
+  EXPECT_EQ(d.tree_local, -1);
+}
+
+TEST(DecisionTree, AForcedLocalPlacesTheVirtualPointOfItsOwnLeafOnlyWhenAsked) {
+  const Theta theta = test::small_theta();
+  const auto tree = parse_tree(kTree, "t.xml", theta);
+  ArplWorld w;
+  w.game.play = PlayState::Stopped;  // Defend: GotoBall 1 m in front of the own goal
+  test::place(w, ObjectKind::OwnGoal, 0, 4.0, 180.0);
+  test::place(w, ObjectKind::Ball, 0, 2.0, 0.0);
+  TreeDecision natural;
+  tree->decide(w, natural);
+  ASSERT_TRUE(natural.virtual_point.has_value());
+  LocalOverride o;
+  o.strategies = 1u << theta.strategy_index("Defend");
+  o.local = theta.local_index("GotoBall");
+  TreeDecision d;
+  tree->decide(w, d, o);
+  EXPECT_FALSE(d.virtual_point.has_value());
+  o.with_virtual_point = true;
+  tree->decide(w, d, o);
+  ASSERT_TRUE(d.virtual_point.has_value());
+  EXPECT_EQ(d.virtual_point->distance, natural.virtual_point->distance);
+  EXPECT_EQ(d.virtual_point->angle, natural.virtual_point->angle);
+}
+
 TEST(DecisionTree, AnIfWhoseBodyFallsThroughIsNotOnThePath) {
   const auto tree = parse_tree(kTree, "t.xml", test::small_theta());
   ArplWorld w;

@@ -59,6 +59,7 @@ using TreePath = BoundedVector<std::int16_t, 48>;
 struct TreeDecision {
   int strategy{0};
   int local{0};
+  int tree_local{-1};  // what the strategy block itself picked; -1 when a learner's local was forced without asking it
   AtomicDecision atomic{AtomicDecision::Stop};
   std::optional<Polar> virtual_point;
   bool coach_strategy_invalid{false};  // the coach named a strategy this team does not have
@@ -71,6 +72,12 @@ struct TreeDecision {
 struct LocalOverride {
   std::uint32_t strategies{0};
   int local{-1};  // -1: the tree decides
+  // >= 0: only in cycles where the tree itself picks this local, so a decision is replaced for
+  // as long as the tree keeps it (coulomb audit); -1: in every cycle of those strategies.
+  int while_tree_picks{-1};
+  // The forced local places the virtual point its own leaf in the strategy block would: the
+  // first leaf of that local whose enclosing tests hold (none: no point). Off, it places none.
+  bool with_virtual_point{false};
   bool applies(int strategy, Role role) const {
     return local >= 0 && role != Role::Goalie && ((strategies >> strategy) & 1u) != 0;
   }
@@ -97,6 +104,8 @@ class DecisionTree {
 
  private:
   int run_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const;
+  // The first leaf deciding `local` in `block` whose enclosing tests hold; -1 if none does.
+  int leaf_for(const std::vector<int>& block, int local, const ArplWorld& world) const;
   const TreeNode& decide_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const;
   friend class TreeBuilder;
 

@@ -1,0 +1,207 @@
+#include "decision_audit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "coulomb/learning/primary_reinforcement.h"
+
+namespace coulomb {
+namespace {
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+double match_seconds(const MatchConfig& c) {
+  return c.minutes > 0 ? c.minutes * 60.0 : 2 * c.scene.half_minutes * 60.0;
+}
+
+int horizon_cycles(const MatchConfig& c, double horizon) {
+  return std::max(1, static_cast<int>(std::lround(horizon / c.scene.control_period())));
+}
+
+// Noise seed k >= 1 of one decision; the same for each of its alternatives (common random
+// numbers: alternatives differ by the decision, not by their luck).
+std::uint64_t noise_seed(std::uint64_t seed, const DecisionSample& at, int k) {
+  std::uint64_t x = mix(seed ^ 0xa0d17ULL);
+  x = mix(x ^ static_cast<std::uint64_t>(at.match));
+  x = mix(x ^ static_cast<std::uint64_t>(at.cycle));
+  x = mix(x ^ static_cast<std::uint64_t>(at.robot));
+  return mix(x ^ static_cast<std::uint64_t>(k));
+}
+
+void collect_locals(const DecisionTree& tree, const std::vector<int>& block, std::set<int>& out, int depth) {
+  if (depth > kMaxTreeNesting + 1) throw std::logic_error("decision tree nested deeper than its loader allows");
+  for (const int id : block) {
+    const TreeNode& n = tree.nodes()[static_cast<std::size_t>(id)];
+    if (n.type == TreeNodeType::If) collect_locals(tree, n.children, out, depth + 1);
+    else if (n.type == TreeNodeType::Local) out.insert(n.target);
+  }
+}
+
+const AlternativeValue& alternative(const JudgedDecision& j, int local) {
+  for (const AlternativeValue& a : j.alternatives)
+    if (a.local == local) return a;
+  throw std::logic_error("an audited decision lacks its own alternative");
+}
+
+double regret_error(const JudgedDecision& j) {
+  const std::vector<double>& best = alternative(j, j.best).values;
+  const std::vector<double>& taken = alternative(j, j.taken).values;
+  const std::size_t n = best.size();
+  if (n < 2) return 0.0;
+  double mean = 0.0;
+  for (std::size_t k = 0; k < n; ++k) mean += best[k] - taken[k];
+  mean /= static_cast<double>(n);
+  double var = 0.0;
+  for (std::size_t k = 0; k < n; ++k) var += (best[k] - taken[k] - mean) * (best[k] - taken[k] - mean);
+  return std::sqrt(var / static_cast<double>(n - 1) / static_cast<double>(n));
+}
+
+}  // namespace
+
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::Best: return "best";
+    case Verdict::Acceptable: return "acceptable";
+    case Verdict::Poor: return "poor";
+  }
+  return "?";
+}
+
+std::vector<std::int64_t> decision_cycles(const MatchConfig& config, double horizon) {
+  MatchConfig c = config;
+  c.log_path.clear();
+  Match m(c);
+  const double last = match_seconds(c) - horizon;
+  std::vector<std::int64_t> out;
+  do {
+    if (m.frame().playing && m.simulation().time() <= last) out.push_back(m.cycles());
+  } while (m.step());
+  return out;
+}
+
+std::vector<DecisionSample> sample_decisions(const std::vector<std::vector<std::int64_t>>& cycles, int count,
+                                             std::uint64_t seed) {
+  constexpr int kFieldPlayers = kPlayersPerTeam - 1;  // the keeper's decisions are not forced (LocalOverride)
+  std::uint64_t total = 0;
+  for (const auto& c : cycles) total += c.size() * kFieldPlayers;
+  std::set<std::uint64_t> picked;
+  if (count > 0 && static_cast<std::uint64_t>(count) >= total) {
+    for (std::uint64_t i = 0; i < total; ++i) picked.insert(i);
+  } else if (count > 0) {
+    std::mt19937_64 rng(mix(seed ^ 0x5a4d91eULL));
+    std::uniform_int_distribution<std::uint64_t> any(0, total - 1);
+    while (picked.size() < static_cast<std::size_t>(count)) picked.insert(any(rng));
+  }
+  std::vector<DecisionSample> out;
+  std::size_t match = 0;
+  std::uint64_t before = 0;  // decisions in the matches before `match`
+  for (const std::uint64_t i : picked) {  // ascending: matches and cycles come in order
+    while (i >= before + cycles[match].size() * kFieldPlayers) before += cycles[match++].size() * kFieldPlayers;
+    const std::uint64_t within = i - before;
+    out.push_back({static_cast<int>(match), cycles[match][within / kFieldPlayers], 1 + static_cast<int>(within % kFieldPlayers)});
+  }
+  return out;
+}
+
+std::vector<int> strategy_alternatives(const DecisionTree& tree, int strategy) {
+  std::set<int> locals;
+  collect_locals(tree, tree.strategy_blocks().at(static_cast<std::size_t>(strategy)), locals, 0);
+  return {locals.begin(), locals.end()};
+}
+
+double play_alternative(const Match& at, int robot, int strategy, int taken, int local, std::optional<std::uint64_t> noise,
+                        int horizon, const std::string& log_path) {
+  BranchOptions options;
+  options.noise_seed = noise;
+  options.log_path = log_path;
+  std::unique_ptr<Match> branch = at.branch(options);
+  LocalOverride forced;
+  forced.strategies = 1u << strategy;
+  forced.local = local;
+  forced.while_tree_picks = taken;
+  forced.with_virtual_point = true;
+  AgentStack& agent = branch->agent(robot);
+  agent.set_local_override(forced);
+  PrimaryReinforcement reinforcement;
+  reinforcement.begin(*branch, team_of(robot));
+  double value = 0.0;
+  bool held = true;
+  for (int i = 0; i < horizon && branch->step(); ++i) {
+    value += reinforcement.collect(*branch);
+    const TreeDecision& d = agent.trace().decision;
+    // Once the tree leaves the decision it took, the alternative has had its turn.
+    if (held && (d.strategy != strategy || d.tree_local != taken)) {
+      agent.set_local_override({});
+      held = false;
+    }
+  }
+  branch->end_log();
+  return value;
+}
+
+std::vector<JudgedDecision> judge_match(const MatchConfig& config, const std::vector<DecisionSample>& samples,
+                                        const AuditSettings& settings, const PoorDecisionHook& on_poor) {
+  if (settings.noise_seeds < 1) throw std::invalid_argument("an audit needs at least one noise seed");
+  MatchConfig c = config;
+  c.log_path.clear();
+  Match m(c);
+  const int horizon = horizon_cycles(c, settings.horizon);
+  std::vector<JudgedDecision> out;
+  for (const DecisionSample& s : samples) {
+    if (s.robot % kPlayersPerTeam == 0 || team_of(s.robot) != 0)
+      throw std::invalid_argument("the audit judges the home team's field players (robots 1-4)");
+    if (s.cycle < m.cycles()) throw std::invalid_argument("decision samples must come in cycle order");
+    while (m.cycles() < s.cycle)
+      if (!m.step()) throw std::runtime_error("the match ended before cycle " + std::to_string(s.cycle));
+    JudgedDecision j;
+    j.at = s;
+    j.t = m.simulation().time();
+    {  // what the tree decides in the next cycle, from an exact branch
+      std::unique_ptr<Match> probe = m.branch();
+      if (!probe->step()) throw std::runtime_error("the match ended at cycle " + std::to_string(s.cycle));
+      j.strategy = probe->agent(s.robot).trace().decision.strategy;
+      j.taken = probe->agent(s.robot).trace().decision.local;
+    }
+    std::vector<int> locals = strategy_alternatives(m.agent(s.robot).tree(), j.strategy);
+    if (std::find(locals.begin(), locals.end(), j.taken) == locals.end()) {
+      locals.push_back(j.taken);
+      std::sort(locals.begin(), locals.end());
+    }
+    for (const int local : locals) {
+      AlternativeValue a;
+      a.local = local;
+      for (int k = 0; k < settings.noise_seeds; ++k) {
+        const std::optional<std::uint64_t> noise = k == 0 ? std::nullopt : std::optional<std::uint64_t>(noise_seed(settings.seed, s, k));
+        a.values.push_back(play_alternative(m, s.robot, j.strategy, j.taken, local, noise, horizon));
+      }
+      double sum = 0.0;
+      for (const double v : a.values) sum += v;
+      a.mean = sum / static_cast<double>(a.values.size());
+      j.alternatives.push_back(std::move(a));
+    }
+    double taken_mean = 0.0, best_mean = -1e300;
+    for (const AlternativeValue& a : j.alternatives) {
+      if (a.local == j.taken) taken_mean = a.mean;
+      if (a.mean > best_mean) {
+        best_mean = a.mean;
+        j.best = a.local;
+      }
+    }
+    j.regret = std::max(0.0, best_mean - taken_mean);
+    if (j.regret <= 1e-12) j.best = j.taken;  // a tie goes to the tree
+    j.regret_error = regret_error(j);
+    j.verdict = j.regret <= 1e-12 ? Verdict::Best : j.regret <= settings.margin ? Verdict::Acceptable : Verdict::Poor;
+    if (j.verdict == Verdict::Poor && on_poor) on_poor(m, j, horizon);
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+}  // namespace coulomb
