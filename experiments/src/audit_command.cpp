@@ -94,7 +94,7 @@ struct Tally {
 std::string figure_script(const std::string& terminal, const std::string& output) {
   return "set terminal " + terminal + " size 1000,420\nset output '" + output +
          "'\nset multiplot layout 1,2\nset style data histograms\nset style histogram rowstacked\n"
-         "set style fill solid 0.85 border -1\nset boxwidth 0.7\nset key top right\nset ylabel 'decisions'\n"
+         "set style fill solid 0.85 border -1\nset boxwidth 0.7\nset key above\nset ylabel 'decisions'\n"
          "set xtics rotate by -35\nset yrange [0:*]\n"
          "set title 'by strategy'\nplot 'audit-by-strategy.dat' using 2:xtic(1) title 'best' lc rgb '#2e7d32', '' using 3 title "
          "'acceptable' lc rgb '#f9a825', '' using 4 title 'poor' lc rgb '#c62828'\n"
@@ -134,7 +134,8 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   check_audit_inputs(o);
   const SceneConfig scene = load_scene_config(o.scene);
   const TeamFile team = load_team_file(o.team), opponent = load_team_file(o.opponent);
-  fs::create_directories(o.out + "/replays");
+  fs::create_directories(o.out);
+  if (o.replays) fs::create_directories(o.out + "/replays");
   const std::string work = o.out + "/.work";
 
   // Pass 1: where each match's field players decide in play.
@@ -163,7 +164,7 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   settings.margin = o.margin;
   settings.seed = o.seed;
   const std::vector<std::string> judged_text = run_in_worker_processes(o.matches, o.jobs, work, [&](int i) {
-    auto replays = [&](const Match& at, const JudgedDecision& d, int horizon) {
+    PoorDecisionHook replays = [&](const Match& at, const JudgedDecision& d, int horizon) {
       const std::string stem = o.out + "/replays/d" + std::to_string(id_of.at({d.at.match, d.at.cycle, d.at.robot}));
       for (const auto& [kind, local] : {std::pair<std::string, int>{"taken", d.taken}, {"best", d.best}}) {
         const std::string log = stem + "-" + kind + ".jsonl";
@@ -172,6 +173,7 @@ std::string audit_command(const AuditOptions& o, json* headline) {
         fs::remove(log);
       }
     };
+    if (!o.replays) replays = nullptr;
     json list = json::array();
     for (const JudgedDecision& d : judge_match(match_config(o, scene, team, opponent, i), by_match[static_cast<std::size_t>(i)],
                                                settings, replays))
@@ -199,6 +201,10 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   std::map<std::string, Tally> by_strategy, by_local;
   double regret_sum = 0.0;
   std::string poor_rows;
+  auto linked = [&](std::size_t id, const std::string& kind, const std::string& at, const std::string& name) {
+    if (!o.replays) return html_escape(name);
+    return "<a href=\"replays/d" + std::to_string(id) + "-" + kind + ".html" + at + "\">" + html_escape(name) + "</a>";
+  };
   for (std::size_t id = 0; id < judged.size(); ++id) {
     const JudgedDecision& d = judged[id];
     double taken_value = 0.0, best_value = 0.0;
@@ -222,9 +228,8 @@ std::string audit_command(const AuditOptions& o, json* headline) {
       const std::string at = "#t=" + fixed(d.t, 2) + "&amp;sel=" + robot_name(d.at.robot);
       poor_rows += "<tr><td>" + std::to_string(id) + "</td><td>" + std::to_string(o.seed + static_cast<std::uint64_t>(d.at.match)) +
                    "</td><td>" + fixed(d.t, 2) + "</td><td>" + robot_name(d.at.robot) + "</td><td>" + html_escape(strategy_name(d.strategy)) +
-                   "</td><td><a href=\"replays/d" + std::to_string(id) + "-taken.html" + at + "\">" + html_escape(local_name(d.taken)) +
-                   "</a> " + fixed(taken_value, 3) + "</td><td><a href=\"replays/d" + std::to_string(id) + "-best.html" + at + "\">" +
-                   html_escape(local_name(d.best)) + "</a> " + fixed(best_value, 3) + "</td><td>" + fixed(d.regret, 3) + " &plusmn; " +
+                   "</td><td>" + linked(id, "taken", at, local_name(d.taken)) + " " + fixed(taken_value, 3) + "</td><td>" +
+                   linked(id, "best", at, local_name(d.best)) + " " + fixed(best_value, 3) + "</td><td>" + fixed(d.regret, 3) + " &plusmn; " +
                    fixed(d.regret_error, 3) + "</td></tr>\n";
     }
   }
@@ -274,8 +279,10 @@ std::string audit_command(const AuditOptions& o, json* headline) {
           " of them with a regret above two standard errors of the noise seeds' differences); mean regret " + fixed(mean_regret, 4) + ".</p>\n";
   page += figure.empty() ? "<p>(gnuplot did not run: no figure)</p>\n" : figure + "\n";
   page += tally_table("By strategy", by_strategy) + tally_table("By local decision taken", by_local);
-  page += "<h2>Poor decisions</h2>\n<p>Each replay starts at the decision; the first is what the robot did, the second the best "
-          "alternative.</p>\n<table><tr><th>id</th><th>seed</th><th>t (s)</th><th>robot</th><th>strategy</th><th>taken, value</th>"
+  page += std::string("<h2>Poor decisions</h2>\n") +
+          (o.replays ? "<p>Each replay starts at the decision; the first is what the robot did, the second the best alternative.</p>\n"
+                     : "<p>(written without replays)</p>\n") +
+          "<table><tr><th>id</th><th>seed</th><th>t (s)</th><th>robot</th><th>strategy</th><th>taken, value</th>"
           "<th>best, value</th><th>regret &plusmn; s.e.</th></tr>\n" +
           poor_rows + "</table>\n</body></html>\n";
   write_file_atomically(o.out + "/index.html", page);

@@ -26,6 +26,7 @@ struct AuditOptions {
   int noise_seeds{3};
   double margin{0.01};
   int jobs{1};
+  bool replays{true};  // replays of each poor decision and its best alternative
   std::string out;
 };
 

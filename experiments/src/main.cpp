@@ -25,6 +25,7 @@
 #include "train_command.h"
 #include "mdp_command.h"
 #include "stats_command.h"
+#include "thesis_command.h"
 #include "data_path.h"
 #include "check_command.h"
 #include "coulomb/bundle/manifest.h"
@@ -257,7 +258,20 @@ int run_command(int argc, char** argv) {
   audit_cmd->add_option("--margin", auditing.margin, "Within this of the best value a decision is acceptable");
   audit_cmd->add_option("--jobs", auditing.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));
   audit_cmd->add_option("--scene", auditing.scene, "Scene file");
+  bool audit_no_replays = false;
+  audit_cmd->add_flag("--no-replays", audit_no_replays, "Write no replays of the poor decisions");
   audit_cmd->add_option("--out", auditing.out, "Folder for the CSVs, the figure and index.html")->required();
+
+  coulomb::ThesisOptions thesis;
+  thesis.scene = default_scene;
+  thesis.baseline = coulomb::default_data_file("configs/teams/baseline.xml");
+  CLI::App* thesis_cmd = app.add_subcommand("thesis", "Regenerate one of the thesis's result figures: CSV, gnuplot figure and README.md");
+  thesis_cmd->add_option("figure", thesis.figure, "fig6.2 (decisions judged)")->required();
+  thesis_cmd->add_option("--budget", thesis.budget, "short (a minute or two) or full (what results/thesis holds)")
+      ->check(CLI::IsMember({"short", "full"}));
+  thesis_cmd->add_option("--jobs", thesis.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));
+  thesis_cmd->add_option("--out", thesis.out, "Folder the figure's folder goes in");
+  thesis_cmd->add_option("--reference", thesis.reference, "Folder of the reference learners' runs");
 
   coulomb::TrainOptions training;
   CLI::App* train_cmd = app.add_subcommand("train", "Run a learning experiment headless");
@@ -411,7 +425,10 @@ int run_command(int argc, char** argv) {
     } else if (*render_cmd) {
       if (render.out.empty() && render.frames_dir.empty()) throw std::invalid_argument("render needs --out FILE.mp4 or --frames DIR");
       output = coulomb::render_command(render);
+    } else if (*thesis_cmd) {
+      output = coulomb::thesis_command(thesis);
     } else if (*audit_cmd) {
+      auditing.replays = !audit_no_replays;
       output = coulomb::audit_command(auditing);
     } else if (*stats_cmd) {
       output = coulomb::stats_command(stats);

@@ -133,3 +133,10 @@ add_test(NAME cli_audit_of_a_missing_team_writes_nothing
   COMMAND sh -c "rm -rf never-audited; ${coulomb_cli} audit --team ${configs}/teams/nosuch.xml --opponent ${configs}/teams/chaser.xml --out never-audited; echo exit=$?; test ! -e never-audited && echo nothing-written")
 set_tests_properties(cli_audit_of_a_missing_team_writes_nothing PROPERTIES
   PASS_REGULAR_EXPRESSION "nosuch.xml: cannot open: No such file or directory.*exit=2.*nothing-written")
+add_test(NAME cli_thesis_fig6_2_short_budget
+  COMMAND sh -c "rm -rf thesis-short; ${coulomb_cli} thesis fig6.2 --budget short --jobs 2 --out thesis-short || exit 1; test $(wc -l < thesis-short/fig6.2/fig6.2.csv) -eq 2 && grep -q '^| baseline (`baseline/`) | 4 |' thesis-short/fig6.2/README.md && test -s thesis-short/fig6.2/baseline/index.html && echo written")
+set_tests_properties(cli_thesis_fig6_2_short_budget PROPERTIES PASS_REGULAR_EXPRESSION "fig6.2: thesis-short/fig6.2/.*written")
+add_test(NAME cli_thesis_figure_not_built_is_refused
+  COMMAND sh -c "${coulomb_cli} thesis fig3.3 --out never-thesis; echo exit=$?; test ! -e never-thesis && echo nothing-written")
+set_tests_properties(cli_thesis_figure_not_built_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "coulomb: error: coulomb thesis regenerates fig6.2 so far, not 'fig3.3'.*exit=2.*nothing-written")
