@@ -158,6 +158,7 @@ Match::Match(const Match& origin, const BranchOptions& options)
       exception_fired_(origin.exception_fired_),
       last_touch_team_(origin.last_touch_team_),
       holder_(origin.holder_),
+      last_holder_team_(origin.last_holder_team_),
       cycle_touch_(origin.cycle_touch_),
       cycle_kicker_(origin.cycle_kicker_),
       frame_(origin.frame_),
@@ -434,6 +435,7 @@ bool Match::step() {
       cycle_touch_ = touch;
     }
   }
+  if (holder_ >= 0) last_holder_team_ = team_of(holder_);
   ++cycles_;
   record_frame(issued, calls);
   write_log_cycle();
@@ -453,7 +455,12 @@ void Match::take_remote_cycle(int r) {
     cycle_lost_ = static_cast<std::uint16_t>(cycle_lost_ | (1u << r));
   } else {
     remote_traces_[static_cast<std::size_t>(r)] = c.trace;
-    remote_faults_[static_cast<std::size_t>(team_of(r))] += c.trace.faults.size();
+    const auto team = static_cast<std::size_t>(team_of(r));
+    remote_faults_[team] += c.trace.faults.size();
+    for (const FaultReport& f : c.trace.faults) {
+      ++remote_faults_by_kind_[team][static_cast<std::size_t>(f.kind)];
+      ++remote_faults_by_channel_[team][static_cast<std::size_t>(f.channel)];
+    }
   }
   out.write(command);
 }
@@ -482,12 +489,21 @@ MatchResult Match::result() const {
     for (int p = 0; p < kPlayersPerTeam; ++p) s.lost_commands += lost_commands_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
     if (config_.remote) {  // what the robots' traces said; their restarts stay in their own logs
       s.faults = remote_faults_[static_cast<std::size_t>(team)];
+      s.faults_by_kind = remote_faults_by_kind_[static_cast<std::size_t>(team)];
+      s.faults_by_channel = remote_faults_by_channel_[static_cast<std::size_t>(team)];
       continue;
     }
     for (int p = 0; p < kPlayersPerTeam; ++p) {
       const AgentStack& a = *stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
       s.faults += a.events().count(EventKind::Fault);
-      for (int l = 0; l < kLayerCount; ++l) s.restarts += a.supervisor().restarts(static_cast<LayerId>(l));
+      for (int k = 0; k < kFaultKindCount; ++k) s.faults_by_kind[static_cast<std::size_t>(k)] += a.events().faults(static_cast<FaultKind>(k));
+      for (int c = 0; c < kChannelCount; ++c) s.faults_by_channel[static_cast<std::size_t>(c)] += a.events().faults(static_cast<Channel>(c));
+      for (int l = 0; l < kLayerCount; ++l) {
+        const auto layer = static_cast<LayerId>(l);
+        s.restarts += a.supervisor().restarts(layer);
+        s.restarts_by_layer[static_cast<std::size_t>(l)] += a.supervisor().restarts(layer);
+        s.exceptions_by_layer[static_cast<std::size_t>(l)] += a.events().count(EventKind::Exception, layer);
+      }
       s.escalations += a.supervisor().escalations();
     }
   }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -50,6 +51,17 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string mean_text(const std::vector<double>& values) {
+  if (values.empty()) return "";
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  return exact_number_text(sum / static_cast<double>(values.size()));
+}
+
 MatchConfig match_config(const AuditOptions& o, const SceneConfig& scene, const TeamFile& team, const TeamFile& opponent, int i) {
   MatchConfig c;
   c.scene = scene;
@@ -64,7 +76,8 @@ json to_json(const JudgedDecision& d) {
   json alternatives = json::array();
   for (const AlternativeValue& a : d.alternatives) alternatives.push_back({{"local", a.local}, {"values", a.values}, {"mean", a.mean}});
   return {{"match", d.at.match}, {"cycle", d.at.cycle}, {"robot", d.at.robot}, {"t", d.t}, {"strategy", d.strategy},
-          {"taken", d.taken}, {"best", d.best}, {"regret", d.regret}, {"regret_error", d.regret_error}, {"verdict", static_cast<int>(d.verdict)},
+          {"taken", d.taken}, {"best", d.best}, {"regret", d.regret}, {"regret_error", std::isfinite(d.regret_error) ? json(d.regret_error) : json(nullptr)},
+          {"confirm_best", d.confirm_best}, {"confirm_taken", d.confirm_taken}, {"verdict", static_cast<int>(d.verdict)},
           {"alternatives", alternatives}};
 }
 
@@ -76,7 +89,9 @@ JudgedDecision from_json(const json& j) {
   d.taken = j.at("taken").get<int>();
   d.best = j.at("best").get<int>();
   d.regret = j.at("regret").get<double>();
-  d.regret_error = j.at("regret_error").get<double>();
+  d.regret_error = j.at("regret_error").is_null() ? std::numeric_limits<double>::quiet_NaN() : j.at("regret_error").get<double>();
+  d.confirm_best = j.at("confirm_best").get<std::vector<double>>();
+  d.confirm_taken = j.at("confirm_taken").get<std::vector<double>>();
   d.verdict = static_cast<Verdict>(j.at("verdict").get<int>());
   for (const json& a : j.at("alternatives"))
     d.alternatives.push_back({a.at("local").get<int>(), a.at("values").get<std::vector<double>>(), a.at("mean").get<double>()});
@@ -135,6 +150,13 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   const SceneConfig scene = load_scene_config(o.scene);
   const TeamFile team = load_team_file(o.team), opponent = load_team_file(o.opponent);
   fs::create_directories(o.out);
+  if (fs::is_directory(o.out + "/replays"))  // an earlier audit's replays would pass for this one's
+    for (const fs::directory_entry& e : fs::directory_iterator(o.out + "/replays")) {
+      const std::string name = e.path().filename().string();
+      if (e.is_regular_file() && name.size() > 1 && name[0] == 'd' &&
+          (ends_with(name, "-taken.html") || ends_with(name, "-best.html") || ends_with(name, ".jsonl")))
+        fs::remove(e.path());
+    }
   if (o.replays) fs::create_directories(o.out + "/replays");
   const std::string work = o.out + "/.work";
 
@@ -192,7 +214,7 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   };
 
   std::ostringstream decisions, alternatives;
-  decisions << "id,match,seed,t,cycle,robot,strategy,taken,best,taken_value,best_value,regret,regret_error,verdict\n";
+  decisions << "id,match,seed,t,cycle,robot,strategy,taken,best,taken_value,best_value,confirm_taken,confirm_best,regret,regret_error,verdict\n";
   alternatives << "id,local,mean";
   for (int k = 0; k < o.noise_seeds; ++k) alternatives << ",value_" << k;
   alternatives << "\n";
@@ -218,19 +240,20 @@ std::string audit_command(const AuditOptions& o, json* headline) {
     decisions << id << "," << d.at.match << "," << o.seed + static_cast<std::uint64_t>(d.at.match) << "," << exact_number_text(d.t) << ","
               << d.at.cycle << "," << robot_name(d.at.robot) << "," << strategy_name(d.strategy) << "," << local_name(d.taken) << ","
               << local_name(d.best) << "," << exact_number_text(taken_value) << "," << exact_number_text(best_value) << ","
-              << exact_number_text(d.regret) << "," << exact_number_text(d.regret_error) << "," << verdict_name(d.verdict) << "\n";
+              << mean_text(d.confirm_taken) << "," << mean_text(d.confirm_best) << "," << exact_number_text(d.regret) << ","
+              << (std::isfinite(d.regret_error) ? exact_number_text(d.regret_error) : std::string()) << "," << verdict_name(d.verdict) << "\n";
     overall.add(d.verdict);
     by_strategy[strategy_name(d.strategy)].add(d.verdict);
     by_local[local_name(d.taken)].add(d.verdict);
     regret_sum += d.regret;
-    if (d.verdict == Verdict::Poor && d.regret > 2 * d.regret_error) ++poor_beyond_noise;
+    if (d.verdict == Verdict::Poor && std::isfinite(d.regret_error) && d.regret > 2 * d.regret_error) ++poor_beyond_noise;
     if (d.verdict == Verdict::Poor) {
       const std::string at = "#t=" + fixed(d.t, 2) + "&amp;sel=" + robot_name(d.at.robot);
       poor_rows += "<tr><td>" + std::to_string(id) + "</td><td>" + std::to_string(o.seed + static_cast<std::uint64_t>(d.at.match)) +
                    "</td><td>" + fixed(d.t, 2) + "</td><td>" + robot_name(d.at.robot) + "</td><td>" + html_escape(strategy_name(d.strategy)) +
                    "</td><td>" + linked(id, "taken", at, local_name(d.taken)) + " " + fixed(taken_value, 3) + "</td><td>" +
-                   linked(id, "best", at, local_name(d.best)) + " " + fixed(best_value, 3) + "</td><td>" + fixed(d.regret, 3) + " &plusmn; " +
-                   fixed(d.regret_error, 3) + "</td></tr>\n";
+                   linked(id, "best", at, local_name(d.best)) + " " + fixed(best_value, 3) + "</td><td>" + fixed(d.regret, 3) +
+                   (std::isfinite(d.regret_error) ? " &plusmn; " + fixed(d.regret_error, 3) : std::string()) + "</td></tr>\n";
     }
   }
   write_file_atomically(o.out + "/decisions.csv", decisions.str());
@@ -254,7 +277,8 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   const json summary = {{"team", o.team}, {"opponent", o.opponent}, {"matches", o.matches}, {"seed", o.seed}, {"minutes", o.minutes},
                         {"decisions", judged.size()}, {"horizon", o.horizon}, {"noise_seeds", o.noise_seeds}, {"margin", o.margin},
                         {"verdicts", overall.to_json()}, {"by_strategy", strategy_json}, {"by_local", local_json},
-                        {"mean_regret", mean_regret}, {"poor_beyond_two_standard_errors", poor_beyond_noise}};
+                        {"mean_regret", mean_regret},
+                        {"poor_beyond_two_standard_errors", o.noise_seeds >= 2 ? json(poor_beyond_noise) : json(nullptr)}};
   write_file_atomically(o.out + "/summary.json", summary.dump(2) + "\n");
 
   std::string figure;
@@ -272,11 +296,14 @@ std::string audit_command(const AuditOptions& o, json* headline) {
           fixed(o.minutes, 1) + " min (seeds " + std::to_string(o.seed) + " to " + std::to_string(o.seed + static_cast<std::uint64_t>(o.matches) - 1) +
           "). Each alternative Local decision of the robot's strategy replaced the tree's for as long as the tree kept its own, over a horizon of " +
           fixed(o.horizon, 1) + " s, on " + std::to_string(o.noise_seeds) +
-          " noise seeds (the first the match's own); its value is the team's primary reinforcement over the horizon. Best: the taken decision's "
-          "mean value is the highest; acceptable: within " + exact_number_text(o.margin) + " of it; poor: further.</p>\n";
+          " noise seeds (the first the match's own); its value is the team's primary reinforcement over the horizon. When an alternative "
+          "beat the tree's decision there, both were played again on as many fresh seeds and the regret is their difference there. "
+          "Best: no alternative beat the tree's decision (or not on the fresh seeds); acceptable: a regret within " +
+          exact_number_text(o.margin) + "; poor: more.</p>\n";
   page += "<p><b>" + std::to_string(overall.best) + " best, " + std::to_string(overall.acceptable) + " acceptable, " +
-          std::to_string(overall.poor) + " poor</b> (" + std::to_string(poor_beyond_noise) +
-          " of them with a regret above two standard errors of the noise seeds' differences); mean regret " + fixed(mean_regret, 4) + ".</p>\n";
+          std::to_string(overall.poor) + " poor</b>" +
+          (o.noise_seeds >= 2 ? " (" + std::to_string(poor_beyond_noise) + " of them with a regret above two standard errors)" : std::string()) +
+          "; mean regret " + fixed(mean_regret, 4) + ".</p>\n";
   page += figure.empty() ? "<p>(gnuplot did not run: no figure)</p>\n" : figure + "\n";
   page += tally_table("By strategy", by_strategy) + tally_table("By local decision taken", by_local);
   page += std::string("<h2>Poor decisions</h2>\n") +
@@ -294,7 +321,9 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   std::ostringstream out;
   out << "audited " << judged.size() << " decisions of " << team.name << " against " << opponent.name << " in " << o.matches
       << " matches: " << overall.best << " best, " << overall.acceptable << " acceptable, " << overall.poor << " poor (mean regret "
-      << fixed(mean_regret, 4) << "; " << poor_beyond_noise << " poor by more than two standard errors)\n";
+      << fixed(mean_regret, 4);
+  if (o.noise_seeds >= 2) out << "; " << poor_beyond_noise << " poor by more than two standard errors";
+  out << ")\n";
   for (const auto& [name, t] : by_strategy)
     out << "  " << name << ": " << t.best << " best, " << t.acceptable << " acceptable, " << t.poor << " poor\n";
   out << "results: " << o.out << "/ (decisions.csv, alternatives.csv, summary.json, index.html" << (plotted ? ", audit.svg, audit.png" : "; gnuplot missing: no figure")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -44,22 +45,18 @@ void collect_locals(const DecisionTree& tree, const std::vector<int>& block, std
   }
 }
 
-const AlternativeValue& alternative(const JudgedDecision& j, int local) {
-  for (const AlternativeValue& a : j.alternatives)
-    if (a.local == local) return a;
-  throw std::logic_error("an audited decision lacks its own alternative");
-}
-
+// The standard error of the mean of the confirming differences best - taken; NaN with fewer than two.
 double regret_error(const JudgedDecision& j) {
-  const std::vector<double>& best = alternative(j, j.best).values;
-  const std::vector<double>& taken = alternative(j, j.taken).values;
-  const std::size_t n = best.size();
-  if (n < 2) return 0.0;
+  const std::size_t n = j.confirm_best.size();
+  if (n < 2) return std::numeric_limits<double>::quiet_NaN();
   double mean = 0.0;
-  for (std::size_t k = 0; k < n; ++k) mean += best[k] - taken[k];
+  for (std::size_t k = 0; k < n; ++k) mean += j.confirm_best[k] - j.confirm_taken[k];
   mean /= static_cast<double>(n);
   double var = 0.0;
-  for (std::size_t k = 0; k < n; ++k) var += (best[k] - taken[k] - mean) * (best[k] - taken[k] - mean);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double d = j.confirm_best[k] - j.confirm_taken[k] - mean;
+    var += d * d;
+  }
   return std::sqrt(var / static_cast<double>(n - 1) / static_cast<double>(n));
 }
 
@@ -194,9 +191,23 @@ std::vector<JudgedDecision> judge_match(const MatchConfig& config, const std::ve
         j.best = a.local;
       }
     }
-    j.regret = std::max(0.0, best_mean - taken_mean);
-    if (j.regret <= 1e-12) j.best = j.taken;  // a tie goes to the tree
-    j.regret_error = regret_error(j);
+    j.regret = 0.0;
+    j.regret_error = std::numeric_limits<double>::quiet_NaN();
+    if (best_mean - taken_mean <= 1e-12) {
+      j.best = j.taken;  // a tie goes to the tree
+    } else {
+      // The best of about ten noisy means is lucky on the seeds that picked it: its regret is
+      // measured on fresh seeds, the pick and the tree's decision on the same ones.
+      double sum = 0.0;
+      for (int k = settings.noise_seeds; k < 2 * settings.noise_seeds; ++k) {
+        const std::uint64_t noise = noise_seed(settings.seed, s, k);
+        j.confirm_best.push_back(play_alternative(m, s.robot, j.strategy, j.taken, j.best, noise, horizon));
+        j.confirm_taken.push_back(play_alternative(m, s.robot, j.strategy, j.taken, j.taken, noise, horizon));
+        sum += j.confirm_best.back() - j.confirm_taken.back();
+      }
+      j.regret = std::max(0.0, sum / settings.noise_seeds);
+      j.regret_error = regret_error(j);
+    }
     j.verdict = j.regret <= 1e-12 ? Verdict::Best : j.regret <= settings.margin ? Verdict::Acceptable : Verdict::Poor;
     if (j.verdict == Verdict::Poor && on_poor) on_poor(m, j, horizon);
     out.push_back(std::move(j));

@@ -7,7 +7,8 @@
 // decision (LocalOverride::while_tree_picks), at most the horizon: forcing the decision the
 // tree took changes nothing, so that branch is the match itself, byte for byte. Its value is
 // the team's primary reinforcement (primary_reinforcement.h) over the horizon, the mean over
-// noise seeds that every alternative shares (seed 0: the match's own generators).
+// noise seeds that every alternative shares (seed 0: the match's own generators). The best
+// alternative is picked on those seeds and its regret measured on fresh ones.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -49,9 +50,12 @@ struct JudgedDecision {
   int taken{0};   // the local the tree took
   int best{0};    // the alternative of the highest mean value
   std::vector<AlternativeValue> alternatives;  // in local index order, the taken one among them
-  double regret{0.0};  // best mean - taken mean, >= 0
-  // The standard error of the regret from the per-seed differences best - taken (0 with one
-  // noise seed): a regret within about two of these may be the noise's, not the decision's.
+  // When an alternative beat the tree's decision on the noise seeds, both are played again on
+  // as many fresh seeds (the pick of the best is lucky on its own seeds): their values there.
+  std::vector<double> confirm_best, confirm_taken;
+  double regret{0.0};  // the mean of confirm_best - confirm_taken, at least 0; 0 when the tree's decision was the best
+  // Its standard error from those differences (NaN without two of them): a regret within about
+  // two of these may be the noise's, not the decision's.
   double regret_error{0.0};
   Verdict verdict{Verdict::Best};
 };

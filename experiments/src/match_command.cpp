@@ -50,12 +50,23 @@ std::string format_result(const MatchResult& r) {
     row(name.c_str(), h.set_pieces[static_cast<std::size_t>(p)], a.set_pieces[static_cast<std::size_t>(p)], "%.0f");
   }
   row("faults reported", static_cast<double>(h.faults), static_cast<double>(a.faults), "%.0f");
+  // The breakdown, only the rows that are not 0 for both teams.
+  auto breakdown = [&](const std::string& prefix, const auto& home, const auto& away, auto name_of) {
+    for (std::size_t i = 0; i < home.size(); ++i)
+      if (home[i] + away[i] > 0) row((prefix + name_of(i)).c_str(), static_cast<double>(home[i]), static_cast<double>(away[i]), "%.0f");
+  };
+  breakdown("  ", h.faults_by_kind, a.faults_by_kind, [](std::size_t i) { return std::string(to_string(static_cast<FaultKind>(i))); });
+  breakdown("  on ", h.faults_by_channel, a.faults_by_channel, [](std::size_t i) { return std::string(to_string(static_cast<Channel>(i))); });
+  if (!r.remote)
+    breakdown("exceptions in ", h.exceptions_by_layer, a.exceptions_by_layer,
+              [](std::size_t i) { return std::string(to_string(static_cast<LayerId>(i))); });
   if (r.remote) {  // the robots' own processes know their restarts; serve does not
     std::snprintf(buf, sizeof buf, "%-22s %12s %12s\n%-22s %12s %12s\n", "layer restarts", "n/a", "n/a", "stack restarts", "n/a",
                   "n/a");
     out << buf;
   } else {
     row("layer restarts", static_cast<double>(h.restarts), static_cast<double>(a.restarts), "%.0f");
+    breakdown("  ", h.restarts_by_layer, a.restarts_by_layer, [](std::size_t i) { return std::string(to_string(static_cast<LayerId>(i))); });
     row("stack restarts", static_cast<double>(h.escalations), static_cast<double>(a.escalations), "%.0f");
   }
   if (h.lost_commands + a.lost_commands > 0)  // robots in other processes only (coulomb serve)

@@ -9,6 +9,9 @@
 
 #include "audit_command.h"
 #include "coulomb/core/atomic_write.h"
+#include "coulomb/core/errors.h"
+#include "coulomb/decision/tree.h"
+#include "coulomb/params/team_file.h"
 #include "coulomb/core/number_text.h"
 #include "run_program.h"
 
@@ -52,10 +55,21 @@ std::string fig6_2(const ThesisOptions& o) {
   const std::string dir = o.out + "/fig6.2";
   std::vector<AuditedTeam> teams = {{"baseline", o.baseline}};
   // The reference learners, where they exist; the short budget audits the baseline alone.
+  std::string skipped;  // reference teams that do not play today's game, and why
   if (o.budget == "full")
     for (const char* learner : {"cmaes", "soccer-mdp", "error-correction", "actor-critic"}) {
       const std::string file = o.reference + "/" + learner + "-vs-baseline/params.xml";
-      if (fs::exists(file)) teams.push_back({learner, file});
+      if (!fs::exists(file)) {
+        skipped += "- " + std::string(learner) + ": no `" + file + "`\n";
+        continue;
+      }
+      try {
+        const TeamFile t = load_team_file(file);
+        load_tree(t.tree_path, t.theta);
+        teams.push_back({learner, file});
+      } catch (const ConfigError& e) {
+        skipped += "- " + std::string(learner) + " (`" + file + "`): " + e.what() + "\n";
+      }
     }
   std::ostringstream csv, commands, table, out;
   csv << "team,file,decisions,best,acceptable,poor,poor_beyond_two_standard_errors,mean_regret\n";
@@ -78,7 +92,8 @@ std::string fig6_2(const ThesisOptions& o) {
     const json s = read_json(a.out + "/summary.json");
     const json& v = s.at("verdicts");
     const int best = v.at("best").get<int>(), acceptable = v.at("acceptable").get<int>(), poor = v.at("poor").get<int>();
-    const int beyond = s.at("poor_beyond_two_standard_errors").get<int>();
+    const json& beyond_json = s.at("poor_beyond_two_standard_errors");
+    const std::string beyond = beyond_json.is_null() ? "n/a" : std::to_string(beyond_json.get<int>());
     const int n = s.at("decisions").get<int>();
     csv << t.label << "," << t.file << "," << n << "," << best << "," << acceptable << "," << poor << "," << beyond << ","
         << exact_number_text(s.at("mean_regret").get<double>()) << "\n";
@@ -121,10 +136,16 @@ std::string fig6_2(const ThesisOptions& o) {
       "the tree's for as long as the tree keeps its own decision, at most " + fixed(b.horizon, 1) + " s; the value is the "
       "team's primary reinforcement over that horizon (goals ±1, possession changes ±0.1, ball progress), the mean over " +
       std::to_string(b.noise_seeds) + " noise seeds shared by all alternatives (the first the match's own). "
-      "**best**: the tree's decision has the highest value; **acceptable**: within 0.01 of it (about a metre of ball "
-      "progress); **poor**: further. A regret within two standard errors of the per-seed differences may be the noise's.\n\n"
+      "When an alternative beat the tree's decision on those seeds, both are played again on as many fresh seeds (the best "
+      "of about ten noisy means is lucky on the seeds that picked it) and the regret is their mean difference there. "
+      "**best**: no alternative beat the tree's decision, or not on the fresh seeds; **acceptable**: a regret within 0.01 "
+      "(about a metre of ball progress); **poor**: more. A regret within two standard errors of the fresh differences may "
+      "be the noise's.\n\n"
       "| team (folder) | decisions | best | acceptable | poor | poor beyond 2 s.e. | mean regret |\n|---|---|---|---|---|---|---|\n" +
       table.str() + "\n" + (plotted ? "![fig. 6.2](fig6.2.svg)\n\n" : "(gnuplot was missing: no figure)\n\n") +
+      (skipped.empty() ? std::string()
+                       : "Not audited: these reference teams do not load with today's game (they were trained on the earlier "
+                         "one; the learning work regenerates them):\n\n" + skipped + "\n") +
       "Each team's folder has `index.html` (its figure by strategy and by local decision, and its poor decisions; the "
       "baseline's with replays of what the robot did and of the best alternative), `decisions.csv`, `alternatives.csv` and "
       "`summary.json`.\n\n"
@@ -135,9 +156,11 @@ std::string fig6_2(const ThesisOptions& o) {
       "the ball): a poor verdict says an alternative did better over the horizon, not that a sensible one did.\n"
       "- The short horizon values what follows quickly (possession, ball progress); a decision that pays off later is not seen.\n"
       "- The reference learners' teams were trained before the game became MSL-realistic (results/reference/README.md); "
-      "their audits show where their θ changes the decisions' values on today's game, not how well they learned.\n\n"
+      "where they load at all, their audits show where their θ changes the decisions' values on today's game, not how "
+      "well they learned.\n\n"
       "## Commands\n\n```sh\n" + commands.str() + "```\n";
   write_file_atomically(dir + "/README.md", readme);
+  if (!skipped.empty()) out << "not audited (see README.md):\n" << skipped;
   out << "fig6.2: " << dir << "/ (fig6.2.csv, README.md" << (plotted ? ", fig6.2.svg, fig6.2.png" : "; gnuplot missing: no figure") << ")\n";
   return out.str();
 }

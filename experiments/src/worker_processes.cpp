@@ -1,6 +1,7 @@
 #include "worker_processes.h"
 
 #include <sys/wait.h>
+#include <csignal>
 #include <unistd.h>
 
 #include <cerrno>
@@ -29,11 +30,32 @@ std::vector<std::string> run_in_worker_processes(int count, int jobs, const std:
   std::filesystem::create_directories(work_dir);
   for (int i = 0; i < count; ++i) std::filesystem::remove(result_path(work_dir, i));
   std::vector<pid_t> workers;
+  auto reap = [&workers] {
+    bool failed = false;
+    for (const pid_t w : workers) {
+      int status = 0;
+      pid_t done;
+      while ((done = waitpid(w, &status, 0)) < 0 && errno == EINTR) {
+      }
+      failed = failed || done != w || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+    }
+    return failed;
+  };
+  auto clean = [&] {
+    for (int i = 0; i < count; ++i) std::filesystem::remove(result_path(work_dir, i));
+    std::error_code ignored;
+    std::filesystem::remove(work_dir, ignored);  // only if empty: someone else's files stay
+  };
   const int n = std::min(jobs, count);
   std::fflush(nullptr);  // nothing buffered is written twice
   for (int j = 0; j < n; ++j) {
     const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("cannot fork a worker process");
+    if (pid < 0) {  // the workers already started are stopped, and leave nothing behind
+      for (const pid_t w : workers) kill(w, SIGTERM);
+      reap();
+      clean();
+      throw std::runtime_error("cannot fork a worker process");
+    }
     if (pid == 0) {
       int status = 0;
       try {
@@ -47,24 +69,16 @@ std::vector<std::string> run_in_worker_processes(int count, int jobs, const std:
     }
     workers.push_back(pid);
   }
-  bool failed = false;
-  for (const pid_t w : workers) {
-    int status = 0;
-    pid_t done;
-    while ((done = waitpid(w, &status, 0)) < 0 && errno == EINTR) {
-    }
-    failed = failed || done != w || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-  }
-  for (int i = 0; i < count; ++i) {
+  const bool failed = reap();
+  int missing = -1;
+  for (int i = 0; i < count && missing < 0; ++i) {
     std::ifstream in(result_path(work_dir, i), std::ios::binary);
-    if (!in) throw std::runtime_error("worker task " + std::to_string(i) + " failed" + (failed ? "" : " without a result"));
-    out[static_cast<std::size_t>(i)].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    in.close();
-    std::filesystem::remove(result_path(work_dir, i));
+    if (!in) missing = i;
+    else out[static_cast<std::size_t>(i)].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  clean();
+  if (missing >= 0) throw std::runtime_error("worker task " + std::to_string(missing) + " failed" + (failed ? "" : " without a result"));
   if (failed) throw std::runtime_error("a worker process failed");
-  std::error_code ignored;
-  std::filesystem::remove(work_dir, ignored);  // only if empty: someone else's files stay
   return out;
 }
 

@@ -22,7 +22,7 @@ void PrimaryReinforcement::begin(const Match& match, int team) {
   const auto& goals = match.referee().stats().goals;
   goals_for_ = goals[static_cast<std::size_t>(team)];
   goals_against_ = goals[static_cast<std::size_t>(1 - team)];
-  possession_ = holder_team(match);
+  possession_ = match.last_holder_team();  // a free ball is still the team's that held it last (a branched match's too)
   ball_x_ = ball_x_team(match, team);
   playing_ = match.referee().playing();
 }

@@ -236,6 +236,29 @@ MatchConfig faulty(std::uint64_t seed) {
   return c;
 }
 
+TEST(Match, ItsFaultsAreBrokenDownByKindChannelAndLayerAndAddUpToTheTotals) {
+  MatchConfig c = config("chaser", 6, 0.4);
+  c.faults = {parse_fault("corrupt-vision:m2:3-6"), parse_fault("exception:c4:Predict:8-9"), parse_fault("exception:m3:Decision:9-10")};
+  const MatchResult r = Match(c).run();
+  for (int team = 0; team < 2; ++team) {
+    const TeamStats& s = r.teams[static_cast<std::size_t>(team)];
+    std::size_t by_kind = 0, by_channel = 0, restarts = 0;
+    for (const std::size_t n : s.faults_by_kind) by_kind += n;
+    for (const std::size_t n : s.faults_by_channel) by_channel += n;
+    for (const std::size_t n : s.restarts_by_layer) restarts += n;
+    EXPECT_EQ(by_kind, s.faults);
+    EXPECT_EQ(by_channel, s.faults);
+    EXPECT_EQ(restarts, s.restarts);
+  }
+  const TeamStats &home = r.teams[0], &away = r.teams[1];
+  EXPECT_GT(home.faults_by_kind[static_cast<std::size_t>(FaultKind::NotANumber)], 0u);  // the corrupt frames' NaN distances
+  EXPECT_GT(home.faults_by_channel[static_cast<std::size_t>(Channel::Vision)], 0u);
+  EXPECT_EQ(home.exceptions_by_layer[static_cast<std::size_t>(LayerId::Decision)], 1u);
+  EXPECT_EQ(away.exceptions_by_layer[static_cast<std::size_t>(LayerId::Predict)], 1u);
+  EXPECT_EQ(away.exceptions_by_layer[static_cast<std::size_t>(LayerId::Decision)], 0u);
+  EXPECT_GE(away.restarts_by_layer[static_cast<std::size_t>(LayerId::Predict)], 1u);
+}
+
 TEST(MatchBranch, ABranchPlaysOnByteForByteAsTheMatchAndLeavesTheMatchUntouched) {
   MatchConfig whole = faulty(3);
   whole.log_path = temp("whole.jsonl");

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -148,9 +149,19 @@ TEST(DecisionAudit, AJudgedDecisionHasItsAlternativesValuedAndAVerdictByTheMargi
       best = std::max(best, a.mean);
       if (a.local == d.taken) taken = a.mean;
     }
-    EXPECT_DOUBLE_EQ(d.regret, best - taken);
+    if (best - taken <= 1e-12) {  // the tree's decision was the best: nothing to confirm
+      EXPECT_EQ(d.best, d.taken);
+      EXPECT_TRUE(d.confirm_best.empty());
+      EXPECT_EQ(d.regret, 0.0);
+    } else {  // the pick played again on two fresh seeds, with the tree's decision
+      EXPECT_NE(d.best, d.taken);
+      ASSERT_EQ(d.confirm_best.size(), 2u);
+      ASSERT_EQ(d.confirm_taken.size(), 2u);
+      const double fresh = (d.confirm_best[0] - d.confirm_taken[0] + d.confirm_best[1] - d.confirm_taken[1]) / 2;
+      EXPECT_DOUBLE_EQ(d.regret, std::max(0.0, fresh));
+      EXPECT_TRUE(std::isfinite(d.regret_error));
+    }
     EXPECT_EQ(d.verdict, d.regret <= 1e-12 ? Verdict::Best : d.regret <= 0.01 ? Verdict::Acceptable : Verdict::Poor);
-    if (d.verdict == Verdict::Best) EXPECT_EQ(d.best, d.taken);
     poor += d.verdict == Verdict::Poor;
   }
   EXPECT_EQ(hooked, poor);

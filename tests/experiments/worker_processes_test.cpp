@@ -33,8 +33,8 @@ TEST(WorkerProcesses, AFailedTaskFailsTheRun) {
     return "fine";
   };
   EXPECT_THROW(run_in_worker_processes(4, 2, work_dir(), task), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(work_dir()));  // the other tasks' results are gone too
   EXPECT_THROW(run_in_worker_processes(4, 1, work_dir(), task), std::runtime_error);
-  std::filesystem::remove_all(work_dir());
 }
 
 }  // namespace

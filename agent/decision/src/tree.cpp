@@ -297,7 +297,7 @@ void DecisionTree::decide(const ArplWorld& world, TreeDecision& out, const Local
     // Forcing the tree's own pick replaces nothing: its path and point stay the tree's.
     overridden = may_override && l.target == override_local.while_tree_picks && override_local.local != l.target;
     if (overridden) {
-      out.path.truncate(depth);  // the forced local's path, not the one the tree walked
+      out.path.truncate(depth);  // the local was forced: no strategy-block node is on the path
     } else {
       out.local = l.target;
       if (l.virtual_point.active) out.virtual_point = place_virtual_point(l.virtual_point, world);

@@ -18,6 +18,10 @@ const char* to_string(EventKind kind) {
 void EventLog::record(Event event) {
   ++counts_[static_cast<std::size_t>(event.kind)];
   ++by_layer_[static_cast<std::size_t>(event.kind)][static_cast<std::size_t>(event.layer)];
+  if (event.kind == EventKind::Fault) {
+    ++faults_by_kind_[static_cast<std::size_t>(event.fault)];
+    ++faults_by_channel_[static_cast<std::size_t>(event.channel)];
+  }
   ++total_;
   if (capacity_ == 0) return;
   if (events_.size() == capacity_) events_.pop_front();

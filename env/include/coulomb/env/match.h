@@ -58,6 +58,10 @@ struct TeamStats {
   int shots{0};  // kicks heading into the opponent goal mouth
   std::array<int, kSetPieceCount> set_pieces{};
   std::size_t faults{0};
+  std::array<std::size_t, kFaultKindCount> faults_by_kind{};   // what was wrong
+  std::array<std::size_t, kChannelCount> faults_by_channel{};  // where it came in
+  std::array<std::size_t, kLayerCount> exceptions_by_layer{};  // exceptions caught by the supervisor (in-process stacks)
+  std::array<std::size_t, kLayerCount> restarts_by_layer{};
   std::size_t restarts{0};
   std::size_t escalations{0};
   std::size_t lost_commands{0};  // remote robots: cycles with no answer by the deadline
@@ -109,6 +113,9 @@ class Match {
   // The last cycle as the replay log records it.
   const PlayFrame& frame() const { return frame_; }
   int holder() const { return holder_; }
+  // The team whose handler held the ball last (-1 before anyone did): possession as the
+  // primary reinforcement counts it, kept while the ball runs free.
+  int last_holder_team() const { return last_holder_team_; }
   const RobotBody& body(int robot) const { return bodies_[static_cast<std::size_t>(robot)]; }
   std::int64_t cycles() const { return cycles_; }
   // Commits the replay log as it stands, for a match (a branch) stopped before its end; the
@@ -144,6 +151,8 @@ class Match {
   std::array<RemoteCycle, kRobots> remote_{};
   std::array<CycleTrace, kRobots> remote_traces_{};
   std::array<std::size_t, 2> remote_faults_{};
+  std::array<std::array<std::size_t, kFaultKindCount>, 2> remote_faults_by_kind_{};
+  std::array<std::array<std::size_t, kChannelCount>, 2> remote_faults_by_channel_{};
   std::array<std::size_t, kRobots> lost_commands_{};
   std::uint16_t cycle_lost_{0};  // bit r: robot r's command lost this cycle
   std::vector<std::mt19937_64> sensor_rng_;
@@ -159,6 +168,7 @@ class Match {
   std::vector<std::uint16_t> exception_fired_;  // per exception window: the robots it has hit (bit r)
   int last_touch_team_{-1};
   int holder_{-1};
+  int last_holder_team_{-1};
   int cycle_touch_{-1};   // robot that touched the ball last in this cycle's physics steps
   int cycle_kicker_{-1};  // robot whose kick left in this cycle
   PlayFrame frame_;

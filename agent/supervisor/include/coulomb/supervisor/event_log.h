@@ -47,6 +47,9 @@ class EventLog {
   const std::deque<Event>& events() const { return events_; }  // oldest first
   std::size_t count(EventKind kind) const { return counts_[static_cast<std::size_t>(kind)]; }
   std::size_t count(EventKind kind, LayerId layer) const;
+  // Fault events by what was wrong and by the channel it came in on.
+  std::size_t faults(FaultKind kind) const { return faults_by_kind_[static_cast<std::size_t>(kind)]; }
+  std::size_t faults(Channel channel) const { return faults_by_channel_[static_cast<std::size_t>(channel)]; }
   std::size_t total() const { return total_; }
   // One JSON object per line, for logs and replays.
   static std::string to_json_line(const Event& event);
@@ -56,6 +59,8 @@ class EventLog {
   std::deque<Event> events_;
   std::array<std::size_t, static_cast<std::size_t>(EventKind::Count)> counts_{};
   std::array<std::array<std::size_t, kLayerCount>, static_cast<std::size_t>(EventKind::Count)> by_layer_{};
+  std::array<std::size_t, kFaultKindCount> faults_by_kind_{};
+  std::array<std::size_t, kChannelCount> faults_by_channel_{};
   std::size_t total_{0};
 };
 
