@@ -1,6 +1,9 @@
 #include "coulomb/env/match.h"
 
+#include <stdlib.h>
+
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <limits>
 #include <sstream>
@@ -32,7 +35,7 @@ FaultWindow parse_fault(const std::string& text) {
   for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
   auto bad = [&](const std::string& why) {
     return std::invalid_argument("fault '" + text + "': " + why +
-                                 " (form: camera-loss|corrupt-vision|motor-fault|intranet-loss:ROBOT:FROM-TO or "
+                                 " (form: camera-loss|corrupt-vision|motor-fault|intranet-loss|power-failure:ROBOT:FROM-TO or "
                                  "exception:ROBOT:LAYER:FROM-TO; ROBOT m1..m5, c1..c5 or all)");
   };
   if (parts.size() < 3) throw bad("too few fields");
@@ -43,6 +46,7 @@ FaultWindow parse_fault(const std::string& text) {
   else if (type == "motor-fault") f.type = FaultType::MotorFault;
   else if (type == "intranet-loss") f.type = FaultType::IntranetLoss;
   else if (type == "exception") f.type = FaultType::LayerException;
+  else if (type == "power-failure") f.type = FaultType::PowerFailure;
   else throw bad("unknown fault type '" + type + "'");
   const std::string& robot = parts[1];
   if (robot == "all") {
@@ -110,29 +114,25 @@ Match::Match(MatchConfig config)
         std::make_unique<BaseStation>(station, file, coach_model(sim_.scene()).field, std::move(gate), session);
     stations_[static_cast<std::size_t>(team)]->open();
   }
+  bool power_failures = false;
+  for (const FaultWindow& f : config_.faults) power_failures = power_failures || f.type == FaultType::PowerFailure;
+  if (power_failures && config_.remote)
+    throw std::invalid_argument("robots in other processes take no power failure (cut their power yourself)");
+  if (power_failures) {
+    // The stacks a power cut destroys checkpoint to disk, as on a robot, in a folder of the
+    // match's own: two matches never share a file.
+    std::string pattern = (std::filesystem::temp_directory_path() / "coulomb-power-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a folder for the power-failure checkpoints");
+    power_dir_ = pattern;
+  }
+  inputs_.assign(kRobots, nullptr);
+  outputs_.assign(kRobots, nullptr);
+  stacks_.resize(kRobots);
   for (int r = 0; r < kRobots; ++r) {
     bodies_.emplace_back(sim_.scene(), r);
-    auto gate = std::make_unique<Gate>();
-    auto in = std::make_unique<SimInput>();
-    auto out = std::make_unique<SimOutput>();
-    inputs_.push_back(in.get());
-    outputs_.push_back(out.get());
-    gate->add_input(std::move(in));
-    gate->add_output(std::move(out));
-    AgentConfig agent = config_.agent;
-    agent.drive = sim_.scene().robot.drive;  // the agent commands the robot the scene simulates
-    agent.world.restart_seconds = sim_.scene().restart_seconds;  // the rules the referee plays by
-    agent.player_number = static_cast<std::uint8_t>(r % kPlayersPerTeam + 1);
-    agent.role = r % kPlayersPerTeam == 0 ? Role::Goalie : Role::Player;
-    agent.predict.cycle_period = sim_.scene().control_period();
-    agent.tree_poll_cycles = 0;  // a tree file edited during a match must not change it
-    agent.team_reports = true;   // its coach knows only what the players tell it
-    stacks_.push_back(std::make_unique<AgentStack>(agent, team_of(r) == 0 ? config_.home : config_.away, std::move(gate)));
+    stacks_[static_cast<std::size_t>(r)] = make_stack(r);
     sensor_rng_.emplace_back(splitmix(config_.seed * 1000003ULL + static_cast<std::uint64_t>(r)));
   }
-  for (int r = 0; r < kRobots; ++r)
-    traces_[static_cast<std::size_t>(r)] = config_.remote ? &remote_traces_[static_cast<std::size_t>(r)]
-                                                          : &stacks_[static_cast<std::size_t>(r)]->trace();
   if (config_.remote)
     for (const FaultWindow& f : config_.faults)
       if (f.type == FaultType::LayerException || f.type == FaultType::CorruptVision)
@@ -168,6 +168,7 @@ Match::Match(const Match& origin, const BranchOptions& options)
       kicks_(origin.kicks_),
       shots_(origin.shots_) {
   if (config_.remote) throw std::logic_error("a match with robots in other processes cannot be branched");
+  if (!origin.power_dir_.empty()) throw std::logic_error("a match with power failures cannot be branched (its stacks checkpoint to disk)");
   config_.log_path = options.log_path;
   for (int team = 0; team < 2; ++team) {
     const auto t = static_cast<std::size_t>(team);
@@ -229,6 +230,71 @@ Match::~Match() {
   if (log_.is_open()) {  // a match that did not finish leaves no half-written log
     log_.close();
     if (!log_tmp_.empty()) std::remove(log_tmp_.c_str());
+  }
+  if (!power_dir_.empty()) {
+    for (auto& stack : stacks_) stack.reset();  // their checkpoint writers finish first
+    std::error_code ignored;
+    std::filesystem::remove_all(power_dir_, ignored);
+  }
+}
+
+std::unique_ptr<AgentStack> Match::make_stack(int r) {
+  auto gate = std::make_unique<Gate>();
+  auto in = std::make_unique<SimInput>();
+  auto out = std::make_unique<SimOutput>();
+  inputs_[static_cast<std::size_t>(r)] = in.get();
+  outputs_[static_cast<std::size_t>(r)] = out.get();
+  gate->add_input(std::move(in));
+  gate->add_output(std::move(out));
+  AgentConfig agent = config_.agent;
+  agent.drive = sim_.scene().robot.drive;  // the agent commands the robot the scene simulates
+  agent.world.restart_seconds = sim_.scene().restart_seconds;  // the rules the referee plays by
+  agent.player_number = static_cast<std::uint8_t>(r % kPlayersPerTeam + 1);
+  agent.role = r % kPlayersPerTeam == 0 ? Role::Goalie : Role::Player;
+  agent.predict.cycle_period = sim_.scene().control_period();
+  agent.tree_poll_cycles = 0;  // a tree file edited during a match must not change it
+  agent.team_reports = true;   // its coach knows only what the players tell it
+  for (const FaultWindow& f : config_.faults)
+    if (f.type == FaultType::PowerFailure && (f.robot < 0 || f.robot == r))
+      agent.checkpoint_path = power_dir_ + "/robot" + std::to_string(r) + ".checkpoint";
+  auto stack = std::make_unique<AgentStack>(agent, team_of(r) == 0 ? config_.home : config_.away, std::move(gate));
+  traces_[static_cast<std::size_t>(r)] = config_.remote ? &remote_traces_[static_cast<std::size_t>(r)] : &stack->trace();
+  return stack;
+}
+
+void Match::retire(int r) {
+  const AgentStack& a = *stacks_[static_cast<std::size_t>(r)];
+  Retired& d = retired_[static_cast<std::size_t>(r)];
+  d.faults += a.events().count(EventKind::Fault);
+  for (int k = 0; k < kFaultKindCount; ++k) d.faults_by_kind[static_cast<std::size_t>(k)] += a.events().faults(static_cast<FaultKind>(k));
+  for (int c = 0; c < kChannelCount; ++c) d.faults_by_channel[static_cast<std::size_t>(c)] += a.events().faults(static_cast<Channel>(c));
+  for (int l = 0; l < kLayerCount; ++l) {
+    d.restarts_by_layer[static_cast<std::size_t>(l)] += a.supervisor().restarts(static_cast<LayerId>(l));
+    d.exceptions_by_layer[static_cast<std::size_t>(l)] += a.events().count(EventKind::Exception, static_cast<LayerId>(l));
+  }
+  d.escalations += a.supervisor().escalations();
+  d.checkpoint_restores += a.events().count(EventKind::CheckpointRestored);
+}
+
+void Match::switch_power(double t) {
+  if (power_dir_.empty()) return;
+  for (int r = 0; r < kRobots; ++r) {
+    const bool cut = fault_active(FaultType::PowerFailure, r, t);
+    auto& stack = stacks_[static_cast<std::size_t>(r)];
+    if (cut && stack) {  // the stack is gone at once; what it had not written is lost with it
+      retire(r);
+      ++retired_[static_cast<std::size_t>(r)].power_failures;
+      stack.reset();
+      inputs_[static_cast<std::size_t>(r)] = nullptr;
+      outputs_[static_cast<std::size_t>(r)] = nullptr;
+      traces_[static_cast<std::size_t>(r)] = &dead_trace_;
+      if (holder_ == r) {
+        bodies_[static_cast<std::size_t>(r)].release();
+        holder_ = -1;
+      }
+    } else if (!cut && !stack) {  // power back: the robot boots and resumes from its checkpoint file
+      stack = make_stack(r);
+    }
   }
 }
 
@@ -315,7 +381,8 @@ void Match::act(double dt) {
   for (int k = 0; k < kRobots; ++k) {
     const int r = (first + k) % kRobots;
     RobotBody& body = bodies_[static_cast<std::size_t>(r)];
-    ActuatorCommand cmd = outputs_[static_cast<std::size_t>(r)]->last();
+    // A robot without power drives nothing: its wheels coast, its kicker and handler are off.
+    ActuatorCommand cmd = outputs_[static_cast<std::size_t>(r)] != nullptr ? outputs_[static_cast<std::size_t>(r)]->last() : ActuatorCommand{};
     if (fault_active(FaultType::MotorFault, r, t)) cmd.wheel_speeds = {};  // the driver is dead
     if (!referee_.playing()) cmd.kick = false;  // no kicking before Start
     body.apply(cmd, sim_, dt);
@@ -359,6 +426,7 @@ bool Match::step() {
     bodies_[static_cast<std::size_t>(holder_)].release();
     holder_ = -1;
   }
+  switch_power(t);
 
   const int nearest = possessor();
   const int possessing = holder_ >= 0 ? holder_ : nearest;
@@ -390,6 +458,7 @@ bool Match::step() {
   }
 
   for (int r = 0; r < kRobots; ++r) {
+    if (!config_.remote && robot_down(r)) continue;  // no power: no camera, no stack
     sense(r, t);
     RawPercepts& p = inputs_[static_cast<std::size_t>(r)]->next();
     for (const Pending& m : intranet_)
@@ -414,6 +483,7 @@ bool Match::step() {
     for (int r = 0; r < kRobots; ++r) take_remote_cycle(r);
   }
   for (int r = 0; r < kRobots; ++r) {
+    if (outputs_[static_cast<std::size_t>(r)] == nullptr) continue;
     for (const RawDatagram& report : outputs_[static_cast<std::size_t>(r)]->take_intranet()) {
       const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, r, t);
       if (!lost) reports_.push_back({t + config_.scene.intranet_latency, r, report});
@@ -494,7 +564,21 @@ MatchResult Match::result() const {
       continue;
     }
     for (int p = 0; p < kPlayersPerTeam; ++p) {
+      const Retired& d = retired_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
+      s.faults += d.faults;
+      s.escalations += d.escalations;
+      s.power_failures += d.power_failures;
+      s.checkpoint_restores += d.checkpoint_restores;
+      for (int l = 0; l < kLayerCount; ++l) {
+        s.restarts += d.restarts_by_layer[static_cast<std::size_t>(l)];
+        s.restarts_by_layer[static_cast<std::size_t>(l)] += d.restarts_by_layer[static_cast<std::size_t>(l)];
+        s.exceptions_by_layer[static_cast<std::size_t>(l)] += d.exceptions_by_layer[static_cast<std::size_t>(l)];
+      }
+      for (int k = 0; k < kFaultKindCount; ++k) s.faults_by_kind[static_cast<std::size_t>(k)] += d.faults_by_kind[static_cast<std::size_t>(k)];
+      for (int c = 0; c < kChannelCount; ++c) s.faults_by_channel[static_cast<std::size_t>(c)] += d.faults_by_channel[static_cast<std::size_t>(c)];
+      if (stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)] == nullptr) continue;  // without power at the end
       const AgentStack& a = *stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
+      s.checkpoint_restores += a.events().count(EventKind::CheckpointRestored);
       s.faults += a.events().count(EventKind::Fault);
       for (int k = 0; k < kFaultKindCount; ++k) s.faults_by_kind[static_cast<std::size_t>(k)] += a.events().faults(static_cast<FaultKind>(k));
       for (int c = 0; c < kChannelCount; ++c) s.faults_by_channel[static_cast<std::size_t>(c)] += a.events().faults(static_cast<Channel>(c));

@@ -266,7 +266,7 @@ int run_command(int argc, char** argv) {
   thesis.scene = default_scene;
   thesis.baseline = coulomb::default_data_file("configs/teams/baseline.xml");
   CLI::App* thesis_cmd = app.add_subcommand("thesis", "Regenerate one of the thesis's result figures: CSV, gnuplot figure and README.md");
-  thesis_cmd->add_option("figure", thesis.figure, "fig6.2 (decisions judged)")->required();
+  thesis_cmd->add_option("figure", thesis.figure, "fig6.1 (faults over 330 minutes), fig6.2 (decisions judged) or all")->required();
   thesis_cmd->add_option("--budget", thesis.budget, "short (a minute or two) or full (what results/thesis holds)")
       ->check(CLI::IsMember({"short", "full"}));
   thesis_cmd->add_option("--jobs", thesis.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));

@@ -69,6 +69,10 @@ std::string format_result(const MatchResult& r) {
     breakdown("  ", h.restarts_by_layer, a.restarts_by_layer, [](std::size_t i) { return std::string(to_string(static_cast<LayerId>(i))); });
     row("stack restarts", static_cast<double>(h.escalations), static_cast<double>(a.escalations), "%.0f");
   }
+  if (h.power_failures + a.power_failures > 0) {
+    row("power failures", static_cast<double>(h.power_failures), static_cast<double>(a.power_failures), "%.0f");
+    row("checkpoint restores", static_cast<double>(h.checkpoint_restores), static_cast<double>(a.checkpoint_restores), "%.0f");
+  }
   if (h.lost_commands + a.lost_commands > 0)  // robots in other processes only (coulomb serve)
     row("commands lost", static_cast<double>(h.lost_commands), static_cast<double>(a.lost_commands), "%.0f");
   std::snprintf(buf, sizeof buf, "dropped balls: %d\n\n", r.dropped_balls);

@@ -2,6 +2,7 @@
 // `coulomb thesis FIGURE`: one of the thesis's result figures regenerated into
 // OUT/<figure>/ — the raw CSV, a gnuplot figure (PNG and SVG) and a README.md with the
 // thesis's statement, our numbers, the commands and what differs.
+//   fig6.1  errors and exceptions over 330 minutes with a competition-like fault schedule
 //   fig6.2  decisions judged (coulomb audit) for the baseline and every reference learner
 // The `short` budget runs in a minute or two (a test runs it); `full` is what is committed.
 #include <string>

@@ -259,6 +259,41 @@ TEST(Match, ItsFaultsAreBrokenDownByKindChannelAndLayerAndAddUpToTheTotals) {
   EXPECT_GE(away.restarts_by_layer[static_cast<std::size_t>(LayerId::Predict)], 1u);
 }
 
+TEST(Match, APowerFailureDestroysTheRobotsStackWhichBootsAgainFromItsCheckpointOnDisk) {
+  MatchConfig c = config("chaser", 4, 0.4);
+  c.faults = {parse_fault("power-failure:m3:6-11")};
+  std::string logs[2];
+  for (std::string& log : logs) {
+    c.log_path = temp("power.jsonl");
+    Match m(c);
+    bool was_down = false;
+    double fastest_down = 0.0;
+    while (m.step()) {
+      const double t = m.simulation().time();
+      if (t > 6.1 && t < 10.9) {
+        ASSERT_TRUE(m.robot_down(2)) << t;
+        was_down = true;
+        if (t > 8.0) fastest_down = std::max(fastest_down, m.frame().robots[2].wanted_speed);
+      } else if (t > 11.1) {
+        ASSERT_FALSE(m.robot_down(2)) << t;
+      }
+      for (int r = 0; r < kRobots; ++r)
+        if (r != 2) ASSERT_FALSE(m.robot_down(r));
+    }
+    EXPECT_TRUE(was_down);
+    EXPECT_EQ(fastest_down, 0.0);  // nothing commands its wheels
+    EXPECT_EQ(m.agent(2).events().count(EventKind::CheckpointRestored), 1u);  // it booted from the file
+    const MatchResult r = m.result();
+    EXPECT_EQ(r.teams[0].power_failures, 1u);
+    EXPECT_EQ(r.teams[0].checkpoint_restores, 1u);
+    EXPECT_EQ(r.teams[1].power_failures, 0u);
+    EXPECT_THROW(m.branch(), std::logic_error);
+    log = read(c.log_path);
+    std::filesystem::remove(c.log_path);
+  }
+  EXPECT_EQ(logs[0], logs[1]);  // a power cut is as reproducible as the rest
+}
+
 TEST(MatchBranch, ABranchPlaysOnByteForByteAsTheMatchAndLeavesTheMatchUntouched) {
   MatchConfig whole = faulty(3);
   whole.log_path = temp("whole.jsonl");

@@ -2,7 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)  # the registry test reads the file as SQLite
 coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp sweep_test.cpp
-  decision_audit_test.cpp worker_processes_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
+  decision_audit_test.cpp worker_processes_test.cpp fault_schedule_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
   PkgConfig::SQLITE)
 
 # The command line itself: exit codes and the one-line error for bad input.
@@ -139,4 +139,7 @@ set_tests_properties(cli_thesis_fig6_2_short_budget PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME cli_thesis_figure_not_built_is_refused
   COMMAND sh -c "${coulomb_cli} thesis fig3.3 --out never-thesis; echo exit=$?; test ! -e never-thesis && echo nothing-written")
 set_tests_properties(cli_thesis_figure_not_built_is_refused PROPERTIES
-  PASS_REGULAR_EXPRESSION "coulomb: error: coulomb thesis regenerates fig6.2 so far, not 'fig3.3'.*exit=2.*nothing-written")
+  PASS_REGULAR_EXPRESSION "coulomb: error: coulomb thesis regenerates fig6.1, fig6.2 or all so far, not 'fig3.3'.*exit=2.*nothing-written")
+add_test(NAME cli_thesis_fig6_1_short_budget
+  COMMAND sh -c "rm -rf thesis-short61; ${coulomb_cli} thesis fig6.1 --budget short --jobs 2 --out thesis-short61 || exit 1; grep -q '^power-failure,1,1,1,0,0,' thesis-short61/fig6.1/table.csv && test $(wc -l < thesis-short61/fig6.1/per-minute.csv) -eq 3 && grep -q 'Crashes: 1 power failure' thesis-short61/fig6.1/README.md && echo written")
+set_tests_properties(cli_thesis_fig6_1_short_budget PROPERTIES PASS_REGULAR_EXPRESSION "fig6.1: 4[0-9] faults injected in 2 matches.*written")

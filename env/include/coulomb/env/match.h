@@ -22,7 +22,7 @@
 
 namespace coulomb {
 
-enum class FaultType : std::uint8_t { CameraLoss, CorruptVision, MotorFault, LayerException, IntranetLoss };
+enum class FaultType : std::uint8_t { CameraLoss, CorruptVision, MotorFault, LayerException, IntranetLoss, PowerFailure };
 
 // One injected fault: `robot` -1 hits every robot; times in match seconds.
 struct FaultWindow {
@@ -33,6 +33,8 @@ struct FaultWindow {
 };
 
 // "camera-loss:m2:30-35", "exception:c1:Predict:20-21", "intranet-loss:all:0-60", ...
+// "power-failure:m3:120-150": the robot's power is cut at 120 s (its whole stack is gone, its
+// motors dead) and back at 150 s, when the stack is built again from its checkpoint on disk.
 // Throws std::invalid_argument naming what is wrong.
 FaultWindow parse_fault(const std::string& text);
 
@@ -65,6 +67,8 @@ struct TeamStats {
   std::size_t restarts{0};
   std::size_t escalations{0};
   std::size_t lost_commands{0};  // remote robots: cycles with no answer by the deadline
+  std::size_t power_failures{0};       // stacks destroyed by a power cut
+  std::size_t checkpoint_restores{0};  // stacks that resumed from their checkpoint on disk at power-on
 };
 
 struct MatchResult {
@@ -117,6 +121,8 @@ class Match {
   // primary reinforcement counts it, kept while the ball runs free.
   int last_holder_team() const { return last_holder_team_; }
   const RobotBody& body(int robot) const { return bodies_[static_cast<std::size_t>(robot)]; }
+  // Without power (a power-failure window): the robot has no agent stack (agent() must not be called).
+  bool robot_down(int robot) const { return stacks_[static_cast<std::size_t>(robot)] == nullptr; }
   std::int64_t cycles() const { return cycles_; }
   // Commits the replay log as it stands, for a match (a branch) stopped before its end; the
   // match logs nothing more. A match dropped unfinished without it leaves no log.
@@ -130,6 +136,9 @@ class Match {
   void sense(int robot, double t);
   void act(double dt);
   void take_remote_cycle(int robot);
+  void switch_power(double t);
+  std::unique_ptr<AgentStack> make_stack(int robot);
+  void retire(int robot);
   void update_handlers();
   int possessor() const;
   void record_frame(const RefereeCommands& issued, const RefereeCalls& calls);
@@ -155,6 +164,17 @@ class Match {
   std::array<std::array<std::size_t, kChannelCount>, 2> remote_faults_by_channel_{};
   std::array<std::size_t, kRobots> lost_commands_{};
   std::uint16_t cycle_lost_{0};  // bit r: robot r's command lost this cycle
+  // Power failures: the stacks that checkpoint to disk, and what the destroyed ones counted.
+  std::string power_dir_;  // a folder of this match's own, removed at its end
+  struct Retired {
+    std::size_t faults{0}, escalations{0};
+    std::array<std::size_t, kFaultKindCount> faults_by_kind{};
+    std::array<std::size_t, kChannelCount> faults_by_channel{};
+    std::array<std::size_t, kLayerCount> exceptions_by_layer{}, restarts_by_layer{};
+    std::size_t power_failures{0}, checkpoint_restores{0};
+  };
+  std::array<Retired, kRobots> retired_{};
+  CycleTrace dead_trace_;  // what a robot without power did this cycle: nothing
   std::vector<std::mt19937_64> sensor_rng_;
   std::mt19937_64 intranet_rng_;
   std::mt19937_64 kicker_rng_;
