@@ -44,6 +44,22 @@ int ledger_index(EventKind kind) {
 }
 }  // namespace
 
+bool fault_detected_by(const FaultWindow& w, const Event& e) {
+  if (e.kind == EventKind::Restart || e.kind == EventKind::Escalation || e.kind == EventKind::MissedHeartbeat) return true;
+  switch (w.type) {
+    case FaultType::CameraLoss: return false;
+    case FaultType::CorruptVision:
+      return e.kind == EventKind::Fault &&
+             (e.fault == FaultKind::NotANumber || e.fault == FaultKind::Infinite || e.fault == FaultKind::OutOfRange);
+    case FaultType::MotorFault:
+      return e.kind == EventKind::Fault && (e.channel == Channel::Motors || e.channel == Channel::Encoders);
+    case FaultType::IntranetLoss: return e.kind == EventKind::Fault && e.channel == Channel::Intranet;
+    case FaultType::LayerException: return e.kind == EventKind::Exception && e.layer == w.layer;
+    case FaultType::PowerFailure: return e.kind == EventKind::CheckpointRestored;
+  }
+  return false;
+}
+
 void FaultLedger::count(const Event& e, int robot, double t) {
   const int k = ledger_index(e.kind);
   if (k < 0) return;
@@ -55,15 +71,21 @@ void FaultLedger::count(const Event& e, int robot, double t) {
     FaultOutcome& o = outcomes_[i];
     if (robot_of_[i] != robot || t < o.window.from - 1e-9 || t >= o.window.to + kFaultGrace) continue;
     attributed = true;
-    o.detected = true;
-    ++o.events;
+    ++o.events_in_window;
+    if (fault_detected_by(o.window, e)) {
+      o.detected = true;
+      ++o.events;
+    }
     if (e.kind == EventKind::Restart) {
       ++o.layer_restarts;
       ++o.restarts_by_layer[static_cast<std::size_t>(e.layer)];
     }
     if (e.kind == EventKind::Escalation) ++o.stack_restarts;
   }
-  if (!attributed) ++background_[static_cast<std::size_t>(k)];
+  if (!attributed) {
+    ++background_[static_cast<std::size_t>(k)];
+    if (e.kind == EventKind::Fault) ++background_faults_[static_cast<std::size_t>(e.fault)];
+  }
 }
 
 void FaultLedger::observe(const Match& match) {

@@ -188,6 +188,14 @@ double percentile(std::vector<std::int64_t> v, double q) {
   return static_cast<double>(v[std::min(i, v.size() - 1)]);
 }
 
+std::string background_text(const std::array<std::size_t, kFaultKindCount>& faults) {
+  std::string text;
+  for (int k = 0; k < kFaultKindCount; ++k)
+    if (faults[static_cast<std::size_t>(k)] > 0)
+      text += std::string(text.empty() ? " " : ", ") + to_string(static_cast<FaultKind>(k)) + " " + std::to_string(faults[static_cast<std::size_t>(k)]);
+  return text.empty() ? " none" : text;
+}
+
 std::string cycles_text(double v) { return std::isfinite(v) ? fixed(v, 0) : "—"; }
 
 std::string fig6_1(const ThesisOptions& o) {
@@ -232,7 +240,8 @@ std::string fig6_1(const ThesisOptions& o) {
         outcomes.push_back({{"fault", fault_text(f.window)}, {"label", fault_label(f.window)}, {"robot", f.window.robot},
                             {"detected", f.detected}, {"recovered", f.recovered}, {"recovery_cycles", f.recovery_cycles},
                             {"events", f.events}, {"layer_restarts", f.layer_restarts}, {"stack_restarts", f.stack_restarts}});
-      j = {{"outcomes", outcomes}, {"background", ledger.background()}, {"per_minute", ledger.per_minute()},
+      j = {{"outcomes", outcomes}, {"background", ledger.background()}, {"background_faults", ledger.background_faults()},
+           {"per_minute", ledger.per_minute()},
            {"score", {r.teams[0].goals, r.teams[1].goals}}, {"power_failures", r.teams[0].power_failures + r.teams[1].power_failures},
            {"crashed", false}};
     } catch (const std::exception& e) {  // a match the stacks could not survive: a crash
@@ -247,6 +256,7 @@ std::string fig6_1(const ThesisOptions& o) {
   };
   std::map<std::string, Row> rows;
   std::array<std::size_t, kLedgerCounts> background{};
+  std::array<std::size_t, kFaultKindCount> background_faults{};
   std::ostringstream faults_csv, minutes_csv;
   faults_csv << "match,seed,fault,kind,detected,recovered,recovery_cycles,events,layer_restarts,stack_restarts\n";
   minutes_csv << "minute";
@@ -279,6 +289,8 @@ std::string fig6_1(const ThesisOptions& o) {
     }
     const auto b = j.at("background").get<std::vector<std::size_t>>();
     for (int k = 0; k < kLedgerCounts; ++k) background[static_cast<std::size_t>(k)] += b.at(static_cast<std::size_t>(k));
+    const auto bf = j.at("background_faults").get<std::vector<std::size_t>>();
+    for (int k = 0; k < kFaultKindCount; ++k) background_faults[static_cast<std::size_t>(k)] += bf.at(static_cast<std::size_t>(k));
     const json& per_minute = j.at("per_minute");
     for (int minute = 0; minute < static_cast<int>(std::lround(minutes)); ++minute) {
       minutes_csv << i * static_cast<int>(std::lround(minutes)) + minute;
@@ -345,13 +357,17 @@ std::string fig6_1(const ThesisOptions& o) {
          << table_md.str() << "\n"
          << "Events outside every injected window (the background: what the robots' sensors' noise and the game itself make the "
             "handlers report): " << background[0] << " fault reports, " << background[1] << " exceptions, " << background[2]
-         << " missed heartbeats, " << background[3] << " layer restarts, " << background[4] << " stack restarts.\n\n"
+         << " missed heartbeats, " << background[3] << " layer restarts, " << background[4] << " stack restarts. The fault reports by kind:"
+         << background_text(background_faults) << ". That is why a window counts as detected only by an event that answers "
+            "its kind (below), not by any report in it.\n\n"
          << "Crashes: " << power_failures << " power failure" << (power_failures == 1 ? "" : "s") << " (planned, as the thesis's battery), "
          << crashed << " match" << (crashed == 1 ? "" : "es") << " ended by an exception no handler caught.\n"
          << crashes << "\n" << (plotted ? "![fig. 6.1](fig6.1.svg)\n\n" : "(gnuplot was missing: no figure)\n\n")
          << "## Definitions\n\n"
-            "- **detected**: the robot's supervisor recorded a fault report, exception, missed heartbeat, restart or escalation "
-            "inside the window or up to 1 s after it (a power failure: the rebooted stack restored its checkpoint).\n"
+            "- **detected**: inside the window or up to 1 s after it, the robot's handler recorded an event that answers the "
+            "fault's kind: a restart, escalation or missed heartbeat for any kind; for corrupt frames also a NaN, infinite or "
+            "out-of-range report; for a motor fault a report on the motors or encoders; for an intranet loss one on the "
+            "intranet; for an exception an exception in its layer; a power failure: the rebooted stack restored its checkpoint.\n"
             "- **recovered**: a healthy cycle came after the window's end (an exception: after its cycle) before the match ended; "
             "healthy = the robot has power, every layer's call succeeded and its camera sees something. **handled** = detected "
             "and recovered; **unhandled** = not recovered. **recovery** = cycles (30 Hz) from the window's end to that cycle.\n"

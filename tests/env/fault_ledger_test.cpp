@@ -60,7 +60,10 @@ TEST(FaultLedger, FollowsEachInjectedFaultToItsRecoveryAndCountsEveryEventOnce) 
   for (const auto& minute : ledger.per_minute())
     for (const std::size_t n : minute) per_minute += n;
   for (const std::size_t n : ledger.background()) background += n;
-  for (const FaultOutcome& o : ledger.outcomes()) attributed += o.events;
+  for (const FaultOutcome& o : ledger.outcomes()) {
+    attributed += o.events_in_window;
+    EXPECT_LE(o.events, o.events_in_window);
+  }
   EXPECT_EQ(per_minute, attributed + background);  // the windows do not overlap on one robot
   const MatchResult r = m.result();
   std::size_t faults = 0;

@@ -5,8 +5,10 @@
 //
 // An event (fault report, exception, missed heartbeat, restart, escalation) of a robot belongs
 // to the injected window of that robot it falls in, or up to kFaultGrace after it; others are
-// the background (noise the agents report without an injected fault). Healthy: the robot has
-// power, every layer's call succeeded this cycle and its camera sees something.
+// the background (noise the agents report without an injected fault). A window is detected by
+// an event that answers its kind (fault_detected_by): the sensors' noise makes fault reports
+// every second, so any report in the window would detect everything by chance. Healthy: the
+// robot has power, every layer's call succeeded this cycle and its camera sees something.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -22,12 +24,19 @@ enum class LedgerCount : std::uint8_t { Faults, Exceptions, MissedHeartbeats, La
 constexpr int kLedgerCounts = static_cast<int>(LedgerCount::Count);
 const char* ledger_count_name(LedgerCount c);
 
+// Whether `event` is the handler answering a fault of `window`'s kind: a restart, escalation or
+// missed heartbeat for any; for a camera loss nothing more, for corrupt frames a NaN, infinite
+// or out-of-range report, for a motor fault a report on the motors or encoders, for an
+// intranet loss one on the intranet, for an exception an exception in its layer.
+bool fault_detected_by(const FaultWindow& window, const Event& event);
+
 struct FaultOutcome {
   FaultWindow window;  // its robot: one robot (a window on `all` is one outcome per robot)
   bool detected{false};    // the robot's supervisor recorded an event in it
   bool recovered{false};   // healthy again after it, before the match ended
   std::int64_t recovery_cycles{-1};  // from the window's end (an exception: its cycle) to the first healthy cycle
-  std::size_t events{0};
+  std::size_t events_in_window{0};  // every handler event of the robot in it (noise too)
+  std::size_t events{0};            // of them: those that answer its kind (fault_detected_by)
   std::size_t layer_restarts{0}, stack_restarts{0};
   std::array<std::size_t, kLayerCount> restarts_by_layer{};
 };
@@ -40,6 +49,8 @@ class FaultLedger {
   const std::vector<FaultOutcome>& outcomes() const { return outcomes_; }
   // Events that fell in no injected window, per kind.
   const std::array<std::size_t, kLedgerCounts>& background() const { return background_; }
+  // The background's fault reports by kind: the noise a detection must stand out from.
+  const std::array<std::size_t, kFaultKindCount>& background_faults() const { return background_faults_; }
   // Per minute of the match clock, every event by kind (injected or not).
   const std::vector<std::array<std::size_t, kLedgerCounts>>& per_minute() const { return per_minute_; }
 
@@ -53,6 +64,7 @@ class FaultLedger {
   std::array<const AgentStack*, kRobots> stack_{};  // the stack last seen: a new one (power on) starts its log again
   std::array<std::size_t, kRobots> seen_{};          // its events already counted
   std::array<std::size_t, kLedgerCounts> background_{};
+  std::array<std::size_t, kFaultKindCount> background_faults_{};
   std::vector<std::array<std::size_t, kLedgerCounts>> per_minute_;
 };
 
