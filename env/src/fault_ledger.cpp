@@ -16,7 +16,7 @@ const char* ledger_count_name(LedgerCount c) {
   return "?";
 }
 
-FaultLedger::FaultLedger(const MatchConfig& config) : period_(config.scene.control_period()) {
+FaultLedger::FaultLedger(const MatchConfig& config) {
   for (const FaultWindow& w : config.faults) {
     for (int r = 0; r < kRobots; ++r) {
       if (w.robot >= 0 && w.robot != r) continue;
@@ -27,6 +27,7 @@ FaultLedger::FaultLedger(const MatchConfig& config) : period_(config.scene.contr
       robot_of_.push_back(r);
       // An exception is one event at the window's first cycle: recovery counts from there.
       end_of_.push_back(w.type == FaultType::LayerException ? w.from : w.to);
+      start_cycle_.push_back(-1);
     }
   }
 }
@@ -89,6 +90,10 @@ void FaultLedger::count(const Event& e, int robot, double t) {
 }
 
 void FaultLedger::observe(const Match& match) {
+  // The cycle just played, judged as the match judged its faults: t >= from, t < to.
+  const double now = match.cycle_time();
+  for (std::size_t k = 0; k < outcomes_.size(); ++k)
+    if (start_cycle_[k] < 0 && now >= end_of_[k]) start_cycle_[k] = cycle_;
   for (int r = 0; r < kRobots; ++r) {
     const auto i = static_cast<std::size_t>(r);
     if (match.robot_down(r)) {
@@ -99,12 +104,15 @@ void FaultLedger::observe(const Match& match) {
     if (&a != stack_[i]) {  // booted again: a new log
       if (stack_[i] == nullptr && a.events().count(EventKind::CheckpointRestored) > 0)
         for (std::size_t k = 0; k < outcomes_.size(); ++k)  // the power cut it resumed from
-          if (robot_of_[k] == r && outcomes_[k].window.type == FaultType::PowerFailure &&
-              outcomes_[k].window.to <= a.trace().stamp.seconds() + kFaultGrace)
+          if (robot_of_[k] == r && outcomes_[k].window.type == FaultType::PowerFailure && outcomes_[k].window.to <= now &&
+              !outcomes_[k].detected) {
             outcomes_[k].detected = true;
+            ++outcomes_[k].events;  // the restore is the event that answers it
+          }
       stack_[i] = &a;
       seen_[i] = 0;
     }
+    if (a.events().total() < seen_[i]) seen_[i] = 0;  // a new log at the old one's address
     const std::deque<Event>& events = a.events().events();
     const std::size_t fresh = a.events().total() - seen_[i];
     const std::size_t first = fresh >= events.size() ? 0 : events.size() - fresh;  // older ones left the log unread
@@ -117,14 +125,14 @@ void FaultLedger::observe(const Match& match) {
     bool sees = false;
     for (const ArplObject& o : trace.world.objects) sees = sees || o.visible;
     healthy = healthy && sees;
-    const double t = trace.stamp.seconds();
     for (std::size_t k = 0; k < outcomes_.size(); ++k) {
       FaultOutcome& o = outcomes_[k];
-      if (robot_of_[k] != r || o.recovered || !healthy || t < end_of_[k] - 1e-9) continue;
+      if (robot_of_[k] != r || o.recovered || !healthy || start_cycle_[k] < 0) continue;
       o.recovered = true;
-      o.recovery_cycles = std::lround((t - end_of_[k]) / period_);
+      o.recovery_cycles = cycle_ - start_cycle_[k];
     }
   }
+  ++cycle_;
 }
 
 }  // namespace coulomb

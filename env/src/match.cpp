@@ -123,7 +123,7 @@ Match::Match(MatchConfig config)
     // match's own: two matches never share a file.
     std::string pattern = (std::filesystem::temp_directory_path() / "coulomb-power-XXXXXX").string();
     if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a folder for the power-failure checkpoints");
-    power_dir_ = pattern;
+    power_dir_.path = pattern;
   }
   inputs_.assign(kRobots, nullptr);
   outputs_.assign(kRobots, nullptr);
@@ -164,11 +164,12 @@ Match::Match(const Match& origin, const BranchOptions& options)
       frame_(origin.frame_),
       stats_(origin.stats_),
       cycles_(origin.cycles_),
+      cycle_time_(origin.cycle_time_),
       possession_(origin.possession_),
       kicks_(origin.kicks_),
       shots_(origin.shots_) {
   if (config_.remote) throw std::logic_error("a match with robots in other processes cannot be branched");
-  if (!origin.power_dir_.empty()) throw std::logic_error("a match with power failures cannot be branched (its stacks checkpoint to disk)");
+  if (!origin.power_dir_.path.empty()) throw std::logic_error("a match with power failures cannot be branched (its stacks checkpoint to disk)");
   config_.log_path = options.log_path;
   for (int team = 0; team < 2; ++team) {
     const auto t = static_cast<std::size_t>(team);
@@ -231,11 +232,12 @@ Match::~Match() {
     log_.close();
     if (!log_tmp_.empty()) std::remove(log_tmp_.c_str());
   }
-  if (!power_dir_.empty()) {
-    for (auto& stack : stacks_) stack.reset();  // their checkpoint writers finish first
-    std::error_code ignored;
-    std::filesystem::remove_all(power_dir_, ignored);
-  }
+}
+
+Match::OwnedFolder::~OwnedFolder() {
+  if (path.empty()) return;
+  std::error_code ignored;
+  std::filesystem::remove_all(path, ignored);
 }
 
 std::unique_ptr<AgentStack> Match::make_stack(int r) {
@@ -256,7 +258,7 @@ std::unique_ptr<AgentStack> Match::make_stack(int r) {
   agent.team_reports = true;   // its coach knows only what the players tell it
   for (const FaultWindow& f : config_.faults)
     if (f.type == FaultType::PowerFailure && (f.robot < 0 || f.robot == r))
-      agent.checkpoint_path = power_dir_ + "/robot" + std::to_string(r) + ".checkpoint";
+      agent.checkpoint_path = power_dir_.path + "/robot" + std::to_string(r) + ".checkpoint";
   auto stack = std::make_unique<AgentStack>(agent, team_of(r) == 0 ? config_.home : config_.away, std::move(gate));
   traces_[static_cast<std::size_t>(r)] = config_.remote ? &remote_traces_[static_cast<std::size_t>(r)] : &stack->trace();
   return stack;
@@ -273,15 +275,14 @@ void Match::retire(int r) {
     d.exceptions_by_layer[static_cast<std::size_t>(l)] += a.events().count(EventKind::Exception, static_cast<LayerId>(l));
   }
   d.escalations += a.supervisor().escalations();
-  d.checkpoint_restores += a.events().count(EventKind::CheckpointRestored);
 }
 
 void Match::switch_power(double t) {
-  if (power_dir_.empty()) return;
+  if (power_dir_.path.empty()) return;
   for (int r = 0; r < kRobots; ++r) {
     const bool cut = fault_active(FaultType::PowerFailure, r, t);
     auto& stack = stacks_[static_cast<std::size_t>(r)];
-    if (cut && stack) {  // the stack is gone at once; what it had not written is lost with it
+    if (cut && stack) {  // the stack is gone at once; its newest checkpoint is on disk (the store finishes that write)
       retire(r);
       ++retired_[static_cast<std::size_t>(r)].power_failures;
       stack.reset();
@@ -294,6 +295,7 @@ void Match::switch_power(double t) {
       }
     } else if (!cut && !stack) {  // power back: the robot boots and resumes from its checkpoint file
       stack = make_stack(r);
+      if (stack->events().count(EventKind::CheckpointRestored) > 0) ++retired_[static_cast<std::size_t>(r)].checkpoint_restores;
     }
   }
 }
@@ -408,6 +410,7 @@ bool Match::step() {
   if (referee_.ended()) return false;
   cycle_lost_ = 0;
   const double t = sim_.time();
+  cycle_time_ = t;
   const Stamp now = Stamp::from_seconds(t);
   RefereeCommands issued;
   // The referee judges the cycle that just ran: its touches (a kick is a touch too).
@@ -578,7 +581,6 @@ MatchResult Match::result() const {
       for (int c = 0; c < kChannelCount; ++c) s.faults_by_channel[static_cast<std::size_t>(c)] += d.faults_by_channel[static_cast<std::size_t>(c)];
       if (stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)] == nullptr) continue;  // without power at the end
       const AgentStack& a = *stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
-      s.checkpoint_restores += a.events().count(EventKind::CheckpointRestored);
       s.faults += a.events().count(EventKind::Fault);
       for (int k = 0; k < kFaultKindCount; ++k) s.faults_by_kind[static_cast<std::size_t>(k)] += a.events().faults(static_cast<FaultKind>(k));
       for (int c = 0; c < kChannelCount; ++c) s.faults_by_channel[static_cast<std::size_t>(c)] += a.events().faults(static_cast<Channel>(c));

@@ -250,6 +250,9 @@ std::string fig6_1(const ThesisOptions& o) {
     return j.dump();
   });
 
+  // The cut robot's windows that would have fallen in its cut are not played: say how many.
+  const std::size_t dropped = competition_faults(static_cast<std::uint64_t>(power_match + 1), minutes * 60.0).size() + 1 -
+                              config_of(power_match).faults.size();
   struct Row {
     std::size_t injected{0}, detected{0}, handled{0}, recovered_unseen{0}, unhandled{0}, layer_restarts{0}, stack_restarts{0};
     std::vector<std::int64_t> recovery;
@@ -352,7 +355,10 @@ std::string fig6_1(const ThesisOptions& o) {
             "1-5 s, two bursts of corrupt frames of 0.5-2 s, a motor-driver fault of 1-3 s, an intranet loss of 2-10 s, and one "
             "exception thrown inside each of the five layers; no two windows of one robot within a second), and one power failure: "
             "robot m3 of match " << power_match + 1 << " loses power at " << fixed(power.from, 0) << " s, its whole stack destroyed, "
-            "and boots at " << fixed(power.to, 0) << " s from the checkpoint it wrote to disk. Every window is in `faults.csv` in "
+            "and boots at " << fixed(power.to, 0) << " s from the checkpoint it wrote to disk ("
+         << (dropped == 0 ? std::string("none of its scheduled windows fell within a second of the cut") :
+                            std::to_string(dropped) + " of its scheduled windows within a second of the cut were dropped")
+         << "). Every window is in `faults.csv` in "
             "the form `coulomb match --fault` takes, so any match can be replayed.\n\n"
          << table_md.str() << "\n"
          << "Events outside every injected window (the background: what the robots' sensors' noise and the game itself make the "

@@ -46,7 +46,10 @@ TEST(FaultLedger, FollowsEachInjectedFaultToItsRecoveryAndCountsEveryEventOnce) 
 
   const FaultOutcome& power = outcome(ledger, FaultType::PowerFailure, 3);
   EXPECT_TRUE(power.detected);  // it booted from its checkpoint
+  EXPECT_EQ(power.events, 1u);
   EXPECT_TRUE(power.recovered);
+  EXPECT_GE(power.recovery_cycles, 0);
+  EXPECT_LT(power.recovery_cycles, 30);
 
   for (int r = 0; r < kRobots; ++r) {
     const FaultOutcome& decision = outcome(ledger, FaultType::LayerException, r, LayerId::Decision);
@@ -62,7 +65,8 @@ TEST(FaultLedger, FollowsEachInjectedFaultToItsRecoveryAndCountsEveryEventOnce) 
   for (const std::size_t n : ledger.background()) background += n;
   for (const FaultOutcome& o : ledger.outcomes()) {
     attributed += o.events_in_window;
-    EXPECT_LE(o.events, o.events_in_window);
+    // A power failure is answered by the rebooted stack's restore, which no minute counts.
+    if (o.window.type != FaultType::PowerFailure) EXPECT_LE(o.events, o.events_in_window);
   }
   EXPECT_EQ(per_minute, attributed + background);  // the windows do not overlap on one robot
   const MatchResult r = m.result();

@@ -32,9 +32,11 @@ bool fault_detected_by(const FaultWindow& window, const Event& event);
 
 struct FaultOutcome {
   FaultWindow window;  // its robot: one robot (a window on `all` is one outcome per robot)
-  bool detected{false};    // the robot's supervisor recorded an event in it
+  bool detected{false};    // the robot's handler recorded an event in it that answers its kind
   bool recovered{false};   // healthy again after it, before the match ended
-  std::int64_t recovery_cycles{-1};  // from the window's end (an exception: its cycle) to the first healthy cycle
+  // Cycles from the first cycle after the window (an exception: the cycle it is thrown in) to
+  // the first healthy one, by the match's own clock (Match::cycle_time); -1: never healthy.
+  std::int64_t recovery_cycles{-1};
   std::size_t events_in_window{0};  // every handler event of the robot in it (noise too)
   std::size_t events{0};            // of them: those that answer its kind (fault_detected_by)
   std::size_t layer_restarts{0}, stack_restarts{0};
@@ -57,10 +59,11 @@ class FaultLedger {
  private:
   void count(const Event& e, int robot, double t);
 
-  double period_;
   std::vector<FaultOutcome> outcomes_;
   std::vector<int> robot_of_;       // per outcome
   std::vector<double> end_of_;      // per outcome: when recovery is measured from
+  std::vector<std::int64_t> start_cycle_;  // per outcome: the first cycle at or after end_of_ (-1: not yet)
+  std::int64_t cycle_{0};          // cycles observed
   std::array<const AgentStack*, kRobots> stack_{};  // the stack last seen: a new one (power on) starts its log again
   std::array<std::size_t, kRobots> seen_{};          // its events already counted
   std::array<std::size_t, kLedgerCounts> background_{};

@@ -124,6 +124,8 @@ class Match {
   // Without power (a power-failure window): the robot has no agent stack (agent() must not be called).
   bool robot_down(int robot) const { return stacks_[static_cast<std::size_t>(robot)] == nullptr; }
   std::int64_t cycles() const { return cycles_; }
+  // The match clock at the start of the last cycle: what its faults were judged by.
+  double cycle_time() const { return cycle_time_; }
   // Commits the replay log as it stands, for a match (a branch) stopped before its end; the
   // match logs nothing more. A match dropped unfinished without it leaves no log.
   void end_log();
@@ -149,6 +151,16 @@ class Match {
   double match_seconds_;
   Simulation sim_;
   Referee referee_;
+  // The power-failure checkpoints' folder, the match's own: removed after the stacks that write
+  // into it are gone (declared before them), also when the constructor throws.
+  struct OwnedFolder {
+    std::string path;
+    OwnedFolder() = default;
+    OwnedFolder(const OwnedFolder&) = delete;
+    OwnedFolder& operator=(const OwnedFolder&) = delete;
+    ~OwnedFolder();
+  };
+  OwnedFolder power_dir_;
   std::array<std::unique_ptr<BaseStation>, 2> stations_;  // fed by its players' reports and the referee
   std::array<SimIntranetInput*, 2> station_in_{};
   std::array<SimIntranetOutput*, 2> station_out_{};
@@ -165,7 +177,6 @@ class Match {
   std::array<std::size_t, kRobots> lost_commands_{};
   std::uint16_t cycle_lost_{0};  // bit r: robot r's command lost this cycle
   // Power failures: the stacks that checkpoint to disk, and what the destroyed ones counted.
-  std::string power_dir_;  // a folder of this match's own, removed at its end
   struct Retired {
     std::size_t faults{0}, escalations{0};
     std::array<std::size_t, kFaultKindCount> faults_by_kind{};
@@ -194,6 +205,7 @@ class Match {
   PlayFrame frame_;
   StatsAccumulator stats_;
   std::int64_t cycles_{0};
+  double cycle_time_{0.0};
   std::array<double, 2> possession_{};
   std::array<int, 2> kicks_{}, shots_{};
   std::string log_file_;  // where the log ends up (a symlink followed)
