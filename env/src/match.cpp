@@ -2,6 +2,8 @@
 
 #include <stdlib.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
@@ -10,6 +12,9 @@
 #include <stdexcept>
 
 #include "coulomb/core/atomic_write.h"
+#include "coulomb/core/number_text.h"
+#include "coulomb/core/splitmix.h"
+#include "coulomb/env/mjcf.h"
 #include "coulomb/env/replay_log.h"
 #include "coulomb/protocol/names.h"
 #include "coulomb/transfer/intranet.h"
@@ -17,17 +22,26 @@
 namespace coulomb {
 namespace {
 
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 // A held ball this far from the mouth is blocked by another body: the handler has lost it.
 constexpr double kBlockedBallGap = 0.12;
 
+// The fault types as --fault names them.
+constexpr std::array<std::pair<const char*, FaultType>, 6> kFaultNames{{{"camera-loss", FaultType::CameraLoss},
+                                                                       {"corrupt-vision", FaultType::CorruptVision},
+                                                                       {"motor-fault", FaultType::MotorFault},
+                                                                       {"intranet-loss", FaultType::IntranetLoss},
+                                                                       {"exception", FaultType::LayerException},
+                                                                       {"power-failure", FaultType::PowerFailure}}};
+
 }  // namespace
+
+std::string fault_text(const FaultWindow& w) {
+  const auto named = std::find_if(kFaultNames.begin(), kFaultNames.end(), [&](const auto& n) { return w.type == n.second; });
+  std::string text = std::string(named->first) + ":" +
+                     (w.robot < 0 ? std::string("all") : robot_name(team_of(w.robot), w.robot % kPlayersPerTeam)) + ":";
+  if (w.type == FaultType::LayerException) text += std::string(to_string(w.layer)) + ":";
+  return text + exact_number_text(w.from) + "-" + exact_number_text(w.to);
+}
 
 FaultWindow parse_fault(const std::string& text) {
   std::vector<std::string> parts;
@@ -41,13 +55,9 @@ FaultWindow parse_fault(const std::string& text) {
   if (parts.size() < 3) throw bad("too few fields");
   FaultWindow f;
   const std::string& type = parts[0];
-  if (type == "camera-loss") f.type = FaultType::CameraLoss;
-  else if (type == "corrupt-vision") f.type = FaultType::CorruptVision;
-  else if (type == "motor-fault") f.type = FaultType::MotorFault;
-  else if (type == "intranet-loss") f.type = FaultType::IntranetLoss;
-  else if (type == "exception") f.type = FaultType::LayerException;
-  else if (type == "power-failure") f.type = FaultType::PowerFailure;
-  else throw bad("unknown fault type '" + type + "'");
+  const auto named = std::find_if(kFaultNames.begin(), kFaultNames.end(), [&](const auto& n) { return type == n.first; });
+  if (named == kFaultNames.end()) throw bad("unknown fault type '" + type + "'");
+  f.type = named->second;
   const std::string& robot = parts[1];
   if (robot == "all") {
     f.robot = -1;
@@ -79,6 +89,20 @@ FaultWindow parse_fault(const std::string& text) {
 }
 
 namespace {
+// One stack's handler counts added to its team's.
+void add_stack_counts(const AgentStack& a, TeamStats& s) {
+  s.faults += a.events().count(EventKind::Fault);
+  for (int k = 0; k < kFaultKindCount; ++k) s.faults_by_kind[static_cast<std::size_t>(k)] += a.events().faults(static_cast<FaultKind>(k));
+  for (int c = 0; c < kChannelCount; ++c) s.faults_by_channel[static_cast<std::size_t>(c)] += a.events().faults(static_cast<Channel>(c));
+  for (int l = 0; l < kLayerCount; ++l) {
+    const auto layer = static_cast<LayerId>(l);
+    s.restarts += a.supervisor().restarts(layer);
+    s.restarts_by_layer[static_cast<std::size_t>(l)] += a.supervisor().restarts(layer);
+    s.exceptions_by_layer[static_cast<std::size_t>(l)] += a.events().count(EventKind::Exception, layer);
+  }
+  s.escalations += a.supervisor().escalations();
+}
+
 CoachModel coach_model(const SceneConfig& scene) {
   CoachModel m;
   m.field = FieldSize{scene.field.length / 2, scene.field.width / 2};
@@ -91,8 +115,8 @@ Match::Match(MatchConfig config)
       match_seconds_(config_.minutes > 0 ? config_.minutes * 60.0 : 2 * config_.scene.half_minutes * 60.0),
       sim_(config_.scene),
       referee_(sim_.scene(), match_seconds_),
-      intranet_rng_(splitmix(config_.seed ^ 0x1a7e)),
-      kicker_rng_(splitmix(config_.seed ^ 0x6b1c)),
+      intranet_rng_(splitmix64(config_.seed ^ 0x1a7e)),
+      kicker_rng_(splitmix64(config_.seed ^ 0x6b1c)),
       stats_(StatsRules::from(sim_.scene())) {
   config_.home.color = TeamColor::Magenta;
   config_.away.color = TeamColor::Cyan;
@@ -109,7 +133,7 @@ Match::Match(MatchConfig config)
     station_out_[static_cast<std::size_t>(team)] = out.get();
     gate->add_input(std::move(in));
     gate->add_output(std::move(out));
-    const auto session = static_cast<std::uint32_t>(splitmix(config_.seed ^ (0x5e55ULL + static_cast<std::uint64_t>(team))));
+    const auto session = static_cast<std::uint32_t>(splitmix64(config_.seed ^ (0x5e55ULL + static_cast<std::uint64_t>(team))));
     stations_[static_cast<std::size_t>(team)] =
         std::make_unique<BaseStation>(station, file, coach_model(sim_.scene()).field, std::move(gate), session);
     stations_[static_cast<std::size_t>(team)]->open();
@@ -131,7 +155,7 @@ Match::Match(MatchConfig config)
   for (int r = 0; r < kRobots; ++r) {
     bodies_.emplace_back(sim_.scene(), r);
     stacks_[static_cast<std::size_t>(r)] = make_stack(r);
-    sensor_rng_.emplace_back(splitmix(config_.seed * 1000003ULL + static_cast<std::uint64_t>(r)));
+    sensor_rng_.emplace_back(splitmix64(config_.seed * 1000003ULL + static_cast<std::uint64_t>(r)));
   }
   if (config_.remote)
     for (const FaultWindow& f : config_.faults)
@@ -203,10 +227,10 @@ Match::Match(const Match& origin, const BranchOptions& options)
     traces_[i] = &stacks_[i]->trace();
   }
   if (options.noise_seed) {
-    const std::uint64_t n = splitmix(*options.noise_seed ^ 0xb7a2c4ULL);
-    for (int r = 0; r < kRobots; ++r) sensor_rng_[static_cast<std::size_t>(r)].seed(splitmix(n * 1000003ULL + static_cast<std::uint64_t>(r)));
-    intranet_rng_.seed(splitmix(n ^ 0x1a7e));
-    kicker_rng_.seed(splitmix(n ^ 0x6b1c));
+    const std::uint64_t n = splitmix64(*options.noise_seed ^ 0xb7a2c4ULL);
+    for (int r = 0; r < kRobots; ++r) sensor_rng_[static_cast<std::size_t>(r)].seed(splitmix64(n * 1000003ULL + static_cast<std::uint64_t>(r)));
+    intranet_rng_.seed(splitmix64(n ^ 0x1a7e));
+    kicker_rng_.seed(splitmix64(n ^ 0x6b1c));
   }
   open_log();
 }
@@ -264,18 +288,7 @@ std::unique_ptr<AgentStack> Match::make_stack(int r) {
   return stack;
 }
 
-void Match::retire(int r) {
-  const AgentStack& a = *stacks_[static_cast<std::size_t>(r)];
-  Retired& d = retired_[static_cast<std::size_t>(r)];
-  d.faults += a.events().count(EventKind::Fault);
-  for (int k = 0; k < kFaultKindCount; ++k) d.faults_by_kind[static_cast<std::size_t>(k)] += a.events().faults(static_cast<FaultKind>(k));
-  for (int c = 0; c < kChannelCount; ++c) d.faults_by_channel[static_cast<std::size_t>(c)] += a.events().faults(static_cast<Channel>(c));
-  for (int l = 0; l < kLayerCount; ++l) {
-    d.restarts_by_layer[static_cast<std::size_t>(l)] += a.supervisor().restarts(static_cast<LayerId>(l));
-    d.exceptions_by_layer[static_cast<std::size_t>(l)] += a.events().count(EventKind::Exception, static_cast<LayerId>(l));
-  }
-  d.escalations += a.supervisor().escalations();
-}
+void Match::retire(int r) { add_stack_counts(*stacks_[static_cast<std::size_t>(r)], retired_[static_cast<std::size_t>(team_of(r))]); }
 
 void Match::switch_power(double t) {
   if (power_dir_.path.empty()) return;
@@ -284,7 +297,7 @@ void Match::switch_power(double t) {
     auto& stack = stacks_[static_cast<std::size_t>(r)];
     if (cut && stack) {  // the stack is gone at once; its newest checkpoint is on disk (the store finishes that write)
       retire(r);
-      ++retired_[static_cast<std::size_t>(r)].power_failures;
+      ++retired_[static_cast<std::size_t>(team_of(r))].power_failures;
       stack.reset();
       inputs_[static_cast<std::size_t>(r)] = nullptr;
       outputs_[static_cast<std::size_t>(r)] = nullptr;
@@ -295,7 +308,7 @@ void Match::switch_power(double t) {
       }
     } else if (!cut && !stack) {  // power back: the robot boots and resumes from its checkpoint file
       stack = make_stack(r);
-      if (stack->events().count(EventKind::CheckpointRestored) > 0) ++retired_[static_cast<std::size_t>(r)].checkpoint_restores;
+      if (stack->events().count(EventKind::CheckpointRestored) > 0) ++retired_[static_cast<std::size_t>(team_of(r))].checkpoint_restores;
     }
   }
 }
@@ -553,6 +566,7 @@ MatchResult Match::result() const {
   m.remote = config_.remote != nullptr;
   for (int team = 0; team < 2; ++team) {
     TeamStats& s = m.teams[static_cast<std::size_t>(team)];
+    s = retired_[static_cast<std::size_t>(team)];  // the counts of its stacks a power cut destroyed
     s.name = (team == 0 ? config_.home : config_.away).name;
     s.goals = referee_.stats().goals[static_cast<std::size_t>(team)];
     s.possession = possession_[static_cast<std::size_t>(team)];
@@ -566,32 +580,8 @@ MatchResult Match::result() const {
       s.faults_by_channel = remote_faults_by_channel_[static_cast<std::size_t>(team)];
       continue;
     }
-    for (int p = 0; p < kPlayersPerTeam; ++p) {
-      const Retired& d = retired_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
-      s.faults += d.faults;
-      s.escalations += d.escalations;
-      s.power_failures += d.power_failures;
-      s.checkpoint_restores += d.checkpoint_restores;
-      for (int l = 0; l < kLayerCount; ++l) {
-        s.restarts += d.restarts_by_layer[static_cast<std::size_t>(l)];
-        s.restarts_by_layer[static_cast<std::size_t>(l)] += d.restarts_by_layer[static_cast<std::size_t>(l)];
-        s.exceptions_by_layer[static_cast<std::size_t>(l)] += d.exceptions_by_layer[static_cast<std::size_t>(l)];
-      }
-      for (int k = 0; k < kFaultKindCount; ++k) s.faults_by_kind[static_cast<std::size_t>(k)] += d.faults_by_kind[static_cast<std::size_t>(k)];
-      for (int c = 0; c < kChannelCount; ++c) s.faults_by_channel[static_cast<std::size_t>(c)] += d.faults_by_channel[static_cast<std::size_t>(c)];
-      if (stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)] == nullptr) continue;  // without power at the end
-      const AgentStack& a = *stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
-      s.faults += a.events().count(EventKind::Fault);
-      for (int k = 0; k < kFaultKindCount; ++k) s.faults_by_kind[static_cast<std::size_t>(k)] += a.events().faults(static_cast<FaultKind>(k));
-      for (int c = 0; c < kChannelCount; ++c) s.faults_by_channel[static_cast<std::size_t>(c)] += a.events().faults(static_cast<Channel>(c));
-      for (int l = 0; l < kLayerCount; ++l) {
-        const auto layer = static_cast<LayerId>(l);
-        s.restarts += a.supervisor().restarts(layer);
-        s.restarts_by_layer[static_cast<std::size_t>(l)] += a.supervisor().restarts(layer);
-        s.exceptions_by_layer[static_cast<std::size_t>(l)] += a.events().count(EventKind::Exception, layer);
-      }
-      s.escalations += a.supervisor().escalations();
-    }
+    for (int p = 0; p < kPlayersPerTeam; ++p)
+      if (const auto& stack = stacks_[static_cast<std::size_t>(team * kPlayersPerTeam + p)]) add_stack_counts(*stack, s);  // none: without power at the end
   }
   return m;
 }

@@ -12,6 +12,8 @@
 
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/core/number_text.h"
+#include "coulomb/core/xml_file.h"
+#include "coulomb/env/mjcf.h"
 #include "coulomb/decision/tree.h"
 #include "coulomb/env/scene_config.h"
 #include "decision_audit.h"
@@ -25,31 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string robot_name(int robot) {
-  return std::string(team_of(robot) == 0 ? "m" : "c") + std::to_string(robot % kPlayersPerTeam + 1);
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
+std::string robot_text(int robot) { return robot_name(team_of(robot), robot % kPlayersPerTeam); }
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -118,9 +96,9 @@ std::string figure_script(const std::string& terminal, const std::string& output
 }
 
 std::string tally_table(const std::string& heading, const std::map<std::string, Tally>& rows) {
-  std::string h = "<h2>" + html_escape(heading) + "</h2>\n<table><tr><th></th><th>best</th><th>acceptable</th><th>poor</th><th>decisions</th></tr>\n";
+  std::string h = "<h2>" + xml_escape(heading) + "</h2>\n<table><tr><th></th><th>best</th><th>acceptable</th><th>poor</th><th>decisions</th></tr>\n";
   for (const auto& [name, t] : rows)
-    h += "<tr><td>" + html_escape(name) + "</td><td>" + std::to_string(t.best) + "</td><td>" + std::to_string(t.acceptable) + "</td><td>" +
+    h += "<tr><td>" + xml_escape(name) + "</td><td>" + std::to_string(t.best) + "</td><td>" + std::to_string(t.acceptable) + "</td><td>" +
          std::to_string(t.poor) + "</td><td>" + std::to_string(t.total()) + "</td></tr>\n";
   return h + "</table>\n";
 }
@@ -224,8 +202,8 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   double regret_sum = 0.0;
   std::string poor_rows;
   auto linked = [&](std::size_t id, const std::string& kind, const std::string& at, const std::string& name) {
-    if (!o.replays) return html_escape(name);
-    return "<a href=\"replays/d" + std::to_string(id) + "-" + kind + ".html" + at + "\">" + html_escape(name) + "</a>";
+    if (!o.replays) return xml_escape(name);
+    return "<a href=\"replays/d" + std::to_string(id) + "-" + kind + ".html" + at + "\">" + xml_escape(name) + "</a>";
   };
   for (std::size_t id = 0; id < judged.size(); ++id) {
     const JudgedDecision& d = judged[id];
@@ -238,7 +216,7 @@ std::string audit_command(const AuditOptions& o, json* headline) {
       alternatives << "\n";
     }
     decisions << id << "," << d.at.match << "," << o.seed + static_cast<std::uint64_t>(d.at.match) << "," << exact_number_text(d.t) << ","
-              << d.at.cycle << "," << robot_name(d.at.robot) << "," << strategy_name(d.strategy) << "," << local_name(d.taken) << ","
+              << d.at.cycle << "," << robot_text(d.at.robot) << "," << strategy_name(d.strategy) << "," << local_name(d.taken) << ","
               << local_name(d.best) << "," << exact_number_text(taken_value) << "," << exact_number_text(best_value) << ","
               << mean_text(d.confirm_taken) << "," << mean_text(d.confirm_best) << "," << exact_number_text(d.regret) << ","
               << (std::isfinite(d.regret_error) ? exact_number_text(d.regret_error) : std::string()) << "," << verdict_name(d.verdict) << "\n";
@@ -248,12 +226,12 @@ std::string audit_command(const AuditOptions& o, json* headline) {
     regret_sum += d.regret;
     if (d.verdict == Verdict::Poor && std::isfinite(d.regret_error) && d.regret > 2 * d.regret_error) ++poor_beyond_noise;
     if (d.verdict == Verdict::Poor) {
-      const std::string at = "#t=" + fixed(d.t, 2) + "&amp;sel=" + robot_name(d.at.robot);
+      const std::string at = "#t=" + fixed_text(d.t, 2) + "&amp;sel=" + robot_text(d.at.robot);
       poor_rows += "<tr><td>" + std::to_string(id) + "</td><td>" + std::to_string(o.seed + static_cast<std::uint64_t>(d.at.match)) +
-                   "</td><td>" + fixed(d.t, 2) + "</td><td>" + robot_name(d.at.robot) + "</td><td>" + html_escape(strategy_name(d.strategy)) +
-                   "</td><td>" + linked(id, "taken", at, local_name(d.taken)) + " " + fixed(taken_value, 3) + "</td><td>" +
-                   linked(id, "best", at, local_name(d.best)) + " " + fixed(best_value, 3) + "</td><td>" + fixed(d.regret, 3) +
-                   (std::isfinite(d.regret_error) ? " &plusmn; " + fixed(d.regret_error, 3) : std::string()) + "</td></tr>\n";
+                   "</td><td>" + fixed_text(d.t, 2) + "</td><td>" + robot_text(d.at.robot) + "</td><td>" + xml_escape(strategy_name(d.strategy)) +
+                   "</td><td>" + linked(id, "taken", at, local_name(d.taken)) + " " + fixed_text(taken_value, 3) + "</td><td>" +
+                   linked(id, "best", at, local_name(d.best)) + " " + fixed_text(best_value, 3) + "</td><td>" + fixed_text(d.regret, 3) +
+                   (std::isfinite(d.regret_error) ? " &plusmn; " + fixed_text(d.regret_error, 3) : std::string()) + "</td></tr>\n";
     }
   }
   write_file_atomically(o.out + "/decisions.csv", decisions.str());
@@ -291,11 +269,11 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   std::string page = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>coulomb audit</title>\n"
                      "<style>body{font-family:sans-serif;margin:2em;max-width:1100px}table{border-collapse:collapse;margin:1em 0}"
                      "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}td:first-child{text-align:left}</style></head><body>\n";
-  page += "<h1>Decision audit: " + html_escape(team.name) + " against " + html_escape(opponent.name) + "</h1>\n<p>" +
+  page += "<h1>Decision audit: " + xml_escape(team.name) + " against " + xml_escape(opponent.name) + "</h1>\n<p>" +
           std::to_string(judged.size()) + " decisions of the field players, drawn uniformly from " + std::to_string(o.matches) + " matches of " +
-          fixed(o.minutes, 1) + " min (seeds " + std::to_string(o.seed) + " to " + std::to_string(o.seed + static_cast<std::uint64_t>(o.matches) - 1) +
+          fixed_text(o.minutes, 1) + " min (seeds " + std::to_string(o.seed) + " to " + std::to_string(o.seed + static_cast<std::uint64_t>(o.matches) - 1) +
           "). Each alternative Local decision of the robot's strategy replaced the tree's for as long as the tree kept its own, over a horizon of " +
-          fixed(o.horizon, 1) + " s, on " + std::to_string(o.noise_seeds) +
+          fixed_text(o.horizon, 1) + " s, on " + std::to_string(o.noise_seeds) +
           " noise seeds (the first the match's own); its value is the team's primary reinforcement over the horizon. When an alternative "
           "beat the tree's decision there, both were played again on as many fresh seeds and the regret is their difference there. "
           "Best: no alternative beat the tree's decision (or not on the fresh seeds); acceptable: a regret within " +
@@ -303,7 +281,7 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   page += "<p><b>" + std::to_string(overall.best) + " best, " + std::to_string(overall.acceptable) + " acceptable, " +
           std::to_string(overall.poor) + " poor</b>" +
           (o.noise_seeds >= 2 ? " (" + std::to_string(poor_beyond_noise) + " of them with a regret above two standard errors)" : std::string()) +
-          "; mean regret " + fixed(mean_regret, 4) + ".</p>\n";
+          "; mean regret " + fixed_text(mean_regret, 4) + ".</p>\n";
   page += figure.empty() ? "<p>(gnuplot did not run: no figure)</p>\n" : figure + "\n";
   page += tally_table("By strategy", by_strategy) + tally_table("By local decision taken", by_local);
   page += std::string("<h2>Poor decisions</h2>\n") +
@@ -321,7 +299,7 @@ std::string audit_command(const AuditOptions& o, json* headline) {
   std::ostringstream out;
   out << "audited " << judged.size() << " decisions of " << team.name << " against " << opponent.name << " in " << o.matches
       << " matches: " << overall.best << " best, " << overall.acceptable << " acceptable, " << overall.poor << " poor (mean regret "
-      << fixed(mean_regret, 4);
+      << fixed_text(mean_regret, 4);
   if (o.noise_seeds >= 2) out << "; " << poor_beyond_noise << " poor by more than two standard errors";
   out << ")\n";
   for (const auto& [name, t] : by_strategy)

@@ -6,21 +6,11 @@
 #include <set>
 #include <stdexcept>
 
+#include "coulomb/core/splitmix.h"
 #include "coulomb/learning/primary_reinforcement.h"
 
 namespace coulomb {
 namespace {
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-double match_seconds(const MatchConfig& c) {
-  return c.minutes > 0 ? c.minutes * 60.0 : 2 * c.scene.half_minutes * 60.0;
-}
 
 int horizon_cycles(const MatchConfig& c, double horizon) {
   return std::max(1, static_cast<int>(std::lround(horizon / c.scene.control_period())));
@@ -29,11 +19,11 @@ int horizon_cycles(const MatchConfig& c, double horizon) {
 // Noise seed k >= 1 of one decision; the same for each of its alternatives (common random
 // numbers: alternatives differ by the decision, not by their luck).
 std::uint64_t noise_seed(std::uint64_t seed, const DecisionSample& at, int k) {
-  std::uint64_t x = mix(seed ^ 0xa0d17ULL);
-  x = mix(x ^ static_cast<std::uint64_t>(at.match));
-  x = mix(x ^ static_cast<std::uint64_t>(at.cycle));
-  x = mix(x ^ static_cast<std::uint64_t>(at.robot));
-  return mix(x ^ static_cast<std::uint64_t>(k));
+  std::uint64_t x = splitmix64(seed ^ 0xa0d17ULL);
+  x = splitmix64(x ^ static_cast<std::uint64_t>(at.match));
+  x = splitmix64(x ^ static_cast<std::uint64_t>(at.cycle));
+  x = splitmix64(x ^ static_cast<std::uint64_t>(at.robot));
+  return splitmix64(x ^ static_cast<std::uint64_t>(k));
 }
 
 void collect_locals(const DecisionTree& tree, const std::vector<int>& block, std::set<int>& out, int depth) {
@@ -75,7 +65,7 @@ std::vector<std::int64_t> decision_cycles(const MatchConfig& config, double hori
   MatchConfig c = config;
   c.log_path.clear();
   Match m(c);
-  const double last = match_seconds(c) - horizon;
+  const double last = m.length() - horizon;
   std::vector<std::int64_t> out;
   do {
     if (m.frame().playing && m.simulation().time() <= last) out.push_back(m.cycles());
@@ -92,7 +82,7 @@ std::vector<DecisionSample> sample_decisions(const std::vector<std::vector<std::
   if (count > 0 && static_cast<std::uint64_t>(count) >= total) {
     for (std::uint64_t i = 0; i < total; ++i) picked.insert(i);
   } else if (count > 0) {
-    std::mt19937_64 rng(mix(seed ^ 0x5a4d91eULL));
+    std::mt19937_64 rng(splitmix64(seed ^ 0x5a4d91eULL));
     std::uniform_int_distribution<std::uint64_t> any(0, total - 1);
     while (picked.size() < static_cast<std::size_t>(count)) picked.insert(any(rng));
   }

@@ -4,18 +4,10 @@
 #include <random>
 #include <stdexcept>
 
-#include "coulomb/core/number_text.h"
-#include "coulomb/protocol/names.h"
+#include "coulomb/core/splitmix.h"
 
 namespace coulomb {
 namespace {
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 // Times on a 0.25 s grid: the schedule reads back exactly from its text.
 double on_grid(double t) { return std::round(t * 4.0) / 4.0; }
@@ -24,7 +16,7 @@ double on_grid(double t) { return std::round(t * 4.0) / 4.0; }
 
 std::vector<FaultWindow> competition_faults(std::uint64_t seed, double match_seconds) {
   if (match_seconds < 60) throw std::invalid_argument("a competition fault schedule needs at least a minute of match");
-  std::mt19937_64 rng(mix(seed ^ 0xfa017ULL));
+  std::mt19937_64 rng(splitmix64(seed ^ 0xfa017ULL));
   std::vector<FaultWindow> out;
   auto clear = [&](int robot, double from, double to) {
     for (const FaultWindow& w : out)
@@ -57,22 +49,6 @@ std::vector<FaultWindow> competition_faults(std::uint64_t seed, double match_sec
     for (int l = 0; l < kLayerCount; ++l) draw(team, FaultType::LayerException, 0.0, 0.0, static_cast<LayerId>(l));
   }
   return out;
-}
-
-std::string fault_text(const FaultWindow& w) {
-  std::string type;
-  switch (w.type) {
-    case FaultType::CameraLoss: type = "camera-loss"; break;
-    case FaultType::CorruptVision: type = "corrupt-vision"; break;
-    case FaultType::MotorFault: type = "motor-fault"; break;
-    case FaultType::IntranetLoss: type = "intranet-loss"; break;
-    case FaultType::LayerException: type = "exception"; break;
-    case FaultType::PowerFailure: type = "power-failure"; break;
-  }
-  const std::string robot = w.robot < 0 ? "all" : std::string(w.robot < kPlayersPerTeam ? "m" : "c") + std::to_string(w.robot % kPlayersPerTeam + 1);
-  std::string text = type + ":" + robot + ":";
-  if (w.type == FaultType::LayerException) text += std::string(to_string(w.layer)) + ":";
-  return text + exact_number_text(w.from) + "-" + exact_number_text(w.to);
 }
 
 }  // namespace coulomb

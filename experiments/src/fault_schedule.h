@@ -13,7 +13,4 @@ namespace coulomb {
 
 std::vector<FaultWindow> competition_faults(std::uint64_t seed, double match_seconds);
 
-// The window as `coulomb match --fault` takes it: "camera-loss:m2:31.25-34.5".
-std::string fault_text(const FaultWindow& window);
-
 }  // namespace coulomb

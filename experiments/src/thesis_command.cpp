@@ -41,14 +41,6 @@ Budget budget_of(const std::string& name) {
   throw std::invalid_argument("--budget is short or full, not '" + name + "'");
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
 json read_json(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
@@ -108,7 +100,7 @@ std::string fig6_2(const ThesisOptions& o) {
         << exact_number_text(s.at("mean_regret").get<double>()) << "\n";
     data += "\"" + t.label + "\" " + std::to_string(best) + " " + std::to_string(acceptable) + " " + std::to_string(poor) + "\n";
     table << "| " << t.label << " (`" << t.label << "/`) | " << n << " | " << best << " | " << acceptable << " | " << poor << " | " << beyond
-          << " | " << fixed(s.at("mean_regret").get<double>(), 4) << " |\n";
+          << " | " << fixed_text(s.at("mean_regret").get<double>(), 4) << " |\n";
     commands << "build/experiments/coulomb audit --team " << t.file << " --opponent " << o.baseline << " --matches " << b.matches
              << " --decisions " << b.decisions << " --minutes " << exact_number_text(b.minutes) << " --horizon "
              << exact_number_text(b.horizon) << " --noise-seeds " << b.noise_seeds << " --seed 1 --jobs " << o.jobs
@@ -138,11 +130,11 @@ std::string fig6_2(const ThesisOptions& o) {
       "decisions were judged, not how.\n\n"
       "## Ours\n\n"
       "`coulomb audit` draws " + std::to_string(b.decisions) + " decisions of the home team's field players uniformly from " +
-      std::to_string(b.matches) + " seeded matches of " + fixed(b.minutes, 1) +
+      std::to_string(b.matches) + " seeded matches of " + fixed_text(b.minutes, 1) +
       " min against the baseline (seeds 1 to " + std::to_string(b.matches) +
       ", the audited team at home). At each, the whole match state is branched (MuJoCo's data, every agent stack, both base "
       "stations, the referee, every generator) and every Local decision of the robot's strategy block is forced in place of "
-      "the tree's for as long as the tree keeps its own decision, at most " + fixed(b.horizon, 1) + " s; the value is the "
+      "the tree's for as long as the tree keeps its own decision, at most " + fixed_text(b.horizon, 1) + " s; the value is the "
       "team's primary reinforcement over that horizon (goals ±1, possession changes ±0.1, ball progress), the mean over " +
       std::to_string(b.noise_seeds) + " noise seeds shared by all alternatives (the first the match's own). "
       "When an alternative beat the tree's decision on those seeds, both are played again on as many fresh seeds (the best "
@@ -196,7 +188,7 @@ std::string background_text(const std::array<std::size_t, kFaultKindCount>& faul
   return text.empty() ? " none" : text;
 }
 
-std::string cycles_text(double v) { return std::isfinite(v) ? fixed(v, 0) : "—"; }
+std::string cycles_text(double v) { return std::isfinite(v) ? fixed_text(v, 0) : "—"; }
 
 std::string fig6_1(const ThesisOptions& o) {
   const bool full = o.budget == "full";
@@ -312,8 +304,8 @@ std::string fig6_1(const ThesisOptions& o) {
   for (const auto& [label, r] : rows) {
     const double p50 = percentile(r.recovery, 0.5), p99 = percentile(r.recovery, 0.99);
     table_csv << label << "," << r.injected << "," << r.detected << "," << r.handled << "," << r.recovered_unseen << "," << r.unhandled << ","
-              << r.layer_restarts << "," << r.stack_restarts << "," << (std::isfinite(p50) ? fixed(p50, 0) : "") << ","
-              << (std::isfinite(p99) ? fixed(p99, 0) : "") << "\n";
+              << r.layer_restarts << "," << r.stack_restarts << "," << (std::isfinite(p50) ? fixed_text(p50, 0) : "") << ","
+              << (std::isfinite(p99) ? fixed_text(p99, 0) : "") << "\n";
     table_md << "| " << label << " | " << r.injected << " | " << r.detected << " | " << r.handled << " | " << r.recovered_unseen << " | "
              << r.unhandled << " | " << r.layer_restarts << " | " << r.stack_restarts << " | " << cycles_text(p50) << " | " << cycles_text(p99)
              << " |\n";
@@ -350,12 +342,12 @@ std::string fig6_1(const ThesisOptions& o) {
             "whole system was shutdown due to battery damage. There were, of course, errors and system exceptions during the runtime "
             "but all of them were successfully handled except for the one mentioned earlier. In overall, Figure 6.1 illustrates the "
             "system performance in terms of errors and exceptions throughout totally 330 minutes runtime.\n\n"
-         << "## Ours\n\n" << matches << " matches of " << fixed(minutes, 0) << " min, baseline against baseline, seeds 1 to " << matches
+         << "## Ours\n\n" << matches << " matches of " << fixed_text(minutes, 0) << " min, baseline against baseline, seeds 1 to " << matches
          << ", each with a competition-like fault schedule drawn from its seed on both teams (per team: two camera disconnects of "
             "1-5 s, two bursts of corrupt frames of 0.5-2 s, a motor-driver fault of 1-3 s, an intranet loss of 2-10 s, and one "
             "exception thrown inside each of the five layers; no two windows of one robot within a second), and one power failure: "
-            "robot m3 of match " << power_match + 1 << " loses power at " << fixed(power.from, 0) << " s, its whole stack destroyed, "
-            "and boots at " << fixed(power.to, 0) << " s from the checkpoint it wrote to disk ("
+            "robot m3 of match " << power_match + 1 << " loses power at " << fixed_text(power.from, 0) << " s, its whole stack destroyed, "
+            "and boots at " << fixed_text(power.to, 0) << " s from the checkpoint it wrote to disk ("
          << (dropped == 0 ? std::string("none of its scheduled windows fell within a second of the cut") :
                             std::to_string(dropped) + " of its scheduled windows within a second of the cut were dropped")
          << "). Every window is in `faults.csv` in "

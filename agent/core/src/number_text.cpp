@@ -10,6 +10,12 @@
 
 namespace coulomb {
 
+std::string fixed_text(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
 std::string exact_number_text(double v) {
   char buf[64];
   // Plain decimals for the magnitudes configs hold (a charge of -20, not -2e+01), else %g;

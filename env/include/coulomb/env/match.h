@@ -37,6 +37,8 @@ struct FaultWindow {
 // motors dead) and back at 150 s, when the stack is built again from its checkpoint on disk.
 // Throws std::invalid_argument naming what is wrong.
 FaultWindow parse_fault(const std::string& text);
+// The window as parse_fault reads it back, exactly: "camera-loss:m2:31.25-34.5".
+std::string fault_text(const FaultWindow& window);
 
 struct MatchConfig {
   SceneConfig scene;
@@ -124,6 +126,7 @@ class Match {
   // Without power (a power-failure window): the robot has no agent stack (agent() must not be called).
   bool robot_down(int robot) const { return stacks_[static_cast<std::size_t>(robot)] == nullptr; }
   std::int64_t cycles() const { return cycles_; }
+  double length() const { return match_seconds_; }  // s on the clock: both halves
   // The match clock at the start of the last cycle: what its faults were judged by.
   double cycle_time() const { return cycle_time_; }
   // Commits the replay log as it stands, for a match (a branch) stopped before its end; the
@@ -176,15 +179,8 @@ class Match {
   std::array<std::array<std::size_t, kChannelCount>, 2> remote_faults_by_channel_{};
   std::array<std::size_t, kRobots> lost_commands_{};
   std::uint16_t cycle_lost_{0};  // bit r: robot r's command lost this cycle
-  // Power failures: the stacks that checkpoint to disk, and what the destroyed ones counted.
-  struct Retired {
-    std::size_t faults{0}, escalations{0};
-    std::array<std::size_t, kFaultKindCount> faults_by_kind{};
-    std::array<std::size_t, kChannelCount> faults_by_channel{};
-    std::array<std::size_t, kLayerCount> exceptions_by_layer{}, restarts_by_layer{};
-    std::size_t power_failures{0}, checkpoint_restores{0};
-  };
-  std::array<Retired, kRobots> retired_{};
+  // What the stacks a power cut destroyed counted (faults, restarts, ...), per team.
+  std::array<TeamStats, 2> retired_{};
   CycleTrace dead_trace_;  // what a robot without power did this cycle: nothing
   std::vector<std::mt19937_64> sensor_rng_;
   std::mt19937_64 intranet_rng_;
