@@ -3,7 +3,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -23,14 +25,51 @@ MatchOutcome play_match(const MatchSpec& s, const SceneConfig& scene, double min
   c.away = s.away_team != nullptr ? *s.away_team : team(s.away);
   c.seed = s.seed;
   c.minutes = minutes;
-  const MatchResult r = Match(c).run();
-  return {r.teams[0].goals, r.teams[1].goals};
+  return outcome_of(Match(c).run());
+}
+
+MatchOutcome outcome_of(const MatchResult& r) {
+  MatchOutcome o;
+  o.home_goals = r.teams[0].goals;
+  o.away_goals = r.teams[1].goals;
+  for (std::size_t t = 0; t < 2; ++t) {
+    const TeamPlayStats& p = r.play.teams[t];
+    TeamMeasures& m = o.measures[t];
+    m[static_cast<std::size_t>(OutcomeMeasure::Shots)] = p.shots;
+    m[static_cast<std::size_t>(OutcomeMeasure::ShotsOnTarget)] = p.shots_on_target;
+    m[static_cast<std::size_t>(OutcomeMeasure::PassesAttempted)] = p.passes_attempted;
+    m[static_cast<std::size_t>(OutcomeMeasure::PassesCompleted)] = p.passes_completed;
+    m[static_cast<std::size_t>(OutcomeMeasure::PossessionTenths)] = static_cast<int>(std::lround(10.0 * p.possession_seconds));
+    int fouls = 0;
+    for (const int f : p.fouls) fouls += f;
+    m[static_cast<std::size_t>(OutcomeMeasure::Fouls)] = fouls;
+  }
+  return o;
+}
+
+std::array<std::int64_t, kOutcomeNumbers> outcome_numbers(const MatchOutcome& o) {
+  std::array<std::int64_t, kOutcomeNumbers> n{};
+  n[0] = o.home_goals;
+  n[1] = o.away_goals;
+  for (std::size_t t = 0; t < 2; ++t)
+    for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k) n[2 + t * kOutcomeMeasureCount + k] = o.measures[t][k];
+  return n;
+}
+
+MatchOutcome outcome_from_numbers(const std::array<std::int64_t, kOutcomeNumbers>& n) {
+  MatchOutcome o;
+  o.home_goals = static_cast<int>(n[0]);
+  o.away_goals = static_cast<int>(n[1]);
+  for (std::size_t t = 0; t < 2; ++t)
+    for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k) o.measures[t][k] = static_cast<int>(n[2 + t * kOutcomeMeasureCount + k]);
+  return o;
 }
 
 namespace {
 
 struct Record {
-  int index, home, away;
+  std::int64_t index;
+  std::array<std::int64_t, kOutcomeNumbers> outcome;
 };
 
 }  // namespace
@@ -59,7 +98,7 @@ std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, cons
       try {
         for (std::size_t i = static_cast<std::size_t>(j); i < specs.size(); i += static_cast<std::size_t>(jobs)) {
           const MatchOutcome o = play_match(specs[i], scene, minutes, teams);
-          const Record r{static_cast<int>(i), o.home_goals, o.away_goals};
+          const Record r{static_cast<std::int64_t>(i), outcome_numbers(o)};
           if (write(fds[1], &r, sizeof r) != static_cast<ssize_t>(sizeof r)) {
             status = 3;
             break;
@@ -79,12 +118,12 @@ std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, cons
   for (const Worker& w : workers) {
     Record r;
     for (;;) {
-      // A record is tiny (12 bytes < PIPE_BUF): it arrives whole or not at all.
+      // A record is small (120 bytes < PIPE_BUF): it arrives whole or not at all.
       const ssize_t n = read(w.fd, &r, sizeof r);
       if (n < 0 && errno == EINTR) continue;
       if (n != static_cast<ssize_t>(sizeof r)) break;
       if (r.index < 0 || static_cast<std::size_t>(r.index) >= out.size()) break;
-      out[static_cast<std::size_t>(r.index)] = {r.home, r.away};
+      out[static_cast<std::size_t>(r.index)] = outcome_from_numbers(r.outcome);
       ++received;
     }
     close(w.fd);

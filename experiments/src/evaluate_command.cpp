@@ -2,6 +2,7 @@
 
 #include "mpi_matches.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -22,6 +23,68 @@ std::string fmt(const char* format, double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, x);
   return buf;
+}
+
+constexpr std::array<const char*, kOutcomeMeasureCount> kMeasureColumns = {
+    "shots", "shots_on_target", "passes_attempted", "passes_completed", "possession_tenths", "fouls"};
+
+// Totals over the paired matches, [0] the candidate's (home in even matches, away in odd ones)
+// and [1] the baseline's; goals in the last slot.
+using MeasureTotals = std::array<std::array<double, kOutcomeMeasureCount + 1>, 2>;
+MeasureTotals measure_totals(const std::vector<MatchOutcome>& outcomes) {
+  MeasureTotals t{};
+  for (std::size_t i = 0; i < outcomes.size(); ++i)
+    for (int side = 0; side < 2; ++side) {
+      const int who = (side == 0) == (i % 2 == 0) ? 0 : 1;  // the candidate plays home in even matches
+      for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k)
+        t[static_cast<std::size_t>(who)][k] += outcomes[i].measures[static_cast<std::size_t>(side)][k];
+      t[static_cast<std::size_t>(who)][kOutcomeMeasureCount] += side == 0 ? outcomes[i].home_goals : outcomes[i].away_goals;
+    }
+  return t;
+}
+
+// The measures of `coulomb stats` for both teams, per match: a gain seen as a skill.
+std::string soccer_measures(const MeasureTotals& t, std::size_t matches) {
+  const double n = static_cast<double>(matches);
+  auto per_match = [&](int who, OutcomeMeasure m) { return t[static_cast<std::size_t>(who)][static_cast<std::size_t>(m)] / n; };
+  auto goals = [&](int who) { return t[static_cast<std::size_t>(who)][kOutcomeMeasureCount] / n; };
+  std::ostringstream out;
+  char line[160];
+  std::snprintf(line, sizeof line, "%-36s %10s %10s\n", "per match (coulomb stats)", "candidate", "baseline");
+  out << line;
+  auto row = [&](const char* name, double a, double b, const char* format) {
+    char cells[2][32];
+    std::snprintf(cells[0], sizeof cells[0], format, a);
+    std::snprintf(cells[1], sizeof cells[1], format, b);
+    std::snprintf(line, sizeof line, "%-36s %10s %10s\n", name, cells[0], cells[1]);
+    out << line;
+  };
+  auto share = [](double part, double whole) { return whole > 0.0 ? 100.0 * part / whole : std::nan(""); };
+  row("goals", goals(0), goals(1), "%.3f");
+  row("shots", per_match(0, OutcomeMeasure::Shots), per_match(1, OutcomeMeasure::Shots), "%.2f");
+  row("shots on target", per_match(0, OutcomeMeasure::ShotsOnTarget), per_match(1, OutcomeMeasure::ShotsOnTarget), "%.2f");
+  row("conversion (goals per shot) %", share(goals(0), per_match(0, OutcomeMeasure::Shots)),
+      share(goals(1), per_match(1, OutcomeMeasure::Shots)), "%.1f");
+  row("passes completed", per_match(0, OutcomeMeasure::PassesCompleted), per_match(1, OutcomeMeasure::PassesCompleted), "%.2f");
+  row("passes completed of attempted %",
+      share(per_match(0, OutcomeMeasure::PassesCompleted), per_match(0, OutcomeMeasure::PassesAttempted)),
+      share(per_match(1, OutcomeMeasure::PassesCompleted), per_match(1, OutcomeMeasure::PassesAttempted)), "%.1f");
+  const double held = per_match(0, OutcomeMeasure::PossessionTenths) + per_match(1, OutcomeMeasure::PossessionTenths);
+  row("possession % (of the time a team held the ball)", share(per_match(0, OutcomeMeasure::PossessionTenths), held),
+      share(per_match(1, OutcomeMeasure::PossessionTenths), held), "%.1f");
+  row("fouls", per_match(0, OutcomeMeasure::Fouls), per_match(1, OutcomeMeasure::Fouls), "%.2f");
+  return out.str();
+}
+
+nlohmann::json measures_json(const MeasureTotals& t, std::size_t matches) {
+  nlohmann::json j;
+  for (int who = 0; who < 2; ++who) {
+    nlohmann::json m;
+    for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k) m[kMeasureColumns[k]] = t[static_cast<std::size_t>(who)][k] / static_cast<double>(matches);
+    m["goals"] = t[static_cast<std::size_t>(who)][kOutcomeMeasureCount] / static_cast<double>(matches);
+    j[who == 0 ? "candidate" : "baseline"] = m;
+  }
+  return j;
 }
 
 }  // namespace
@@ -69,10 +132,17 @@ std::string evaluate(const EvaluateOptions& o, nlohmann::json* headline) {
   const std::vector<MatchOutcome> outcomes = play_matches_anywhere(specs, scene, o.minutes, o.jobs);
 
   std::ostringstream csv;
-  csv << "match,seed,home,away,home_goals,away_goals\n";
-  for (std::size_t i = 0; i < specs.size(); ++i)
+  csv << "match,seed,home,away,home_goals,away_goals";
+  for (const char* side : {"home", "away"})
+    for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k) csv << "," << side << "_" << kMeasureColumns[k];
+  csv << "\n";
+  for (std::size_t i = 0; i < specs.size(); ++i) {
     csv << i << "," << specs[i].seed << "," << specs[i].home << "," << specs[i].away << "," << outcomes[i].home_goals << ","
-        << outcomes[i].away_goals << "\n";
+        << outcomes[i].away_goals;
+    for (const TeamMeasures& m : outcomes[i].measures)
+      for (const int v : m) csv << "," << v;
+    csv << "\n";
+  }
   if (!o.csv.empty()) write_file_atomically(o.csv, csv.str());
 
   std::ostringstream out;
@@ -104,11 +174,14 @@ std::string evaluate(const EvaluateOptions& o, nlohmann::json* headline) {
     // The two side-swapped matches of a seed are not independent: the sign test counts seeds.
     out << "sign test over seeds: " << seed_wins << " won, " << seed_losses << " lost, p = "
         << fmt("%.4g", sign_test_p_value(seed_wins, seed_losses)) << " (two-sided, tied seeds dropped)\n";
+    const MeasureTotals totals = measure_totals(outcomes);
+    out << soccer_measures(totals, outcomes.size());
     if (headline != nullptr)
       *headline = {{"summary", std::to_string(wins) + "-" + std::to_string(draws) + "-" + std::to_string(losses) + ", mean " +
                                    fmt("%+.3f", mean) + " [" + fmt("%+.3f", ci.low) + ", " + fmt("%+.3f", ci.high) + "]"},
                    {"wins", wins}, {"draws", draws}, {"losses", losses}, {"mean_goal_difference", mean},
-                   {"interval", {ci.low, ci.high}}, {"matches", specs.size()}, {"minutes", o.minutes}};
+                   {"interval", {ci.low, ci.high}}, {"matches", specs.size()}, {"minutes", o.minutes},
+                   {"per_match", measures_json(totals, outcomes.size())}};
   } else {
     const std::size_t n = teams.size();
     std::vector<std::vector<double>> win(n, std::vector<double>(n, 0.0));

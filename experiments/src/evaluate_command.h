@@ -15,7 +15,9 @@ struct EvaluateOptions {
   int matches{20};  // per pairing; each seed is played twice, sides swapped
   int jobs{1};
   std::uint64_t seed{100000};  // seeds seed .. seed + matches/2 - 1; keep them apart from training seeds
-  double minutes{2.0};
+  // Two halves of 2.5 minutes: the game holds about one goal per 10 minutes, so shorter
+  // matches end 0-0 mostly and measure the kick-off line-up more than the team (README).
+  double minutes{5.0};
   std::string csv;  // one row per match
 };
 

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -253,8 +254,11 @@ int MpiSession::serve() {
             throw std::runtime_error("a match index outside the batch");
           std::map<std::string, TeamFile> no_files;
           const MatchOutcome o = play_match(state.specs[static_cast<std::size_t>(index)], *state.scene, state.minutes, no_files);
-          const std::int64_t result[3] = {index, o.home_goals, o.away_goals};
-          MPI_Send(result, 3, MPI_INT64_T, 0, kResult, MPI_COMM_WORLD);
+          std::array<std::int64_t, 1 + kOutcomeNumbers> result{};
+          result[0] = index;
+          const auto numbers = outcome_numbers(o);
+          std::copy(numbers.begin(), numbers.end(), result.begin() + 1);
+          MPI_Send(result.data(), static_cast<int>(result.size()), MPI_INT64_T, 0, kResult, MPI_COMM_WORLD);
         } catch (const std::exception& e) {
           std::string why = "rank " + std::to_string(rank_) + ", match " + std::to_string(index) + ": " + e.what();
           why.resize(std::min<std::size_t>(why.size(), kMaxFailureBytes));
@@ -337,14 +341,17 @@ std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>
     const MPI_Status status = wait_for_message(MPI_ANY_SOURCE);
     const double message_start = thread_cpu_seconds();
     if (status.MPI_TAG == kResult) {
-      std::int64_t result[3];
-      MPI_Recv(result, 3, MPI_INT64_T, status.MPI_SOURCE, kResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::array<std::int64_t, 1 + kOutcomeNumbers> result{};
+      MPI_Recv(result.data(), static_cast<int>(result.size()), MPI_INT64_T, status.MPI_SOURCE, kResult, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
       cost_.bytes_received += sizeof result;
       if (result[0] < 0 || static_cast<std::size_t>(result[0]) >= out.size())
         abort_job("rank " + std::to_string(status.MPI_SOURCE) + " returned a match it was not given");
       {
         std::lock_guard<std::mutex> lock(mutex);
-        out[static_cast<std::size_t>(result[0])] = {static_cast<int>(result[1]), static_cast<int>(result[2])};
+        std::array<std::int64_t, kOutcomeNumbers> numbers{};
+        std::copy(result.begin() + 1, result.end(), numbers.begin());
+        out[static_cast<std::size_t>(result[0])] = outcome_from_numbers(numbers);
       }
       ++remote_done;
     } else if (status.MPI_TAG == kFailure) {
@@ -379,6 +386,8 @@ std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>
 }
 
 #endif  // COULOMB_HAS_MPI
+
+bool running_on_mpi_ranks() { return g_session != nullptr && g_session->active(); }
 
 std::vector<MatchOutcome> play_matches_anywhere(const std::vector<MatchSpec>& specs, const SceneConfig& scene,
                                                 double minutes, int jobs) {

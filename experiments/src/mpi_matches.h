@@ -63,6 +63,9 @@ class MpiSession {
 std::vector<MatchOutcome> play_matches_anywhere(const std::vector<MatchSpec>& specs, const SceneConfig& scene,
                                                 double minutes, int jobs);
 
+// True under mpirun (or srun) with more than one rank.
+bool running_on_mpi_ranks();
+
 // True in a build with MPI (COULOMB_MPI).
 bool built_with_mpi();
 

@@ -83,11 +83,6 @@ std::string setting_label(const std::vector<SweepAxis>& axes, const Setting& s) 
 
 // Seeds one training uses: CMA-ES plays the same matches each evaluation, an online learner
 // one new seed per training match.
-std::uint64_t seeds_per_training(const ExperimentConfig& e, int budget) {
-  return e.budget_unit == BudgetUnit::Generations ? static_cast<std::uint64_t>(e.matches / 2)
-                                                  : static_cast<std::uint64_t>(budget);
-}
-
 // The experiment file of one training: the sweep's option values, the learner's seed and its
 // match seeds moved to training seed k, and every file it names made absolute (the copy lives
 // in the sweep folder).
@@ -155,8 +150,9 @@ AcrossSeeds across(const std::vector<SeedResult>& seeds, std::size_t opponent) {
 }
 
 // The learning curve's column in a learner's metrics.csv: what the learner itself improves.
-std::string curve_column(const std::string& learner) {
-  if (learner == "cmaes") return "mean_goal_difference";
+std::string curve_column(const ExperimentConfig& e) {
+  const std::string& learner = e.learner;
+  if (learner == "cmaes") return e.starts.enabled() ? "mean_start_reward" : "mean_goal_difference";
   if (learner == "soccer-mdp") return "mean_reward";
   if (learner == "actor-critic") return "reward";
   if (learner == "error-correction") return "mean_squared_error";
@@ -249,7 +245,7 @@ void check_sweep_inputs(const SweepOptions& o) {
   const ExperimentConfig e = check_training_inputs({o.experiment, "", o.budget, "results", o.jobs, -1, {}});
   const std::vector<SweepAxis> axes = axes_of(o, e);
   (void)grid(axes);
-  const std::uint64_t stride = seeds_per_training(e, e.budgets.at(o.budget));
+  const std::uint64_t stride = training_seed_span(e, e.budgets.at(o.budget));
   const std::uint64_t last = e.training_seed + stride * static_cast<std::uint64_t>(o.training_seeds) - 1;
   if (last >= o.seed)
     throw std::invalid_argument("the training seeds reach " + std::to_string(last) + ": give evaluation seeds above them (--seed)");
@@ -269,7 +265,7 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
   const std::vector<SweepAxis> axes = axes_of(o, e);
   const std::vector<Setting> settings = grid(axes);
   const int budget = e.budgets.at(o.budget);
-  const std::uint64_t stride = seeds_per_training(e, budget);
+  const std::uint64_t stride = training_seed_span(e, budget);
   const std::string dir = o.out.empty() ? "results/sweep-" + e.name : o.out;
 
   // A folder from an earlier sweep is continued only if it is this sweep.
@@ -284,8 +280,12 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
     } catch (const std::exception&) {
       throw std::invalid_argument(plan_path + ": not a sweep's plan");
     }
-    if (earlier != plan)
+    // The training seeds may grow (or shrink): training k's seeds do not depend on how many there are.
+    nlohmann::json same = earlier;
+    if (same.is_object() && same.contains("training_seeds")) same["training_seeds"] = plan["training_seeds"];
+    if (same != plan)
       throw std::invalid_argument(dir + " holds another sweep (its sweep.json differs): give another --out");
+    if (earlier != plan) write_file_atomically(plan_path, plan.dump(2) + "\n");
   } else {
     fs::create_directories(dir);
     write_file_atomically(plan_path, plan.dump(2) + "\n");
@@ -381,7 +381,7 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
   write_file_atomically(dir + "/sweep.csv", csv.str());
 
   // The learning curves: per setting, the mean of the seeds' curves and their range as a band.
-  const std::string column = curve_column(e.learner);
+  const std::string column = curve_column(e);
   std::string plots;
   for (std::size_t si = 0; si < settings.size() && !column.empty(); ++si) {
     std::map<std::size_t, std::vector<double>> by_row;

@@ -20,7 +20,7 @@ struct SweepOptions {
   std::string budget{"short"};
   std::string out;                // the sweep folder; default results/sweep-<experiment name>
   int matches{40};                // held-out evaluation matches per opponent (even)
-  double minutes{2.0};
+  double minutes{5.0};            // as evaluate's default, for the same reason
   std::uint64_t seed{100000};     // held-out evaluation seeds seed .. seed + matches/2 - 1
   int jobs{1};
   std::function<void(const std::string&)> on_folder;  // told the sweep folder (the registry)

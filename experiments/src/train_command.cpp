@@ -5,6 +5,7 @@
 #include "run_records.h"
 #include "run_lock.h"
 #include "run_program.h"
+#include "worker_processes.h"
 
 #include <unistd.h>
 
@@ -30,6 +31,8 @@
 #include "coulomb/core/errors.h"
 #include "coulomb/core/number_text.h"
 #include "coulomb/env/parallel_matches.h"
+#include "coulomb/core/splitmix.h"
+#include "coulomb/learning/branched_starts.h"
 #include "coulomb/learning/cmaes_learner.h"
 #include "coulomb/learning/theta_search_space.h"
 #include "coulomb/learning/online_learner.h"
@@ -104,6 +107,14 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 
 }  // namespace
 
+std::uint64_t training_seed_span(const ExperimentConfig& e, int budget) {
+  if (e.budget_unit == BudgetUnit::Matches) return static_cast<std::uint64_t>(budget);
+  const std::uint64_t pairs = static_cast<std::uint64_t>(e.matches / 2);
+  const std::uint64_t blocks = e.option("fresh_seeds") != 0.0 ? static_cast<std::uint64_t>(budget) + 1 : 1;
+  const std::uint64_t validation = e.option("reevaluate") > 0.0 ? kValidationFactor : 0;
+  return std::max(blocks, validation) * pairs;
+}
+
 ExperimentConfig check_training_inputs(const TrainOptions& o) {
   ExperimentConfig e = load_experiment(o.experiment);
   if (e.budgets.find(o.budget) == e.budgets.end()) throw std::invalid_argument("experiment has no budget named '" + o.budget + "'");
@@ -122,6 +133,10 @@ std::string train(const TrainOptions& o, nlohmann::json* headline) {
   for (const std::string& path : e.opponents) opponents.push_back(load_team_file(path));
   const SceneConfig scene = load_scene_config(e.scene);
   if (e.budget_unit == BudgetUnit::Matches) return train_online(o, e, budget->second, start, opponents, scene, headline);
+  // A start pool lives in the memory of the process that built it (forked workers share it);
+  // handing starts to other ranks would mean sending whole match states.
+  if (e.starts.enabled() && running_on_mpi_ranks())
+    throw std::invalid_argument(o.experiment + ": training from <starts> runs on one machine (--jobs), not over MPI ranks");
   return train_cmaes(o, e, budget->second, start, opponents, scene, headline);
 }
 
@@ -132,7 +147,11 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 
   std::string dir = o.resume;
   std::vector<EvaluationRecord> replay;
-  const std::string metrics_header = "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
+  // What a fitness is minus: the mean goal difference of whole matches, or the mean reward of starts.
+  const std::string measure = e.starts.enabled() ? "start reward" : "goal difference";
+  const std::string measure_key = e.starts.enabled() ? "start_reward" : "goal_difference";
+  const std::string metrics_header = e.starts.enabled() ? "evaluation,generation,fitness,mean_start_reward,best_start_reward\n"
+                                                        : "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
   std::optional<RunFolderLock> lock;
   if (o.resume.empty()) {
     dir = new_results_dir(o, e);
@@ -186,11 +205,52 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
     ++fresh;
     return -gd / static_cast<double>(outcomes.size());
   };
+  // With <starts>: origin matches of the team against each opponent, `pairs` seeds from
+  // `first`, each seed played with the team at home and away; their start pools are built once
+  // and shared by every candidate of a generation (and by every re-evaluated leader).
+  std::map<std::uint64_t, std::vector<StartPool>> pools;  // by first seed
+  const auto start_pools = [&](std::uint64_t first, int pairs) -> const std::vector<StartPool>& {
+    auto found = pools.find(first);
+    if (found != pools.end()) return found->second;
+    // Only the newest generation's pools are needed again (and the re-evaluation's, built last).
+    pools.clear();
+    std::vector<StartPool> built;
+    for (std::size_t j = 0; j < opponents.size(); ++j)
+      for (int k = 0; k < pairs; ++k)
+        for (int side = 0; side < 2; ++side) {
+          MatchConfig origin;
+          origin.scene = scene;
+          origin.home = side == 0 ? start : opponents[j];
+          origin.away = side == 0 ? opponents[j] : start;
+          origin.seed = first + static_cast<std::uint64_t>(k);
+          origin.minutes = e.minutes;
+          const std::uint64_t draw = splitmix64(splitmix64(origin.seed ^ (j << 1) ^ static_cast<std::uint64_t>(side)) ^ e.seed);
+          built.emplace_back(origin, side, e.starts.count, e.starts.horizon, draw);
+        }
+    return pools.emplace(first, std::move(built)).first->second;
+  };
+  // Minus the mean reward over every start of those pools; the starts run in --jobs processes.
+  const auto play_starts = [&](const Theta& theta, std::uint64_t first, int pairs) {
+    if (o.stop_after >= 0 && fresh >= o.stop_after) throw StopRequested{};
+    const std::vector<StartPool>& built = start_pools(first, pairs);
+    const int per_pool = e.starts.count;
+    const std::vector<std::string> values = run_in_worker_processes(
+        static_cast<int>(built.size()) * per_pool, o.jobs, dir + "/.starts", [&](int task) {
+          return exact_number_text(built[static_cast<std::size_t>(task / per_pool)].play(task % per_pool, theta, e.starts.reward));
+        });
+    double sum = 0.0;
+    for (const std::string& v : values) sum += parse_exact(v, dir + "/.starts", 1);
+    ++fresh;
+    return -sum / static_cast<double>(values.size());
+  };
+  const auto evaluate = [&](const Theta& theta, std::uint64_t first, int pairs) {
+    return e.starts.enabled() ? play_starts(theta, first, pairs) : play_fitness(theta, first, pairs);
+  };
   const int pairs = e.matches / 2;
   const bool fresh_seeds = e.option("fresh_seeds") != 0.0;
   const FitnessFunction fitness = [&](const Theta& theta, int generation) {
     const std::uint64_t block = fresh_seeds ? static_cast<std::uint64_t>(generation) * static_cast<std::uint64_t>(pairs) : 0;
-    return play_fitness(theta, e.training_seed + block, pairs);
+    return evaluate(theta, e.training_seed + block, pairs);
   };
   std::vector<EvaluationRecord> records;  // every evaluation, replayed or new, in order
   const EvaluationObserver observer = [&](const EvaluationRecord& r, bool replayed) {
@@ -202,8 +262,8 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const double eta = fresh > 0 ? elapsed / fresh * (total - r.index - 1) : 0.0;
     char line[200];
-    std::snprintf(line, sizeof line, "%s generation %d  evaluation %d/%d  goal difference %+.2f  best %+.2f  ETA %.0f s",
-                  terminal ? "\r" : "", r.generation + 1, r.index + 1, total, -r.fitness, -best, eta);
+    std::snprintf(line, sizeof line, "%s generation %d  evaluation %d/%d  %s %+.3f  best %+.3f  ETA %.0f s",
+                  terminal ? "\r" : "", r.generation + 1, r.index + 1, total, measure.c_str(), -r.fitness, -best, eta);
     std::fprintf(stderr, "%s%s", line, terminal ? "\033[K" : "\n");
   };
 
@@ -228,14 +288,14 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
         const EvaluationRecord& r = records[i];
         auto found = done.find(r.index);
         if (found == done.end()) {
-          const double f = play_fitness(space.to_theta(r.z), validation_seed, validation_pairs);
+          const double f = evaluate(space.to_theta(r.z), validation_seed, validation_pairs);
           std::ofstream(file, std::ios::app) << reevaluation_row(r.index, f) << std::flush;
           found = done.emplace(r.index, f).first;
         }
         reevaluated.push_back({{"evaluation", r.index},
                                {"generation", r.generation},
-                               {"training_goal_difference", -r.fitness},
-                               {"reevaluated_goal_difference", -found->second}});
+                               {"training_" + measure_key, -r.fitness},
+                               {"reevaluated_" + measure_key, -found->second}});
         if (found->second < best_again) {
           best_again = found->second;
           picked = static_cast<int>(i);
@@ -275,17 +335,22 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   const std::uint64_t seed_blocks = fresh_seeds ? static_cast<std::uint64_t>(generations) + 1 : 1;
   summary["training_seeds"] = {e.training_seed, e.training_seed + seed_blocks * static_cast<std::uint64_t>(pairs) - 1};
   summary["fresh_seeds_per_generation"] = fresh_seeds;
+  if (e.starts.enabled())
+    summary["starts"] = {{"per_origin_match", e.starts.count},
+                         {"horizon_seconds", e.starts.horizon},
+                         {"reward", e.starts.reward == StartReward::Goals ? "goals" : "primary"},
+                         {"origin_matches_per_evaluation", e.matches * static_cast<int>(opponents.size())}};
   if (reevaluate > 0) {
     summary["reevaluation"] = {{"seeds", {validation_seed, validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1}},
                                {"matches_per_candidate", 2 * validation_pairs * static_cast<int>(opponents.size())},
                                {"candidates", reevaluated},
                                {"picked_evaluation", picked ? records[static_cast<std::size_t>(*picked)].index : -1},
-                               {"picked_reevaluated_goal_difference", -picked_again}};
+                               {"picked_reevaluated_" + measure_key, -picked_again}};
   }
   summary["learner_seed"] = e.seed;
   summary["start_team"] = e.team;
   summary["opponents"] = e.opponents;
-  summary["best_mean_goal_difference"] = -result.best_fitness;
+  summary["best_mean_" + measure_key] = -result.best_fitness;
   summary["git_commit"] = current_git_commit();
   nlohmann::json tuned_params = nlohmann::json::object();
   for (std::size_t i = 0; i < start.theta.size(); ++i)
@@ -296,22 +361,22 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 
   const std::string plotted = plot_learning_curve(dir, 450,
                                                   "set key autotitle columnhead; set xlabel 'evaluation'; "
-                                                  "set ylabel 'mean goal difference'; plot "
+                                                  "set ylabel 'mean " + measure + "'; plot "
                                                   "'metrics.csv' using 1:4 with points pt 7 ps 0.5, '' using 1:5 with lines lw 2");
 
   if (headline != nullptr)
-    *headline = {{"summary", std::to_string(result.evaluations) + " evaluations, best mean goal difference " +
+    *headline = {{"summary", std::to_string(result.evaluations) + " evaluations, best mean " + measure + " " +
                                  exact_number_text(-result.best_fitness)},
                  {"folder", dir}, {"learner", e.learner}, {"evaluations", result.evaluations},
-                 {"best_mean_goal_difference", -result.best_fitness}, {"changed_parameters", tuned_params.size()}};
+                 {"best_mean_" + measure_key, -result.best_fitness}, {"changed_parameters", tuned_params.size()}};
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
-      << " evaluations, best mean goal difference " << exact_number_text(-result.best_fitness) << "\n";
+      << " evaluations, best mean " << measure << " " << exact_number_text(-result.best_fitness) << "\n";
   if (picked)
     out << "picked by re-evaluating the " << reevaluated.size() << " best on " << 2 * validation_pairs * opponents.size()
         << " matches each (seeds " << validation_seed << ".."
         << validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1 << "): evaluation "
-        << records[static_cast<std::size_t>(*picked)].index << ", mean goal difference there "
+        << records[static_cast<std::size_t>(*picked)].index << ", mean " << measure << " there "
         << exact_number_text(-picked_again) << "\n";
   out << "results: " << dir << "/ (params.xml, summary.json, metrics.csv, checkpoint.csv"
       << plotted << ")\n";

@@ -25,6 +25,10 @@ struct TrainOptions {
 // before it writes anything.
 // The experiment, checked.
 ExperimentConfig check_training_inputs(const TrainOptions& options);
+// How many match seeds from <matches seed> one training plays (CMA-ES's re-evaluation seeds
+// lie kValidationSeedOffset above them, and span no more): a sweep moves each training's seed
+// by this much, so no two of its trainings share a match.
+std::uint64_t training_seed_span(const ExperimentConfig& experiment, int budget);
 // `headline` (if given) gets the run's folder and figures for the run registry.
 std::string train(const TrainOptions& options, nlohmann::json* headline = nullptr);
 

@@ -86,6 +86,7 @@ ExperimentConfig experiment_from(const XmlFile& f, const std::string& path) {
     f.fail(root, "experiment name '" + c.name + "' must be 1-100 letters, digits, '-', '_' or '.' (not first): it names the results folder");
   const XMLElement* learner = nullptr;
   const XMLElement* matches = nullptr;
+  const XMLElement* starts = nullptr;
   std::set<std::string> once;  // <team>, <scene>, <matches>: a second would silently win
   for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
@@ -146,6 +147,20 @@ ExperimentConfig experiment_from(const XmlFile& f, const std::string& path) {
       if (!(c.minutes > 0.0) || c.minutes > kMaxMatchMinutes)
         f.fail(*e, "minutes must be in (0, " + exact_number_text(kMaxMatchMinutes) + "]");
       c.training_seed = seed_of(f, *e);
+    } else if (tag == "starts") {
+      if (!once.insert(tag).second) f.fail(*e, "<starts> given twice");
+      if (learner == nullptr || c.budget_unit != BudgetUnit::Generations)
+        f.fail(*e, "<starts> is for CMA-ES (after its <learner>): the online learners learn inside whole matches");
+      f.only_attrs(*e, {"count", "horizon", "reward"});
+      starts = e;
+      c.starts.count = f.integer(*e, "count");
+      if (c.starts.count < 1 || c.starts.count > 200) f.fail(*e, "count must be an integer in [1, 200]");
+      c.starts.horizon = f.number(*e, "horizon");
+      if (!(c.starts.horizon >= 1.0 && c.starts.horizon <= 120.0)) f.fail(*e, "horizon must be in [1, 120] seconds");
+      const std::string reward = f.attr(*e, "reward");
+      if (reward == "goals") c.starts.reward = StartReward::Goals;
+      else if (reward == "primary") c.starts.reward = StartReward::Primary;
+      else f.fail(*e, "reward must be 'goals' or 'primary', got '" + reward + "'");
     } else if (tag == "budget") {
       if (learner == nullptr) f.fail(*e, "<budget> before <learner>: the learner says what a budget counts");
       const char* unit = c.budget_unit == BudgetUnit::Generations ? "generations" : "matches";
@@ -167,6 +182,8 @@ ExperimentConfig experiment_from(const XmlFile& f, const std::string& path) {
     f.fail(*matches, "CMA-ES needs per_evaluation: the matches behind each fitness value");
   if (c.budget_unit == BudgetUnit::Matches && per_evaluation)
     f.fail(*matches, "per_evaluation is for CMA-ES; " + c.learner + " learns during every training match");
+  if (starts != nullptr && c.starts.horizon >= 60.0 * c.minutes)
+    f.fail(*starts, "the horizon must be shorter than the matches the starts are drawn from (<matches minutes>)");
   if (c.scene.empty()) f.fail(root, "experiment has no <scene file=\"...\"/>");
   if (c.include.empty()) f.fail(root, "experiment tunes nothing: add <tune parameters=\"...\"/>");
   if (c.budgets.count("short") == 0) f.fail(root, "experiment needs a <budget name=\"short\" .../>");

@@ -277,8 +277,11 @@ TEST(Match, APowerFailureDestroysTheRobotsStackWhichBootsAgainFromItsCheckpointO
       } else if (t > 11.1) {
         ASSERT_FALSE(m.robot_down(2)) << t;
       }
-      for (int r = 0; r < kRobots; ++r)
-        if (r != 2) ASSERT_FALSE(m.robot_down(r));
+      for (int r = 0; r < kRobots; ++r) {
+        if (r != 2) {
+          ASSERT_FALSE(m.robot_down(r));
+        }
+      }
     }
     EXPECT_TRUE(was_down);
     EXPECT_EQ(fastest_down, 0.0);  // nothing commands its wheels
@@ -423,9 +426,35 @@ TEST(ParallelMatches, WorkerProcessesGiveTheSameOutcomesAsOneProcess) {
   for (std::size_t i = 0; i < serial.size(); ++i) {
     EXPECT_EQ(serial[i].home_goals, parallel[i].home_goals) << i;
     EXPECT_EQ(serial[i].away_goals, parallel[i].away_goals) << i;
+    EXPECT_EQ(serial[i].measures, parallel[i].measures) << i;  // the soccer measures travel too
     goals += serial[i].home_goals + serial[i].away_goals;
   }
   EXPECT_GT(goals, 0);  // the comparison is not between two sets of 0:0 draws
+  EXPECT_GT(serial[0].measure(0, OutcomeMeasure::PossessionTenths), 0);
+}
+
+TEST(ParallelMatches, AnOutcomeIsItsMatchsScoreAndSoccerMeasures) {
+  MatchConfig c;
+  c.scene = test::msl();
+  c.home = load_team_file(test::kConfigs + "teams/baseline.xml");
+  c.away = load_team_file(test::kConfigs + "teams/keeper-only.xml");
+  c.seed = 2;
+  c.minutes = 0.5;
+  const MatchResult r = Match(c).run();
+  const MatchOutcome o = outcome_of(r);
+  EXPECT_EQ(o.home_goals, r.teams[0].goals);
+  EXPECT_EQ(o.away_goals, r.teams[1].goals);
+  for (int t = 0; t < 2; ++t) {
+    const TeamPlayStats& p = r.play.teams[static_cast<std::size_t>(t)];
+    EXPECT_EQ(o.measure(t, OutcomeMeasure::Shots), p.shots);
+    EXPECT_EQ(o.measure(t, OutcomeMeasure::ShotsOnTarget), p.shots_on_target);
+    EXPECT_EQ(o.measure(t, OutcomeMeasure::PassesCompleted), p.passes_completed);
+    EXPECT_EQ(o.measure(t, OutcomeMeasure::PossessionTenths), static_cast<int>(std::lround(10.0 * p.possession_seconds)));
+  }
+  const MatchOutcome back = outcome_from_numbers(outcome_numbers(o));
+  EXPECT_EQ(back.home_goals, o.home_goals);
+  EXPECT_EQ(back.away_goals, o.away_goals);
+  EXPECT_EQ(back.measures, o.measures);
 }
 
 }  // namespace

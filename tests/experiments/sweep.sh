@@ -34,6 +34,15 @@ echo '<!-- edited -->' >> "$(cat sw/setting-0/seed-0/run-folder.txt)/params.xml"
 grep -q 'trained 0 and evaluated 1 this time' edited.txt || { cat edited.txt; echo "a changed team kept its old evaluation"; exit 1; }
 cmp first.csv sw/sweep.csv || { echo "the same play gave another table"; exit 1; }
 "$coulomb" runs --kind sweep | grep -q finished || { echo "the sweep is not in the registry"; exit 1; }
+# More training seeds continue the sweep (training k does not depend on how many there are);
+# back to two, nothing is redone and the table is the first one.
+grown=("${args[@]}"); grown[2]=3
+"$coulomb" sweep "${grown[@]}" > grown.txt 2> /dev/null
+grep -q 'trained 2 and evaluated 2 this time' grown.txt || { cat grown.txt; echo "a third seed was not added to each setting"; exit 1; }
+grep -q 'seed="3"' sw/setting-0/seed-2/experiment.xml || { echo "the third seed's matches do not follow the second's"; exit 1; }
+"$coulomb" sweep "${args[@]}" > back.txt 2> /dev/null
+grep -q 'trained 0 and evaluated 0 this time' back.txt || { cat back.txt; echo "going back to two seeds redid work"; exit 1; }
+cmp first.csv sw/sweep.csv || { echo "two seeds of the grown sweep give another table"; exit 1; }
 
 # Its page: the plan, a row per setting with the interval across seeds, the curves inlined.
 "$coulomb" report sw --html sweep.html > /dev/null

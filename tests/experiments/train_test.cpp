@@ -306,5 +306,66 @@ TEST_F(TrainTest, AnExperimentNameThatIsNotOnePlainFolderNameIsRefused) {
   EXPECT_FALSE(fs::exists("PWNED"));
 }
 
+TEST_F(TrainTest, CandidatesScoredFromTrainingStartsAreTheSameWithAnyJobsAndAfterAResume) {
+  std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name="tiny-starts">
+  <learner name="cmaes" population="5" sigma="0.5" fresh_seeds="1" reevaluate="1" seed="3"/>
+  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
+  <opponent file=")" << kConfigs << R"(teams/chaser.xml"/>
+  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
+  <tune parameters="charge.Shoot.kick.OppGoal"/>
+  <tune parameters="charge.Support.move.VirtualPoint"/>
+  <matches per_evaluation="2" minutes="0.25" seed="1"/>
+  <starts count="3" horizon="2" reward="primary"/>
+  <budget name="short" generations="1"/>
+</coulomb-experiment>
+)";
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string out = run("one");
+  EXPECT_NE(out.find("best mean start reward"), std::string::npos) << out;
+  const std::string one = only_run_in(root_ / "one");
+  const nlohmann::json s = nlohmann::json::parse(read(one + "/summary.json"));
+  EXPECT_EQ(s["starts"]["per_origin_match"], 3);
+  EXPECT_EQ(s["starts"]["reward"], "primary");
+  EXPECT_TRUE(s.contains("best_mean_start_reward"));
+  EXPECT_EQ(read(one + "/metrics.csv").substr(0, 58), "evaluation,generation,fitness,mean_start_reward,best_start");
+  // Every candidate of the first population differs from the baseline's, so the scores do too.
+  const std::string record = read(one + "/checkpoint.csv");
+  EXPECT_EQ(std::count(record.begin(), record.end(), '\n'), 11);  // the header and 2 x 5 evaluations
+
+  // The starts played in two worker processes, stopped and resumed: the same record and θ.
+  TrainOptions o;
+  o.experiment = experiment_;
+  o.results = (root_ / "two").string();
+  o.jobs = 2;
+  o.stop_after = 4;
+  train(o);
+  const std::string two = only_run_in(root_ / "two");
+  o.resume = two;
+  o.stop_after = -1;
+  train(o);
+  EXPECT_EQ(read(two + "/checkpoint.csv"), record);
+  EXPECT_EQ(read(two + "/reevaluation.csv"), read(one + "/reevaluation.csv"));
+  EXPECT_TRUE(load_team_file(two + "/params.xml").theta == load_team_file(one + "/params.xml").theta);
+  EXPECT_FALSE(fs::exists(two + "/.starts"));  // the workers' results are cleaned away
+}
+
+TEST(TrainingSeedSpan, NoTwoTrainingsOfASweepShareAMatchSeed) {
+  ExperimentConfig e;
+  e.learner = "cmaes";
+  e.budget_unit = BudgetUnit::Generations;
+  e.matches = 4;  // two seeds an evaluation
+  e.options = {{"fresh_seeds", 0.0}, {"reevaluate", 0.0}};
+  EXPECT_EQ(training_seed_span(e, 6), 2u);  // the same two seeds every generation
+  e.options["reevaluate"] = 2.0;
+  EXPECT_EQ(training_seed_span(e, 6), 8u);  // the leaders replayed on four times as many
+  e.options["fresh_seeds"] = 1.0;
+  EXPECT_EQ(training_seed_span(e, 6), 14u);  // a block for the first population and each generation
+  e.budget_unit = BudgetUnit::Matches;
+  EXPECT_EQ(training_seed_span(e, 100), 100u);  // an online learner: a seed a training match
+}
+
 }  // namespace
 }  // namespace coulomb

@@ -78,5 +78,36 @@ TEST(Experiment, SeedsAreNotNegativeAndMatchesEnd) {
   EXPECT_THAT(error_of(learner + "<matches minutes=\" \" seed=\"1\"/>\n"), HasSubstr(":7: 'minutes' is not a number"));
 }
 
+TEST(Experiment, CmaesCanScoreCandidatesFromTrainingStarts) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("exp-starts-" + std::to_string(::getpid()) + ".xml")).string();
+  std::ofstream(path) << "<coulomb-experiment format=\"1\" name=\"x\">\n<learner name=\"cmaes\"/>\n" << kRest
+                      << "<matches per_evaluation=\"2\" minutes=\"5\" seed=\"1\"/>\n<starts count=\"12\" horizon=\"15\" reward=\"goals\"/>\n"
+                      << "<budget name=\"short\" generations=\"1\"/>\n</coulomb-experiment>\n";
+  const ExperimentConfig e = load_experiment(path);
+  std::filesystem::remove(path);
+  EXPECT_TRUE(e.starts.enabled());
+  EXPECT_EQ(e.starts.count, 12);
+  EXPECT_DOUBLE_EQ(e.starts.horizon, 15.0);
+  EXPECT_EQ(e.starts.reward, StartReward::Goals);
+  EXPECT_DOUBLE_EQ(e.minutes, 5.0);  // the origin matches' length
+}
+
+TEST(Experiment, BadStartsNameTheLine) {
+  const std::string cmaes = "<learner name=\"cmaes\"/>\n" + kRest + "<matches per_evaluation=\"2\" minutes=\"1\" seed=\"1\"/>\n";
+  const std::string budget = "<budget name=\"short\" generations=\"1\"/>\n";
+  EXPECT_THAT(error_of(cmaes + "<starts count=\"4\" horizon=\"10\" reward=\"xg\"/>\n" + budget),
+              HasSubstr(":8: reward must be 'goals' or 'primary', got 'xg'"));
+  EXPECT_THAT(error_of(cmaes + "<starts count=\"0\" horizon=\"10\" reward=\"goals\"/>\n" + budget),
+              HasSubstr(":8: count must be an integer in [1, 200]"));
+  EXPECT_THAT(error_of(cmaes + "<starts count=\"4\" horizon=\"0.5\" reward=\"goals\"/>\n" + budget),
+              HasSubstr(":8: horizon must be in [1, 120] seconds"));
+  EXPECT_THAT(error_of(cmaes + "<starts count=\"4\" horizon=\"60\" reward=\"goals\"/>\n" + budget),
+              HasSubstr(":8: the horizon must be shorter than the matches the starts are drawn from"));
+  EXPECT_THAT(error_of(cmaes + "<starts count=\"4\" horizon=\"10\" reward=\"goals\"/>\n<starts count=\"4\" horizon=\"10\" reward=\"goals\"/>\n"),
+              HasSubstr(":9: <starts> given twice"));
+  EXPECT_THAT(error_of("<learner name=\"actor-critic\"/>\n<starts count=\"4\" horizon=\"10\" reward=\"goals\"/>\n"),
+              HasSubstr(":3: <starts> is for CMA-ES"));
+}
+
 }  // namespace
 }  // namespace coulomb

@@ -1,5 +1,7 @@
 #pragma once
 // Independent matches in worker processes: a match owns a whole core, and nothing is shared.
+#include <array>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -15,9 +17,25 @@ struct MatchSpec {
   const TeamFile* away_team{nullptr};
 };
 
+// The soccer measures of `coulomb stats` an outcome carries beside the score, per team, so
+// `evaluate` can show a gain as a skill: possession in tenths of a second, fouls of every kind.
+enum class OutcomeMeasure : std::uint8_t { Shots, ShotsOnTarget, PassesAttempted, PassesCompleted, PossessionTenths, Fouls, Count };
+constexpr std::size_t kOutcomeMeasureCount = static_cast<std::size_t>(OutcomeMeasure::Count);
+using TeamMeasures = std::array<int, kOutcomeMeasureCount>;
+
 struct MatchOutcome {
   int home_goals{0}, away_goals{0};
+  std::array<TeamMeasures, 2> measures{};  // home, away
+  int measure(int team, OutcomeMeasure m) const {
+    return measures[static_cast<std::size_t>(team)][static_cast<std::size_t>(m)];
+  }
 };
+MatchOutcome outcome_of(const MatchResult& result);
+
+// An outcome as fixed-size numbers, for a pipe or an MPI message.
+constexpr std::size_t kOutcomeNumbers = 2 + 2 * kOutcomeMeasureCount;
+std::array<std::int64_t, kOutcomeNumbers> outcome_numbers(const MatchOutcome& outcome);
+MatchOutcome outcome_from_numbers(const std::array<std::int64_t, kOutcomeNumbers>& numbers);
 
 // One match: its teams from memory, or from files loaded once into `teams`.
 MatchOutcome play_match(const MatchSpec& spec, const SceneConfig& scene, double minutes,

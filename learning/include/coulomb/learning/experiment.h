@@ -26,6 +26,17 @@ struct LearnerKind {
 };
 const std::vector<LearnerKind>& learner_kinds();
 
+// CMA-ES's fitness from training starts (<starts>, branched_starts.h) instead of whole matches:
+// what each start's horizon is scored by. Goals: the goal difference; Primary: the primary
+// reinforcement (goals, possession, ball progress; primary_reinforcement.h), denser than goals.
+enum class StartReward : std::uint8_t { Goals, Primary };
+struct StartsConfig {
+  int count{0};               // starts per origin match; 0: whole matches, no starts
+  double horizon{15.0};       // s played from each start
+  StartReward reward{StartReward::Primary};
+  bool enabled() const { return count > 0; }
+};
+
 struct ExperimentConfig {
   std::string file, name;
   std::string learner;                 // a learner_kinds() name
@@ -42,6 +53,10 @@ struct ExperimentConfig {
   std::uint64_t training_seed{1};      // CMA-ES: seeds training_seed .. + matches/2 - 1;
                                        // online learners: training match k plays seed training_seed + k
   std::map<std::string, int> budgets;  // name -> generations or matches; "short" is the default
+  // CMA-ES: with starts, <matches> describes the origin matches the starts are drawn from
+  // (per_evaluation of them, half with the team at home) and a fitness is minus the mean reward
+  // over their starts.
+  StartsConfig starts;
   double option(const std::string& key) const { return options.at(key); }
 };
 
