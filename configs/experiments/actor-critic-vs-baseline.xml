@@ -2,7 +2,9 @@
 <!-- Critic-based delayed reinforcement (thesis §4.2, fig. 4.2): a LibTorch critic turns goals,
      possession and ball progress into a TD error that drives an exploring actor over the
      attacking charges and ψ, against the baseline.
-     short: about 2 minutes on these machines (100 one-minute matches); long: 1000 matches. -->
+     Five-minute matches (two halves of 2.5 min): a one-minute match is mostly the kick-off
+     line-up and set-up time. short: about 3 minutes on one core here (20 matches, 100 minutes
+     of play); long: 200 matches. -->
 <coulomb-experiment format="1" name="actor-critic-vs-baseline">
   <learner name="actor-critic" period="1" gamma="0.95" lambda="0.8" critic_rate="0.05" actor_rate="0.02" sigma="0.3" hidden="16" seed="13"/>
   <team file="../teams/baseline.xml"/>
@@ -13,7 +15,7 @@
   <tune parameters="charge.Shoot.kick.OppGoal"/>
   <tune parameters="risk.Attack.*"/>
   <tune parameters="psi.*"/>
-  <matches minutes="1" seed="2000"/>
-  <budget name="short" matches="100"/>
-  <budget name="long" matches="1000"/>
+  <matches minutes="5" seed="2000"/>
+  <budget name="short" matches="20"/>
+  <budget name="long" matches="200"/>
 </coulomb-experiment>

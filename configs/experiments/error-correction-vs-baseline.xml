@@ -2,7 +2,9 @@
 <!-- Coach-supervised error correction (thesis §4.1): the coach's ground-truth targets for
      F_move teach the move charges of the ball-winning and ball-carrying decisions and the
      move risk coefficients, online, against the baseline.
-     short: about 2 minutes on these machines (100 one-minute matches); long: 1000 matches. -->
+     Five-minute matches (two halves of 2.5 min): a one-minute match is mostly the kick-off
+     line-up and set-up time. short: about 3 minutes on one core here (20 matches, 100 minutes
+     of play); long: 200 matches. -->
 <coulomb-experiment format="1" name="error-correction-vs-baseline">
   <learner name="error-correction" rate="0.02" batch_seconds="1" seed="11"/>
   <team file="../teams/baseline.xml"/>
@@ -15,7 +17,7 @@
   <tune parameters="risk.Attack.move"/>
   <tune parameters="risk.Defend.move"/>
   <tune parameters="risk.CounterAttack.move"/>
-  <matches minutes="1" seed="1000"/>
-  <budget name="short" matches="100"/>
-  <budget name="long" matches="1000"/>
+  <matches minutes="5" seed="1000"/>
+  <budget name="short" matches="20"/>
+  <budget name="long" matches="200"/>
 </coulomb-experiment>

@@ -43,16 +43,38 @@ MatchOutcome outcome_of(const MatchResult& r) {
     int fouls = 0;
     for (const int f : p.fouls) fouls += f;
     m[static_cast<std::size_t>(OutcomeMeasure::Fouls)] = fouls;
+    const TeamStats& stack = r.teams[t];
+    TeamFaultCounts& f = o.faults[t];
+    for (std::size_t k = 0; k < f.by_kind.size(); ++k) f.by_kind[k] = static_cast<int>(stack.faults_by_kind[k]);
+    for (std::size_t k = 0; k < f.exceptions.size(); ++k) f.exceptions[k] = static_cast<int>(stack.exceptions_by_layer[k]);
+    for (std::size_t k = 0; k < f.restarts.size(); ++k) f.restarts[k] = static_cast<int>(stack.restarts_by_layer[k]);
+    f.stack_restarts = static_cast<int>(stack.escalations);
   }
   return o;
 }
+
+namespace {
+
+// Every count of one team's faults in a fixed order: by kind, exceptions, restarts, stack restarts.
+template <typename Visit>
+void each_fault_number(TeamFaultCounts& f, Visit visit) {
+  for (int& v : f.by_kind) visit(v);
+  for (int& v : f.exceptions) visit(v);
+  for (int& v : f.restarts) visit(v);
+  visit(f.stack_restarts);
+}
+
+}  // namespace
 
 std::array<std::int64_t, kOutcomeNumbers> outcome_numbers(const MatchOutcome& o) {
   std::array<std::int64_t, kOutcomeNumbers> n{};
   n[0] = o.home_goals;
   n[1] = o.away_goals;
+  std::size_t at = 2;
   for (std::size_t t = 0; t < 2; ++t)
-    for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k) n[2 + t * kOutcomeMeasureCount + k] = o.measures[t][k];
+    for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k) n[at++] = o.measures[t][k];
+  MatchOutcome copy = o;
+  for (TeamFaultCounts& f : copy.faults) each_fault_number(f, [&](int& v) { n[at++] = v; });
   return n;
 }
 
@@ -60,8 +82,10 @@ MatchOutcome outcome_from_numbers(const std::array<std::int64_t, kOutcomeNumbers
   MatchOutcome o;
   o.home_goals = static_cast<int>(n[0]);
   o.away_goals = static_cast<int>(n[1]);
+  std::size_t at = 2;
   for (std::size_t t = 0; t < 2; ++t)
-    for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k) o.measures[t][k] = static_cast<int>(n[2 + t * kOutcomeMeasureCount + k]);
+    for (std::size_t k = 0; k < kOutcomeMeasureCount; ++k) o.measures[t][k] = static_cast<int>(n[at++]);
+  for (TeamFaultCounts& f : o.faults) each_fault_number(f, [&](int& v) { v = static_cast<int>(n[at++]); });
   return o;
 }
 
@@ -118,7 +142,7 @@ std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, cons
   for (const Worker& w : workers) {
     Record r;
     for (;;) {
-      // A record is small (120 bytes < PIPE_BUF): it arrives whole or not at all.
+      // A record is small (about 500 bytes < PIPE_BUF): it arrives whole or not at all.
       const ssize_t n = read(w.fd, &r, sizeof r);
       if (n < 0 && errno == EINTR) continue;
       if (n != static_cast<ssize_t>(sizeof r)) break;

@@ -11,6 +11,7 @@
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/learning/evaluation_stats.h"
 #include "coulomb/env/parallel_matches.h"
+#include "coulomb/protocol/names.h"
 
 namespace coulomb {
 namespace {
@@ -70,9 +71,42 @@ std::string soccer_measures(const MeasureTotals& t, std::size_t matches) {
       share(per_match(0, OutcomeMeasure::PassesCompleted), per_match(0, OutcomeMeasure::PassesAttempted)),
       share(per_match(1, OutcomeMeasure::PassesCompleted), per_match(1, OutcomeMeasure::PassesAttempted)), "%.1f");
   const double held = per_match(0, OutcomeMeasure::PossessionTenths) + per_match(1, OutcomeMeasure::PossessionTenths);
-  row("possession % (of the time a team held the ball)", share(per_match(0, OutcomeMeasure::PossessionTenths), held),
+  row("possession % (of the time it was held)", share(per_match(0, OutcomeMeasure::PossessionTenths), held),
       share(per_match(1, OutcomeMeasure::PossessionTenths), held), "%.1f");
   row("fouls", per_match(0, OutcomeMeasure::Fouls), per_match(1, OutcomeMeasure::Fouls), "%.2f");
+  return out.str();
+}
+
+// What the two teams' supervisors saw, per match: faults by kind, exceptions and restarts by
+// layer (rows that are 0 for both are left out), as `coulomb match` prints for one match.
+std::string fault_breakdown(const std::vector<MatchOutcome>& outcomes) {
+  std::array<TeamFaultCounts, 2> sum{};  // candidate, baseline
+  for (std::size_t i = 0; i < outcomes.size(); ++i)
+    for (int side = 0; side < 2; ++side) {
+      TeamFaultCounts& to = sum[(side == 0) == (i % 2 == 0) ? 0 : 1];
+      const TeamFaultCounts& f = outcomes[i].faults[static_cast<std::size_t>(side)];
+      for (std::size_t k = 0; k < f.by_kind.size(); ++k) to.by_kind[k] += f.by_kind[k];
+      for (std::size_t k = 0; k < f.exceptions.size(); ++k) to.exceptions[k] += f.exceptions[k];
+      for (std::size_t k = 0; k < f.restarts.size(); ++k) to.restarts[k] += f.restarts[k];
+      to.stack_restarts += f.stack_restarts;
+    }
+  const double n = static_cast<double>(outcomes.size());
+  std::ostringstream out;
+  char line[160];
+  std::snprintf(line, sizeof line, "%-36s %10s %10s\n", "faults per match (supervisors)", "candidate", "baseline");
+  out << line;
+  auto row = [&](const std::string& name, int a, int b) {
+    if (a + b == 0) return;
+    std::snprintf(line, sizeof line, "%-36s %10.2f %10.2f\n", name.c_str(), a / n, b / n);
+    out << line;
+  };
+  for (std::size_t k = 0; k < sum[0].by_kind.size(); ++k)
+    row(std::string("  ") + to_string(static_cast<FaultKind>(k)), sum[0].by_kind[k], sum[1].by_kind[k]);
+  for (std::size_t k = 0; k < sum[0].exceptions.size(); ++k)
+    row(std::string("exceptions in ") + to_string(static_cast<LayerId>(k)), sum[0].exceptions[k], sum[1].exceptions[k]);
+  for (std::size_t k = 0; k < sum[0].restarts.size(); ++k)
+    row(std::string("restarts of ") + to_string(static_cast<LayerId>(k)), sum[0].restarts[k], sum[1].restarts[k]);
+  row("stack restarts", sum[0].stack_restarts, sum[1].stack_restarts);
   return out.str();
 }
 
@@ -175,7 +209,7 @@ std::string evaluate(const EvaluateOptions& o, nlohmann::json* headline) {
     out << "sign test over seeds: " << seed_wins << " won, " << seed_losses << " lost, p = "
         << fmt("%.4g", sign_test_p_value(seed_wins, seed_losses)) << " (two-sided, tied seeds dropped)\n";
     const MeasureTotals totals = measure_totals(outcomes);
-    out << soccer_measures(totals, outcomes.size());
+    out << soccer_measures(totals, outcomes.size()) << fault_breakdown(outcomes);
     if (headline != nullptr)
       *headline = {{"summary", std::to_string(wins) + "-" + std::to_string(draws) + "-" + std::to_string(losses) + ", mean " +
                                    fmt("%+.3f", mean) + " [" + fmt("%+.3f", ci.low) + ", " + fmt("%+.3f", ci.high) + "]"},

@@ -219,7 +219,7 @@ std::string run_report_html(const std::string& dir, const std::string& page_dir)
   const std::string title = "coulomb run: " + text_of(summary.value("experiment", json("?")));
   h << page_head(title) << "<table>\n";
   for (const char* key : {"experiment_file", "learner", "budget", "evaluations", "learner_seed", "training_seeds",
-                          "matches_per_evaluation", "minutes_per_match", "start_team", "opponents", "best_mean_goal_difference", "best_mean_start_reward", "starts",
+                          "matches_per_evaluation", "minutes_per_match", "start_team", "opponents", "best_mean_goal_difference", "best_mean_start_advantage", "starts",
                           "git_commit"})
     if (summary.contains(key)) h << "<tr><th>" << key << "</th><td>" << esc(text_of(summary[key])) << "</td></tr>\n";
   h << "</table>\n";

@@ -152,7 +152,7 @@ AcrossSeeds across(const std::vector<SeedResult>& seeds, std::size_t opponent) {
 // The learning curve's column in a learner's metrics.csv: what the learner itself improves.
 std::string curve_column(const ExperimentConfig& e) {
   const std::string& learner = e.learner;
-  if (learner == "cmaes") return e.starts.enabled() ? "mean_start_reward" : "mean_goal_difference";
+  if (learner == "cmaes") return e.starts.enabled() ? "mean_start_advantage" : "mean_goal_difference";
   if (learner == "soccer-mdp") return "mean_reward";
   if (learner == "actor-critic") return "reward";
   if (learner == "error-correction") return "mean_squared_error";

@@ -148,9 +148,9 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   std::string dir = o.resume;
   std::vector<EvaluationRecord> replay;
   // What a fitness is minus: the mean goal difference of whole matches, or the mean reward of starts.
-  const std::string measure = e.starts.enabled() ? "start reward" : "goal difference";
-  const std::string measure_key = e.starts.enabled() ? "start_reward" : "goal_difference";
-  const std::string metrics_header = e.starts.enabled() ? "evaluation,generation,fitness,mean_start_reward,best_start_reward\n"
+  const std::string measure = e.starts.enabled() ? "start advantage" : "goal difference";
+  const std::string measure_key = e.starts.enabled() ? "start_advantage" : "goal_difference";
+  const std::string metrics_header = e.starts.enabled() ? "evaluation,generation,fitness,mean_start_advantage,best_start_advantage\n"
                                                         : "evaluation,generation,fitness,mean_goal_difference,best_goal_difference\n";
   std::optional<RunFolderLock> lock;
   if (o.resume.empty()) {
@@ -207,14 +207,31 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   };
   // With <starts>: origin matches of the team against each opponent, `pairs` seeds from
   // `first`, each seed played with the team at home and away; their start pools are built once
-  // and shared by every candidate of a generation (and by every re-evaluated leader).
-  std::map<std::uint64_t, std::vector<StartPool>> pools;  // by first seed
-  const auto start_pools = [&](std::uint64_t first, int pairs) -> const std::vector<StartPool>& {
-    auto found = pools.find(first);
-    if (found != pools.end()) return found->second;
-    // Only the newest generation's pools are needed again (and the re-evaluation's, built last).
-    pools.clear();
-    std::vector<StartPool> built;
+  // and shared by every candidate of a generation (and by every re-evaluated leader), with the
+  // starting θ's own reward on each start. A candidate's score is its reward less that one, start
+  // by start: the states of one generation may favour either side, and the difference on the
+  // same state and noise is what θ changed (fitness values of generations become comparable).
+  struct Starts {
+    std::vector<StartPool> pools;
+    std::vector<double> start_values;  // the starting θ's reward, start by start
+  };
+  const int per_pool = e.starts.count;
+  const auto play_pools = [&](const std::vector<StartPool>& pools, const Theta& theta) {
+    const std::vector<std::string> texts = run_in_worker_processes(
+        static_cast<int>(pools.size()) * per_pool, o.jobs, dir + "/.starts", [&](int task) {
+          return exact_number_text(pools[static_cast<std::size_t>(task / per_pool)].play(task % per_pool, theta, e.starts.reward));
+        });
+    std::vector<double> values;
+    for (const std::string& v : texts) values.push_back(parse_exact(v, dir + "/.starts", 1));
+    return values;
+  };
+  std::map<std::uint64_t, Starts> starts_by_seed;  // by first seed
+  const auto starts_from = [&](std::uint64_t first, int pairs) -> const Starts& {
+    auto found = starts_by_seed.find(first);
+    if (found != starts_by_seed.end()) return found->second;
+    // Only the newest generation's starts are needed again (and the re-evaluation's, built last).
+    starts_by_seed.clear();
+    Starts built;
     for (std::size_t j = 0; j < opponents.size(); ++j)
       for (int k = 0; k < pairs; ++k)
         for (int side = 0; side < 2; ++side) {
@@ -225,23 +242,20 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
           origin.seed = first + static_cast<std::uint64_t>(k);
           origin.minutes = e.minutes;
           const std::uint64_t draw = splitmix64(splitmix64(origin.seed ^ (j << 1) ^ static_cast<std::uint64_t>(side)) ^ e.seed);
-          built.emplace_back(origin, side, e.starts.count, e.starts.horizon, draw);
+          built.pools.emplace_back(origin, side, e.starts.count, e.starts.horizon, draw);
         }
-    return pools.emplace(first, std::move(built)).first->second;
+    built.start_values = play_pools(built.pools, start.theta);
+    return starts_by_seed.emplace(first, std::move(built)).first->second;
   };
-  // Minus the mean reward over every start of those pools; the starts run in --jobs processes.
+  // Minus the mean, over every start, of the candidate's reward less the starting θ's.
   const auto play_starts = [&](const Theta& theta, std::uint64_t first, int pairs) {
     if (o.stop_after >= 0 && fresh >= o.stop_after) throw StopRequested{};
-    const std::vector<StartPool>& built = start_pools(first, pairs);
-    const int per_pool = e.starts.count;
-    const std::vector<std::string> values = run_in_worker_processes(
-        static_cast<int>(built.size()) * per_pool, o.jobs, dir + "/.starts", [&](int task) {
-          return exact_number_text(built[static_cast<std::size_t>(task / per_pool)].play(task % per_pool, theta, e.starts.reward));
-        });
-    double sum = 0.0;
-    for (const std::string& v : values) sum += parse_exact(v, dir + "/.starts", 1);
+    const Starts& from = starts_from(first, pairs);
+    const std::vector<double> values = play_pools(from.pools, theta);
+    double advantage = 0.0;
+    for (std::size_t i = 0; i < values.size(); ++i) advantage += values[i] - from.start_values[i];
     ++fresh;
-    return -sum / static_cast<double>(values.size());
+    return -advantage / static_cast<double>(values.size());
   };
   const auto evaluate = [&](const Theta& theta, std::uint64_t first, int pairs) {
     return e.starts.enabled() ? play_starts(theta, first, pairs) : play_fitness(theta, first, pairs);
@@ -275,6 +289,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   nlohmann::json reevaluated = nlohmann::json::array();
   std::optional<int> picked;  // the record whose θ is written, when candidates were played again
   double picked_again = 0.0;  // its fitness on the re-evaluation seeds
+  bool kept_start = false;    // no leader beat the starting θ when played again
   try {
     result = run_cmaes(e, start.theta, generations, fitness, replay, observer);
     if (reevaluate > 0) {
@@ -302,7 +317,13 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
           picked_again = found->second;
         }
       }
-      if (picked) {
+      // From starts the starting θ is a candidate too, with advantage 0 on any start: a leader
+      // that does not beat it on the re-evaluation starts is not written in its place.
+      kept_start = picked && e.starts.enabled() && best_again >= 0.0;
+      if (kept_start) {
+        result.best = start.theta;
+        result.best_fitness = 0.0;
+      } else if (picked) {
         result.best = space.to_theta(records[static_cast<std::size_t>(*picked)].z);
         result.best_fitness = records[static_cast<std::size_t>(*picked)].fitness;
       }
@@ -344,8 +365,9 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
     summary["reevaluation"] = {{"seeds", {validation_seed, validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1}},
                                {"matches_per_candidate", 2 * validation_pairs * static_cast<int>(opponents.size())},
                                {"candidates", reevaluated},
-                               {"picked_evaluation", picked ? records[static_cast<std::size_t>(*picked)].index : -1},
+                               {"picked_evaluation", picked && !kept_start ? records[static_cast<std::size_t>(*picked)].index : -1},
                                {"picked_reevaluated_" + measure_key, -picked_again}};
+    if (e.starts.enabled()) summary["reevaluation"]["kept_starting_theta"] = kept_start;
   }
   summary["learner_seed"] = e.seed;
   summary["start_team"] = e.team;
@@ -372,9 +394,14 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
       << " evaluations, best mean " << measure << " " << exact_number_text(-result.best_fitness) << "\n";
-  if (picked)
-    out << "picked by re-evaluating the " << reevaluated.size() << " best on " << 2 * validation_pairs * opponents.size()
-        << " matches each (seeds " << validation_seed << ".."
+  const std::string replayed_on = std::to_string(2 * validation_pairs * opponents.size()) +
+                                  (e.starts.enabled() ? " matches' starts" : " matches each");
+  if (kept_start)
+    out << "no leader beat the starting θ when the " << reevaluated.size() << " best were played again on " << replayed_on
+        << " (seeds " << validation_seed << ".." << validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1
+        << "): the starting θ is written\n";
+  if (picked && !kept_start)
+    out << "picked by re-evaluating the " << reevaluated.size() << " best on " << replayed_on << " (seeds " << validation_seed << ".."
         << validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1 << "): evaluation "
         << records[static_cast<std::size_t>(*picked)].index << ", mean " << measure << " there "
         << exact_number_text(-picked_again) << "\n";

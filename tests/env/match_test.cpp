@@ -427,6 +427,7 @@ TEST(ParallelMatches, WorkerProcessesGiveTheSameOutcomesAsOneProcess) {
     EXPECT_EQ(serial[i].home_goals, parallel[i].home_goals) << i;
     EXPECT_EQ(serial[i].away_goals, parallel[i].away_goals) << i;
     EXPECT_EQ(serial[i].measures, parallel[i].measures) << i;  // the soccer measures travel too
+    EXPECT_EQ(outcome_numbers(serial[i]), outcome_numbers(parallel[i])) << i;  // and the supervisors' counts
     goals += serial[i].home_goals + serial[i].away_goals;
   }
   EXPECT_GT(goals, 0);  // the comparison is not between two sets of 0:0 draws
@@ -451,7 +452,15 @@ TEST(ParallelMatches, AnOutcomeIsItsMatchsScoreAndSoccerMeasures) {
     EXPECT_EQ(o.measure(t, OutcomeMeasure::PassesCompleted), p.passes_completed);
     EXPECT_EQ(o.measure(t, OutcomeMeasure::PossessionTenths), static_cast<int>(std::lround(10.0 * p.possession_seconds)));
   }
+  for (int t = 0; t < 2; ++t) {
+    const TeamStats& stack = r.teams[static_cast<std::size_t>(t)];
+    const TeamFaultCounts& f = o.faults[static_cast<std::size_t>(t)];
+    for (std::size_t k = 0; k < f.by_kind.size(); ++k) EXPECT_EQ(f.by_kind[k], static_cast<int>(stack.faults_by_kind[k])) << k;
+    for (std::size_t k = 0; k < f.restarts.size(); ++k) EXPECT_EQ(f.restarts[k], static_cast<int>(stack.restarts_by_layer[k])) << k;
+  }
+  EXPECT_GT(o.faults[0].by_kind[static_cast<std::size_t>(FaultKind::PredictionDiscrepancy)], 0);  // the sensors' noise
   const MatchOutcome back = outcome_from_numbers(outcome_numbers(o));
+  EXPECT_EQ(outcome_numbers(back), outcome_numbers(o));
   EXPECT_EQ(back.home_goals, o.home_goals);
   EXPECT_EQ(back.away_goals, o.away_goals);
   EXPECT_EQ(back.measures, o.measures);

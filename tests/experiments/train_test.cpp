@@ -324,16 +324,22 @@ TEST_F(TrainTest, CandidatesScoredFromTrainingStartsAreTheSameWithAnyJobsAndAfte
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   };
   const std::string out = run("one");
-  EXPECT_NE(out.find("best mean start reward"), std::string::npos) << out;
+  EXPECT_NE(out.find("best mean start advantage"), std::string::npos) << out;
   const std::string one = only_run_in(root_ / "one");
   const nlohmann::json s = nlohmann::json::parse(read(one + "/summary.json"));
   EXPECT_EQ(s["starts"]["per_origin_match"], 3);
   EXPECT_EQ(s["starts"]["reward"], "primary");
-  EXPECT_TRUE(s.contains("best_mean_start_reward"));
-  EXPECT_EQ(read(one + "/metrics.csv").substr(0, 58), "evaluation,generation,fitness,mean_start_reward,best_start");
-  // Every candidate of the first population differs from the baseline's, so the scores do too.
+  EXPECT_TRUE(s.contains("best_mean_start_advantage"));
+  EXPECT_EQ(read(one + "/metrics.csv").rfind("evaluation,generation,fitness,mean_start_advantage,best_start_advantage\n", 0), 0u);
   const std::string record = read(one + "/checkpoint.csv");
   EXPECT_EQ(std::count(record.begin(), record.end(), '\n'), 11);  // the header and 2 x 5 evaluations
+  // A score is the advantage over the starting θ on the same starts: the starting θ itself
+  // (the first population's mean, z = 0) scores exactly 0, and some candidate does not.
+  bool torn = false;
+  const std::vector<EvaluationRecord> rows = read_checkpoint(one + "/checkpoint.csv", torn);
+  ASSERT_EQ(rows.size(), 10u);
+  EXPECT_EQ(rows[0].fitness, 0.0);
+  EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [](const EvaluationRecord& r) { return r.fitness != 0.0; }));
 
   // The starts played in two worker processes, stopped and resumed: the same record and θ.
   TrainOptions o;

@@ -23,9 +23,18 @@ enum class OutcomeMeasure : std::uint8_t { Shots, ShotsOnTarget, PassesAttempted
 constexpr std::size_t kOutcomeMeasureCount = static_cast<std::size_t>(OutcomeMeasure::Count);
 using TeamMeasures = std::array<int, kOutcomeMeasureCount>;
 
+// What the team's supervisors saw, per kind of fault and per layer (the breakdown `coulomb
+// match` prints), carried for `evaluate`.
+struct TeamFaultCounts {
+  std::array<int, kFaultKindCount> by_kind{};
+  std::array<int, kLayerCount> exceptions{}, restarts{};
+  int stack_restarts{0};
+};
+
 struct MatchOutcome {
   int home_goals{0}, away_goals{0};
   std::array<TeamMeasures, 2> measures{};  // home, away
+  std::array<TeamFaultCounts, 2> faults{};
   int measure(int team, OutcomeMeasure m) const {
     return measures[static_cast<std::size_t>(team)][static_cast<std::size_t>(m)];
   }
@@ -33,7 +42,8 @@ struct MatchOutcome {
 MatchOutcome outcome_of(const MatchResult& result);
 
 // An outcome as fixed-size numbers, for a pipe or an MPI message.
-constexpr std::size_t kOutcomeNumbers = 2 + 2 * kOutcomeMeasureCount;
+constexpr std::size_t kTeamFaultNumbers = kFaultKindCount + 2 * kLayerCount + 1;
+constexpr std::size_t kOutcomeNumbers = 2 + 2 * (kOutcomeMeasureCount + kTeamFaultNumbers);
 std::array<std::int64_t, kOutcomeNumbers> outcome_numbers(const MatchOutcome& outcome);
 MatchOutcome outcome_from_numbers(const std::array<std::int64_t, kOutcomeNumbers>& numbers);
 
