@@ -6,7 +6,7 @@ pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)  # the run registry
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)  # the report's base64 and CSP hashes
 
 add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp src/bench_match.cpp src/replay_html.cpp
-  src/render_command.cpp src/mdp_command.cpp src/evaluate_command.cpp src/train_command.cpp
+  src/render_command.cpp src/mdp_command.cpp src/evaluate_command.cpp src/train_command.cpp src/start_fitness.cpp
   src/stats_command.cpp src/run_program.cpp src/run_lock.cpp src/data_path.cpp src/run_records.cpp src/check_command.cpp
   src/export_command.cpp src/run_registry.cpp src/report_command.cpp src/mpi_matches.cpp src/sweep_command.cpp
   src/served_robots.cpp src/serve_command.cpp src/decision_audit.cpp src/audit_command.cpp src/worker_processes.cpp

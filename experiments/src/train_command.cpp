@@ -5,7 +5,7 @@
 #include "run_records.h"
 #include "run_lock.h"
 #include "run_program.h"
-#include "worker_processes.h"
+#include "start_fitness.h"
 
 #include <unistd.h>
 
@@ -31,8 +31,6 @@
 #include "coulomb/core/errors.h"
 #include "coulomb/core/number_text.h"
 #include "coulomb/env/parallel_matches.h"
-#include "coulomb/core/splitmix.h"
-#include "coulomb/learning/branched_starts.h"
 #include "coulomb/learning/cmaes_learner.h"
 #include "coulomb/learning/theta_search_space.h"
 #include "coulomb/learning/online_learner.h"
@@ -205,57 +203,13 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
     ++fresh;
     return -gd / static_cast<double>(outcomes.size());
   };
-  // With <starts>: origin matches of the team against each opponent, `pairs` seeds from
-  // `first`, each seed played with the team at home and away; their start pools are built once
-  // and shared by every candidate of a generation (and by every re-evaluated leader), with the
-  // starting θ's own reward on each start. A candidate's score is its reward less that one, start
-  // by start: the states of one generation may favour either side, and the difference on the
-  // same state and noise is what θ changed (fitness values of generations become comparable).
-  struct Starts {
-    std::vector<StartPool> pools;
-    std::vector<double> start_values;  // the starting θ's reward, start by start
-  };
-  const int per_pool = e.starts.count;
-  const auto play_pools = [&](const std::vector<StartPool>& pools, const Theta& theta) {
-    const std::vector<std::string> texts = run_in_worker_processes(
-        static_cast<int>(pools.size()) * per_pool, o.jobs, dir + "/.starts", [&](int task) {
-          return exact_number_text(pools[static_cast<std::size_t>(task / per_pool)].play(task % per_pool, theta, e.starts.reward));
-        });
-    std::vector<double> values;
-    for (const std::string& v : texts) values.push_back(parse_exact(v, dir + "/.starts", 1));
-    return values;
-  };
-  std::map<std::uint64_t, Starts> starts_by_seed;  // by first seed
-  const auto starts_from = [&](std::uint64_t first, int pairs) -> const Starts& {
-    auto found = starts_by_seed.find(first);
-    if (found != starts_by_seed.end()) return found->second;
-    // Only the newest generation's starts are needed again (and the re-evaluation's, built last).
-    starts_by_seed.clear();
-    Starts built;
-    for (std::size_t j = 0; j < opponents.size(); ++j)
-      for (int k = 0; k < pairs; ++k)
-        for (int side = 0; side < 2; ++side) {
-          MatchConfig origin;
-          origin.scene = scene;
-          origin.home = side == 0 ? start : opponents[j];
-          origin.away = side == 0 ? opponents[j] : start;
-          origin.seed = first + static_cast<std::uint64_t>(k);
-          origin.minutes = e.minutes;
-          const std::uint64_t draw = splitmix64(splitmix64(origin.seed ^ (j << 1) ^ static_cast<std::uint64_t>(side)) ^ e.seed);
-          built.pools.emplace_back(origin, side, e.starts.count, e.starts.horizon, draw);
-        }
-    built.start_values = play_pools(built.pools, start.theta);
-    return starts_by_seed.emplace(first, std::move(built)).first->second;
-  };
-  // Minus the mean, over every start, of the candidate's reward less the starting θ's.
+  StartFitness from_starts(e, start, opponents, scene, o.jobs, dir + "/.starts");
+  // Minus the mean advantage over the starting θ on the starts of those seeds' origins.
   const auto play_starts = [&](const Theta& theta, std::uint64_t first, int pairs) {
     if (o.stop_after >= 0 && fresh >= o.stop_after) throw StopRequested{};
-    const Starts& from = starts_from(first, pairs);
-    const std::vector<double> values = play_pools(from.pools, theta);
-    double advantage = 0.0;
-    for (std::size_t i = 0; i < values.size(); ++i) advantage += values[i] - from.start_values[i];
+    const double advantage = from_starts.advantage(theta, first, pairs);
     ++fresh;
-    return -advantage / static_cast<double>(values.size());
+    return -advantage;
   };
   const auto evaluate = [&](const Theta& theta, std::uint64_t first, int pairs) {
     return e.starts.enabled() ? play_starts(theta, first, pairs) : play_fitness(theta, first, pairs);
