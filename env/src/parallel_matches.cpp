@@ -1,15 +1,18 @@
 #include "coulomb/env/parallel_matches.h"
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
 #include <stdexcept>
+#include <vector>
 
 namespace coulomb {
 
@@ -95,6 +98,8 @@ struct Record {
   std::int64_t index;
   std::array<std::int64_t, kOutcomeNumbers> outcome;
 };
+// Written with one write(): only a record of at most PIPE_BUF bytes arrives whole.
+static_assert(sizeof(Record) <= PIPE_BUF, "a match record must fit one atomic pipe write");
 
 }  // namespace
 
@@ -138,20 +143,41 @@ std::vector<MatchOutcome> play_matches(const std::vector<MatchSpec>& specs, cons
     close(fds[1]);
     workers.push_back({pid, fds[0]});
   }
+  // Every pipe is read as records arrive: a pipe holds about a hundred records, and a worker
+  // whose pipe is full would wait for the others to finish.
   std::size_t received = 0;
-  for (const Worker& w : workers) {
-    Record r;
-    for (;;) {
-      // A record is small (about 500 bytes < PIPE_BUF): it arrives whole or not at all.
-      const ssize_t n = read(w.fd, &r, sizeof r);
-      if (n < 0 && errno == EINTR) continue;
-      if (n != static_cast<ssize_t>(sizeof r)) break;
-      if (r.index < 0 || static_cast<std::size_t>(r.index) >= out.size()) break;
-      out[static_cast<std::size_t>(r.index)] = outcome_from_numbers(r.outcome);
-      ++received;
+  std::vector<pollfd> open_pipes;
+  for (const Worker& w : workers) open_pipes.push_back({w.fd, POLLIN, 0});
+  while (!open_pipes.empty()) {
+    if (poll(open_pipes.data(), open_pipes.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
     }
-    close(w.fd);
+    for (std::size_t i = 0; i < open_pipes.size();) {
+      bool done = false;
+      if (open_pipes[i].revents != 0) {
+        Record r;
+        const ssize_t n = read(open_pipes[i].fd, &r, sizeof r);  // a whole record or none (PIPE_BUF)
+        if (n < 0 && errno == EINTR) {
+          ++i;
+          continue;
+        }
+        if (n == static_cast<ssize_t>(sizeof r) && r.index >= 0 && static_cast<std::size_t>(r.index) < out.size()) {
+          out[static_cast<std::size_t>(r.index)] = outcome_from_numbers(r.outcome);
+          ++received;
+        } else {
+          done = true;  // the worker's end closed (or wrote nonsense): its matches are counted below
+        }
+      }
+      if (done) {
+        close(open_pipes[i].fd);
+        open_pipes.erase(open_pipes.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        ++i;
+      }
+    }
   }
+  for (const pollfd& p : open_pipes) close(p.fd);
   bool failed = false;
   for (const Worker& w : workers) {
     int status = 0;

@@ -80,10 +80,15 @@ std::string soccer_measures(const MeasureTotals& t, std::size_t matches) {
 // What the two teams' supervisors saw, per match: faults by kind, exceptions and restarts by
 // layer (rows that are 0 for both are left out), as `coulomb match` prints for one match.
 std::string fault_breakdown(const std::vector<MatchOutcome>& outcomes) {
-  std::array<TeamFaultCounts, 2> sum{};  // candidate, baseline
+  struct Sums {  // wide: many long matches add up
+    std::array<long long, kFaultKindCount> by_kind{};
+    std::array<long long, kLayerCount> exceptions{}, restarts{};
+    long long stack_restarts{0};
+  };
+  std::array<Sums, 2> sum{};  // candidate, baseline
   for (std::size_t i = 0; i < outcomes.size(); ++i)
     for (int side = 0; side < 2; ++side) {
-      TeamFaultCounts& to = sum[(side == 0) == (i % 2 == 0) ? 0 : 1];
+      Sums& to = sum[(side == 0) == (i % 2 == 0) ? 0 : 1];
       const TeamFaultCounts& f = outcomes[i].faults[static_cast<std::size_t>(side)];
       for (std::size_t k = 0; k < f.by_kind.size(); ++k) to.by_kind[k] += f.by_kind[k];
       for (std::size_t k = 0; k < f.exceptions.size(); ++k) to.exceptions[k] += f.exceptions[k];
@@ -95,9 +100,9 @@ std::string fault_breakdown(const std::vector<MatchOutcome>& outcomes) {
   char line[160];
   std::snprintf(line, sizeof line, "%-36s %10s %10s\n", "faults per match (supervisors)", "candidate", "baseline");
   out << line;
-  auto row = [&](const std::string& name, int a, int b) {
+  auto row = [&](const std::string& name, long long a, long long b) {
     if (a + b == 0) return;
-    std::snprintf(line, sizeof line, "%-36s %10.2f %10.2f\n", name.c_str(), a / n, b / n);
+    std::snprintf(line, sizeof line, "%-36s %10.2f %10.2f\n", name.c_str(), static_cast<double>(a) / n, static_cast<double>(b) / n);
     out << line;
   };
   for (std::size_t k = 0; k < sum[0].by_kind.size(); ++k)

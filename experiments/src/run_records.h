@@ -1,6 +1,7 @@
 #pragma once
 // The records of a run folder: CMA-ES's checkpoint.csv (index,generation,fitness,z0;z1;...)
-// and metrics.csv (index,generation,fitness,goal_difference,best_goal_difference), written
+// and metrics.csv (index,generation,fitness,mean_goal_difference,best_goal_difference; from
+// starts mean_start_advantage,best_start_advantage), written
 // and read here only. Live rows and rows rewritten on resume come from one writer, so a
 // repaired record is byte for byte what an uninterrupted run writes; every number at full
 // precision (exact_number_text) and read back strictly.

@@ -1,5 +1,6 @@
 #include "start_fitness.h"
 
+#include <stdexcept>
 #include <utility>
 
 #include "run_records.h"
@@ -39,9 +40,16 @@ const StartFitness::Starts& StartFitness::starts_from(std::uint64_t first, int p
         origin.away = side == 0 ? opponents_[j] : start_;
         origin.seed = first + static_cast<std::uint64_t>(k);
         origin.minutes = experiment_.minutes;
-        const std::uint64_t draw =
-            splitmix64(splitmix64(origin.seed ^ (j << 1) ^ static_cast<std::uint64_t>(side)) ^ experiment_.seed);
-        built.pools.emplace_back(origin, side, experiment_.starts.count, experiment_.starts.horizon, draw);
+        // One step per number, so no two (seed, opponent, side) share a draw.
+        std::uint64_t draw = splitmix64(experiment_.seed ^ 0x5747ULL);
+        draw = splitmix64(draw ^ origin.seed);
+        draw = splitmix64(draw ^ (2 * static_cast<std::uint64_t>(j) + static_cast<std::uint64_t>(side)));
+        try {
+          built.pools.emplace_back(origin, side, experiment_.starts.count, experiment_.starts.horizon, draw);
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error(experiment_.file + ": <starts count=\"" + std::to_string(experiment_.starts.count) +
+                                   "\">: " + e.what());
+        }
       }
   built.start_values = play(built.pools, start_.theta);
   return built_.emplace(first, std::move(built)).first->second;

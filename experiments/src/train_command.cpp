@@ -43,12 +43,6 @@ namespace fs = std::filesystem;
 
 struct StopRequested {};
 
-// CMA-ES's re-evaluation of its leading candidates plays kValidationFactor times an
-// evaluation's seeds, from training_seed + kValidationSeedOffset: clear of the training seeds
-// (a run of 40 generations of fresh seeds uses a few hundred) and of evaluate's (100000 on).
-constexpr std::uint64_t kValidationSeedOffset = 500000;
-constexpr int kValidationFactor = 4;
-
 std::string stamp() {
   const std::time_t now = std::time(nullptr);
   char buf[32];
@@ -113,12 +107,31 @@ std::uint64_t training_seed_span(const ExperimentConfig& e, int budget) {
   return std::max(blocks, validation) * pairs;
 }
 
+namespace {
+
+// Training starts that cannot run here, refused before anything is written.
+void check_starts(const TrainOptions& o, const ExperimentConfig& e, const SceneConfig& scene) {
+  if (!e.starts.enabled()) return;
+  // A start pool lives in the memory of the process that built it (forked workers share it);
+  // handing starts to other ranks would mean sending whole match states.
+  if (running_on_mpi_ranks())
+    throw std::invalid_argument(o.experiment + ": training from <starts> runs on one machine (--jobs), not over MPI ranks");
+  // Each half must hold the starts even if the whole match were in play.
+  const double cycles = (30.0 * e.minutes - e.starts.horizon) / scene.control_period();
+  if (2.0 * cycles < e.starts.count)
+    throw std::invalid_argument(o.experiment + ": <starts count=\"" + std::to_string(e.starts.count) + "\"> is more than the " +
+                                std::to_string(static_cast<long>(std::max(0.0, 2.0 * cycles))) +
+                                " cycles of a " + exact_number_text(e.minutes) + "-minute match that leave a whole horizon");
+}
+
+}  // namespace
+
 ExperimentConfig check_training_inputs(const TrainOptions& o) {
   ExperimentConfig e = load_experiment(o.experiment);
   if (e.budgets.find(o.budget) == e.budgets.end()) throw std::invalid_argument("experiment has no budget named '" + o.budget + "'");
   (void)load_team_file(e.team);
   for (const std::string& path : e.opponents) (void)load_team_file(path);
-  (void)load_scene_config(e.scene);
+  check_starts(o, e, load_scene_config(e.scene));
   return e;
 }
 
@@ -131,10 +144,7 @@ std::string train(const TrainOptions& o, nlohmann::json* headline) {
   for (const std::string& path : e.opponents) opponents.push_back(load_team_file(path));
   const SceneConfig scene = load_scene_config(e.scene);
   if (e.budget_unit == BudgetUnit::Matches) return train_online(o, e, budget->second, start, opponents, scene, headline);
-  // A start pool lives in the memory of the process that built it (forked workers share it);
-  // handing starts to other ranks would mean sending whole match states.
-  if (e.starts.enabled() && running_on_mpi_ranks())
-    throw std::invalid_argument(o.experiment + ": training from <starts> runs on one machine (--jobs), not over MPI ranks");
+  check_starts(o, e, scene);
   return train_cmaes(o, e, budget->second, start, opponents, scene, headline);
 }
 
@@ -145,7 +155,8 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 
   std::string dir = o.resume;
   std::vector<EvaluationRecord> replay;
-  // What a fitness is minus: the mean goal difference of whole matches, or the mean reward of starts.
+  // What a fitness is minus: the mean goal difference of whole matches, or the mean advantage
+  // over the starting θ on starts.
   const std::string measure = e.starts.enabled() ? "start advantage" : "goal difference";
   const std::string measure_key = e.starts.enabled() ? "start_advantage" : "goal_difference";
   const std::string metrics_header = e.starts.enabled() ? "evaluation,generation,fitness,mean_start_advantage,best_start_advantage\n"
@@ -320,7 +331,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
                                {"matches_per_candidate", 2 * validation_pairs * static_cast<int>(opponents.size())},
                                {"candidates", reevaluated},
                                {"picked_evaluation", picked && !kept_start ? records[static_cast<std::size_t>(*picked)].index : -1},
-                               {"picked_reevaluated_" + measure_key, -picked_again}};
+                               {"picked_reevaluated_" + measure_key, kept_start ? nlohmann::json() : nlohmann::json(-picked_again)}};
     if (e.starts.enabled()) summary["reevaluation"]["kept_starting_theta"] = kept_start;
   }
   summary["learner_seed"] = e.seed;

@@ -1,5 +1,6 @@
 #pragma once
 // `coulomb train EXPERIMENT.xml [--jobs N] [--resume DIR] [--budget NAME]`.
+#include <cstdint>
 #include <string>
 
 #include <functional>
@@ -8,6 +9,12 @@
 #include "coulomb/learning/experiment.h"
 
 namespace coulomb {
+
+// CMA-ES's re-evaluation of its leading candidates plays kValidationFactor times an
+// evaluation's seeds, from training_seed + kValidationSeedOffset: clear of the training seeds
+// (a run of 40 generations of fresh seeds uses a few hundred) and of evaluate's (100000 on).
+constexpr std::uint64_t kValidationSeedOffset = 500000;
+constexpr int kValidationFactor = 4;
 
 struct TrainOptions {
   std::string experiment;

@@ -32,14 +32,17 @@ StartPool::StartPool(const MatchConfig& origin, int team, int count, double hori
   config.log_path.clear();
   Match m(config);
   horizon_cycles_ = std::max(1, static_cast<int>(std::lround(horizon_seconds / config.scene.control_period())));
-  const double last = m.length() - horizon_seconds;
+  // A start plays its whole horizon in one half: one that ran into the half-time set-up or the
+  // end would score the referee's clock, not the candidate.
+  const double half = 0.5 * m.length(), last = m.length() - horizon_seconds;
+  const auto whole_horizon_left = [&](double t) { return t <= half - horizon_seconds || (t > half && t <= last); };
   // Reservoir sampling (Algorithm R) over the in-play cycles, in one pass of the match: every
   // such cycle ends up a start with the same chance, and a start is branched when it is drawn.
   std::mt19937_64 rng(splitmix64(draw_seed ^ 0x57a27ULL));
   std::vector<std::pair<std::int64_t, std::unique_ptr<Match>>> reservoir;
   std::uint64_t seen = 0;
   do {
-    if (!m.frame().playing || m.simulation().time() > last) continue;
+    if (!m.frame().playing || !whole_horizon_left(m.simulation().time())) continue;
     if (reservoir.size() < static_cast<std::size_t>(count)) {
       reservoir.emplace_back(m.cycles(), m.branch());
     } else {

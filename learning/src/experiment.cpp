@@ -11,6 +11,7 @@ namespace coulomb {
 namespace {
 
 constexpr double kMaxMatchMinutes = 600.0;  // a match that never ends is a typo, not a study
+constexpr long kMaxStartsPerEvaluation = 200;  // about 10 MB each: 2 GB with the leaders' replays
 
 // A seed is a non-negative integer: -1 would wrap to 2^64 - 1.
 std::uint64_t seed_of(const XmlFile& f, const tinyxml2::XMLElement& e) {
@@ -182,8 +183,12 @@ ExperimentConfig experiment_from(const XmlFile& f, const std::string& path) {
     f.fail(*matches, "CMA-ES needs per_evaluation: the matches behind each fitness value");
   if (c.budget_unit == BudgetUnit::Matches && per_evaluation)
     f.fail(*matches, "per_evaluation is for CMA-ES; " + c.learner + " learns during every training match");
-  if (starts != nullptr && c.starts.horizon >= 60.0 * c.minutes)
-    f.fail(*starts, "the horizon must be shorter than the matches the starts are drawn from (<matches minutes>)");
+  if (starts != nullptr && c.starts.horizon >= 30.0 * c.minutes)
+    f.fail(*starts, "the horizon must be shorter than a half of the matches the starts are drawn from (<matches minutes>)");
+  // Every start is a whole match state in memory, four times as many when leaders are replayed.
+  if (starts != nullptr && static_cast<long>(c.starts.count) * c.matches * static_cast<long>(c.opponents.size()) > kMaxStartsPerEvaluation)
+    f.fail(*starts, "at most " + std::to_string(kMaxStartsPerEvaluation) +
+                        " starts an evaluation (count x per_evaluation x opponents): each is a whole match state in memory");
   if (c.scene.empty()) f.fail(root, "experiment has no <scene file=\"...\"/>");
   if (c.include.empty()) f.fail(root, "experiment tunes nothing: add <tune parameters=\"...\"/>");
   if (c.budgets.count("short") == 0) f.fail(root, "experiment needs a <budget name=\"short\" .../>");

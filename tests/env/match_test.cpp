@@ -450,6 +450,10 @@ TEST(ParallelMatches, AnOutcomeIsItsMatchsScoreAndSoccerMeasures) {
     EXPECT_EQ(o.measure(t, OutcomeMeasure::Shots), p.shots);
     EXPECT_EQ(o.measure(t, OutcomeMeasure::ShotsOnTarget), p.shots_on_target);
     EXPECT_EQ(o.measure(t, OutcomeMeasure::PassesCompleted), p.passes_completed);
+    EXPECT_EQ(o.measure(t, OutcomeMeasure::PassesAttempted), p.passes_attempted);
+    int fouls = 0;
+    for (const int f : p.fouls) fouls += f;
+    EXPECT_EQ(o.measure(t, OutcomeMeasure::Fouls), fouls);
     EXPECT_EQ(o.measure(t, OutcomeMeasure::PossessionTenths), static_cast<int>(std::lround(10.0 * p.possession_seconds)));
   }
   for (int t = 0; t < 2; ++t) {
@@ -457,6 +461,9 @@ TEST(ParallelMatches, AnOutcomeIsItsMatchsScoreAndSoccerMeasures) {
     const TeamFaultCounts& f = o.faults[static_cast<std::size_t>(t)];
     for (std::size_t k = 0; k < f.by_kind.size(); ++k) EXPECT_EQ(f.by_kind[k], static_cast<int>(stack.faults_by_kind[k])) << k;
     for (std::size_t k = 0; k < f.restarts.size(); ++k) EXPECT_EQ(f.restarts[k], static_cast<int>(stack.restarts_by_layer[k])) << k;
+    for (std::size_t k = 0; k < f.exceptions.size(); ++k)
+      EXPECT_EQ(f.exceptions[k], static_cast<int>(stack.exceptions_by_layer[k])) << k;
+    EXPECT_EQ(f.stack_restarts, static_cast<int>(stack.escalations));
   }
   EXPECT_GT(o.faults[0].by_kind[static_cast<std::size_t>(FaultKind::PredictionDiscrepancy)], 0);  // the sensors' noise
   const MatchOutcome back = outcome_from_numbers(outcome_numbers(o));

@@ -340,6 +340,14 @@ TEST_F(TrainTest, CandidatesScoredFromTrainingStartsAreTheSameWithAnyJobsAndAfte
   ASSERT_EQ(rows.size(), 10u);
   EXPECT_EQ(rows[0].fitness, 0.0);
   EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [](const EvaluationRecord& r) { return r.fitness != 0.0; }));
+  // The leader replayed is written only if it beat the starting θ there; else the starting θ is.
+  const nlohmann::json& again = s["reevaluation"];
+  ASSERT_EQ(again["candidates"].size(), 1u);
+  const double replayed = again["candidates"][0]["reevaluated_start_advantage"].get<double>();
+  EXPECT_EQ(again["kept_starting_theta"], replayed <= 0.0);
+  const Theta written = load_team_file(one + "/params.xml").theta;
+  EXPECT_EQ(written == load_team_file(kConfigs + "teams/baseline.xml").theta, replayed <= 0.0);
+  EXPECT_EQ(again["picked_evaluation"], replayed <= 0.0 ? nlohmann::json(-1) : again["candidates"][0]["evaluation"]);
 
   // The starts played in two worker processes, stopped and resumed: the same record and θ.
   TrainOptions o;
@@ -356,6 +364,33 @@ TEST_F(TrainTest, CandidatesScoredFromTrainingStartsAreTheSameWithAnyJobsAndAfte
   EXPECT_EQ(read(two + "/reevaluation.csv"), read(one + "/reevaluation.csv"));
   EXPECT_TRUE(load_team_file(two + "/params.xml").theta == load_team_file(one + "/params.xml").theta);
   EXPECT_FALSE(fs::exists(two + "/.starts"));  // the workers' results are cleaned away
+}
+
+TEST_F(TrainTest, MoreStartsThanAMatchHoldsAreRefusedBeforeAnythingIsWritten) {
+  std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name="tiny-starts">
+  <learner name="cmaes" population="5" seed="3"/>
+  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
+  <opponent file=")" << kConfigs << R"(teams/chaser.xml"/>
+  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
+  <tune parameters="charge.Shoot.kick.OppGoal"/>
+  <matches per_evaluation="2" minutes="0.1" seed="1"/>
+  <starts count="100" horizon="2" reward="goals"/>
+  <budget name="short" generations="1"/>
+</coulomb-experiment>
+)";
+  TrainOptions o;
+  o.experiment = experiment_;
+  o.results = (root_ / "never").string();
+  for (const bool checking_only : {true, false}) {
+    try {
+      if (checking_only) check_training_inputs(o);
+      else train(o);
+      ADD_FAILURE() << "100 starts were asked of a 6-second match";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("tiny.xml: <starts count=\"100\"> is more than the"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_FALSE(fs::exists(root_ / "never"));
 }
 
 TEST(TrainingSeedSpan, NoTwoTrainingsOfASweepShareAMatchSeed) {

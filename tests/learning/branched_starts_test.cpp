@@ -20,7 +20,7 @@ MatchConfig baseline_match(std::uint64_t seed, double minutes) {
   return c;
 }
 
-TEST(StartPool, DrawsDistinctInPlayCyclesThatLeaveAWholeHorizon) {
+TEST(StartPool, DrawsDistinctInPlayCyclesThatLeaveAWholeHorizonInTheirHalf) {
   const MatchConfig origin = baseline_match(3, 0.5);
   const double horizon = 2.0;
   const StartPool pool(origin, 0, 6, horizon, 7);
@@ -31,7 +31,8 @@ TEST(StartPool, DrawsDistinctInPlayCyclesThatLeaveAWholeHorizon) {
   for (int k = 0; k < pool.size(); ++k) {
     while (m.cycles() < pool.cycle(k)) ASSERT_TRUE(m.step());
     EXPECT_TRUE(m.frame().playing) << "start " << k;
-    EXPECT_LE(m.simulation().time(), m.length() - horizon) << "start " << k;
+    const double t = m.simulation().time(), half = 0.5 * m.length();
+    EXPECT_TRUE(t <= half - horizon || (t > half && t <= m.length() - horizon)) << "start " << k << " at " << t << " s";
   }
 }
 
@@ -73,16 +74,23 @@ TEST(StartPool, AnOriginWithTooLittlePlayIsRefused) {
   }
 }
 
-TEST(StartReward, GoalsAreTheGoalDifferenceOverTheHorizon) {
+TEST(StartReward, GoalsAreTheGoalDifferenceOfTheHorizonOnly) {
   // Against a keeper alone the baseline scores within two minutes on this seed.
   MatchConfig c = baseline_match(2, 2.0);
   c.away = load_team_file(kConfigs + "teams/keeper-only.xml");
-  Match whole(c);
-  const MatchResult r = whole.run();
-  ASSERT_GT(r.teams[0].goals, 0);
+  const auto difference = [](const Match& m) { return m.referee().stats().goals[1] - m.referee().stats().goals[0]; };
   Match m(c);
-  const int cycles = static_cast<int>(m.length() / c.scene.control_period()) + 10;
-  EXPECT_EQ(start_reward(StartReward::Goals, m, 1, cycles), r.teams[1].goals - r.teams[0].goals);
+  while (difference(m) == 0) ASSERT_TRUE(m.step()) << "no goal in the match";
+  const int before = difference(m);
+  const std::int64_t from = m.cycles();
+  const int horizon = static_cast<int>(40.0 / c.scene.control_period());
+  const double value = start_reward(StartReward::Goals, m, 1, horizon);
+  // The same match played on to the horizon's end: only the goals in between count.
+  Match again(c);
+  while (again.cycles() < from + horizon && again.step()) {
+  }
+  EXPECT_EQ(value, difference(again) - before);
+  EXPECT_NE(before, 0);
 }
 
 }  // namespace

@@ -102,7 +102,10 @@ TEST(Experiment, BadStartsNameTheLine) {
   EXPECT_THAT(error_of(cmaes + "<starts count=\"4\" horizon=\"0.5\" reward=\"goals\"/>\n" + budget),
               HasSubstr(":8: horizon must be in [1, 120] seconds"));
   EXPECT_THAT(error_of(cmaes + "<starts count=\"4\" horizon=\"60\" reward=\"goals\"/>\n" + budget),
-              HasSubstr(":8: the horizon must be shorter than the matches the starts are drawn from"));
+              HasSubstr(":8: the horizon must be shorter than a half of the matches the starts are drawn from"));
+  EXPECT_THAT(error_of("<learner name=\"cmaes\"/>\n" + kRest + "<matches per_evaluation=\"20\" minutes=\"5\" seed=\"1\"/>\n" +
+                       "<starts count=\"11\" horizon=\"10\" reward=\"goals\"/>\n" + budget),
+              HasSubstr(":8: at most 200 starts an evaluation (count x per_evaluation x opponents)"));
   EXPECT_THAT(error_of(cmaes + "<starts count=\"4\" horizon=\"10\" reward=\"goals\"/>\n<starts count=\"4\" horizon=\"10\" reward=\"goals\"/>\n"),
               HasSubstr(":9: <starts> given twice"));
   EXPECT_THAT(error_of("<learner name=\"actor-critic\"/>\n<starts count=\"4\" horizon=\"10\" reward=\"goals\"/>\n"),

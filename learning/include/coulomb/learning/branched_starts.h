@@ -21,7 +21,7 @@ double start_reward(StartReward reward, Match& branch, int team, int horizon_cyc
 class StartPool {
  public:
   // Plays `origin` to its end and keeps `count` branches, at cycles drawn (with `draw_seed`)
-  // uniformly from the in-play cycles that leave a whole horizon before the end. `team` is the
+  // uniformly from the in-play cycles that leave a whole horizon before half-time or the end. `team` is the
   // side whose θ candidates replace. Throws std::runtime_error if the origin has too little play.
   StartPool(const MatchConfig& origin, int team, int count, double horizon_seconds, std::uint64_t draw_seed);
 

@@ -54,8 +54,8 @@ struct ExperimentConfig {
                                        // online learners: training match k plays seed training_seed + k
   std::map<std::string, int> budgets;  // name -> generations or matches; "short" is the default
   // CMA-ES: with starts, <matches> describes the origin matches the starts are drawn from
-  // (per_evaluation of them, half with the team at home) and a fitness is minus the mean reward
-  // over their starts.
+  // (per_evaluation of them, half with the team at home) and a fitness is minus the mean
+  // advantage over the starting θ on their starts (start_fitness.h).
   StartsConfig starts;
   double option(const std::string& key) const { return options.at(key); }
 };
