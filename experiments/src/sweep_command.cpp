@@ -17,6 +17,7 @@
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/core/xml_file.h"
 #include "coulomb/learning/experiment.h"
+#include "coulomb/params/team_file.h"
 #include "evaluate_command.h"
 #include "run_program.h"
 #include "train_command.h"
@@ -323,7 +324,9 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
 
       // The learned team against every opponent, on the same held-out seeds.
       SeedResult& r = results[si][static_cast<std::size_t>(k)];
-      const std::string team_sha = sha256_hex(read_text(run_dir + "/params.xml"));
+      // The team is its θ and its tree: the soccer MDP's learning is all in its policy tree.
+      const TeamFile learned = load_team_file(run_dir + "/params.xml");
+      const std::string team_sha = sha256_hex(read_text(run_dir + "/params.xml") + read_text(learned.tree_path));
       for (std::size_t j = 0; j < e.opponents.size(); ++j) {
         const std::string stem = seed_dir + "/evaluation-" + std::to_string(j);
         // A saved evaluation counts only for the team it played: a training redone since is not it.
