@@ -66,7 +66,9 @@ TEST(FaultLedger, FollowsEachInjectedFaultToItsRecoveryAndCountsEveryEventOnce) 
   for (const FaultOutcome& o : ledger.outcomes()) {
     attributed += o.events_in_window;
     // A power failure is answered by the rebooted stack's restore, which no minute counts.
-    if (o.window.type != FaultType::PowerFailure) EXPECT_LE(o.events, o.events_in_window);
+    if (o.window.type != FaultType::PowerFailure) {
+      EXPECT_LE(o.events, o.events_in_window);
+    }
   }
   EXPECT_EQ(per_minute, attributed + background);  // the windows do not overlap on one robot
   const MatchResult r = m.result();

@@ -98,7 +98,9 @@ TEST(DecisionAudit, DecisionsAreDrawnDistinctInOrderAndTheSameForOneSeed) {
     const auto& in = cycles[static_cast<std::size_t>(a[i].match)];
     EXPECT_NE(std::find(in.begin(), in.end(), a[i].cycle), in.end());
     EXPECT_TRUE(seen.insert({a[i].match, a[i].cycle, a[i].robot}).second);
-    if (i > 0) EXPECT_LE(std::make_pair(a[i - 1].match, a[i - 1].cycle), std::make_pair(a[i].match, a[i].cycle));
+    if (i > 0) {
+      EXPECT_LE(std::make_pair(a[i - 1].match, a[i - 1].cycle), std::make_pair(a[i].match, a[i].cycle));
+    }
   }
   EXPECT_EQ(sample_decisions(cycles, 1000, 4).size(), 7u * 4u);  // all there are
   const std::vector<DecisionSample> c = sample_decisions(cycles, 10, 5);

@@ -144,7 +144,7 @@ TEST(Psi, AClearanceGoesOverARobotInItsWayOrIsNotKicked) {
   // says (straight ahead too), and the robot keeps the ball on F_move.
   test::place(w, ObjectKind::Teammate, 0, 0.3, 0.0);
   f[static_cast<int>(VectorType::Move)].vector = {0.0, -1.0};
-  for (const Vec2 aim : {Vec2(0.0, 3.0), Vec2(3.0, 0.0)}) {
+  for (const Vec2& aim : {Vec2(0.0, 3.0), Vec2(3.0, 0.0)}) {
     f[static_cast<int>(VectorType::Kick)].vector = aim;
     const PsiResult held = select_vector(AtomicDecision::Kick, f, w, theta, kicker);
     EXPECT_FALSE(held.kick);
