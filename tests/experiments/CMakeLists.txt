@@ -20,7 +20,7 @@ set_tests_properties(cli_bad_snapshot_fails_with_file_and_line PROPERTIES
 add_test(NAME replay_page_in_headless_chromium
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_in_chromium.sh ${coulomb_cli} ${configs})
 add_test(NAME report_page_in_headless_chromium
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_in_chromium.sh ${coulomb_cli} ${PROJECT_SOURCE_DIR}/results/reference)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_in_chromium.sh ${coulomb_cli} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli_report_of_a_folder_that_is_no_run
   COMMAND sh -c "mkdir -p not-a-run; ${coulomb_cli} report not-a-run --html never.html; echo exit=$?; test ! -e never.html && echo nothing-written")
 set_tests_properties(cli_report_of_a_folder_that_is_no_run PROPERTIES

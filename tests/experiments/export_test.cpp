@@ -29,10 +29,11 @@ class Export : public ::testing::Test {
 };
 
 // A run folder as `coulomb train` leaves it: the trained team pointing at the shipped tree,
-// the training summary, the experiment's copy and an evaluation (the reference CMA-ES run's).
+// the training summary, the experiment's copy and an evaluation (a CMA-ES run of the earlier
+// game, kept in tests/experiments/data/ as a fixture).
 std::string make_run_folder(const fs::path& dir) {
   fs::create_directories(dir);
-  const std::string reference = std::string(COULOMB_SOURCE_DIR) + "/results/reference/cmaes-vs-baseline/";
+  const std::string reference = std::string(COULOMB_SOURCE_DIR) + "/tests/experiments/data/cmaes-vs-baseline/";
   for (const char* file : {"summary.json", "experiment.xml", "evaluation.txt"}) fs::copy_file(reference + file, dir / file);
   TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
   team.name = "trained";
@@ -91,10 +92,10 @@ TEST_F(Export, ABadTeamLeavesNothingBehind) {
 }
 
 TEST_F(Export, ATreeThatNoLongerFitsTheTrainedThetaIsRefused) {
-  // The reference runs were trained before the tree gained the Clear decision: their θ does
+  // The fixture run was trained before the tree gained the Clear decision: its θ does
   // not name it, so the robot could not load the shipped tree with it.
   try {
-    export_bundle({source("results/reference/cmaes-vs-baseline"), (root_ / "robot").string(), ""});
+    export_bundle({source("tests/experiments/data/cmaes-vs-baseline"), (root_ / "robot").string(), ""});
     ADD_FAILURE() << "exported a team whose tree does not load";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown local decision 'Clear'"), std::string::npos) << e.what();
