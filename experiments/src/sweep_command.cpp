@@ -85,10 +85,18 @@ std::string setting_label(const std::vector<SweepAxis>& axes, const Setting& s) 
 // Seeds one training uses: CMA-ES plays the same matches each evaluation, an online learner
 // one new seed per training match.
 // The experiment file of one training: the sweep's option values, the learner's seed and its
-// match seeds moved to training seed k, and every file it names made absolute (the copy lives
-// in the sweep folder).
+// match seeds moved to training seed k, and every file it names made relative to `variant_dir`,
+// the folder the copy lives in: a sweep folder inside a checkout (results/reference/) can be
+// continued from any clone of it.
+std::string sweep_folder(const SweepOptions& o, const ExperimentConfig& e) {
+  return o.out.empty() ? "results/sweep-" + e.name : o.out;
+}
+
 std::string variant_text(const std::string& original, const ExperimentConfig& e, const std::vector<SweepAxis>& axes,
-                         const Setting& s, int k, std::uint64_t stride) {
+                         const Setting& s, int k, std::uint64_t stride, const std::string& variant_dir) {
+  const auto from_variant = [&](const std::string& file) {
+    return fs::relative(fs::absolute(file), fs::absolute(variant_dir)).string();
+  };
   tinyxml2::XMLDocument doc;
   if (doc.Parse(original.c_str(), original.size()) != tinyxml2::XML_SUCCESS)
     throw std::runtime_error(e.file + ": changed while the sweep read it");
@@ -100,11 +108,11 @@ std::string variant_text(const std::string& original, const ExperimentConfig& e,
       for (std::size_t i = 0; i < axes.size(); ++i) c->SetAttribute(axes[i].option.c_str(), exact(s[i]).c_str());
       c->SetAttribute("seed", std::to_string(e.seed + static_cast<std::uint64_t>(k)).c_str());
     } else if (tag == "team") {
-      c->SetAttribute("file", fs::absolute(e.team).c_str());
+      c->SetAttribute("file", from_variant(e.team).c_str());
     } else if (tag == "opponent" && opponent < e.opponents.size()) {
-      c->SetAttribute("file", fs::absolute(e.opponents[opponent++]).c_str());
+      c->SetAttribute("file", from_variant(e.opponents[opponent++]).c_str());
     } else if (tag == "scene") {
-      c->SetAttribute("file", fs::absolute(e.scene).c_str());
+      c->SetAttribute("file", from_variant(e.scene).c_str());
     } else if (tag == "matches") {
       c->SetAttribute("seed", std::to_string(e.training_seed + stride * static_cast<std::uint64_t>(k)).c_str());
     }
@@ -255,8 +263,13 @@ void check_sweep_inputs(const SweepOptions& o) {
   // The last training's experiment, read as train will read it: its seeds must still be ones
   // an experiment file can hold, now rather than hours into the sweep.
   const std::string original = XmlFile::read(o.experiment);
-  for (const Setting& s : grid(axes))
-    (void)parse_experiment(variant_text(original, e, axes, s, o.training_seeds - 1, stride), o.experiment);
+  const std::string dir = sweep_folder(o, e);
+  const std::vector<Setting> settings = grid(axes);
+  for (std::size_t si = 0; si < settings.size(); ++si) {
+    const std::string seed_dir = dir + "/setting-" + std::to_string(si) + "/seed-" + std::to_string(o.training_seeds - 1);
+    (void)parse_experiment(variant_text(original, e, axes, settings[si], o.training_seeds - 1, stride, seed_dir),
+                           seed_dir + "/experiment.xml");
+  }
 }
 
 std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
@@ -267,7 +280,7 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
   const std::vector<Setting> settings = grid(axes);
   const int budget = e.budgets.at(o.budget);
   const std::uint64_t stride = training_seed_span(e, budget);
-  const std::string dir = o.out.empty() ? "results/sweep-" + e.name : o.out;
+  const std::string dir = sweep_folder(o, e);
 
   // A folder from an earlier sweep is continued only if it is this sweep.
   nlohmann::json plan = {{"experiment", e.name},     {"experiment_file", o.experiment}, {"budget", o.budget},
@@ -301,7 +314,7 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
       const std::string seed_dir = dir + "/setting-" + std::to_string(si) + "/seed-" + std::to_string(k);
       fs::create_directories(seed_dir);
       const std::string variant = seed_dir + "/experiment.xml";
-      const std::string text = variant_text(original, e, axes, settings[si], k, stride);
+      const std::string text = variant_text(original, e, axes, settings[si], k, stride, seed_dir);
       if (!fs::exists(variant)) write_file_atomically(variant, text);
       else if (read_text(variant) != text) throw std::invalid_argument(variant + ": changed since the sweep wrote it");
 
