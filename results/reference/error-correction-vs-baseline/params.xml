@@ -1,66 +1,78 @@
 <?xml version="1.0"?>
 <coulomb-team format="1" name="baseline-error-correction-vs-baseline" color="Magenta">
   <tree file="../../../configs/trees/baseline.xml"/>
-  <bounds charge="-5e+01 5e+01" agent_charge="0.05 1e+01" risk="0 1e+01"/>
+  <bounds charge="-50 50" agent_charge="0.05 10" risk="0 10"/>
   <agent charge="1"/>
-  <arpl tangent="0.26" farthest="2e+01"/>
-  <psi kick_ratio="1" cone_half_angle="1e+01" cone_clearance="1.5" kick_full="4" speed_saturation="1.5" aim_tolerance="6"/>
-  <strategy name="Attack" move="0.7633434467235193" kick="1"/>
-  <strategy name="Defend" move="0.16961030046420555" kick="0.8"/>
-  <strategy name="CounterAttack" move="0.5634603152811245" kick="1.2"/>
+  <arpl tangent="0.26" farthest="20"/>
+  <psi kick_ratio="1" cone_half_angle="10" cone_clearance="1.5" kick_full="4" speed_saturation="1.5" aim_tolerance="6"/>
+  <strategy name="Attack" move="0.35616150553443815" kick="1"/>
+  <strategy name="Defend" move="0.11439419980915688" kick="0.8"/>
+  <strategy name="CounterAttack" move="0.9902872804669657" kick="1.2"/>
   <strategy name="OwnSetPiece" move="1" kick="1"/>
   <strategy name="TheirSetPiece" move="1" kick="0.5"/>
   <strategy name="Stopped" move="1" kick="0"/>
   <local name="GotoBall">
-    <move Ball="-29.49682898435535" Teammate="-0.027442658532593645" Opponent="-0.3259502879709849" OwnGoalLine="-0.120678069101115" OppGoalLine="-0.0018536889970989234" LeftLine="-0.6563461413142393" RightLine="0.3704317472376774" Obstacle="0.11968302540802805"/>
+    <move Ball="-25.174851209381462" Teammate="0.9614389453325787" Opponent="-0.12038412390758157" OwnGoalLine="6.932023000623173" OppGoalLine="0.1838792158813935" LeftLine="0.11106124814581875" RightLine="-0.2510156505645766" Obstacle="0.4846209662765017"/>
     <kick Opponent="1" OppGoal="-6"/>
   </local>
   <local name="LocalAttack">
-    <move Teammate="0.4" Opponent="0.8" OppGoal="-2e+01" LeftLine="0.3" RightLine="0.3"/>
+    <move Teammate="0.4" Opponent="0.8" OppGoal="-20" LeftLine="0.3" RightLine="0.3"/>
     <kick Opponent="0.6" OppGoal="-6"/>
   </local>
   <local name="GotoGoal">
-    <move Teammate="0.431182493250398" Opponent="-0.35530236606780785" OppGoal="-5e+01" LeftLine="0.5543027305940842" RightLine="1.4706884429303462"/>
-    <kick Opponent="1" OppGoal="-2e+01"/>
+    <move Teammate="0.32024464624090254" Opponent="-0.054100752610778735" OppGoal="-50" LeftLine="1.2625113308374207" RightLine="1.975404632691633"/>
+    <kick Opponent="1" OppGoal="-20"/>
   </local>
   <local name="Shoot">
-    <move Opponent="0.8" OppGoal="-4e+01"/>
-    <kick Opponent="1.5" OppGoal="-4e+01"/>
+    <move Opponent="0.8" OppGoal="-40"/>
+    <kick Opponent="1.5" OppGoal="-40"/>
   </local>
   <local name="Pass">
     <move Opponent="1" OppGoal="-2"/>
-    <kick Teammate="-8" Opponent="1.5"/>
+    <kick Opponent="0.5" VirtualPoint="-20"/>
   </local>
   <local name="Dribble">
-    <move Teammate="0.22419926812917443" Opponent="-1.7403002890527008" OppGoal="-5e+01" LeftLine="0.7953651500771064" RightLine="-0.03751352370119654"/>
-    <kick Opponent="1" OppGoal="-2e+01"/>
+    <move Teammate="0.7372339316774553" Opponent="-0.021246861880907852" OppGoal="-50" OppGoalLine="-7.603647378890017" LeftLine="4.077164730518849" RightLine="0.8075071655081607"/>
+    <kick Opponent="1" OppGoal="-20"/>
   </local>
   <local name="Intercept">
-    <move Ball="-12.880814534260296" Opponent="0.1622866740281398" LeftLine="-0.6094033958498963" RightLine="0.7233648486767752"/>
+    <move Ball="-6.779650721416274" Opponent="-0.5433929678421978" LeftLine="0.6086182727014665" RightLine="0.5165996030112866"/>
     <kick OppGoal="-4"/>
   </local>
   <local name="MarkOpponent">
-    <move Teammate="1" Opponent="-2" OwnGoal="-1"/>
+    <move Ball="0.3" Teammate="1" VirtualPoint="-10"/>
     <kick OppGoal="-4"/>
   </local>
   <local name="BlockShot">
-    <move Teammate="0.5" Opponent="0.4" VirtualPoint="-1e+01"/>
+    <move Teammate="0.5" Opponent="0.4" VirtualPoint="-10"/>
     <kick OppGoal="-4"/>
   </local>
+  <local name="Clear">
+    <move Ball="-2" Opponent="0.5" OwnGoal="4"/>
+    <kick Opponent="1" OppGoal="-20" LeftLine="-1" RightLine="-1"/>
+  </local>
   <local name="KeepGoal">
-    <move Ball="-1" OwnGoalLine="0.2" VirtualPoint="-12"/>
+    <move VirtualPoint="-12"/>
     <kick Opponent="1" OppGoal="-6"/>
   </local>
   <local name="Support">
-    <move Ball="-1.5" Teammate="2" Opponent="1" OppGoal="-1e+01" LeftLine="0.4" RightLine="0.4"/>
+    <move Ball="0.3" Teammate="1" Opponent="0.5" OppGoalLine="0.3" VirtualPoint="-10"/>
+    <kick OppGoal="-4"/>
+  </local>
+  <local name="Cover">
+    <move Ball="0.3" Teammate="1" Opponent="0.3" OwnGoalLine="0.3" VirtualPoint="-10"/>
     <kick OppGoal="-4"/>
   </local>
   <local name="ReturnHome">
-    <move Teammate="1" Opponent="0.6" LeftLine="0.3" RightLine="0.3" VirtualPoint="-8"/>
+    <move Ball="1" Teammate="1" Opponent="0.6" LeftLine="0.3" RightLine="0.3" VirtualPoint="-14"/>
     <kick OppGoal="-4"/>
   </local>
   <local name="KeepDistance">
-    <move Ball="4" Teammate="0.5" VirtualPoint="-8"/>
+    <move Ball="2" Teammate="0.5" OwnGoalLine="0.3" OppGoalLine="0.3" LeftLine="0.3" RightLine="0.3" VirtualPoint="-10"/>
+    <kick/>
+  </local>
+  <local name="TakeRestart">
+    <move Ball="0.5" Teammate="0.5" VirtualPoint="-10"/>
     <kick/>
   </local>
   <local name="Wait">
