@@ -11,7 +11,7 @@ namespace coulomb {
 namespace {
 
 constexpr double kMaxMatchMinutes = 600.0;  // a match that never ends is a typo, not a study
-constexpr long kMaxStartsPerEvaluation = 200;  // about 10 MB each: 2 GB with the leaders' replays
+constexpr long kMaxStartsPerEvaluation = 200;  // roughly 10 MB each (a run holding 96 peaked at 1.1 GB)
 
 // A seed is a non-negative integer: -1 would wrap to 2^64 - 1.
 std::uint64_t seed_of(const XmlFile& f, const tinyxml2::XMLElement& e) {
