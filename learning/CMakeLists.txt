@@ -23,6 +23,7 @@ target_link_libraries(coulomb_learning_torch PUBLIC coulomb_agent_params PRIVATE
 
 # The online learners of chapter 4, which learn inside simulated matches.
 add_library(coulomb_learning_online STATIC src/online_learner.cpp src/primary_reinforcement.cpp src/coach_teacher.cpp
-  src/error_correction_learner.cpp src/actor_critic_learner.cpp src/soccer_mdp.cpp src/soccer_mdp_learner.cpp src/branched_starts.cpp)
+  src/error_correction_learner.cpp src/actor_critic_learner.cpp src/soccer_mdp.cpp src/soccer_mdp_learner.cpp src/branched_starts.cpp
+  src/tabular_learning.cpp src/tabular_online_learner.cpp src/psi_mdp_learner.cpp)
 target_link_libraries(coulomb_learning_online PUBLIC coulomb_learning_experiment coulomb_learning_mdp coulomb_learning_torch
   coulomb_env coulomb_agent_decision)

@@ -1,1 +1,1 @@
-coulomb_layer(coulomb_agent_params SOURCES src/theta.cpp src/team_file.cpp PUBLIC coulomb_agent_protocol)
+coulomb_layer(coulomb_agent_params SOURCES src/theta.cpp src/psi_choice.cpp src/team_file.cpp PUBLIC coulomb_agent_protocol)

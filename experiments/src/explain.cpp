@@ -112,7 +112,9 @@ json to_json(const Run& r) {
   doc["psi"] = {{"chosen", to_string(t.psi.chosen)}, {"reason", to_string(t.psi.reason)},
                 {"decision_vector", vec(t.psi.decision_vector)}, {"kick", t.psi.kick},
                 {"kick_power", t.psi.kick_power},
-                {"blocked_by", t.psi.blocking_slot >= 0 ? json(slot_name(t.psi.blocking_slot)) : json(nullptr)}};
+                {"blocked_by", t.psi.blocking_slot >= 0 ? json(slot_name(t.psi.blocking_slot)) : json(nullptr)},
+                {"choice_state", t.psi.choice_state >= 0 ? json(psi_choice_state_name(t.psi.choice_state)) : json(nullptr)},
+                {"choice", to_string(t.psi.choice)}};
   doc["motion"] = {{"atomic", to_string(t.motion.atomic)}, {"speed", t.motion.speed},
                    {"velocity", vec(t.motion.velocity)},    {"omega", t.motion.omega},
                    {"kick", t.motion.kick},                 {"kick_power", t.motion.kick_power},
@@ -167,6 +169,10 @@ std::string to_text(const Run& r) {
   const json& psi = d["psi"];
   out << "\nψ: F_T = F_" << psi["chosen"].get<std::string>() << " (" << psi["reason"].get<std::string>() << ")";
   if (!psi["blocked_by"].is_null()) out << ", cone blocked by " << psi["blocked_by"].get<std::string>();
+  // At a choice point: which ψ state, and whether ψ's tests or the team's learned choice decided.
+  if (!psi["choice_state"].is_null())
+    out << "; choice point " << psi["choice_state"].get<std::string>() << ": "
+        << (psi["choice"] == "rule" ? std::string("decided by ψ's tests") : "learned choice " + psi["choice"].get<std::string>());
   out << "\n";
   const json& m = d["motion"];
   out << fmt("motion: %s  speed %.2f m/s  velocity (%.2f, %.2f)  omega %.2f rad/s  handler %s  kick %s (power %.2f)%s\n",

@@ -162,7 +162,7 @@ AcrossSeeds across(const std::vector<SeedResult>& seeds, std::size_t opponent) {
 std::string curve_column(const ExperimentConfig& e) {
   const std::string& learner = e.learner;
   if (learner == "cmaes") return e.starts.enabled() ? "mean_start_advantage" : "mean_goal_difference";
-  if (learner == "soccer-mdp") return "mean_reward";
+  if (learner == "soccer-mdp" || learner == "psi-mdp") return "mean_reward";
   if (learner == "actor-critic") return "reward";
   if (learner == "error-correction") return "mean_squared_error";
   return "";

@@ -20,6 +20,19 @@ std::uint64_t seed_of(const XmlFile& f, const tinyxml2::XMLElement& e) {
   return static_cast<std::uint64_t>(seed);
 }
 
+// The two tabular learners (value iteration or Q-learning) share their options; only the
+// step's length and the discount differ.
+LearnerKind tabular_kind(const std::string& name, double period, double gamma) {
+  return {name,
+          BudgetUnit::Matches,
+          {{"period", period, 0.1, 10.0},
+           {"gamma", gamma, 0.0, 0.9999},
+           {"epsilon", 0.15, 0.0, 1.0},
+           {"alpha", 0.2, 1e-6, 1.0},
+           {"min_visits", 10, 1, 1e6, true}},
+          {"value-iteration", "q-learning"}};
+}
+
 }  // namespace
 
 const std::vector<LearnerKind>& learner_kinds() {
@@ -42,14 +55,8 @@ const std::vector<LearnerKind>& learner_kinds() {
         {"sigma", 0.3, 1e-3, 5.0},
         {"hidden", 16, 0, 256, true}},
        {}},
-      {"soccer-mdp",
-       BudgetUnit::Matches,
-       {{"period", 0.5, 0.1, 10.0},
-        {"gamma", 0.95, 0.0, 0.9999},
-        {"epsilon", 0.15, 0.0, 1.0},
-        {"alpha", 0.2, 1e-6, 1.0},
-        {"min_visits", 10, 1, 1e6, true}},
-       {"value-iteration", "q-learning"}},
+      tabular_kind("soccer-mdp", 0.5, 0.95),
+      tabular_kind("psi-mdp", 1.0, 0.9),
   };
   return kinds;
 }

@@ -6,6 +6,7 @@
 
 #include "coulomb/learning/actor_critic_learner.h"
 #include "coulomb/learning/error_correction_learner.h"
+#include "coulomb/learning/psi_mdp_learner.h"
 #include "coulomb/learning/soccer_mdp_learner.h"
 
 namespace coulomb {
@@ -20,6 +21,7 @@ std::unique_ptr<OnlineLearner> make_online_learner(const ExperimentConfig& exper
       {"error-correction", make_error_correction_learner},
       {"actor-critic", make_actor_critic_learner},
       {"soccer-mdp", make_soccer_mdp_learner},
+      {"psi-mdp", make_psi_mdp_learner},
   };
   const auto it = registry.find(experiment.learner);
   if (it == registry.end()) throw std::invalid_argument("'" + experiment.learner + "' is not an online learner");

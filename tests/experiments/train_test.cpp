@@ -33,7 +33,7 @@ class TrainTest : public ::testing::Test {
   <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
   <tune parameters="charge.Shoot.kick.OppGoal"/>
   <tune parameters="psi.kick_ratio"/>
-  <matches per_evaluation="2" minutes="0.3" seed="1"/>
+  <matches per_evaluation="2" minutes="0.1" seed="1"/>
   <budget name="short" generations="2"/>
 </coulomb-experiment>
 )";

@@ -56,7 +56,15 @@ TEST(Cmaes, ANonFiniteFitnessStopsTheRunNamingTheEvaluation) {
 TEST(ThetaSearchSpace, EveryShippedExperimentTunesWhatItNames) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(COULOMB_SOURCE_DIR) + "/configs/experiments")) {
     const ExperimentConfig e = load_experiment(entry.path().string());
-    EXPECT_NO_THROW(ThetaSearchSpace(load_team_file(e.team).theta, e.include)) << entry.path();
+    const Theta theta = load_team_file(e.team).theta;
+    if (e.learner == "psi-mdp") {
+      // ψ's choices are no search space's (not learnable by a continuous learner): its <tune>
+      // names them, and only them.
+      for (std::size_t i = 0; i < theta.size(); ++i)
+        EXPECT_EQ(selected(theta.info(i).name, e.include), theta.info(i).family == ParamFamily::PsiChoice) << theta.info(i).name;
+      continue;
+    }
+    EXPECT_NO_THROW(ThetaSearchSpace(theta, e.include)) << entry.path();
   }
 }
 

@@ -11,6 +11,7 @@
 #include "coulomb/core/errors.h"
 #include "coulomb/learning/coach_teacher.h"
 #include "coulomb/learning/primary_reinforcement.h"
+#include "coulomb/learning/mdp.h"
 #include "coulomb/learning/soccer_mdp.h"
 
 namespace coulomb {
@@ -139,6 +140,59 @@ TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
     auto resumed = make_online_learner(e, start);
     resumed->load(after_one, "checkpoint");
     play(*resumed, 5, 0.3, 1);
+    EXPECT_EQ(resumed->save(), learner->save()) << method;
+  }
+}
+
+TEST(PsiMdpLearner, ChoosesAtPsisChoicePointsAndWritesItsPolicyIntoThetasPsiChoices) {
+  ExperimentConfig e = experiment("psi-mdp-vs-baseline.xml");
+  const TeamFile start = load_team_file(e.team);
+  for (const char* method : {"value-iteration", "q-learning"}) {
+    e.method = method;
+    e.options["min_visits"] = 1;  // a minute of play: act on every tried choice
+    auto learner = make_online_learner(e, start);
+    Match match(match_config(6, 1.0));
+    MetricRows rows;
+    int learned_cycles = 0, other_team_learned_cycles = 0;
+    learner->begin_match(match, 0);
+    while (match.step()) {
+      learner->after_cycle(match, rows);
+      for (int r = 0; r < 2 * kPlayersPerTeam; ++r) {
+        const PsiResult& psi = match.agent(r).trace().psi;
+        if (psi.choice_state >= 0 && psi.choice != PsiChoice::Rule) ++(r < kPlayersPerTeam ? learned_cycles : other_team_learned_cycles);
+      }
+    }
+    learner->end_match(match, rows);
+    EXPECT_GT(learned_cycles, 30) << method;  // its robots' choices were the learner's
+    EXPECT_EQ(other_team_learned_cycles, 0) << method;
+    EXPECT_GT(std::accumulate(rows.begin(), rows.end(), 0.0, [](double s, const auto& r) { return s + r[1]; }), 5.0);  // ψ decisions
+    // What it learned is ψ's choices and nothing else.
+    const Theta learned = learner->theta();
+    int chosen = 0;
+    for (std::size_t i = 0; i < learned.size(); ++i) {
+      if (learned.info(i).family == ParamFamily::PsiChoice) chosen += learned.value(i) != 0.0 ? 1 : 0;
+      else EXPECT_EQ(learned.value(i), start.theta.value(i)) << learned.info(i).name;
+    }
+    EXPECT_GT(chosen, 0) << method;
+    const std::string dir = testing::TempDir();
+    EXPECT_EQ(learner->export_files(dir), "");  // the starting tree
+    std::ifstream policy(dir + "/policy.csv");
+    std::string line;
+    std::getline(policy, line);
+    int rows_read = 0;
+    while (std::getline(policy, line)) {
+      const std::string state = line.substr(0, line.find(','));
+      EXPECT_EQ(learned.psi_choice(psi_choice_state_of(state)) == PsiChoice::Kick ? "kick" : "move",
+                line.substr(state.size() + 1, 4)) << line;
+      ++rows_read;
+    }
+    EXPECT_EQ(rows_read, chosen);
+    if (e.method == "value-iteration") EXPECT_NO_THROW(load_mdp(dir + "/psi-mdp.xml"));
+    const std::string after_one = learner->save();
+    play(*learner, 7, 0.3, 1);
+    auto resumed = make_online_learner(e, start);
+    resumed->load(after_one, "checkpoint");
+    play(*resumed, 7, 0.3, 1);
     EXPECT_EQ(resumed->save(), learner->save()) << method;
   }
 }

@@ -123,10 +123,50 @@ PsiResult held_for_a_blocked_clearance(PsiResult r) {
   return r;
 }
 
+bool aimed_into_opp_goal(const ArplWorld& world, double direction_deg) {
+  const ArplObject& goal = world.object(ObjectKind::OppGoal);
+  return goal.known() && goal.distance > 0.0 &&
+         std::abs(normalize_deg(direction_deg - goal.angle)) < rad_to_deg(std::atan(kGoalMouthHalf / goal.distance));
+}
+
+bool aimed_at_virtual_point(const ArplWorld& world, double direction_deg) {
+  const ArplObject& point = world.object(ObjectKind::VirtualPoint);
+  return point.known() && std::abs(normalize_deg(direction_deg - point.angle)) < kPassAimAngle;
+}
+
+// 0, 1 or 2: within `first`, within `second`, farther or unseen.
+int fuzzy_band(const ArplObject& o, FuzzyDistance first, FuzzyDistance second) {
+  if (!o.known()) return 2;
+  return o.fuzzy <= first ? 0 : (o.fuzzy <= second ? 1 : 2);
+}
+
 }  // namespace
 
+int psi_state_of(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta) {
+  if (atomic != AtomicDecision::MoveNKick && atomic != AtomicDecision::Kick) return -1;
+  if (world.owner != BallOwner::Me || world.role != Role::Player) return -1;
+  // Near the own goal the guards below decide (clearances, no turn past the goal): never learned.
+  const ArplObject& own_goal = world.object(ObjectKind::OwnGoal);
+  if (own_goal.known() && own_goal.distance < kSweepGuardRange) return -1;
+  const Vec2& kick = fields[static_cast<int>(VectorType::Kick)].vector;
+  if (kick.norm() == 0.0) return -1;
+  const double direction = vec_angle_deg(kick);
+  if (toward_own_goal(world, direction)) return -1;
+  PsiChoiceComponents c;
+  c.goal = fuzzy_band(world.object(ObjectKind::OppGoal), FuzzyDistance::Middle, FuzzyDistance::SoFar);
+  c.aim = aimed_into_opp_goal(world, direction) ? 0 : (aimed_at_virtual_point(world, direction) ? 1 : 2);
+  c.cone = cone_blocker(world, direction, theta.psi(PsiParam::ConeHalfAngle), theta.psi(PsiParam::ConeClearance)) >= 0 ? 1 : 0;
+  int nearest = -1;
+  for (int i = 0; i < slot_count(ObjectKind::Opponent); ++i) {
+    const ArplObject& o = world.object(ObjectKind::Opponent, i);
+    if (o.known() && (nearest < 0 || o.distance < world.object(ObjectKind::Opponent, nearest).distance)) nearest = i;
+  }
+  c.pressure = nearest < 0 ? 2 : fuzzy_band(world.object(ObjectKind::Opponent, nearest), FuzzyDistance::SoNear, FuzzyDistance::Near);
+  return psi_choice_state(c);
+}
+
 PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta,
-                        const KickerModel& lob) {
+                        const KickerModel& lob, std::optional<PsiChoice> forced) {
   PsiResult r;
   const Vec2& move = fields[static_cast<int>(VectorType::Move)].vector;
   const Vec2& kick = fields[static_cast<int>(VectorType::Kick)].vector;
@@ -150,7 +190,14 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
     r.reason = PsiReason::BallNotHeld;
     return r;
   }
-  if (atomic == AtomicDecision::MoveNKick && kick.norm() < theta.psi(PsiParam::KickRatio) * move.norm()) {
+  r.choice_state = psi_state_of(atomic, fields, world, theta);
+  if (r.choice_state >= 0) r.choice = forced.value_or(theta.psi_choice(r.choice_state));
+  if (r.choice == PsiChoice::Move) {
+    r.reason = PsiReason::LearnedMove;
+    return r;
+  }
+  const bool learned_kick = r.choice == PsiChoice::Kick;
+  if (atomic == AtomicDecision::MoveNKick && !learned_kick && kick.norm() < theta.psi(PsiParam::KickRatio) * move.norm()) {
     r.reason = PsiReason::MoveDominates;
     return r;
   }
@@ -203,12 +250,13 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
     r.reason = PsiReason::ConeBlocked;
     return r;
   }
-  if (r.blocking_slot >= 0) {
-    const std::optional<LobShot> shot = lob_over(world, direction, r.blocking_slot, lob);
-    if (!shot) {
-      r.reason = PsiReason::ConeBlocked;
-      return r;
-    }
+  const std::optional<LobShot> shot =
+      r.blocking_slot >= 0 ? lob_over(world, direction, r.blocking_slot, lob) : std::optional<LobShot>{};
+  if (r.blocking_slot >= 0 && !shot && !learned_kick) {
+    r.reason = PsiReason::ConeBlocked;
+    return r;
+  }
+  if (shot) {
     r.chosen = VectorType::Kick;
     r.decision_vector = kick;
     r.kick_power = std::min(1.0, shot->speed / lob.max_speed);
@@ -223,20 +271,17 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
   // A kick at the tree's virtual point (a pass) arrives there at the receiving speed: the
   // field's 1/r² would make the longest passes the weakest, and the point's saturated pull
   // (FieldModel::virtual_point_reach) kicked every pass at 6 m/s, past its receiver.
-  const ArplObject& point = world.object(ObjectKind::VirtualPoint);
-  if (point.known() && std::abs(normalize_deg(direction - point.angle)) < kPassAimAngle) {
-    r.kick_power = power_to_arrive(lob.pass_arrival_speed, point.distance, lob);
+  if (aimed_at_virtual_point(world, direction)) {
+    r.kick_power = power_to_arrive(lob.pass_arrival_speed, world.object(ObjectKind::VirtualPoint).distance, lob);
   }
   // A kick into the goal mouth (a shot) arrives at the line hard enough to beat a keeper: with
   // power from 1/r², the farther the shot, the softer it was (1-3 m/s from 5-9 m).
-  const ArplObject& goal = world.object(ObjectKind::OppGoal);
-  if (goal.known() && goal.distance > 0.0 &&
-      std::abs(normalize_deg(direction - goal.angle)) < rad_to_deg(std::atan(kGoalMouthHalf / goal.distance))) {
-    r.kick_power = std::max(r.kick_power, power_to_arrive(lob.shot_arrival_speed, goal.distance, lob));
+  if (aimed_into_opp_goal(world, direction)) {
+    r.kick_power = std::max(r.kick_power, power_to_arrive(lob.shot_arrival_speed, world.object(ObjectKind::OppGoal).distance, lob));
   }
   // The kicker points straight ahead (angle 0): fire only once the robot faces F_kick.
   r.kick = std::abs(direction) <= theta.psi(PsiParam::AimTolerance);
-  r.reason = r.kick ? PsiReason::KickChosen : PsiReason::Aiming;
+  r.reason = !r.kick ? PsiReason::Aiming : (r.blocking_slot >= 0 ? PsiReason::KickedIntoCone : PsiReason::KickChosen);
   return r;
 }
 

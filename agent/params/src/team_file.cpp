@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <sstream>
 
 #include "coulomb/core/atomic_write.h"
@@ -77,6 +78,8 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
       bounds.charge = parse_bounds(f, *e, "charge", bounds.charge);
       bounds.agent_charge = parse_bounds(f, *e, "agent_charge", bounds.agent_charge);
       bounds.risk = parse_bounds(f, *e, "risk", bounds.risk);
+    } else if (tag == "psi-choice") {
+      // values in the second pass, once θ exists
     } else if (tag == "strategy" || tag == "local") {
       auto& names = tag == "strategy" ? strategies : locals;
       const std::string name = f.attr(*e, "name");
@@ -144,6 +147,17 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
           set_checked(f, *c, theta, "charge." + name + "." + c->Name() + "." + a->Name(), q);
         }
       }
+    } else if (tag == "psi-choice") {
+      f.only_attrs(*e, {"state", "choice"});
+      const std::string state_name = f.attr(*e, "state");
+      const int state = psi_choice_state_of(state_name);
+      if (state < 0) f.fail(*e, "unknown ψ state '" + state_name + "' (goal.aim.cone.pressure, e.g. Near.Shot.Open.Free)");
+      const std::string choice_name = f.attr(*e, "choice");
+      const std::optional<PsiChoice> choice = psi_choice_from_string(choice_name);
+      // Rule is every state's default: a file names only the states a learner decided.
+      if (!choice || *choice == PsiChoice::Rule) f.fail(*e, "ψ choice '" + choice_name + "' must be 'kick' or 'move'");
+      if (theta.psi_choice(state) != PsiChoice::Rule) f.fail(*e, "ψ state '" + state_name + "' given twice");
+      theta.set_psi_choice(state, *choice);
     }
   }
   return team;
@@ -196,6 +210,9 @@ std::string team_file_to_xml(const TeamFile& team, const std::string& tree_refer
     }
     out << "  </local>\n";
   }
+  for (int state = 0; state < kPsiChoiceStates; ++state)
+    if (t.psi_choice(state) != PsiChoice::Rule)
+      out << "  <psi-choice state=\"" << psi_choice_state_name(state) << "\" choice=\"" << to_string(t.psi_choice(state)) << "\"/>\n";
   out << "</coulomb-team>\n";
   return out.str();
 }

@@ -38,6 +38,11 @@ Theta::Theta(std::vector<std::string> locals, std::vector<std::string> strategie
   arpl_base_ = values_.size();
   add("arpl.tangent", ParamFamily::Arpl, bounds_.arpl[0], bounds_.arpl[0].lower, false);
   add("arpl.farthest", ParamFamily::Arpl, bounds_.arpl[1], bounds_.arpl[1].upper, false);
+  // A choice, not a quantity: the ψ MDP learns these; a continuous search (CMA-ES, a gradient)
+  // has no step that turns one choice into another, so none may select them.
+  psi_choice_base_ = values_.size();
+  for (int s = 0; s < kPsiChoiceStates; ++s)
+    add("psi_choice." + psi_choice_state_name(s), ParamFamily::PsiChoice, {-1.0, 1.0}, 0.0, false);
 }
 
 int Theta::local_index(std::string_view name) const {
@@ -63,6 +68,8 @@ void Theta::set(std::size_t i, double v) {
   if (!std::isfinite(v) || !p.bounds.contains(v))
     throw std::out_of_range(p.name + " = " + std::to_string(v) + " is outside its bounds [" +
                             std::to_string(p.bounds.lower) + ", " + std::to_string(p.bounds.upper) + "]");
+  if (p.family == ParamFamily::PsiChoice && v != -1.0 && v != 0.0 && v != 1.0)
+    throw std::out_of_range(p.name + " = " + std::to_string(v) + " is not a choice (-1 move, 0 rule, 1 kick)");
   values_[i] = v;
 }
 
@@ -71,8 +78,12 @@ void Theta::set_values(const std::vector<double>& values) {
     throw std::invalid_argument("theta has " + std::to_string(values_.size()) + " parameters, got " +
                                 std::to_string(values.size()));
   // Check every value before changing any: a rejected vector leaves θ as it was.
-  for (std::size_t i = 0; i < values.size(); ++i)
-    if (!std::isfinite(values[i]) || !infos_[i].bounds.contains(values[i])) set(i, values[i]);  // throws
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const bool choice = infos_[i].family == ParamFamily::PsiChoice;
+    if (!std::isfinite(values[i]) || !infos_[i].bounds.contains(values[i]) ||
+        (choice && values[i] != -1.0 && values[i] != 0.0 && values[i] != 1.0))
+      set(i, values[i]);  // throws
+  }
   values_ = values;
 }
 

@@ -89,7 +89,8 @@ constexpr std::array<const char*, kAtomicDecisionCount> kAtomicNames{"Move", "Mo
 constexpr std::array<const char*, kPsiReasonCount> kPsiNames{"AtomicMovesOnly", "BallNotHeld", "MoveDominates",
                                                              "ConeBlocked",     "Aiming",      "KickChosen",
                                                              "Stopped",         "LobChosen",   "TowardOwnGoal",
-                                                             "Clearance",       "ClearedWide"};
+                                                             "Clearance",       "ClearedWide", "LearnedMove",
+                                                             "KickedIntoCone"};
 constexpr std::array<const char*, kLayerCount> kLayerNames{"Gate", "Transfer", "Predict", "WorldModel", "Decision"};
 constexpr std::array<const char*, kChannelCount> kChannelNames{"None", "Vision", "Encoders", "Referee",
                                                    "Intranet", "Motors", "Kicker"};

@@ -293,5 +293,84 @@ TEST(Psi, NearItsGoalARobotNeverTurnsTheBallPastIt) {
   EXPECT_NEAR(vec_angle_deg(far.decision_vector), 130.0, 1e-9);
 }
 
+// The ψ state names a choice point's situation: the goal's fuzzy band, where F_kick points,
+// ψ's own cone test and the nearest opponent's band.
+TEST(PsiChoicePoints, AStateSaysWhereTheGoalIsWhereTheKickGoesTheConeAndThePressure) {
+  const Theta theta = test::small_theta();
+  const ArplScale scale(0.26, 20.0);
+  auto state = [&](const ArplWorld& w) { return psi_choice_state_name(psi_state_of(AtomicDecision::Kick, kick_ahead(), w, theta)); };
+  ArplWorld w = holding_ball();
+  EXPECT_EQ(state(w), "Far.Other.Open.Free");  // nothing seen
+  test::place(w, ObjectKind::OppGoal, 0, scale.to_real(FuzzyDistance::Middle), 0.0);
+  EXPECT_EQ(state(w), "Near.Shot.Open.Free");
+  test::place(w, ObjectKind::OppGoal, 0, scale.to_real(FuzzyDistance::SoFar), 40.0);
+  test::place(w, ObjectKind::VirtualPoint, 0, 4.0, 5.0);
+  EXPECT_EQ(state(w), "Mid.Pass.Open.Free");
+  test::place(w, ObjectKind::Opponent, 1, scale.to_real(FuzzyDistance::SoNear), 3.0);  // in the cone, nearer than 1.5 m
+  EXPECT_EQ(state(w), "Mid.Pass.Closed.Pressed");
+  test::place(w, ObjectKind::Opponent, 1, scale.to_real(FuzzyDistance::Near), -90.0);
+  EXPECT_EQ(state(w), "Mid.Pass.Open.Marked");
+  // Not a choice point: an atomic that never kicks, the ball not mine, the keeper.
+  EXPECT_EQ(psi_state_of(AtomicDecision::MoveNHandleOn, kick_ahead(), w, theta), -1);
+  ArplWorld keeper = w;
+  keeper.role = Role::Goalie;
+  EXPECT_EQ(psi_state_of(AtomicDecision::Kick, kick_ahead(), keeper, theta), -1);
+  ArplWorld loose = w;
+  loose.owner = BallOwner::Free;
+  EXPECT_EQ(psi_state_of(AtomicDecision::Kick, kick_ahead(), loose, theta), -1);
+}
+
+TEST(PsiChoicePoints, ALearnedMoveKeepsTheBallWhereTheTestsWouldKick) {
+  Theta theta = test::small_theta();
+  const PsiResult rule = select_vector(AtomicDecision::Kick, kick_ahead(), holding_ball(), theta);
+  EXPECT_EQ(rule.reason, PsiReason::KickChosen);
+  EXPECT_EQ(rule.choice, PsiChoice::Rule);
+  EXPECT_EQ(psi_choice_state_name(rule.choice_state), "Far.Other.Open.Free");
+  theta.set_psi_choice(rule.choice_state, PsiChoice::Move);
+  const PsiResult learned = select_vector(AtomicDecision::Kick, kick_ahead(), holding_ball(), theta);
+  EXPECT_EQ(learned.reason, PsiReason::LearnedMove);
+  EXPECT_EQ(learned.choice, PsiChoice::Move);
+  EXPECT_EQ(learned.chosen, VectorType::Move);
+  EXPECT_FALSE(learned.kick);
+}
+
+TEST(PsiChoicePoints, ALearnedKickSkipsBothTestsAndKicksIntoAClosedConeNoLobClears) {
+  Theta theta = test::small_theta();
+  ArplWorld w = holding_ball();
+  test::place(w, ObjectKind::Opponent, 0, 1.0, 2.0);  // in the cone; no goal to lob at
+  const FieldSet f = fields({5.0, 0.0}, {3.0, 0.0});  // F_move dominates too
+  EXPECT_EQ(select_vector(AtomicDecision::MoveNKick, f, w, theta).reason, PsiReason::MoveDominates);
+  EXPECT_EQ(select_vector(AtomicDecision::Kick, f, w, theta).reason, PsiReason::ConeBlocked);
+  theta.set_psi_choice(psi_state_of(AtomicDecision::Kick, f, w, theta), PsiChoice::Kick);
+  for (AtomicDecision a : {AtomicDecision::MoveNKick, AtomicDecision::Kick}) {
+    const PsiResult r = select_vector(a, f, w, theta);
+    EXPECT_EQ(r.reason, PsiReason::KickedIntoCone);
+    EXPECT_EQ(r.chosen, VectorType::Kick);
+    EXPECT_TRUE(r.kick);
+    EXPECT_EQ(r.blocking_slot, slot_of(ObjectKind::Opponent, 0));
+  }
+}
+
+TEST(PsiChoicePoints, ALearnersForcedChoiceTakesThePlaceOfThetas) {
+  Theta theta = test::small_theta();
+  for (int s = 0; s < kPsiChoiceStates; ++s) theta.set_psi_choice(s, PsiChoice::Move);
+  EXPECT_EQ(select_vector(AtomicDecision::Kick, kick_ahead(), holding_ball(), theta, {}, PsiChoice::Kick).reason,
+            PsiReason::KickChosen);
+  const PsiResult rule = select_vector(AtomicDecision::Kick, kick_ahead(), holding_ball(), theta, {}, PsiChoice::Rule);
+  EXPECT_EQ(rule.reason, PsiReason::KickChosen);  // ψ's tests, as if θ had no choice
+  EXPECT_EQ(rule.choice, PsiChoice::Rule);
+}
+
+TEST(PsiChoicePoints, NearTheOwnGoalTheGuardsDecideNeverALearnedChoice) {
+  Theta theta = test::small_theta();
+  for (int s = 0; s < kPsiChoiceStates; ++s) theta.set_psi_choice(s, PsiChoice::Move);
+  ArplWorld w = holding_ball();
+  test::place(w, ObjectKind::OwnGoal, 0, 2.5, 180.0);  // right behind: a clearance
+  const PsiResult r = select_vector(AtomicDecision::Kick, kick_ahead(), w, theta, {}, PsiChoice::Move);
+  EXPECT_EQ(r.choice_state, -1);
+  EXPECT_EQ(r.reason, PsiReason::Clearance);
+  EXPECT_TRUE(r.kick);
+}
+
 }  // namespace
 }  // namespace coulomb

@@ -61,6 +61,28 @@ TEST(TeamFile, WriteThenReadGivesTheSameTheta) {
   EXPECT_EQ(back.name, t.name);
 }
 
+TEST(TeamFile, LearnedPsiChoicesAreReadAndWrittenStateByState) {
+  const std::string text = with(kTeam, "</coulomb-team>",
+                                "  <psi-choice state=\"Mid.Shot.Closed.Free\" choice=\"kick\"/>\n"
+                                "  <psi-choice state=\"Far.Pass.Open.Pressed\" choice=\"move\"/>\n</coulomb-team>");
+  const TeamFile t = parse_team_file(text, "team.xml", "/cfg");
+  EXPECT_EQ(t.theta.psi_choice(psi_choice_state_of("Mid.Shot.Closed.Free")), PsiChoice::Kick);
+  EXPECT_EQ(t.theta.psi_choice(psi_choice_state_of("Far.Pass.Open.Pressed")), PsiChoice::Move);
+  EXPECT_EQ(t.theta.psi_choice(psi_choice_state_of("Near.Shot.Open.Free")), PsiChoice::Rule);
+  const std::string back = team_file_to_xml(t, "tree.xml");
+  EXPECT_THAT(back, HasSubstr("<psi-choice state=\"Mid.Shot.Closed.Free\" choice=\"kick\"/>"));
+  EXPECT_TRUE(parse_team_file(back, "back.xml", "/cfg").theta == t.theta);
+  // A team with no learned choice writes none: the shipped files stay as they are.
+  EXPECT_THAT(team_file_to_xml(load_team_file(kBaseline), "t.xml"), ::testing::Not(HasSubstr("psi-choice")));
+
+  const std::string one = with(kTeam, "</coulomb-team>", "<psi-choice state=\"Mid.Shot.Closed.Free\" choice=\"kick\"/></coulomb-team>");
+  EXPECT_THAT(error_of(with(one, "Mid.Shot.Closed.Free", "Mid.Shot.Shut.Free")), HasSubstr("team.xml:11: unknown ψ state 'Mid.Shot.Shut.Free'"));
+  EXPECT_THAT(error_of(with(one, "choice=\"kick\"", "choice=\"rule\"")), HasSubstr("team.xml:11: ψ choice 'rule' must be 'kick' or 'move'"));
+  EXPECT_THAT(error_of(with(one, "choice=\"kick\"", "choice=\"kick\" power=\"1\"")), HasSubstr("team.xml:11:"));
+  EXPECT_THAT(error_of(with(one, "</coulomb-team>", "<psi-choice state=\"Mid.Shot.Closed.Free\" choice=\"move\"/></coulomb-team>")),
+              HasSubstr("team.xml:11: ψ state 'Mid.Shot.Closed.Free' given twice"));
+}
+
 TEST(TeamFile, NamesThatNeedEscapingSurviveTheRoundTrip) {
   TeamFile t = parse_team_file(with(kTeam, "name=\"t\"", "name=\"R&amp;D &quot;B&quot;\""), "team.xml", "/cfg");
   EXPECT_EQ(t.name, "R&D \"B\"");

@@ -18,8 +18,15 @@
 //     there at the kicker model's pass arrival speed; a kick into the opponent goal's mouth is
 //     a shot: at least the power that reaches the line at its shot arrival speed;
 //   - a cone closed by an opponent on a shot at the opponent goal is lobbed over when a
-//     ballistic flight clears that opponent and comes down under the bar (lob.h).
+//     ballistic flight clears that opponent and comes down under the bar (lob.h);
+//   - a field player's choice points (psi_choice.h: MoveNKick or Kick with the ball, the own
+//     goal 4 m away or more, F_kick not toward it) have a ψ state; where θ holds a learned
+//     choice for it (or a learner forces one), Move keeps the ball on F_move and Kick skips
+//     both tests: lobbed when a lob clears the blocker, else flat into the closed cone.
 #include "coulomb/decision/lob.h"
+#include <optional>
+
+#include "coulomb/params/psi_choice.h"
 #include "coulomb/params/theta.h"
 #include "coulomb/protocol/arpl_world.h"
 #include "coulomb/protocol/motion_command.h"
@@ -35,9 +42,16 @@ struct PsiResult {
   double kick_power{0.0};
   double kick_elevation_deg{0.0};  // 0: a flat kick
   int blocking_slot{-1};  // the object that closed the cone, for explanations
+  int choice_state{-1};   // the ψ state of a choice point (psi_choice.h), -1 elsewhere
+  PsiChoice choice{PsiChoice::Rule};  // what decided there: ψ's tests (Rule) or a learned choice
 };
 
+// The ψ state (psi_choice.h) when this cycle is one of ψ's choice points, else -1.
+int psi_state_of(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta);
+
+// `forced`: a learner's choice for whatever ψ state this cycle has (the ψ MDP exploring),
+// in place of θ's.
 PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta,
-                        const KickerModel& lob = {});
+                        const KickerModel& lob = {}, std::optional<PsiChoice> forced = std::nullopt);
 
 }  // namespace coulomb

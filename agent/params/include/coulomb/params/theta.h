@@ -1,7 +1,8 @@
 #pragma once
 // θ (DESIGN §4): the one typed, named, bounded parameter vector that learning tunes — charges
 // per (local decision, vector type, object kind), the agent charge q0, risk coefficients k_j
-// per (strategy, vector type), ψ's parameters and the ARPL class bounds. Learners see a flat
+// per (strategy, vector type), ψ's parameters, ψ's learned choices (psi_choice.h) and the
+// ARPL class bounds. Learners see a flat
 // vector of named, bounded entries; the agent reads it through typed accessors.
 #include <array>
 #include <cstddef>
@@ -10,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "coulomb/params/psi_choice.h"
 #include "coulomb/protocol/motion_command.h"
 #include "coulomb/protocol/object_kind.h"
 
@@ -21,10 +23,11 @@ struct Bounds {
   bool contains(double v) const { return v >= lower && v <= upper; }
 };
 
-enum class ParamFamily : std::uint8_t { Charge, AgentCharge, Risk, Psi, Arpl };
+enum class ParamFamily : std::uint8_t { Charge, AgentCharge, Risk, Psi, Arpl, PsiChoice };
 
 struct ParameterInfo {
-  std::string name;  // "charge.GotoBall.move.Ball", "risk.Attack.kick", "psi.kick_ratio", ...
+  std::string name;  // "charge.GotoBall.move.Ball", "risk.Attack.kick", "psi.kick_ratio",
+                     // "psi_choice.Near.Shot.Open.Free", ...
   ParamFamily family{ParamFamily::Charge};
   Bounds bounds;
   bool learnable{true};
@@ -56,7 +59,7 @@ struct ThetaBounds {
 class Theta {
  public:
   // The structure (locals, strategies, bounds) is fixed at construction; values start at 0
-  // for charges, 1 for q0 and k, and the lower bound for ψ and ARPL until set.
+  // for charges, 1 for q0 and k, the lower bound for ψ and ARPL, and Rule for ψ's choices.
   Theta(std::vector<std::string> locals, std::vector<std::string> strategies, ThetaBounds bounds = {});
 
   const std::vector<std::string>& locals() const { return locals_; }
@@ -73,6 +76,9 @@ class Theta {
   }
   double psi(PsiParam p) const { return values_[psi_base_ + static_cast<std::size_t>(p)]; }
   double arpl(ArplParam p) const { return values_[arpl_base_ + static_cast<std::size_t>(p)]; }
+  PsiChoice psi_choice(int state) const {
+    return static_cast<PsiChoice>(static_cast<int>(values_[psi_choice_base_ + static_cast<std::size_t>(state)]));
+  }
 
   void set_charge(int local, VectorType type, ObjectKind kind, double v) { set(charge_at(local, type, kind), v); }
   void set_agent_charge(double v) { set(agent_charge_, v); }
@@ -81,6 +87,9 @@ class Theta {
   }
   void set_psi(PsiParam p, double v) { set(psi_base_ + static_cast<std::size_t>(p), v); }
   void set_arpl(ArplParam p, double v) { set(arpl_base_ + static_cast<std::size_t>(p), v); }
+  void set_psi_choice(int state, PsiChoice c) {
+    set(psi_choice_base_ + static_cast<std::size_t>(state), static_cast<double>(static_cast<int>(c)));
+  }
 
   // Where the typed entries sit in the flat view (for gradients with respect to θ).
   std::size_t charge_index(int local, VectorType type, ObjectKind kind) const { return charge_at(local, type, kind); }
@@ -95,7 +104,8 @@ class Theta {
   const std::vector<double>& values() const { return values_; }
   const ParameterInfo& info(std::size_t i) const { return infos_.at(i); }
   int index_of(std::string_view name) const;  // -1 when unknown
-  // Throws std::out_of_range naming the parameter when v is outside its bounds or not finite.
+  // Throws std::out_of_range naming the parameter when v is outside its bounds or not finite,
+  // or, for a ψ choice, not one of -1 (Move), 0 (Rule), 1 (Kick).
   void set(std::size_t i, double v);
   void set_values(const std::vector<double>& values);
   void set_learnable(std::size_t i, bool learnable) { infos_.at(i).learnable = learnable; }
@@ -115,7 +125,7 @@ class Theta {
   ThetaBounds bounds_;
   std::vector<double> values_;
   std::vector<ParameterInfo> infos_;
-  std::size_t agent_charge_{0}, risk_base_{0}, psi_base_{0}, arpl_base_{0};
+  std::size_t agent_charge_{0}, risk_base_{0}, psi_base_{0}, arpl_base_{0}, psi_choice_base_{0};
 };
 
 }  // namespace coulomb

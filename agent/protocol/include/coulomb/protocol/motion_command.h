@@ -29,6 +29,8 @@ enum class PsiReason : std::uint8_t {
   TowardOwnGoal,    // the kick would go toward the own goal: never
   Clearance,        // near the own goal, behind or to be turned past: kicked at once, straight ahead
   ClearedWide,      // F_kick went toward the own goal: kicked at the nearest direction that does not
+  LearnedMove,      // the learned ψ choice (psi_choice.h) for this state keeps the ball
+  KickedIntoCone,   // the learned ψ choice kicks though the cone is closed and no lob clears it
   Count
 };
 constexpr int kPsiReasonCount = static_cast<int>(PsiReason::Count);

@@ -1,0 +1,60 @@
+#pragma once
+// What the two tabular learners (soccer_mdp_learner.h, psi_mdp_learner.h) share around their
+// table: the ε-greedy generator, each field player's pending step and the team's reward over
+// it, the period clock, a metrics row every 20 periods and one per match, the checkpoint text.
+// A subclass says what a state is and what acting on an action means.
+#include <array>
+#include <random>
+
+#include "coulomb/learning/online_learner.h"
+#include "coulomb/learning/primary_reinforcement.h"
+#include "coulomb/learning/tabular_learning.h"
+
+namespace coulomb {
+
+class TabularOnlineLearner : public OnlineLearner {
+ public:
+  TabularOnlineLearner(const ExperimentConfig& e, TabularSpace space);
+
+  std::vector<std::string> metric_names() const override;
+  std::size_t signal_metric() const override { return 2; }  // the mean reward per decision
+  std::string save() const override;
+  void load(const std::string& text, const std::string& source) override;
+
+ protected:
+  struct Pending {
+    int state{-1};
+    int action{-1};
+    double reward{0.0};
+  };
+
+  // Resets the steps, the period clock and the reward for a match in which the learner is `team`.
+  void begin(Match& match, int team);
+  // Adds this cycle's team reward to every pending step.
+  void collect(Match& match);
+  // True once a period has passed since the last time it was true (then the clock restarts).
+  bool period_over(const Match& match);
+  // After the period's decisions: a metrics row every 20 periods.
+  void count_period(const Match& match, MetricRows& rows);
+  // The pending steps end in the terminal match end; value iteration solves; a last row.
+  void finish(const Match& match, MetricRows& rows);
+  // Ends step `p` in `next`; a counted step is a decision of the metrics rows.
+  void learn(const Pending& p, int next, bool counted);
+
+  int robot(int player) const { return team_ * kPlayersPerTeam + player; }
+
+  TabularLearning table_;
+  double epsilon_;
+  std::mt19937_64 rng_;
+  std::array<Pending, kPlayersPerTeam> pending_{};
+  int team_{0};
+
+ private:
+  double period_;
+  PrimaryReinforcement reinforcement_;
+  TabularStats stats_;
+  double period_started_{0.0};
+  long periods_{0};
+};
+
+}  // namespace coulomb
