@@ -1,7 +1,7 @@
 coulomb_test(agent_core_tests SOURCES core/xml_file_test.cpp core/atomic_write_test.cpp core/number_text_test.cpp core/trig_test.cpp LIBS coulomb_agent_core)
 coulomb_test(agent_params_tests SOURCES params/theta_test.cpp params/team_file_test.cpp LIBS coulomb_agent_params)
 coulomb_test(agent_gate_tests SOURCES gate/gate_test.cpp gate/device_wire_test.cpp gate/udp_channels_test.cpp
-  gate/refbox_wire_test.cpp gate/refbox_client_test.cpp gate/intranet_seal_test.cpp gate/udp_intranet_test.cpp LIBS coulomb_agent_gate)
+  gate/refbox_wire_test.cpp gate/refbox_client_test.cpp gate/intranet_seal_test.cpp gate/udp_intranet_test.cpp gate/fixed_point_motors_test.cpp LIBS coulomb_agent_gate)
 coulomb_test(agent_transfer_tests
   SOURCES transfer/omni_wheel_test.cpp transfer/intranet_test.cpp transfer/referee_state_test.cpp
           transfer/transfer_layer_test.cpp

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "coulomb/gate/fixed_point_motors.h"
 #include "coulomb/gate/synthetic_camera.h"
 #include "coulomb/gate/udp_channels.h"
 #include "coulomb/gate/udp_intranet.h"
@@ -120,6 +121,7 @@ ChannelRegistry ChannelRegistry::with_builtin_channels() {
     c.key = IntranetKey::load(o.path("key"));
     return std::make_unique<UdpIntranetOutput>(std::move(c));
   });
+  add_fixed_point_motors(r);
   return r;
 }
 

@@ -10,6 +10,9 @@
 #include <string>
 
 #include "coulomb/core/errors.h"
+#include "coulomb/gate/device_wire.h"
+#include "coulomb/gate/fixed_point_motors.h"
+#include "coulomb/gate/udp_channels.h"
 
 namespace coulomb {
 namespace {
@@ -47,6 +50,43 @@ TEST(RobotConfig, SwappingADeviceIsOneLine) {
       "r.xml", registry());
   EXPECT_EQ(make_gate(c, registry())->channel_names(), (std::vector<std::string>{"in:synthetic", "out:udp-motors"}));
   EXPECT_EQ(c.checkpoint_path, "");  // none given: checkpoints stay in memory
+}
+
+// The thesis's motor-driver swap (ch. 6): another board with another wire protocol is one
+// line of the robot file; the stack, its layers and every other channel are the same.
+TEST(RobotConfig, TheMotorDriverIsSwappedByOneLineOfTheRobotFile) {
+  UdpSocket board = UdpSocket::bound({"127.0.0.1", 0});
+  const std::string port = std::to_string(board.local_port());
+  ActuatorCommand command;
+  command.wheel_speeds = {0.8, -1.25, 2.5};
+  command.handler_on = true;
+  std::vector<std::vector<std::uint8_t>> received;
+  for (const char* driver : {"udp-motors", "udp-motors-fixed"}) {
+    const RobotConfig c = parse_robot_config(
+        robot_file("  <player number=\"1\"/>\n  <input channel=\"synthetic\"/>\n  <output channel=\"" + std::string(driver) +
+                   "\" motors=\"127.0.0.1:" + port + "\"/>\n"),
+        "r.xml", registry());
+    const std::unique_ptr<Gate> gate = make_gate(c, registry());
+    EXPECT_EQ(gate->channel_names(), (std::vector<std::string>{"in:synthetic", std::string("out:") + driver}));
+    gate->open();
+    gate->write(command);
+    ASSERT_TRUE(board.wait_readable(2.0)) << driver;
+    std::vector<std::uint8_t> bytes(kMaxDeviceDatagramBytes + 1);
+    bool truncated = false;
+    const std::optional<std::size_t> n = board.receive(bytes.data(), bytes.size(), truncated);
+    ASSERT_TRUE(n);
+    bytes.resize(*n);
+    received.push_back(bytes);
+  }
+  // Each board reads its own protocol, and both read the same command.
+  const std::optional<DecodedDevice> own = decode_device(received[0].data(), received[0].size());
+  const std::optional<FixedMotorReading> fixed = decode_fixed_motor_frame(received[1].data(), received[1].size());
+  ASSERT_TRUE(own);
+  ASSERT_TRUE(fixed);
+  EXPECT_FALSE(decode_device(received[1].data(), received[1].size()));
+  const ActuatorCommand& sent = std::get<ActuatorCommand>(own->payload);
+  for (std::size_t w = 0; w < kWheelCount; ++w) EXPECT_NEAR(fixed->wheel_speeds[w], sent.wheel_speeds[w], 0.0005);
+  EXPECT_EQ(fixed->handler_on, sent.handler_on);
 }
 
 TEST(RobotConfig, TheIntranetKeyIsFoundBesideTheRobotFileAndMustBeTheOwnersOnly) {
