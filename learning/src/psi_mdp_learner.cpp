@@ -48,35 +48,35 @@ class PsiMdpLearner final : public TabularOnlineLearner {
   PsiMdpLearner(const ExperimentConfig& e, const TeamFile& start)
       : TabularOnlineLearner(e, psi_space()),
         start_(start),
+        step_period_(e.option("period")),
         owner_tests_(compile_tests(&SoccerAbstraction::owner_test, kSoccerOwners)),
         zone_tests_(compile_tests(&SoccerAbstraction::zone_test, kSoccerZones)) {}
 
   void begin_match(Match& match, int team) override {
     begin(match, team);
-    clear_overrides(match);
+    for (int i = 0; i < kPlayersPerTeam; ++i)
+      for (int s = 0; s < kPsiChoiceStates; ++s) draw_choice(match.agent(robot(i)), s);
   }
 
   void after_cycle(Match& match, MetricRows& rows) override {
     collect(match);
-    for (int i = 0; i < kPlayersPerTeam; ++i) {
-      Pending& p = pending_[static_cast<std::size_t>(i)];
-      if (!is_choice_state(p.state) && match.agent(robot(i)).trace().psi.choice_state >= 0) decide(match, robot(i), p);
-    }
-    if (!period_over(match)) return;
-    for (int i = 0; i < kPlayersPerTeam; ++i) decide(match, robot(i), pending_[static_cast<std::size_t>(i)]);
-    count_period(match, rows);
+    const double now = match.simulation().time();
+    for (int i = 0; i < kPlayersPerTeam; ++i) step(match.agent(robot(i)), match.referee().playing(), now, i);
+    if (period_over(match)) count_period(match, rows);
   }
 
   void end_match(Match& match, MetricRows& rows) override {
-    clear_overrides(match);
+    for (int i = 0; i < kPlayersPerTeam; ++i) settle(pending_[static_cast<std::size_t>(i)], i);
     finish(match, rows);
   }
 
+  // The policy where it has an action; elsewhere the starting team's choice (Rule, or what an
+  // earlier run learned) stands.
   Theta theta() const override {
     Theta t = start_.theta;
     for (int s = 0; s < kPsiChoiceStates; ++s) {
       const int a = table_.greedy(s);
-      t.set_psi_choice(s, a == kKick ? PsiChoice::Kick : (a == kMove ? PsiChoice::Move : PsiChoice::Rule));
+      if (a >= 0) t.set_psi_choice(s, a == kKick ? PsiChoice::Kick : PsiChoice::Move);
     }
     return t;
   }
@@ -97,45 +97,60 @@ class PsiMdpLearner final : public TabularOnlineLearner {
   }
 
  private:
-  void clear_overrides(Match& match) {
-    for (int i = 0; i < kPlayersPerTeam; ++i) match.agent(robot(i)).set_psi_override(std::nullopt);
-  }
-
   int state_of(const CycleTrace& trace) const {
     if (trace.psi.choice_state >= 0) return trace.psi.choice_state;
     return kPsiChoiceStates + first_true(owner_tests_, trace.world) * kSoccerZones + first_true(zone_tests_, trace.world);
   }
 
-  // What ψ's own tests would choose on this cycle's inputs: the behaviour where the policy
-  // has nothing yet, as the exported team (Rule there) behaves.
-  static int rule_action(const AgentStack& agent) {
-    const CycleTrace& t = agent.trace();
-    const PsiResult rule = select_vector(t.decision.atomic, t.fields, t.world, agent.team().theta, agent.low_level().lob(), PsiChoice::Rule);
-    return rule.chosen == VectorType::Kick ? kKick : kMove;
+  // The robot's θ holds the learner's behaviour: per ψ state, ε-greedy over Move and Kick, the
+  // policy's action otherwise, the starting team's choice where the policy has none. A state's
+  // entry changes only when no step of that robot is in it, so what ψ does in a step is the
+  // step's action from its first cycle.
+  void draw_choice(AgentStack& agent, int s) {
+    const int a = table_.choose(s, -1, epsilon_, rng_);
+    agent.theta().set_psi_choice(s, a == kKick ? PsiChoice::Kick : (a == kMove ? PsiChoice::Move : start_.theta.psi_choice(s)));
   }
 
-  void decide(Match& match, int robot, Pending& p) {
-    AgentStack& agent = match.agent(robot);
-    const CycleTrace& trace = agent.trace();
-    if (!match.referee().playing() || trace.world.role != Role::Player) {
-      p = Pending{};  // a stoppage or the keeper: ψ's tests decide, nothing is learned
-      agent.set_psi_override(std::nullopt);
+  // A step at a choice point where ψ's tests decide counts as Kick if the robot kicked in it.
+  void settle(Pending& p, int player) {
+    if (p.state >= 0 && ruled_[static_cast<std::size_t>(player)]) p.action = kicked_[static_cast<std::size_t>(player)] ? kKick : kMove;
+  }
+
+  // A step ends at a stoppage (the episode's end: a goal's reward stays with the step that
+  // scored it), at another choice point, or `period` seconds after it began.
+  void step(AgentStack& agent, bool playing, double now, int player) {
+    const auto i = static_cast<std::size_t>(player);
+    Pending& p = pending_[i];
+    const CycleTrace& t = agent.trace();
+    if (p.state >= 0 && t.psi.kick) kicked_[i] = true;
+    if (!playing || t.world.role != Role::Player) {
+      settle(p, player);
+      if (p.state >= 0) learn(p, table_.end(), is_choice_state(p.state));
+      p = Pending{};
       return;
     }
-    const int s = state_of(trace);
-    if (p.state >= 0) learn(p, s, is_choice_state(p.state));  // the decisions counted are ψ's choices
-    if (!is_choice_state(s)) {
-      p = {s, kPlay, 0.0};
-      agent.set_psi_override(std::nullopt);
-      return;
+    const int s = state_of(t);
+    if (p.state >= 0 && now - step_started_[i] < step_period_ && !(is_choice_state(s) && s != p.state)) return;
+    if (p.state >= 0) {
+      settle(p, player);
+      learn(p, s, is_choice_state(p.state));
+      if (is_choice_state(p.state) && p.state != s) draw_choice(agent, p.state);
     }
-    const int a = table_.choose(s, rule_action(agent), epsilon_, rng_);
-    p = {s, a, 0.0};
-    agent.set_psi_override(a == kKick ? PsiChoice::Kick : PsiChoice::Move);
+    p = {s, kPlay, 0.0};
+    ruled_[i] = false;
+    kicked_[i] = t.psi.kick;
+    if (is_choice_state(s)) {
+      ruled_[i] = t.psi.choice == PsiChoice::Rule;
+      p.action = t.psi.choice == PsiChoice::Kick ? kKick : kMove;
+    }
+    step_started_[i] = now;
   }
 
   TeamFile start_;
+  double step_period_;
   std::vector<Condition> owner_tests_, zone_tests_;
+  std::array<double, kPlayersPerTeam> step_started_{};
+  std::array<bool, kPlayersPerTeam> ruled_{}, kicked_{};
 };
 
 }  // namespace

@@ -98,7 +98,10 @@ class SoccerMdpLearner final : public TabularOnlineLearner {
     const bool in_scope = match.referee().playing() && trace.world.role == Role::Player &&
                           ((abstraction_.strategies() >> trace.decision.strategy) & 1u) != 0;
     if (!in_scope) {
-      // Outside the MDP's strategies the tree decides; the pending step ends unlearned.
+      // A stoppage ends the episode: the step is learned into the terminal state, so a goal's
+      // reward, collected in the cycle it fell, stays with the step that scored it. Outside the
+      // MDP's strategies in play the tree decides, and the pending step ends unlearned.
+      if (p.state >= 0 && !match.referee().playing()) learn(p, table_.end(), true);
       p = Pending{};
       agent.set_local_override({});
       return;

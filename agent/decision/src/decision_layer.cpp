@@ -31,7 +31,7 @@ ChargeSet DecisionLayer::charges(const TreeDecision& d, const BravityCoeffData& 
 }
 
 const MotionCommand& DecisionLayer::low(const TreeDecision& d, const FieldSet& fields, const ArplWorld& world) {
-  psi_ = select_vector(d.atomic, fields, world, *theta_, model_.lob(), psi_override_);
+  psi_ = select_vector(d.atomic, fields, world, *theta_, model_.lob());
   motion_ = make_motion(d.atomic, psi_, world, *theta_, model_,
                         place_to_arrive_at(fields[static_cast<int>(VectorType::Move)], world));
   return motion_;

@@ -166,7 +166,7 @@ int psi_state_of(AtomicDecision atomic, const FieldSet& fields, const ArplWorld&
 }
 
 PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta,
-                        const KickerModel& lob, std::optional<PsiChoice> forced) {
+                        const KickerModel& lob) {
   PsiResult r;
   const Vec2& move = fields[static_cast<int>(VectorType::Move)].vector;
   const Vec2& kick = fields[static_cast<int>(VectorType::Kick)].vector;
@@ -191,7 +191,7 @@ PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const Arp
     return r;
   }
   r.choice_state = psi_state_of(atomic, fields, world, theta);
-  if (r.choice_state >= 0) r.choice = forced.value_or(theta.psi_choice(r.choice_state));
+  if (r.choice_state >= 0) r.choice = theta.psi_choice(r.choice_state);
   if (r.choice == PsiChoice::Move) {
     r.reason = PsiReason::LearnedMove;
     return r;

@@ -351,22 +351,12 @@ TEST(PsiChoicePoints, ALearnedKickSkipsBothTestsAndKicksIntoAClosedConeNoLobClea
   }
 }
 
-TEST(PsiChoicePoints, ALearnersForcedChoiceTakesThePlaceOfThetas) {
-  Theta theta = test::small_theta();
-  for (int s = 0; s < kPsiChoiceStates; ++s) theta.set_psi_choice(s, PsiChoice::Move);
-  EXPECT_EQ(select_vector(AtomicDecision::Kick, kick_ahead(), holding_ball(), theta, {}, PsiChoice::Kick).reason,
-            PsiReason::KickChosen);
-  const PsiResult rule = select_vector(AtomicDecision::Kick, kick_ahead(), holding_ball(), theta, {}, PsiChoice::Rule);
-  EXPECT_EQ(rule.reason, PsiReason::KickChosen);  // ψ's tests, as if θ had no choice
-  EXPECT_EQ(rule.choice, PsiChoice::Rule);
-}
-
 TEST(PsiChoicePoints, NearTheOwnGoalTheGuardsDecideNeverALearnedChoice) {
   Theta theta = test::small_theta();
   for (int s = 0; s < kPsiChoiceStates; ++s) theta.set_psi_choice(s, PsiChoice::Move);
   ArplWorld w = holding_ball();
   test::place(w, ObjectKind::OwnGoal, 0, 2.5, 180.0);  // right behind: a clearance
-  const PsiResult r = select_vector(AtomicDecision::Kick, kick_ahead(), w, theta, {}, PsiChoice::Move);
+  const PsiResult r = select_vector(AtomicDecision::Kick, kick_ahead(), w, theta);
   EXPECT_EQ(r.choice_state, -1);
   EXPECT_EQ(r.reason, PsiReason::Clearance);
   EXPECT_TRUE(r.kick);

@@ -4,14 +4,17 @@
 // F_move, and 12 context states (owner Me-without-a-choice | Teammate | Opponent | Loose, by
 // zone Attack | Defence | Midfield, as the soccer MDP tests them) for the play in between.
 // Its actions: Move or Kick in a ψ state, Play (no choice) in a context state.
-//   - Every `period` seconds each field player's step ends and the next begins: in a ψ state
-//     the learner forces its choice (ε-greedy; where the policy knows nothing yet, the choice
-//     ψ's own tests make), held to the period's end, so a kick's goal falls inside its step;
-//   - a robot in a context state that reaches a choice point ends its step at once, so the
-//     choice is the learner's from the first cycle;
-//   - the reward is the team's primary reinforcement over the step; a match end is terminal.
-// The policy becomes θ's psi_choice entries (the exported params.xml): Move or Kick in every
-// ψ state the policy decides, Rule in the others. Also writes policy.csv and, for value
+//   - The learner acts through its robots' θ: each robot's psi_choice entry for a state is
+//     drawn ε-greedily (the policy's action, else the starting team's choice, usually ψ's
+//     tests) and redrawn only when a step of that robot leaves the state, so ψ applies a
+//     step's action from the step's first cycle;
+//   - a robot's step ends at another choice point, `period` seconds after it began, or at a
+//     stoppage or the match end, both terminal (a goal's reward stays with the step that
+//     scored it); a kick's outcome within the period falls inside its step;
+//   - a step where ψ's tests decided counts as Kick if the robot kicked in it, else Move;
+//   - the reward is the team's primary reinforcement over the step.
+// The policy becomes θ's psi_choice entries (the exported params.xml) in every ψ state it
+// decides; the others keep the starting team's. Also writes policy.csv and, for value
 // iteration, psi-mdp.xml (the estimated model, for `coulomb mdp solve`).
 #include <memory>
 

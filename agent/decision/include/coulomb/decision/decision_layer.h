@@ -28,8 +28,6 @@ class DecisionLayer {
   void set_tree(std::shared_ptr<const DecisionTree> tree) { tree_ = std::move(tree); }
   // A learner's command, not layer state: it survives restarts.
   void set_local_override(const LocalOverride& o) { override_ = o; }
-  // A learner's ψ choice for every ψ state (the ψ MDP exploring); nullopt: θ's choices.
-  void set_psi_override(std::optional<PsiChoice> c) { psi_override_ = c; }
   // A branched match's layer: `other`'s tree, override and last outputs, reading `theta` (the
   // branched stack's own).
   DecisionLayer(const DecisionLayer& other, const Theta& theta) : DecisionLayer(other) { theta_ = &theta; }
@@ -40,7 +38,6 @@ class DecisionLayer {
   const Theta* theta_;
   LowLevelModel model_;
   LocalOverride override_;
-  std::optional<PsiChoice> psi_override_;
   TreeDecision decision_;
   PsiResult psi_;
   MotionCommand motion_;

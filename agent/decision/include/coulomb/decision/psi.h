@@ -21,11 +21,10 @@
 //     ballistic flight clears that opponent and comes down under the bar (lob.h);
 //   - a field player's choice points (psi_choice.h: MoveNKick or Kick with the ball, the own
 //     goal 4 m away or more, F_kick not toward it) have a ψ state; where θ holds a learned
-//     choice for it (or a learner forces one), Move keeps the ball on F_move and Kick skips
-//     both tests: lobbed when a lob clears the blocker, else flat into the closed cone.
+//     choice for it, Move keeps the ball on F_move and Kick skips both tests (the kicker still
+//     fires only once aimed): lobbed when a lob clears the blocker, else flat into the closed
+//     cone. A learner explores by changing its robots' θ choices.
 #include "coulomb/decision/lob.h"
-#include <optional>
-
 #include "coulomb/params/psi_choice.h"
 #include "coulomb/params/theta.h"
 #include "coulomb/protocol/arpl_world.h"
@@ -49,9 +48,7 @@ struct PsiResult {
 // The ψ state (psi_choice.h) when this cycle is one of ψ's choice points, else -1.
 int psi_state_of(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta);
 
-// `forced`: a learner's choice for whatever ψ state this cycle has (the ψ MDP exploring),
-// in place of θ's.
 PsiResult select_vector(AtomicDecision atomic, const FieldSet& fields, const ArplWorld& world, const Theta& theta,
-                        const KickerModel& lob = {}, std::optional<PsiChoice> forced = std::nullopt);
+                        const KickerModel& lob = {});
 
 }  // namespace coulomb

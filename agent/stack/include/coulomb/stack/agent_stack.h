@@ -75,8 +75,6 @@ class AgentStack {
   const DecisionTree& tree() const { return decision_.tree(); }
   // A learner picks the Local decision for some strategies (see LocalOverride).
   void set_local_override(const LocalOverride& o) { decision_.set_local_override(o); }
-  // A learner forces ψ's choice at every choice point (see DecisionLayer::set_psi_override).
-  void set_psi_override(std::optional<PsiChoice> c) { decision_.set_psi_override(c); }
   const Supervisor& supervisor() const { return supervisor_; }  // running() is thread-safe
   const EventLog& events() const { return events_; }
   const ArplScale& arpl() const { return world_model_.scale(); }
