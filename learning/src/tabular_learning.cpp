@@ -46,7 +46,10 @@ double TabularLearning::learn(int s, int a, double reward, int next) {
     for (int b : options(next)) future = std::max(future, q_[sa(next, b)]);
   }
   const double td = reward + gamma_ * future - q_[sa(s, a)];
-  if (!std::isfinite(td)) throw LearningDiverged("Q's TD error is not finite in state " + space_.state_names[static_cast<std::size_t>(s)]);
+  ++updates_;
+  if (!std::isfinite(td))
+    throw LearningDiverged("update " + std::to_string(updates_) + ": Q's TD error is not finite in state " +
+                           space_.state_names[static_cast<std::size_t>(s)]);
   q_[sa(s, a)] += alpha_ * td;
   return std::abs(td);
 }

@@ -149,6 +149,7 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
       }
     } else if (tag == "psi-choice") {
       f.only_attrs(*e, {"state", "choice"});
+      if (e->FirstChild() != nullptr) f.fail(*e, "<psi-choice> holds nothing but its attributes");
       const std::string state_name = f.attr(*e, "state");
       const int state = psi_choice_state_of(state_name);
       if (state < 0) f.fail(*e, "unknown ψ state '" + state_name + "' (goal.aim.cone.pressure, e.g. Near.Shot.Open.Free)");

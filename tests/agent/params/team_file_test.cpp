@@ -79,6 +79,8 @@ TEST(TeamFile, LearnedPsiChoicesAreReadAndWrittenStateByState) {
   EXPECT_THAT(error_of(with(one, "Mid.Shot.Closed.Free", "Mid.Shot.Shut.Free")), HasSubstr("team.xml:11: unknown ψ state 'Mid.Shot.Shut.Free'"));
   EXPECT_THAT(error_of(with(one, "choice=\"kick\"", "choice=\"rule\"")), HasSubstr("team.xml:11: ψ choice 'rule' must be 'kick' or 'move'"));
   EXPECT_THAT(error_of(with(one, "choice=\"kick\"", "choice=\"kick\" power=\"1\"")), HasSubstr("team.xml:11:"));
+  EXPECT_THAT(error_of(with(one, "choice=\"kick\"/>", "choice=\"kick\">hard</psi-choice>")),
+              HasSubstr("team.xml:11: <psi-choice> holds nothing but its attributes"));
   EXPECT_THAT(error_of(with(one, "</coulomb-team>", "<psi-choice state=\"Mid.Shot.Closed.Free\" choice=\"move\"/></coulomb-team>")),
               HasSubstr("team.xml:11: ψ state 'Mid.Shot.Closed.Free' given twice"));
 }

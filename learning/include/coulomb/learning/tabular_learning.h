@@ -71,6 +71,7 @@ class TabularLearning {
   TabularSpace space_;
   bool q_learning_;
   double gamma_, alpha_, min_visits_;
+  long updates_{0};  // Q updates since the learner was made, for the divergence message
   std::vector<double> counts_;       // [s][a][s'], s' = end() for the match end
   std::vector<double> reward_sums_;  // [s][a]
   std::vector<double> q_;            // [s][a]

@@ -11,8 +11,8 @@
 // (with the shipped ARPL bounds, 0.26 m and 20 m: Middle ends at 3.9 m, SoFar at 6.8 m,
 // SoNear at 1.3 m, Near at 2.3 m; centre distances).
 // 3 x 3 x 2 x 3 = 54 states. Each holds one choice: Rule (ψ's tests decide, the default), Move
-// (keep the ball on F_move) or Kick (kick along F_kick now: lobbed over a blocker when a lob
-// clears it, else flat).
+// (keep the ball on F_move) or Kick (take F_kick without ψ's tests, firing once aimed: lobbed
+// over a blocker when a lob clears it, else flat).
 #include <cstdint>
 #include <optional>
 #include <string>
