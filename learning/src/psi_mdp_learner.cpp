@@ -48,7 +48,6 @@ class PsiMdpLearner final : public TabularOnlineLearner {
   PsiMdpLearner(const ExperimentConfig& e, const TeamFile& start)
       : TabularOnlineLearner(e, psi_space()),
         start_(start),
-        step_period_(e.option("period")),
         owner_tests_(compile_tests(&SoccerAbstraction::owner_test, kSoccerOwners)),
         zone_tests_(compile_tests(&SoccerAbstraction::zone_test, kSoccerZones)) {}
 
@@ -130,7 +129,7 @@ class PsiMdpLearner final : public TabularOnlineLearner {
       return;
     }
     const int s = state_of(t);
-    if (p.state >= 0 && now - step_started_[i] < step_period_ && !(is_choice_state(s) && s != p.state)) return;
+    if (p.state >= 0 && now - step_started_[i] < period() && !(is_choice_state(s) && s != p.state)) return;
     if (p.state >= 0) {
       settle(p, player);
       learn(p, s, is_choice_state(p.state));
@@ -147,7 +146,6 @@ class PsiMdpLearner final : public TabularOnlineLearner {
   }
 
   TeamFile start_;
-  double step_period_;
   std::vector<Condition> owner_tests_, zone_tests_;
   std::array<double, kPlayersPerTeam> step_started_{};
   std::array<bool, kPlayersPerTeam> ruled_{}, kicked_{};

@@ -42,6 +42,7 @@ class TabularOnlineLearner : public OnlineLearner {
   void learn(const Pending& p, int next, bool counted);
 
   int robot(int player) const { return team_ * kPlayersPerTeam + player; }
+  double period() const { return period_; }  // the experiment's `period` option, seconds
 
   TabularLearning table_;
   double epsilon_;
