@@ -60,7 +60,7 @@ class PsiMdpLearner final : public TabularOnlineLearner {
   void after_cycle(Match& match, MetricRows& rows) override {
     collect(match);
     const double now = match.simulation().time();
-    for (int i = 0; i < kPlayersPerTeam; ++i) step(match.agent(robot(i)), match.referee().playing(), now, i);
+    for (int i = 0; i < kPlayersPerTeam; ++i) step(match, robot(i), now, i);
     if (period_over(match)) count_period(match, rows);
   }
 
@@ -115,21 +115,28 @@ class PsiMdpLearner final : public TabularOnlineLearner {
     if (p.state >= 0 && ruled_[static_cast<std::size_t>(player)]) p.action = kicked_[static_cast<std::size_t>(player)] ? kKick : kMove;
   }
 
-  // A step ends at a stoppage (the episode's end: a goal's reward stays with the step that
-  // scored it), at another choice point, or `period` seconds after it began.
-  void step(AgentStack& agent, bool playing, double now, int player) {
+  // A step ends in the stoppage's state at a stoppage (tabular_online_learner.h), at another
+  // choice point, or `period` seconds after it began; a stoppage's step ends when play resumes.
+  void step(Match& match, int robot, double now, int player) {
     const auto i = static_cast<std::size_t>(player);
     Pending& p = pending_[i];
+    AgentStack& agent = match.agent(robot);
     const CycleTrace& t = agent.trace();
     if (p.state >= 0 && t.psi.kick) kicked_[i] = true;
-    if (!playing || t.world.role != Role::Player) {
-      settle(p, player);
-      if (p.state >= 0) learn(p, table_.end(), is_choice_state(p.state));
+    if (t.world.role != Role::Player) {
       p = Pending{};
       return;
     }
+    if (!match.referee().playing()) {
+      if (!is_stoppage(p.state)) settle(p, player);
+      const int ended = p.state;
+      stop(p, match, is_choice_state(ended));
+      if (is_choice_state(ended)) draw_choice(agent, ended);
+      ruled_[i] = false;
+      return;
+    }
     const int s = state_of(t);
-    if (p.state >= 0 && now - step_started_[i] < period() && !(is_choice_state(s) && s != p.state)) return;
+    if (p.state >= 0 && !is_stoppage(p.state) && now - step_started_[i] < period() && !(is_choice_state(s) && s != p.state)) return;
     if (p.state >= 0) {
       settle(p, player);
       learn(p, s, is_choice_state(p.state));

@@ -49,11 +49,14 @@ class SoccerMdpLearner final : public TabularOnlineLearner {
 
   void after_cycle(Match& match, MetricRows& rows) override {
     collect(match);
-    // A change of owner ends a robot's step at once: Shoot must not outlive the ball.
+    // A stoppage ends a robot's step at once, and play resuming ends the stoppage's; so does a
+    // change of owner: Shoot must not outlive the ball.
+    const bool playing = match.referee().playing();
     for (int i = 0; i < kPlayersPerTeam; ++i) {
       Pending& p = pending_[static_cast<std::size_t>(i)];
-      if (p.state >= 0 && SoccerAbstraction::components(abstraction_.state(match.agent(robot(i)).trace().world)).owner !=
-                              SoccerAbstraction::components(p.state).owner)
+      const bool boundary = is_stoppage(p.state) ? playing || p.resumed : !playing;
+      if (boundary || (p.state >= 0 && SoccerAbstraction::components(abstraction_.state(match.agent(robot(i)).trace().world)).owner !=
+                                            SoccerAbstraction::components(p.state).owner))
         decide(match, robot(i), p);
     }
     if (!period_over(match)) return;
@@ -95,14 +98,18 @@ class SoccerMdpLearner final : public TabularOnlineLearner {
   void decide(Match& match, int robot, Pending& p) {
     AgentStack& agent = match.agent(robot);
     const CycleTrace& trace = agent.trace();
-    const bool in_scope = match.referee().playing() && trace.world.role == Role::Player &&
-                          ((abstraction_.strategies() >> trace.decision.strategy) & 1u) != 0;
-    if (!in_scope) {
-      // A stoppage ends the episode: the step is learned into the terminal state, so a goal's
-      // reward, collected in the cycle it fell, stays with the step that scored it. Outside the
-      // MDP's strategies in play the tree decides, and the pending step ends unlearned.
-      if (p.state >= 0 && !match.referee().playing()) learn(p, table_.end(), true);
-      p = Pending{};
+    if (trace.world.role == Role::Player && !match.referee().playing()) {
+      // Into the stoppage's state (tabular_online_learner.h): a goal's reward, collected in the
+      // cycle it fell, stays with the step that scored it.
+      stop(p, match, true);
+      agent.set_local_override({});
+      return;
+    }
+    if (trace.world.role != Role::Player || ((abstraction_.strategies() >> trace.decision.strategy) & 1u) == 0) {
+      // Outside the MDP's strategies the tree decides: a step in play ends unlearned, a
+      // stoppage's step waits for the first state the MDP acts in.
+      if (is_stoppage(p.state)) p.resumed = true;
+      else p = Pending{};
       agent.set_local_override({});
       return;
     }

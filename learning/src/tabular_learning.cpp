@@ -132,7 +132,9 @@ void TabularLearning::solve() {
 
 std::vector<double> TabularLearning::metrics_row(double seconds, const TabularStats& stats) const {
   const std::vector<int> p = policy();
-  const auto decided = std::count_if(p.begin(), p.end(), [](int a) { return a >= 0; });
+  // A state with one action (a stoppage's Restart, ψ's context) is no decision.
+  long decided = 0;
+  for (int s = 0; s < states(); ++s) decided += p[static_cast<std::size_t>(s)] >= 0 && options(s).size() > 1 ? 1 : 0;
   const double mean_reward = stats.decisions > 0 ? stats.reward / stats.decisions : 0.0;
   const double fourth = q_learning_ ? (stats.td_updates > 0 ? stats.abs_td / stats.td_updates : 0.0) : visited_pairs();
   return {seconds, static_cast<double>(stats.decisions), mean_reward, fourth, static_cast<double>(decided)};

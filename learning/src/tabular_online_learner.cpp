@@ -1,13 +1,50 @@
 #include "tabular_online_learner.h"
 
+#include <algorithm>
+
 #include "coulomb/learning/learner_state.h"
 
 namespace coulomb {
+namespace {
 
-TabularOnlineLearner::TabularOnlineLearner(const ExperimentConfig& e, TabularSpace space)
-    : table_(std::move(space), e.method == "q-learning", e.option("gamma"), e.option("alpha"), e.option("min_visits")),
+// The restarts a stoppage leads to, each taken by one side (a dropped ball by neither).
+constexpr std::array<SetPiece, 6> kSidedRestarts{SetPiece::KickOff, SetPiece::FreeKick, SetPiece::GoalKick,
+                                                 SetPiece::ThrowIn, SetPiece::Corner,   SetPiece::Penalty};
+constexpr int kStoppageStates = 2 * static_cast<int>(kSidedRestarts.size()) + 1;
+
+const char* restart_name(SetPiece p) {
+  switch (p) {
+    case SetPiece::KickOff: return "KickOff";
+    case SetPiece::FreeKick: return "FreeKick";
+    case SetPiece::GoalKick: return "GoalKick";
+    case SetPiece::ThrowIn: return "ThrowIn";
+    case SetPiece::Corner: return "Corner";
+    case SetPiece::Penalty: return "Penalty";
+    default: return "DroppedBall";
+  }
+}
+
+TabularSpace with_stoppages(TabularSpace space) {
+  const int first = static_cast<int>(space.state_names.size());
+  const int restart = static_cast<int>(space.action_names.size());
+  for (SetPiece p : kSidedRestarts)
+    for (const char* side : {"Ours", "Theirs"}) space.state_names.push_back(std::string("Stoppage.") + restart_name(p) + "." + side);
+  space.state_names.push_back("Stoppage.DroppedBall");
+  space.action_names.push_back("Restart");
+  space.available = [in_play = space.available, first, restart](int s, int a) {
+    return s >= first ? a == restart : a != restart && in_play(s, a);
+  };
+  return space;
+}
+
+}  // namespace
+
+TabularOnlineLearner::TabularOnlineLearner(const ExperimentConfig& e, TabularSpace in_play)
+    : table_(with_stoppages(in_play), e.method == "q-learning", e.option("gamma"), e.option("alpha"), e.option("min_visits")),
       epsilon_(e.option("epsilon")),
       rng_(e.seed),
+      first_stoppage_(static_cast<int>(in_play.state_names.size())),
+      restart_(static_cast<int>(in_play.action_names.size())),
       period_(e.option("period")) {}
 
 std::vector<std::string> TabularOnlineLearner::metric_names() const {
@@ -69,9 +106,23 @@ void TabularOnlineLearner::learn(const Pending& p, int next, bool counted) {
     stats_.abs_td += abs_td;
     ++stats_.td_updates;
   }
-  if (!counted) return;
+  if (!counted || is_stoppage(p.state)) return;
   ++stats_.decisions;
   stats_.reward += p.reward;
+}
+
+int TabularOnlineLearner::stoppage_state(const Match& match) const {
+  const Referee& referee = match.referee();
+  const auto it = std::find(kSidedRestarts.begin(), kSidedRestarts.end(), referee.set_piece());
+  if (it == kSidedRestarts.end() || referee.set_piece_team() < 0) return first_stoppage_ + kStoppageStates - 1;
+  return first_stoppage_ + 2 * static_cast<int>(it - kSidedRestarts.begin()) + (referee.set_piece_team() == team_ ? 0 : 1);
+}
+
+void TabularOnlineLearner::stop(Pending& p, const Match& match, bool counted) {
+  if (is_stoppage(p.state) && !p.resumed) return;
+  const int s = stoppage_state(match);
+  if (p.state >= 0) learn(p, s, counted);
+  p = {s, restart_, 0.0};
 }
 
 }  // namespace coulomb

@@ -111,6 +111,24 @@ TEST(ActorCritic, LearnsOnlyTheTunedEntriesAndResumesExactly) {
   EXPECT_THROW(resumed->load(poisoned, "poisoned.txt"), ConfigError);  // non-finite state is refused
 }
 
+bool is_stoppage(const std::string& state) { return state.rfind("Stoppage.", 0) == 0; }
+
+// A stoppage does not end an episode: steps in play end in stoppage states, and those lead
+// back into play (a half-time kick-off at least, in a match of a minute or more).
+void expect_stoppages_lead_back_into_play(const FiniteMdp& m) {
+  int into = 0, back = 0;
+  for (std::size_t s = 0; s < m.outcomes.size(); ++s)
+    for (const auto& outcomes : m.outcomes[s])
+      for (const MdpTransition& t : outcomes) {
+        const std::string& next = m.states[static_cast<std::size_t>(t.next)];
+        if (!is_stoppage(m.states[s])) into += is_stoppage(next) ? 1 : 0;
+        else back += is_stoppage(next) || next == "MatchEnd" ? 0 : 1;
+      }
+  EXPECT_GT(into, 0);
+  EXPECT_GT(back, 0);
+  EXPECT_TRUE(m.terminal.back());  // the match end, the one terminal
+}
+
 TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
   ExperimentConfig e = experiment("soccer-mdp-vs-baseline.xml");
   const TeamFile start = load_team_file(e.team);
@@ -133,6 +151,7 @@ TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
       EXPECT_EQ(text.find(" < "), std::string::npos);
       EXPECT_NE(text.find("&lt;"), std::string::npos);
     }
+    if (e.method == "value-iteration") expect_stoppages_lead_back_into_play(load_mdp(dir + "/soccer-mdp.xml"));
     EXPECT_TRUE(learner->theta() == start.theta);  // the MDP learns decisions, not charges
     // Resumed from the checkpoint after one match, a second match ends in the same state.
     const std::string after_one = learner->save();
@@ -187,7 +206,7 @@ TEST(PsiMdpLearner, ChoosesAtPsisChoicePointsAndWritesItsPolicyIntoThetasPsiChoi
       ++rows_read;
     }
     EXPECT_EQ(rows_read, chosen);
-    if (e.method == "value-iteration") EXPECT_NO_THROW(load_mdp(dir + "/psi-mdp.xml"));
+    if (e.method == "value-iteration") expect_stoppages_lead_back_into_play(load_mdp(dir + "/psi-mdp.xml"));
     const std::string after_one = learner->save();
     play(*learner, 7, 0.3, 1);
     auto resumed = make_online_learner(e, start);

@@ -8,9 +8,10 @@
 //     drawn ε-greedily (the policy's action, else the starting team's choice, usually ψ's
 //     tests) and redrawn only when a step of that robot leaves the state, so ψ applies a
 //     step's action from the step's first cycle;
-//   - a robot's step ends at another choice point, `period` seconds after it began, or at a
-//     stoppage or the match end, both terminal (a goal's reward stays with the step that
-//     scored it); a kick's outcome within the period falls inside its step;
+//   - a robot's step ends at another choice point, `period` seconds after it began, at a
+//     stoppage (in the stoppage's state: the restart and who takes it, tabular_online_learner.h;
+//     a goal's reward stays with the step that scored it) or at the match end, the one
+//     terminal; a kick's outcome within the period falls inside its step;
 //   - a step where ψ's tests decided counts as Kick if the robot kicked in it, else Move;
 //   - the reward is the team's primary reinforcement over the step.
 // The policy becomes θ's psi_choice entries (the exported params.xml) in every ψ state it

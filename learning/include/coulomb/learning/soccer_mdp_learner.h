@@ -9,7 +9,9 @@
 //     model cannot act in is a transition into a terminal state of value 0.
 //   q-learning: tabular Q-learning online, ε-greedy, updated every period; its policy takes
 //     the greedy action among those tried at least `min_visits` times.
-// Each field player is a learner's robot; the reward is the team's. A match end is terminal.
+// Each field player is a learner's robot; the reward is the team's. A stoppage ends a step in
+// the stoppage's state (the restart and who takes it, tabular_online_learner.h), which play
+// resuming leaves; the match end is the one terminal.
 // Exports policy-tree.xml (the tree with the policy as an XML subtree), policy.csv and, for
 // value iteration, soccer-mdp.xml (the estimated model, for `coulomb mdp solve`).
 #include <memory>
