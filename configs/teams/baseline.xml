@@ -9,6 +9,25 @@
   <arpl tangent="0.26" farthest="20"/>
   <psi kick_ratio="1.0" cone_half_angle="10" cone_clearance="1.5" kick_full="4" speed_saturation="1.5" aim_tolerance="6"/>
 
+  <!-- Positional play in open play, θ entries tree.<name> (the tree's leaves name them with
+       offset_param / lateral_param; a width applies with each leaf's sign): supporters ahead
+       of the ball, covering players in front of the own goal, the marker and shot blocker.
+       The bounds are the search space a learner may tune them in. -->
+  <tree-param name="attack.support_depth" value="4" min="2" max="8"/>
+  <tree-param name="attack.support_width" value="2.5" min="0.5" max="4.5"/>
+  <tree-param name="attack.cover_depth" value="5" min="2" max="9"/>
+  <tree-param name="attack.cover_width" value="1.5" min="0" max="4"/>
+  <tree-param name="defend.block_distance" value="1.2" min="0.6" max="3"/>
+  <tree-param name="defend.mark_distance" value="1" min="0.5" max="3"/>
+  <tree-param name="defend.cover_depth" value="7" min="3" max="10"/>
+  <tree-param name="defend.cover_width" value="2.5" min="0.5" max="4.5"/>
+  <tree-param name="defend.deep_cover_depth" value="3.5" min="1.5" max="6"/>
+  <tree-param name="defend.deep_cover_width" value="1.2" min="0" max="3"/>
+  <tree-param name="counter.support_depth" value="5" min="2" max="9"/>
+  <tree-param name="counter.support_width" value="3" min="0.5" max="4.5"/>
+  <tree-param name="counter.cover_depth" value="5" min="2" max="9"/>
+  <tree-param name="counter.cover_width" value="1.5" min="0" max="4"/>
+
   <strategy name="Attack" move="1" kick="1"/>
   <strategy name="Defend" move="1.2" kick="0.8"/>
   <strategy name="CounterAttack" move="1.3" kick="1.2"/>

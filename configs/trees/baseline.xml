@@ -42,10 +42,10 @@
       <local name="GotoBall"/>
     </if>
     <if test="ball_rank == 1 and owner == Free and ball.distance &lt; 7 and ball.ahead_distance &lt; ball.distance"><local name="Intercept"/></if>
-    <if test="player == 2"><local name="Support" anchor="opp_goal" toward="ball" offset="4.0" lateral="2.5"/></if>
-    <if test="player == 3"><local name="Support" anchor="opp_goal" toward="ball" offset="4.0" lateral="-2.5"/></if>
-    <if test="player == 4"><local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="1.5"/></if>
-    <local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="-1.5"/>
+    <if test="player == 2"><local name="Support" anchor="opp_goal" toward="ball" offset="4.0" lateral="2.5" offset_param="attack.support_depth" lateral_param="attack.support_width"/></if>
+    <if test="player == 3"><local name="Support" anchor="opp_goal" toward="ball" offset="4.0" lateral="-2.5" offset_param="attack.support_depth" lateral_param="attack.support_width"/></if>
+    <if test="player == 4"><local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="1.5" offset_param="attack.cover_depth" lateral_param="attack.cover_width"/></if>
+    <local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="-1.5" offset_param="attack.cover_depth" lateral_param="attack.cover_width"/>
   </strategy>
 
   <strategy name="Defend">
@@ -69,12 +69,12 @@
       <local name="GotoBall"/>
     </if>
     <if test="ball_rank == 1 and owner == Free and ball.distance &lt; 7 and ball.ahead_distance &lt; ball.distance"><local name="Intercept"/></if>
-    <if test="ball_rank == 1 and owner == Opponent"><local name="BlockShot" anchor="ball" toward="own_goal" offset="1.2"/></if>
-    <if test="player == 2 and opponent.known"><local name="MarkOpponent" anchor="opponent" toward="own_goal" offset="1.0"/></if>
-    <if test="player == 2"><local name="Cover" anchor="own_goal" toward="ball" offset="7.0" lateral="2.5"/></if>
-    <if test="player == 3"><local name="Cover" anchor="own_goal" toward="ball" offset="7.0" lateral="-2.5"/></if>
-    <if test="player == 4"><local name="Cover" anchor="own_goal" toward="ball" offset="3.5" lateral="1.2"/></if>
-    <local name="Cover" anchor="own_goal" toward="ball" offset="3.5" lateral="-1.2"/>
+    <if test="ball_rank == 1 and owner == Opponent"><local name="BlockShot" anchor="ball" toward="own_goal" offset="1.2" offset_param="defend.block_distance"/></if>
+    <if test="player == 2 and opponent.known"><local name="MarkOpponent" anchor="opponent" toward="own_goal" offset="1.0" offset_param="defend.mark_distance"/></if>
+    <if test="player == 2"><local name="Cover" anchor="own_goal" toward="ball" offset="7.0" lateral="2.5" offset_param="defend.cover_depth" lateral_param="defend.cover_width"/></if>
+    <if test="player == 3"><local name="Cover" anchor="own_goal" toward="ball" offset="7.0" lateral="-2.5" offset_param="defend.cover_depth" lateral_param="defend.cover_width"/></if>
+    <if test="player == 4"><local name="Cover" anchor="own_goal" toward="ball" offset="3.5" lateral="1.2" offset_param="defend.deep_cover_depth" lateral_param="defend.deep_cover_width"/></if>
+    <local name="Cover" anchor="own_goal" toward="ball" offset="3.5" lateral="-1.2" offset_param="defend.deep_cover_depth" lateral_param="defend.deep_cover_width"/>
   </strategy>
 
   <strategy name="CounterAttack">
@@ -95,10 +95,10 @@
     <if test="not ball.known"><local name="ReturnHome" anchor="own_goal" toward="center" offset="5.0"/></if>
     <if test="ball_rank == 0"><local name="GotoBall"/></if>
     <if test="ball_rank == 1 and owner == Free and ball.distance &lt; 7 and ball.ahead_distance &lt; ball.distance"><local name="Intercept"/></if>
-    <if test="player == 2"><local name="Support" anchor="opp_goal" toward="ball" offset="5.0" lateral="3.0"/></if>
-    <if test="player == 3"><local name="Support" anchor="opp_goal" toward="ball" offset="5.0" lateral="-3.0"/></if>
-    <if test="player == 4"><local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="1.5"/></if>
-    <local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="-1.5"/>
+    <if test="player == 2"><local name="Support" anchor="opp_goal" toward="ball" offset="5.0" lateral="3.0" offset_param="counter.support_depth" lateral_param="counter.support_width"/></if>
+    <if test="player == 3"><local name="Support" anchor="opp_goal" toward="ball" offset="5.0" lateral="-3.0" offset_param="counter.support_depth" lateral_param="counter.support_width"/></if>
+    <if test="player == 4"><local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="1.5" offset_param="counter.cover_depth" lateral_param="counter.cover_width"/></if>
+    <local name="Cover" anchor="own_goal" toward="ball" offset="5.0" lateral="-1.5" offset_param="counter.cover_depth" lateral_param="counter.cover_width"/>
   </strategy>
 
   <!-- Our restart: the robot nearest the ball stands behind it and, after Start, passes to a

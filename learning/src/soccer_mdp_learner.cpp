@@ -116,7 +116,7 @@ class SoccerMdpLearner final : public TabularOnlineLearner {
     const int s = abstraction_.state(trace.world);
     if (p.state >= 0) learn(p, s, true);
     TreeDecision tree_choice;
-    agent.tree().decide(trace.world, tree_choice);
+    agent.tree().decide(trace.world, agent.theta(), tree_choice);
     // Where the policy has no action the tree's own is taken, -1 when it is not an MDP action
     // (the exported tree falls through to the tree there too).
     const int a = table_.choose(s, abstraction_.action_of_local(tree_choice.local), epsilon_, rng_);

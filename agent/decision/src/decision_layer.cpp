@@ -12,7 +12,7 @@ void DecisionLayer::restart() {
 }
 
 const TreeDecision& DecisionLayer::high(const ArplWorld& world, FaultReports& faults) {
-  tree_->decide(world, decision_, override_);
+  tree_->decide(world, *theta_, decision_, override_);
   if (decision_.coach_strategy_invalid)
     faults.push_back({world.stamp, LayerId::Decision, Channel::Intranet, FaultKind::OutOfRange, -1,
                       static_cast<double>(world.coach_strategy)});

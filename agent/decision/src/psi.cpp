@@ -15,6 +15,7 @@ constexpr double kClearanceRange = 3.0;      // m from the own goal ...
 constexpr double kClearanceBehind = 110.0;   // ... with it this far behind: clear straight ahead
 constexpr double kWideStep = 5.0;            // degrees between the directions tried for a wide clearance
 constexpr double kSweepGuardRange = 4.0;     // m from the own goal within which a turn with the ball is checked
+constexpr double kCarryGuard = 2.0;          // m carried from which ψ's tests decide, not a learned choice (psi_choice.h)
 // A clearance at full power into a robot this near deflects anywhere, seen twice into the own
 // net off a teammate crossing 1-2 m ahead of the keeper: it goes over that robot or not at all.
 constexpr double kClearanceBlockRange = 3.0;  // m, robot centres
@@ -148,6 +149,7 @@ int psi_state_of(AtomicDecision atomic, const FieldSet& fields, const ArplWorld&
   // Near the own goal the guards below decide (clearances, no turn past the goal): never learned.
   const ArplObject& own_goal = world.object(ObjectKind::OwnGoal);
   if (own_goal.known() && own_goal.distance < kSweepGuardRange) return -1;
+  if (world.carried >= kCarryGuard) return -1;
   const Vec2& kick = fields[static_cast<int>(VectorType::Kick)].vector;
   if (kick.norm() == 0.0) return -1;
   const double direction = vec_angle_deg(kick);

@@ -71,6 +71,11 @@ class TreeBuilder {
       if (!local_defined[static_cast<std::size_t>(local)])
         throw ConfigError(f_.name(), line, "local decision '" + theta_.locals()[static_cast<std::size_t>(local)] +
                                                "' is chosen here but has no <local name=\"...\"> block");
+    // A declared parameter no leaf names is a typo on one side or the other.
+    for (std::size_t p = 0; p < used_params_.size(); ++p)
+      if (!used_params_[p])
+        f_.fail(root, "the team declares tree parameter '" + theta_.info(theta_.tree_param_base() + p).name.substr(5) +
+                          "', which no leaf of this tree names (offset_param, lateral_param)");
     return tree;
   }
 
@@ -101,6 +106,26 @@ class TreeBuilder {
     return ref;
   }
 
+  // A leaf's offset_param or lateral_param: the team's θ entry tree.<name> gives the value,
+  // with the literal's sign; a team that declares no such parameter keeps the literal.
+  int tree_param(const XMLElement& e, const char* attr, const char* what, double& value, double& sign, double lo, double hi) {
+    const std::optional<std::string> name = f_.optional_attr(e, attr);
+    if (!name) return -1;
+    const int i = theta_.tree_param_index(*name);
+    if (i < 0) return -1;
+    used_params_.at(static_cast<std::size_t>(i) - theta_.tree_param_base()) = true;
+    sign = value < 0.0 ? -1.0 : 1.0;
+    const Bounds b = theta_.info(static_cast<std::size_t>(i)).bounds;
+    if (std::min(sign * b.lower, sign * b.upper) < lo || std::max(sign * b.lower, sign * b.upper) > hi) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg, "tree parameter '%s' (bounds %g .. %g) would put the point's %s outside %g .. %g m",
+                    name->c_str(), b.lower, b.upper, what, lo, hi);
+      f_.fail(e, msg);
+    }
+    value = sign * theta_.value(static_cast<std::size_t>(i));
+    return i;
+  }
+
   int add(TreeNode node) {
     t_->nodes_.push_back(std::move(node));
     return static_cast<int>(t_->nodes_.size()) - 1;
@@ -125,7 +150,8 @@ class TreeBuilder {
       }
     } else if (section == Section::Strategy) {
       if (tag != "local") f_.fail(e, "a <strategy> block decides with <local name=\"...\"/>, not <" + tag + ">");
-      f_.only_attrs(e, {"name", "anchor", "toward", "offset", "lateral", "ball_clearance", "line_margin", "guard"});
+      f_.only_attrs(e, {"name", "anchor", "toward", "offset", "lateral", "ball_clearance", "line_margin", "guard",
+                        "offset_param", "lateral_param"});
       const std::string name = f_.attr(e, "name");
       n.target = theta_.local_index(name);
       if (n.target < 0) f_.fail(e, "unknown local decision '" + name + "': the team file defines " + join(theta_.locals()));
@@ -133,7 +159,8 @@ class TreeBuilder {
       used_locals_.emplace_back(n.target, n.line);
       if (e.Attribute("anchor") != nullptr || e.Attribute("toward") != nullptr || e.Attribute("offset") != nullptr ||
           e.Attribute("lateral") != nullptr || e.Attribute("ball_clearance") != nullptr ||
-          e.Attribute("line_margin") != nullptr || e.Attribute("guard") != nullptr) {
+          e.Attribute("line_margin") != nullptr || e.Attribute("guard") != nullptr ||
+          e.Attribute("offset_param") != nullptr || e.Attribute("lateral_param") != nullptr) {
         n.virtual_point.active = true;
         n.virtual_point.anchor = object_attr(e, "anchor");
         n.virtual_point.toward = object_attr(e, "toward");
@@ -156,9 +183,13 @@ class TreeBuilder {
             f_.fail(e, "a guarding point (guard=...) is anchored at own_goal or opp_goal");
           if (n.virtual_point.offset < 0.0 || n.virtual_point.offset > 3.0)
             f_.fail(e, "a guarding point's offset (its depth in front of the goal line) must be within 0 .. 3 m");
-          if (e.Attribute("lateral") != nullptr || n.virtual_point.toward.path)
+          if (e.Attribute("lateral") != nullptr || e.Attribute("lateral_param") != nullptr || n.virtual_point.toward.path)
             f_.fail(e, "a guarding point places itself: it takes neither lateral nor a .path");
         }
+        VirtualPointSpec& vp = n.virtual_point;
+        const bool guarding = vp.guard > 0.0;
+        vp.offset_entry = tree_param(e, "offset_param", "offset", vp.offset, vp.offset_sign, guarding ? 0.0 : -40.0, guarding ? 3.0 : 40.0);
+        vp.lateral_entry = tree_param(e, "lateral_param", "lateral", vp.lateral, vp.lateral_sign, -40.0, 40.0);
       }
     } else {
       if (tag != "atomic") f_.fail(e, "a <local> block decides with <atomic name=\"...\"/>, not <" + tag + ">");
@@ -218,6 +249,7 @@ class TreeBuilder {
   const XmlFile& f_;
   const Theta& theta_;
   DecisionTree* t_{nullptr};
+  std::vector<bool> used_params_ = std::vector<bool>(theta_.tree_param_count(), false);
   std::vector<std::pair<int, int>> used_locals_;  // (local, line)
 };
 
@@ -269,7 +301,25 @@ const TreeNode& DecisionTree::decide_block(const std::vector<int>& block, const 
   return nodes_[static_cast<std::size_t>(leaf)];
 }
 
+VirtualPointSpec with_theta(const VirtualPointSpec& spec, const Theta& theta) {
+  VirtualPointSpec s = spec;
+  if (s.offset_entry >= 0) s.offset = s.offset_sign * theta.value(static_cast<std::size_t>(s.offset_entry));
+  if (s.lateral_entry >= 0) s.lateral = s.lateral_sign * theta.value(static_cast<std::size_t>(s.lateral_entry));
+  return s;
+}
+
+void DecisionTree::decide(const ArplWorld& world, const Theta& theta, TreeDecision& out, const LocalOverride& override_local) const {
+  decide(world, &theta, out, override_local);
+}
+
 void DecisionTree::decide(const ArplWorld& world, TreeDecision& out, const LocalOverride& override_local) const {
+  decide(world, nullptr, out, override_local);
+}
+
+void DecisionTree::decide(const ArplWorld& world, const Theta* theta, TreeDecision& out, const LocalOverride& override_local) const {
+  auto place = [&](const VirtualPointSpec& spec) {
+    return place_virtual_point(theta != nullptr ? with_theta(spec, *theta) : spec, world);
+  };
   out.path.clear();
   out.coach_strategy_invalid = false;
   out.virtual_point.reset();
@@ -300,7 +350,7 @@ void DecisionTree::decide(const ArplWorld& world, TreeDecision& out, const Local
       out.path.truncate(depth);  // the local was forced: no strategy-block node is on the path
     } else {
       out.local = l.target;
-      if (l.virtual_point.active) out.virtual_point = place_virtual_point(l.virtual_point, world);
+      if (l.virtual_point.active) out.virtual_point = place(l.virtual_point);
     }
   }
   if (overridden) {
@@ -308,7 +358,7 @@ void DecisionTree::decide(const ArplWorld& world, TreeDecision& out, const Local
     if (override_local.with_virtual_point) {
       const int leaf = leaf_for(block, out.local, world);
       if (leaf >= 0 && nodes_[static_cast<std::size_t>(leaf)].virtual_point.active)
-        out.virtual_point = place_virtual_point(nodes_[static_cast<std::size_t>(leaf)].virtual_point, world);
+        out.virtual_point = place(nodes_[static_cast<std::size_t>(leaf)].virtual_point);
     }
   }
   const TreeNode& a = decide_block(local_blocks_[static_cast<std::size_t>(out.local)], world, out.path);

@@ -39,6 +39,14 @@ void set_checked(const XmlFile& f, const XMLElement& e, Theta& theta, const std:
   theta.set(static_cast<std::size_t>(i), v);
 }
 
+// A tree parameter's name: lower-case words joined by '.' or '_' ("attack.support_depth").
+bool valid_tree_param_name(const std::string& name) {
+  if (name.empty() || name.size() > 48 || name[0] < 'a' || name[0] > 'z') return false;
+  for (char c : name)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.')) return false;
+  return true;
+}
+
 std::string directory_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
@@ -56,6 +64,7 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
 
   // First pass: structure (which locals and strategies exist, bounds); second: values.
   std::vector<std::string> locals, strategies;
+  std::vector<TreeParamSpec> tree_params;
   ThetaBounds bounds;
   const XMLElement* tree = nullptr;
   const XMLElement* agent = nullptr;
@@ -80,6 +89,18 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
       bounds.risk = parse_bounds(f, *e, "risk", bounds.risk);
     } else if (tag == "psi-choice") {
       // values in the second pass, once θ exists
+    } else if (tag == "tree-param") {
+      f.only_attrs(*e, {"name", "value", "min", "max"});
+      if (e->FirstChild() != nullptr) f.fail(*e, "<tree-param> holds nothing but its attributes");
+      const std::string name = f.attr(*e, "name");
+      if (!valid_tree_param_name(name))
+        f.fail(*e, "tree parameter name '" + name + "' must be lower-case letters, digits, '_' and '.', at most 48, starting with a letter");
+      for (const TreeParamSpec& p : tree_params)
+        if (p.name == name) f.fail(*e, "tree parameter '" + name + "' declared twice");
+      if (tree_params.size() == kMaxTreeParams) f.fail(*e, "more than " + std::to_string(kMaxTreeParams) + " tree parameters");
+      const Bounds b{f.number(*e, "min"), f.number(*e, "max")};
+      if (!(b.lower <= b.upper)) f.fail(*e, "tree parameter '" + name + "' has min above max");
+      tree_params.push_back({name, b});
     } else if (tag == "strategy" || tag == "local") {
       auto& names = tag == "strategy" ? strategies : locals;
       const std::string name = f.attr(*e, "name");
@@ -101,7 +122,7 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
   const std::string tree_file = f.attr(*tree, "file");
   team.tree_path = !tree_file.empty() && tree_file[0] == '/' ? tree_file : base_dir + "/" + tree_file;
 
-  team.theta = Theta(locals, strategies, bounds);
+  team.theta = Theta(locals, strategies, bounds, tree_params);
   Theta& theta = team.theta;
   f.only_attrs(*agent, {"charge"});
   set_checked(f, *agent, theta, "agent_charge", f.number(*agent, "charge"));
@@ -159,6 +180,8 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
       if (!choice || *choice == PsiChoice::Rule) f.fail(*e, "ψ choice '" + choice_name + "' must be 'kick' or 'move'");
       if (theta.psi_choice(state) != PsiChoice::Rule) f.fail(*e, "ψ state '" + state_name + "' given twice");
       theta.set_psi_choice(state, *choice);
+    } else if (tag == "tree-param") {
+      set_checked(f, *e, theta, "tree." + f.attr(*e, "name"), f.number(*e, "value"));
     }
   }
   return team;
@@ -214,6 +237,11 @@ std::string team_file_to_xml(const TeamFile& team, const std::string& tree_refer
   for (int state = 0; state < kPsiChoiceStates; ++state)
     if (t.psi_choice(state) != PsiChoice::Rule)
       out << "  <psi-choice state=\"" << psi_choice_state_name(state) << "\" choice=\"" << to_string(t.psi_choice(state)) << "\"/>\n";
+  for (std::size_t i = t.tree_param_base(); i < t.size(); ++i) {
+    const ParameterInfo& p = t.info(i);
+    out << "  <tree-param name=\"" << p.name.substr(5) << "\" value=\"" << exact_number_text(t.value(i)) << "\" min=\""
+        << exact_number_text(p.bounds.lower) << "\" max=\"" << exact_number_text(p.bounds.upper) << "\"/>\n";
+  }
   out << "</coulomb-team>\n";
   return out.str();
 }

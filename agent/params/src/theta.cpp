@@ -14,7 +14,8 @@ const char* to_string(PsiParam p) {
   return i < names.size() ? names[i] : "?";
 }
 
-Theta::Theta(std::vector<std::string> locals, std::vector<std::string> strategies, ThetaBounds bounds)
+Theta::Theta(std::vector<std::string> locals, std::vector<std::string> strategies, ThetaBounds bounds,
+             std::vector<TreeParamSpec> tree_params)
     : locals_(std::move(locals)), strategies_(std::move(strategies)), bounds_(bounds) {
   auto add = [this](std::string name, ParamFamily family, Bounds b, double initial, bool learnable) {
     infos_.push_back({std::move(name), family, b, learnable});
@@ -43,6 +44,26 @@ Theta::Theta(std::vector<std::string> locals, std::vector<std::string> strategie
   psi_choice_base_ = values_.size();
   for (int s = 0; s < kPsiChoiceStates; ++s)
     add("psi_choice." + psi_choice_state_name(s), ParamFamily::PsiChoice, {-1.0, 1.0}, 0.0, false);
+  tree_base_ = values_.size();
+  if (tree_params.size() > kMaxTreeParams)
+    throw std::invalid_argument(std::to_string(tree_params.size()) + " tree parameters: at most " + std::to_string(kMaxTreeParams));
+  for (TreeParamSpec& p : tree_params) {
+    if (tree_param_index(p.name) >= 0) throw std::invalid_argument("tree parameter '" + p.name + "' declared twice");
+    if (!(p.bounds.lower <= p.bounds.upper)) throw std::invalid_argument("tree parameter '" + p.name + "' has lower bound above upper bound");
+    add("tree." + p.name, ParamFamily::Tree, p.bounds, p.bounds.lower, true);
+  }
+}
+
+int Theta::tree_param_index(std::string_view name) const {
+  for (std::size_t i = tree_base_; i < infos_.size(); ++i)
+    if (std::string_view(infos_[i].name).substr(5) == name) return static_cast<int>(i);
+  return -1;
+}
+
+bool Theta::same_tree_params(const Theta& other) const {
+  for (std::size_t i = tree_base_; i < infos_.size(); ++i)
+    if (infos_[i].name != other.infos_[i].name) return false;
+  return true;
 }
 
 int Theta::local_index(std::string_view name) const {

@@ -362,5 +362,18 @@ TEST(PsiChoicePoints, NearTheOwnGoalTheGuardsDecideNeverALearnedChoice) {
   EXPECT_TRUE(r.kick);
 }
 
+TEST(PsiChoicePoints, AfterTwoMetresOfCarryingTheTestsDecideSoALearnedMoveCannotCarryIntoAFoul) {
+  Theta theta = test::small_theta();
+  for (int s = 0; s < kPsiChoiceStates; ++s) theta.set_psi_choice(s, PsiChoice::Move);
+  ArplWorld w = holding_ball();
+  w.carried = 1.9;
+  EXPECT_EQ(select_vector(AtomicDecision::Kick, kick_ahead(), w, theta).reason, PsiReason::LearnedMove);
+  w.carried = 2.0;  // the rules allow 3 m; no ψ state sees how far the ball has gone
+  const PsiResult r = select_vector(AtomicDecision::Kick, kick_ahead(), w, theta);
+  EXPECT_EQ(r.choice_state, -1);
+  EXPECT_EQ(r.choice, PsiChoice::Rule);
+  EXPECT_EQ(r.reason, select_vector(AtomicDecision::Kick, kick_ahead(), w, test::small_theta()).reason);
+}
+
 }  // namespace
 }  // namespace coulomb

@@ -263,6 +263,80 @@ TEST(VirtualPoint, LateralSpreadsToTheLeftOfTheAnchorToTowardLine) {
   EXPECT_NEAR(v.y(), 2.0, 1e-9);
 }
 
+// A team with two tree parameters, and a tree whose mirrored leaves share the width.
+Theta theta_with_tree_params(double depth, double width) {
+  const Theta base = test::small_theta();
+  Theta t(base.locals(), base.strategies(), base.bounds(), {{"defend.depth", {0.5, 6.0}}, {"defend.width", {0.0, 3.0}}});
+  for (std::size_t i = 0; i < base.size(); ++i) t.set(i, base.value(i));
+  t.set(static_cast<std::size_t>(t.tree_param_index("defend.depth")), depth);
+  t.set(static_cast<std::size_t>(t.tree_param_index("defend.width")), width);
+  return t;
+}
+
+std::string tree_with_params(const std::string& leaves) {
+  std::string text = kTree;
+  const std::string old_leaf = R"(<local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0"/>)";
+  return text.replace(text.find(old_leaf), old_leaf.size(), leaves);
+}
+
+const char* kMirroredLeaves =
+    R"(<if test="player == 2"><local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0" lateral="2.0" offset_param="defend.depth" lateral_param="defend.width"/></if>
+    <local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0" lateral="-2.0" offset_param="defend.depth" lateral_param="defend.width"/>)";
+
+Vec2 defend_point(const DecisionTree& tree, const Theta* live, int player) {
+  ArplWorld w;
+  w.game.play = PlayState::Stopped;  // Defend
+  w.player = player;
+  test::place(w, ObjectKind::OwnGoal, 0, 5.0, 180.0);  // behind me
+  test::place(w, ObjectKind::Ball, 0, 3.0, 0.0);       // ahead
+  TreeDecision d;
+  if (live != nullptr) tree.decide(w, *live, d);
+  else tree.decide(w, d);
+  EXPECT_TRUE(d.virtual_point.has_value());
+  return d.virtual_point ? polar_to_vec(d.virtual_point->distance, d.virtual_point->angle) : Vec2(0.0, 0.0);
+}
+
+TEST(VirtualPoint, ALeafNamingATreeParameterTakesItsOffsetAndLateralFromThetaWithTheLiteralsSign) {
+  const auto tree = parse_tree(tree_with_params(kMirroredLeaves), "t.xml", theta_with_tree_params(3.0, 1.5));
+  // From the goal (-5, 0) toward the ball (3, 0): 3 m on, 1.5 m to the left (player 2) or right.
+  const Vec2 left = defend_point(*tree, nullptr, 2), right = defend_point(*tree, nullptr, 3);
+  EXPECT_NEAR(left.x(), -2.0, 1e-9);
+  EXPECT_NEAR(left.y(), 1.5, 1e-9);
+  EXPECT_NEAR(right.y(), -1.5, 1e-9);
+  // The robot's live θ decides, not the θ the tree was loaded with: a learner's change counts.
+  const Theta moved = theta_with_tree_params(5.0, 0.5);
+  const Vec2 live = defend_point(*tree, &moved, 3);
+  EXPECT_NEAR(live.x(), 0.0, 1e-9);
+  EXPECT_NEAR(live.y(), -0.5, 1e-9);
+  // A team that declares no such parameter keeps the tree's literals.
+  const auto plain = parse_tree(tree_with_params(kMirroredLeaves), "t.xml", test::small_theta());
+  const Vec2 literal = defend_point(*plain, nullptr, 3);
+  EXPECT_NEAR(literal.x(), -4.0, 1e-9);
+  EXPECT_NEAR(literal.y(), -2.0, 1e-9);
+}
+
+TEST(VirtualPoint, TreeParametersAreCheckedAgainstTheLeafsLimitsAndMustBeUsed) {
+  auto error = [](const std::string& leaves, const Theta& theta) {
+    try {
+      parse_tree(tree_with_params(leaves), "t.xml", theta);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const Theta theta = theta_with_tree_params(3.0, 1.5);
+  // Declared by the team, named by no leaf: a typo on one side.
+  EXPECT_THAT(error(R"(<local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0" offset_param="defend.depth"/>)", theta),
+              HasSubstr("t.xml:1: the team declares tree parameter 'defend.width', which no leaf of this tree names"));
+  // A guarding point's depth is 0 .. 3 m: a parameter that could reach 6 m is refused.
+  EXPECT_THAT(error(R"(<if test="player == 9"><local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0" lateral_param="defend.width"/></if>
+    <local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0" guard="0.7" offset_param="defend.depth"/>)", theta),
+              HasSubstr("tree parameter 'defend.depth' (bounds 0.5 .. 6) would put the point's offset outside 0 .. 3 m"));
+  EXPECT_THAT(error(R"(<local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0" guard="0.7" lateral_param="defend.width"/>)", theta),
+              HasSubstr("a guarding point places itself"));
+  EXPECT_EQ(error(kMirroredLeaves, theta), "");
+}
+
 TEST(VirtualPoint, APointBeyondALineIsPulledBackOntoTheField) {
   ArplWorld w;
   test::place(w, ObjectKind::CenterMark, 0, 6.0, 180.0);   // the field is behind me ...

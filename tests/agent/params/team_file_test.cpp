@@ -85,6 +85,38 @@ TEST(TeamFile, LearnedPsiChoicesAreReadAndWrittenStateByState) {
               HasSubstr("team.xml:11: ψ state 'Mid.Shot.Closed.Free' given twice"));
 }
 
+TEST(TeamFile, TreeParametersAreThetaEntriesWithTheirOwnBoundsAndSurviveTheRoundTrip) {
+  const std::string text = with(kTeam, "</coulomb-team>",
+                                "  <tree-param name=\"attack.support_depth\" value=\"4\" min=\"2\" max=\"8\"/>\n"
+                                "  <tree-param name=\"defend.mark_distance\" value=\"1\" min=\"0.5\" max=\"3\"/>\n</coulomb-team>");
+  const TeamFile t = parse_team_file(text, "team.xml", "/cfg");
+  ASSERT_EQ(t.theta.tree_param_count(), 2u);
+  const int depth = t.theta.tree_param_index("attack.support_depth");
+  ASSERT_GE(depth, 0);
+  const ParameterInfo& info = t.theta.info(static_cast<std::size_t>(depth));
+  EXPECT_EQ(info.name, "tree.attack.support_depth");
+  EXPECT_EQ(info.family, ParamFamily::Tree);
+  EXPECT_TRUE(info.learnable);
+  EXPECT_EQ(info.bounds.lower, 2.0);
+  EXPECT_EQ(info.bounds.upper, 8.0);
+  EXPECT_EQ(t.theta.value(static_cast<std::size_t>(depth)), 4.0);
+  EXPECT_EQ(t.theta.index_of("tree.defend.mark_distance"), t.theta.tree_param_index("defend.mark_distance"));
+  const TeamFile back = parse_team_file(team_file_to_xml(t, "tree.xml"), "back.xml", "/cfg");
+  EXPECT_TRUE(back.theta == t.theta);
+  EXPECT_EQ(back.theta.info(static_cast<std::size_t>(depth)).bounds.upper, 8.0);
+  // Another parameter's name is another θ, even with the same values.
+  EXPECT_FALSE(parse_team_file(with(text, "defend.mark_distance", "defend.mark_gap"), "team.xml", "/cfg").theta == t.theta);
+
+  const std::string one = with(kTeam, "</coulomb-team>", "<tree-param name=\"a.b\" value=\"4\" min=\"2\" max=\"8\"/></coulomb-team>");
+  EXPECT_THAT(error_of(with(one, "value=\"4\"", "value=\"9\"")), HasSubstr("team.xml:11: tree.a.b = 9 is outside its bounds [2, 8]"));
+  EXPECT_THAT(error_of(with(one, "min=\"2\"", "min=\"9\"")), HasSubstr("team.xml:11: tree parameter 'a.b' has min above max"));
+  EXPECT_THAT(error_of(with(one, "name=\"a.b\"", "name=\"A b\"")), HasSubstr("team.xml:11: tree parameter name 'A b' must be"));
+  EXPECT_THAT(error_of(with(one, " max=\"8\"", "")), HasSubstr("team.xml:11:"));
+  EXPECT_THAT(error_of(with(one, "max=\"8\"/>", "max=\"8\">x</tree-param>")), HasSubstr("team.xml:11: <tree-param> holds nothing"));
+  EXPECT_THAT(error_of(with(one, "</coulomb-team>", "<tree-param name=\"a.b\" value=\"3\" min=\"2\" max=\"8\"/></coulomb-team>")),
+              HasSubstr("team.xml:11: tree parameter 'a.b' declared twice"));
+}
+
 TEST(TeamFile, NamesThatNeedEscapingSurviveTheRoundTrip) {
   TeamFile t = parse_team_file(with(kTeam, "name=\"t\"", "name=\"R&amp;D &quot;B&quot;\""), "team.xml", "/cfg");
   EXPECT_EQ(t.name, "R&D \"B\"");

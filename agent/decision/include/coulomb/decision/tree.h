@@ -43,7 +43,16 @@ struct VirtualPointSpec {
   // between `toward` and the goal, or on `toward`'s path when that path enters the mouth,
   // never more than `guard` m to either side of the goal's centre.
   double guard{0.0};
+  // The θ entries (tree.<name>, flat index; -1: none) that give offset and lateral in place of
+  // the literals, which keep their sign: mirrored leaves share one width. offset and lateral
+  // above hold the values of the θ the tree was loaded with.
+  int offset_entry{-1};
+  int lateral_entry{-1};
+  double offset_sign{1.0};
+  double lateral_sign{1.0};
 };
+// The spec with offset and lateral taken from `theta` where its leaf names a θ entry.
+VirtualPointSpec with_theta(const VirtualPointSpec& spec, const Theta& theta);
 
 struct TreeNode {
   TreeNodeType type{TreeNodeType::If};
@@ -87,6 +96,9 @@ class DecisionTree {
  public:
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }
+  // Decides with the tree parameters of `theta` (the robot's live θ: a learner may change it
+  // between cycles); the overload without θ uses those of the θ the tree was loaded with.
+  void decide(const ArplWorld& world, const Theta& theta, TreeDecision& out, const LocalOverride& override_local = {}) const;
   void decide(const ArplWorld& world, TreeDecision& out, const LocalOverride& override_local = {}) const;
 
   const std::vector<TreeNode>& nodes() const { return nodes_; }
@@ -103,6 +115,7 @@ class DecisionTree {
   std::size_t atomic_decision_count() const;
 
  private:
+  void decide(const ArplWorld& world, const Theta* theta, TreeDecision& out, const LocalOverride& override_local) const;
   int run_block(const std::vector<int>& block, const ArplWorld& world, TreePath& path) const;
   // The first leaf deciding `local` in `block` whose enclosing tests hold; -1 if none does.
   int leaf_for(const std::vector<int>& block, int local, const ArplWorld& world) const;

@@ -1,6 +1,8 @@
 #pragma once
 // The learned part of ψ (issue 12): where ψ chooses between F_kick and F_move — I hold the
-// ball, the atomic decision may kick (MoveNKick, Kick), and no own-goal guard decides — a
+// ball, the atomic decision may kick (MoveNKick, Kick), no own-goal guard decides, and I have
+// carried the ball less than 2 m (the rules' limit is 3 m, and no state component sees how far
+// it has gone: a learned Move past that point carried it into a foul) — a
 // table of choices per ψ state can replace ψ's two parameterised tests (kick_ratio, the cone).
 // A ψ state is four components, each read from the ARPL world and ψ's own inputs:
 //   goal      Near (opp_goal <= Middle) | Mid (<= SoFar) | Far (farther or unseen)

@@ -1,8 +1,9 @@
 #pragma once
 // θ (DESIGN §4): the one typed, named, bounded parameter vector that learning tunes — charges
 // per (local decision, vector type, object kind), the agent charge q0, risk coefficients k_j
-// per (strategy, vector type), ψ's parameters, ψ's learned choices (psi_choice.h) and the
-// ARPL class bounds. Learners see a flat
+// per (strategy, vector type), ψ's parameters, ψ's learned choices (psi_choice.h), the
+// ARPL class bounds and the tree parameters a team declares (the virtual points' offsets its
+// tree's leaves name, `tree.<name>`). Learners see a flat
 // vector of named, bounded entries; the agent reads it through typed accessors.
 #include <array>
 #include <cstddef>
@@ -23,7 +24,7 @@ struct Bounds {
   bool contains(double v) const { return v >= lower && v <= upper; }
 };
 
-enum class ParamFamily : std::uint8_t { Charge, AgentCharge, Risk, Psi, Arpl, PsiChoice };
+enum class ParamFamily : std::uint8_t { Charge, AgentCharge, Risk, Psi, Arpl, PsiChoice, Tree };
 
 struct ParameterInfo {
   std::string name;  // "charge.GotoBall.move.Ball", "risk.Attack.kick", "psi.kick_ratio",
@@ -56,11 +57,21 @@ struct ThetaBounds {
   std::array<Bounds, kArplParamCount> arpl{{{0.05, 1.0}, {2.0, 60.0}}};
 };
 
+// A tree parameter a team file declares (<tree-param>): θ entry `tree.<name>`, which the
+// tree's leaves name to take a virtual point's offset or lateral from θ (tree.h).
+struct TreeParamSpec {
+  std::string name;
+  Bounds bounds;
+};
+constexpr std::size_t kMaxTreeParams = 64;
+
 class Theta {
  public:
-  // The structure (locals, strategies, bounds) is fixed at construction; values start at 0
-  // for charges, 1 for q0 and k, the lower bound for ψ and ARPL, and Rule for ψ's choices.
-  Theta(std::vector<std::string> locals, std::vector<std::string> strategies, ThetaBounds bounds = {});
+  // The structure (locals, strategies, bounds, tree parameters) is fixed at construction;
+  // values start at 0 for charges, 1 for q0 and k, the lower bound for ψ, ARPL and the tree
+  // parameters, and Rule for ψ's choices.
+  Theta(std::vector<std::string> locals, std::vector<std::string> strategies, ThetaBounds bounds = {},
+        std::vector<TreeParamSpec> tree_params = {});
 
   const std::vector<std::string>& locals() const { return locals_; }
   const std::vector<std::string>& strategies() const { return strategies_; }
@@ -110,11 +121,18 @@ class Theta {
   void set_values(const std::vector<double>& values);
   void set_learnable(std::size_t i, bool learnable) { infos_.at(i).learnable = learnable; }
 
+  // The flat index of `tree.<name>`, -1 when the team declares no such parameter.
+  int tree_param_index(std::string_view name) const;
+  std::size_t tree_param_count() const { return values_.size() - tree_base_; }
+  std::size_t tree_param_base() const { return tree_base_; }  // the first tree.* entry; they run to the end
+
   bool operator==(const Theta& other) const {
-    return locals_ == other.locals_ && strategies_ == other.strategies_ && values_ == other.values_;
+    return locals_ == other.locals_ && strategies_ == other.strategies_ && tree_base_ == other.tree_base_ &&
+           values_ == other.values_ && same_tree_params(other);
   }
 
  private:
+  bool same_tree_params(const Theta& other) const;
   std::size_t charge_at(int local, VectorType type, ObjectKind kind) const {
     return (static_cast<std::size_t>(local) * kVectorTypeCount + static_cast<std::size_t>(type)) * kObjectKindCount +
            static_cast<std::size_t>(kind);
@@ -125,7 +143,7 @@ class Theta {
   ThetaBounds bounds_;
   std::vector<double> values_;
   std::vector<ParameterInfo> infos_;
-  std::size_t agent_charge_{0}, risk_base_{0}, psi_base_{0}, arpl_base_{0}, psi_choice_base_{0};
+  std::size_t agent_charge_{0}, risk_base_{0}, psi_base_{0}, arpl_base_{0}, psi_choice_base_{0}, tree_base_{0};
 };
 
 }  // namespace coulomb
