@@ -55,7 +55,7 @@ class SoccerMdpLearner final : public TabularOnlineLearner {
     for (int i = 0; i < kPlayersPerTeam; ++i) {
       Pending& p = pending_[static_cast<std::size_t>(i)];
       const bool boundary = is_stoppage(p.state) ? playing || p.resumed : !playing;
-      if (boundary || (p.state >= 0 && SoccerAbstraction::components(abstraction_.state(match.agent(robot(i)).trace().world)).owner !=
+      if (boundary || (p.state >= 0 && !is_stoppage(p.state) && SoccerAbstraction::components(abstraction_.state(match.agent(robot(i)).trace().world)).owner !=
                                             SoccerAbstraction::components(p.state).owner))
         decide(match, robot(i), p);
     }

@@ -119,8 +119,10 @@ int TabularOnlineLearner::stoppage_state(const Match& match) const {
 }
 
 void TabularOnlineLearner::stop(Pending& p, const Match& match, bool counted) {
-  if (is_stoppage(p.state) && !p.resumed) return;
   const int s = stoppage_state(match);
+  // The same stoppage goes on; one that becomes another without play (half time during a
+  // set-up) is a step of the chain too.
+  if (s == p.state && !p.resumed) return;
   if (p.state >= 0) learn(p, s, counted);
   p = {s, restart_, 0.0};
 }

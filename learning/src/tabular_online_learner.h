@@ -49,7 +49,7 @@ class TabularOnlineLearner : public OnlineLearner {
   void learn(const Pending& p, int next, bool counted);
   // At a stoppage: ends the pending step in the stoppage's state and begins the stoppage's
   // step, which ends in the first state of play the learner acts in (or the next stoppage).
-  // A no-op while the stoppage lasts.
+  // A no-op while the same stoppage lasts.
   void stop(Pending& p, const Match& match, bool counted);
   bool is_stoppage(int state) const { return state >= first_stoppage_ && state < table_.end(); }
 

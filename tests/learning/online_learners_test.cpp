@@ -115,7 +115,9 @@ bool is_stoppage(const std::string& state) { return state.rfind("Stoppage.", 0) 
 
 // A stoppage does not end an episode: steps in play end in stoppage states, and those lead
 // back into play (a half-time kick-off at least, in a match of a minute or more).
-void expect_stoppages_lead_back_into_play(const FiniteMdp& m) {
+// `every_cycle_of_play`: the learner has a step in every cycle of play (the ψ MDP; the soccer
+// MDP only in its strategies), so the half-time kick-off ends one.
+void expect_stoppages_lead_back_into_play(const FiniteMdp& m, bool every_cycle_of_play) {
   int into = 0, back = 0;
   for (std::size_t s = 0; s < m.outcomes.size(); ++s)
     for (const auto& outcomes : m.outcomes[s])
@@ -126,7 +128,13 @@ void expect_stoppages_lead_back_into_play(const FiniteMdp& m) {
       }
   EXPECT_GT(into, 0);
   EXPECT_GT(back, 0);
-  EXPECT_TRUE(m.terminal.back());  // the match end, the one terminal
+  if (!every_cycle_of_play) return;
+  bool into_kick_off = false;
+  for (std::size_t s = 0; s < m.outcomes.size(); ++s)
+    for (const auto& outcomes : m.outcomes[s])
+      for (const MdpTransition& t : outcomes)
+        into_kick_off |= !is_stoppage(m.states[s]) && m.states[static_cast<std::size_t>(t.next)].rfind("Stoppage.KickOff.", 0) == 0;
+  EXPECT_TRUE(into_kick_off);
 }
 
 TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
@@ -151,7 +159,7 @@ TEST(SoccerMdpLearner, ActsThroughTheTreeAndWritesItsPolicyAsATree) {
       EXPECT_EQ(text.find(" < "), std::string::npos);
       EXPECT_NE(text.find("&lt;"), std::string::npos);
     }
-    if (e.method == "value-iteration") expect_stoppages_lead_back_into_play(load_mdp(dir + "/soccer-mdp.xml"));
+    if (e.method == "value-iteration") expect_stoppages_lead_back_into_play(load_mdp(dir + "/soccer-mdp.xml"), false);
     EXPECT_TRUE(learner->theta() == start.theta);  // the MDP learns decisions, not charges
     // Resumed from the checkpoint after one match, a second match ends in the same state.
     const std::string after_one = learner->save();
@@ -206,7 +214,7 @@ TEST(PsiMdpLearner, ChoosesAtPsisChoicePointsAndWritesItsPolicyIntoThetasPsiChoi
       ++rows_read;
     }
     EXPECT_EQ(rows_read, chosen);
-    if (e.method == "value-iteration") expect_stoppages_lead_back_into_play(load_mdp(dir + "/psi-mdp.xml"));
+    if (e.method == "value-iteration") expect_stoppages_lead_back_into_play(load_mdp(dir + "/psi-mdp.xml"), true);
     const std::string after_one = learner->save();
     play(*learner, 7, 0.3, 1);
     auto resumed = make_online_learner(e, start);

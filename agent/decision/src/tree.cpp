@@ -111,7 +111,12 @@ class TreeBuilder {
   int tree_param(const XMLElement& e, const char* attr, const char* what, double& value, double& sign, double lo, double hi) {
     const std::optional<std::string> name = f_.optional_attr(e, attr);
     if (!name) return -1;
+    if (!valid_tree_param_name(*name)) f_.fail(e, std::string(attr) + " '" + *name + "' is no tree parameter name (lower-case letters, digits, '_', '.')");
     const int i = theta_.tree_param_index(*name);
+    // A team that declares none keeps every literal (teams written before the tree named any);
+    // one that declares some must declare every name: a misspelt leaf would keep its literal.
+    if (i < 0 && theta_.tree_param_count() > 0)
+      f_.fail(e, std::string(attr) + " names tree parameter '" + *name + "', which the team file does not declare (<tree-param>)");
     if (i < 0) return -1;
     used_params_.at(static_cast<std::size_t>(i) - theta_.tree_param_base()) = true;
     sign = value < 0.0 ? -1.0 : 1.0;

@@ -39,14 +39,6 @@ void set_checked(const XmlFile& f, const XMLElement& e, Theta& theta, const std:
   theta.set(static_cast<std::size_t>(i), v);
 }
 
-// A tree parameter's name: lower-case words joined by '.' or '_' ("attack.support_depth").
-bool valid_tree_param_name(const std::string& name) {
-  if (name.empty() || name.size() > 48 || name[0] < 'a' || name[0] > 'z') return false;
-  for (char c : name)
-    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.')) return false;
-  return true;
-}
-
 std::string directory_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
@@ -99,7 +91,8 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
         if (p.name == name) f.fail(*e, "tree parameter '" + name + "' declared twice");
       if (tree_params.size() == kMaxTreeParams) f.fail(*e, "more than " + std::to_string(kMaxTreeParams) + " tree parameters");
       const Bounds b{f.number(*e, "min"), f.number(*e, "max")};
-      if (!(b.lower <= b.upper)) f.fail(*e, "tree parameter '" + name + "' has min above max");
+      // A range of one value is no search space (and would divide by zero in a learner's scale).
+      if (!(b.lower < b.upper)) f.fail(*e, "tree parameter '" + name + "' needs min below max");
       tree_params.push_back({name, b});
     } else if (tag == "strategy" || tag == "local") {
       auto& names = tag == "strategy" ? strategies : locals;

@@ -54,6 +54,13 @@ Theta::Theta(std::vector<std::string> locals, std::vector<std::string> strategie
   }
 }
 
+bool valid_tree_param_name(std::string_view name) {
+  if (name.empty() || name.size() > 48 || name[0] < 'a' || name[0] > 'z') return false;
+  for (char c : name)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.')) return false;
+  return true;
+}
+
 int Theta::tree_param_index(std::string_view name) const {
   for (std::size_t i = tree_base_; i < infos_.size(); ++i)
     if (std::string_view(infos_[i].name).substr(5) == name) return static_cast<int>(i);
@@ -62,7 +69,9 @@ int Theta::tree_param_index(std::string_view name) const {
 
 bool Theta::same_tree_params(const Theta& other) const {
   for (std::size_t i = tree_base_; i < infos_.size(); ++i)
-    if (infos_[i].name != other.infos_[i].name) return false;
+    if (infos_[i].name != other.infos_[i].name || infos_[i].bounds.lower != other.infos_[i].bounds.lower ||
+        infos_[i].bounds.upper != other.infos_[i].bounds.upper)
+      return false;
   return true;
 }
 

@@ -286,7 +286,7 @@ const char* kMirroredLeaves =
 Vec2 defend_point(const DecisionTree& tree, const Theta* live, int player) {
   ArplWorld w;
   w.game.play = PlayState::Stopped;  // Defend
-  w.player = player;
+  w.player = static_cast<std::uint8_t>(player);
   test::place(w, ObjectKind::OwnGoal, 0, 5.0, 180.0);  // behind me
   test::place(w, ObjectKind::Ball, 0, 3.0, 0.0);       // ahead
   TreeDecision d;
@@ -334,6 +334,14 @@ TEST(VirtualPoint, TreeParametersAreCheckedAgainstTheLeafsLimitsAndMustBeUsed) {
               HasSubstr("tree parameter 'defend.depth' (bounds 0.5 .. 6) would put the point's offset outside 0 .. 3 m"));
   EXPECT_THAT(error(R"(<local name="GotoBall" anchor="own_goal" toward="ball" offset="1.0" guard="0.7" lateral_param="defend.width"/>)", theta),
               HasSubstr("a guarding point places itself"));
+  // A team that declares tree parameters must declare every name its leaves use: a misspelt
+  // leaf would silently keep its literal.
+  std::string misspelt = kMirroredLeaves;
+  misspelt.replace(misspelt.rfind("defend.width"), 12, "defend.widht");
+  EXPECT_THAT(error(misspelt, theta), HasSubstr("t.xml:14: lateral_param names tree parameter 'defend.widht', which the team file does not declare"));
+  std::string bad_name = kMirroredLeaves;
+  bad_name.replace(bad_name.rfind("defend.width"), 12, "Defend Width");
+  EXPECT_THAT(error(bad_name, theta), HasSubstr("t.xml:14: lateral_param 'Defend Width' is no tree parameter name"));
   EXPECT_EQ(error(kMirroredLeaves, theta), "");
 }
 
@@ -450,8 +458,17 @@ TEST(VirtualPoint, ALineMarginLetsAKeeperStandOnItsGoalLine) {
   EXPECT_NEAR(x(), -2.0 + 0.25, 1e-9);
 }
 
+// The baseline team's θ without its tree parameters, for the small trees written here (a team's
+// declared parameters must each be named by a leaf of its tree).
+Theta baseline_theta_without_tree_params() {
+  const Theta full = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml").theta;
+  Theta t(full.locals(), full.strategies(), full.bounds());
+  for (std::size_t i = 0; i < full.tree_param_base(); ++i) t.set(i, full.value(i));
+  return t;
+}
+
 TEST(VirtualPoint, TheLineMarginIsReadFromTheTreeAndBounded) {
-  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  const Theta theta = baseline_theta_without_tree_params();
   auto tree_with = [&](const std::string& margin) {
     return "<coulomb-tree format=\"1\" name=\"t\"><strategic><strategy name=\"Attack\"/></strategic>"
            "<strategy name=\"Attack\"><local name=\"KeepGoal\" anchor=\"own_goal\" toward=\"ball\" offset=\"0.3\" "
@@ -461,7 +478,7 @@ TEST(VirtualPoint, TheLineMarginIsReadFromTheTreeAndBounded) {
            "<strategy name=\"Stopped\"><local name=\"Wait\"/></strategy>"
            "<local name=\"KeepGoal\"><atomic name=\"Move\"/></local><local name=\"Wait\"><atomic name=\"Stop\"/></local></coulomb-tree>";
   };
-  const auto tree = parse_tree(tree_with("0.25"), "t.xml", team.theta);
+  const auto tree = parse_tree(tree_with("0.25"), "t.xml", theta);
   bool found = false;
   for (const TreeNode& n : tree->nodes())
     if (n.virtual_point.active) {
@@ -469,12 +486,12 @@ TEST(VirtualPoint, TheLineMarginIsReadFromTheTreeAndBounded) {
       found = true;
     }
   EXPECT_TRUE(found);
-  EXPECT_THROW(parse_tree(tree_with("-0.1"), "t.xml", team.theta), ConfigError);
-  EXPECT_THROW(parse_tree(tree_with("2.5"), "t.xml", team.theta), ConfigError);
+  EXPECT_THROW(parse_tree(tree_with("-0.1"), "t.xml", theta), ConfigError);
+  EXPECT_THROW(parse_tree(tree_with("2.5"), "t.xml", theta), ConfigError);
 }
 
 TEST(VirtualPoint, BallClearanceIsReadFromTheTreeAndBounded) {
-  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  const Theta theta = baseline_theta_without_tree_params();
   auto tree_with = [&](const std::string& clearance) {
     return "<coulomb-tree format=\"1\" name=\"t\"><strategic><strategy name=\"Attack\"/></strategic>"
            "<strategy name=\"Attack\"><local name=\"KeepGoal\" anchor=\"own_goal\" toward=\"ball\" offset=\"1\" "
@@ -484,9 +501,9 @@ TEST(VirtualPoint, BallClearanceIsReadFromTheTreeAndBounded) {
            "<strategy name=\"Stopped\"><local name=\"Wait\"/></strategy>"
            "<local name=\"KeepGoal\"><atomic name=\"Move\"/></local><local name=\"Wait\"><atomic name=\"Stop\"/></local></coulomb-tree>";
   };
-  EXPECT_NO_THROW(parse_tree(tree_with("3.6"), "t.xml", team.theta));
-  EXPECT_THROW(parse_tree(tree_with("-1"), "t.xml", team.theta), ConfigError);
-  EXPECT_THROW(parse_tree(tree_with("11"), "t.xml", team.theta), ConfigError);
+  EXPECT_NO_THROW(parse_tree(tree_with("3.6"), "t.xml", theta));
+  EXPECT_THROW(parse_tree(tree_with("-1"), "t.xml", theta), ConfigError);
+  EXPECT_THROW(parse_tree(tree_with("11"), "t.xml", theta), ConfigError);
 }
 
 // A keeper's place guarding its goal (guard=...): my own goal's line is x = -9, its posts at
@@ -580,7 +597,7 @@ TEST(VirtualPoint, AGuardingPointGuardsTheOpponentGoalAlike) {
 }
 
 TEST(VirtualPoint, AGuardIsAnchoredAtAGoalAndBounded) {
-  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  const Theta theta = baseline_theta_without_tree_params();
   auto tree_with = [&](const std::string& attrs) {
     return "<coulomb-tree format=\"1\" name=\"t\"><strategic><strategy name=\"Attack\"/></strategic>"
            "<strategy name=\"Attack\"><local name=\"KeepGoal\" " + attrs + "/></strategy>"
@@ -589,7 +606,7 @@ TEST(VirtualPoint, AGuardIsAnchoredAtAGoalAndBounded) {
            "<strategy name=\"Stopped\"><local name=\"Wait\"/></strategy>"
            "<local name=\"KeepGoal\"><atomic name=\"Move\"/></local><local name=\"Wait\"><atomic name=\"Stop\"/></local></coulomb-tree>";
   };
-  const auto tree = parse_tree(tree_with(R"(anchor="own_goal" toward="ball.ahead" offset="0.45" guard="1")"), "t.xml", team.theta);
+  const auto tree = parse_tree(tree_with(R"(anchor="own_goal" toward="ball.ahead" offset="0.45" guard="1")"), "t.xml", theta);
   bool found = false;
   for (const TreeNode& n : tree->nodes())
     if (n.virtual_point.active) {
@@ -599,7 +616,7 @@ TEST(VirtualPoint, AGuardIsAnchoredAtAGoalAndBounded) {
   EXPECT_TRUE(found);
   auto error_of = [&](const std::string& text) -> std::string {
     try {
-      parse_tree(text, "t.xml", team.theta);
+      parse_tree(text, "t.xml", theta);
     } catch (const ConfigError& e) {
       return e.what();
     }
@@ -619,7 +636,7 @@ TEST(VirtualPoint, AheadTakesTheObjectWherePredictExpectsIt) {
   ball = test::seen(5.0, 0.0);
   ball.ahead_distance = 5.0;
   ball.ahead_angle = 90.0;  // the shot is going to my left
-  const TeamFile team = load_team_file(std::string(COULOMB_SOURCE_DIR) + "/configs/teams/baseline.xml");
+  const Theta theta = baseline_theta_without_tree_params();
   const auto tree = parse_tree(
       "<coulomb-tree format=\"1\" name=\"t\"><strategic><strategy name=\"Attack\"/></strategic>"
       "<strategy name=\"Attack\"><local name=\"KeepGoal\" anchor=\"own_goal\" toward=\"ball.ahead\" offset=\"1\"/></strategy>"
@@ -627,7 +644,7 @@ TEST(VirtualPoint, AheadTakesTheObjectWherePredictExpectsIt) {
       "<strategy name=\"OwnSetPiece\"><local name=\"Wait\"/></strategy><strategy name=\"TheirSetPiece\"><local name=\"Wait\"/></strategy>"
       "<strategy name=\"Stopped\"><local name=\"Wait\"/></strategy>"
       "<local name=\"KeepGoal\"><atomic name=\"Move\"/></local><local name=\"Wait\"><atomic name=\"Stop\"/></local></coulomb-tree>",
-      "t.xml", team.theta);
+      "t.xml", theta);
   TreeDecision d;
   tree->decide(w, d);
   ASSERT_TRUE(d.virtual_point.has_value());

@@ -109,7 +109,8 @@ TEST(TeamFile, TreeParametersAreThetaEntriesWithTheirOwnBoundsAndSurviveTheRound
 
   const std::string one = with(kTeam, "</coulomb-team>", "<tree-param name=\"a.b\" value=\"4\" min=\"2\" max=\"8\"/></coulomb-team>");
   EXPECT_THAT(error_of(with(one, "value=\"4\"", "value=\"9\"")), HasSubstr("team.xml:11: tree.a.b = 9 is outside its bounds [2, 8]"));
-  EXPECT_THAT(error_of(with(one, "min=\"2\"", "min=\"9\"")), HasSubstr("team.xml:11: tree parameter 'a.b' has min above max"));
+  EXPECT_THAT(error_of(with(one, "min=\"2\"", "min=\"9\"")), HasSubstr("team.xml:11: tree parameter 'a.b' needs min below max"));
+  EXPECT_THAT(error_of(with(one, "min=\"2\"", "min=\"8\"")), HasSubstr("team.xml:11: tree parameter 'a.b' needs min below max"));
   EXPECT_THAT(error_of(with(one, "name=\"a.b\"", "name=\"A b\"")), HasSubstr("team.xml:11: tree parameter name 'A b' must be"));
   EXPECT_THAT(error_of(with(one, " max=\"8\"", "")), HasSubstr("team.xml:11:"));
   EXPECT_THAT(error_of(with(one, "max=\"8\"/>", "max=\"8\">x</tree-param>")), HasSubstr("team.xml:11: <tree-param> holds nothing"));

@@ -64,6 +64,8 @@ struct TreeParamSpec {
   Bounds bounds;
 };
 constexpr std::size_t kMaxTreeParams = 64;
+// Lower-case letters, digits, '_' and '.', at most 48, starting with a letter ("attack.support_depth").
+bool valid_tree_param_name(std::string_view name);
 
 class Theta {
  public:
