@@ -9,6 +9,8 @@ cd "$work"
 "$cli" match --home "$team" --away "$team" --minutes 0.05 --quiet | grep -q "baseline 0 : 0 baseline"
 echo "build tree: ok"
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
+# The LibTorch learners' module, where the installed binary looks first (torch_module.h).
+ls "$work"/prefix/lib*/coulomb/libcoulomb_torch.so >/dev/null || { echo "the LibTorch module is not installed"; exit 1; }
 # A broken installed scene proves the installed binary reads the installed data first.
 printf '<coulomb-scene format="1">\n<nonsense/>\n</coulomb-scene>\n' > "$work/prefix/share/coulomb/configs/scenes/msl.xml"
 if "$work/prefix/bin/coulomb" match --home "$team" --away "$team" --minutes 0.05 --quiet 2>err.txt; then

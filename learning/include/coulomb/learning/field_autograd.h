@@ -2,7 +2,7 @@
 // Eq. 2.2 as a differentiable function of θ (LibTorch autograd), for the coach-supervised
 // error-correction learner: F_move(θ) = -k_move(strategy) * b * Σ_i q0 q_i(local, kind_i) / r_i²
 // (cos θ_i, sin θ_i), with the objects' distances and angles as the agent saw them that cycle.
-// LibTorch stays inside the .cpp (its headers are slow).
+// LibTorch stays in the module torch_module.h describes, loaded on first use.
 #include <vector>
 
 #include "coulomb/core/angle.h"
@@ -35,9 +35,6 @@ struct FieldLoss {
   double loss{0.0};               // mean over examples of ½‖F_move(θ) − target‖² (or of u(·))
   std::vector<double> gradient;   // d loss / d θ_i for every entry of θ
 };
-
-// LibTorch's intra-op threads, set once for the process: learners' tensors are small.
-void use_one_torch_thread();
 
 FieldLoss field_loss(const Theta& theta, const std::vector<FieldExample>& examples);
 
