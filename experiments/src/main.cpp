@@ -87,6 +87,10 @@ std::string training_seeds(const coulomb::ExperimentConfig& e, const std::string
     const std::uint64_t first = e.training_seed + coulomb::kValidationSeedOffset;
     text += ", re-evaluation " + std::to_string(first) + ".." + std::to_string(first + coulomb::kValidationFactor * pairs - 1);
   }
+  if (cmaes && e.option("confirm") > 0.0) {
+    const std::uint64_t first = e.training_seed + coulomb::kConfirmationSeedOffset;
+    text += ", confirmation " + std::to_string(first) + ".." + std::to_string(first + static_cast<std::uint64_t>(e.option("confirm")) - 1);
+  }
   return text + ", learner seed " + std::to_string(e.seed);
 }
 

@@ -93,7 +93,7 @@ std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& tor
 }
 
 std::string reevaluation_row(int evaluation, double fitness) {
-  return std::to_string(evaluation) + "," + exact_number_text(fitness) + "\n";
+  return (evaluation == kStartingTheta ? std::string("start") : std::to_string(evaluation)) + "," + exact_number_text(fitness) + "\n";
 }
 
 std::map<int, double> read_reevaluations(const std::string& path) {
@@ -112,7 +112,8 @@ std::map<int, double> read_reevaluations(const std::string& path) {
     const int at = static_cast<int>(number);
     try {
       if (comma == std::string::npos) throw ConfigError(path, at, "no comma");
-      done[parse_count(line.substr(0, comma), path, at)] = parse_exact(line.substr(comma + 1), path, at);
+      const std::string evaluation = line.substr(0, comma);
+      done[evaluation == "start" ? kStartingTheta : parse_count(evaluation, path, at)] = parse_exact(line.substr(comma + 1), path, at);
     } catch (const ConfigError&) {
       throw ConfigError(path, at, "not a re-evaluation record (evaluation,fitness)");
     }

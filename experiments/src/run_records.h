@@ -24,8 +24,10 @@ std::string metrics_row(const EvaluationRecord& r, double best_fitness_so_far);
 std::vector<EvaluationRecord> parse_checkpoint(const std::string& text, const std::string& path, bool& torn);
 std::vector<EvaluationRecord> read_checkpoint(const std::string& path, bool& torn);
 
-// CMA-ES's reevaluation.csv (evaluation,fitness): its leading candidates played again.
+// CMA-ES's reevaluation.csv and confirmation.csv (evaluation,fitness): its leading candidates
+// played again, and in whole matches beside the starting θ (the row "start", kStartingTheta).
 constexpr const char* kReevaluationHeader = "evaluation,fitness\n";
+constexpr int kStartingTheta = -1;
 std::string reevaluation_row(int evaluation, double fitness);
 // Evaluation index -> fitness of the rows a stopped run finished; a torn last line (no newline)
 // is not one. Throws ConfigError(path, line) for a row that is not a re-evaluation record.

@@ -104,7 +104,8 @@ std::uint64_t training_seed_span(const ExperimentConfig& e, int budget) {
   const std::uint64_t pairs = static_cast<std::uint64_t>(e.matches / 2);
   const std::uint64_t blocks = e.option("fresh_seeds") != 0.0 ? static_cast<std::uint64_t>(budget) + 1 : 1;
   const std::uint64_t validation = e.option("reevaluate") > 0.0 ? kValidationFactor : 0;
-  return std::max(blocks, validation) * pairs;
+  const auto confirmation = static_cast<std::uint64_t>(e.option("confirm"));
+  return std::max(std::max(blocks, validation) * pairs, confirmation);
 }
 
 namespace {
@@ -255,6 +256,13 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   std::optional<int> picked;  // the record whose θ is written, when candidates were played again
   double picked_again = 0.0;  // its fitness on the re-evaluation seeds
   bool kept_start = false;    // no leader beat the starting θ when played again
+  std::vector<std::size_t> leaders;  // the records played again, then in whole matches (`confirm`)
+  const int confirm_pairs = static_cast<int>(e.option("confirm"));
+  const std::uint64_t confirm_seed = e.training_seed + kConfirmationSeedOffset;
+  nlohmann::json confirmed = nlohmann::json::array();
+  std::optional<int> written;  // after confirmation: the record written; none: the starting θ
+  double written_goal_difference = 0.0;
+  double start_goal_difference = 0.0;  // the starting θ's in the confirmation matches
   try {
     result = run_cmaes(e, start.theta, generations, fitness, replay, observer);
     if (reevaluate > 0) {
@@ -272,6 +280,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
           std::ofstream(file, std::ios::app) << reevaluation_row(r.index, f) << std::flush;
           found = done.emplace(r.index, f).first;
         }
+        leaders.push_back(i);
         reevaluated.push_back({{"evaluation", r.index},
                                {"generation", r.generation},
                                {"training_" + measure_key, -r.fitness},
@@ -291,6 +300,45 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
       } else if (picked) {
         result.best = space.to_theta(records[static_cast<std::size_t>(*picked)].z);
         result.best_fitness = records[static_cast<std::size_t>(*picked)].fitness;
+      }
+    }
+    if (confirm_pairs > 0) {
+      // A start or a short match can favour a θ that loses whole matches (a reference run's
+      // leader, +0.025 a start, lost 0.4 goals a 5-minute match): the starting θ and every
+      // leader play the same whole matches, and a leader is written only if it does better
+      // there than the starting θ (it is no prize to beat an opponent the start beats too).
+      const ThetaSearchSpace space(start.theta, e.include);
+      const std::string file = dir + "/confirmation.csv";
+      std::map<int, double> done = read_reevaluations(file);
+      if (!fs::exists(file)) write_file_atomically(file, kReevaluationHeader);
+      const auto confirmation = [&](int evaluation, const Theta& theta) {
+        auto found = done.find(evaluation);
+        if (found == done.end()) {
+          const double f = play_fitness(theta, confirm_seed, confirm_pairs);
+          std::ofstream(file, std::ios::app) << reevaluation_row(evaluation, f) << std::flush;
+          found = done.emplace(evaluation, f).first;
+        }
+        return found->second;
+      };
+      const double start_fitness = confirmation(kStartingTheta, start.theta);
+      start_goal_difference = -start_fitness;
+      double best_confirmed = start_fitness;
+      for (const std::size_t i : leaders) {
+        const EvaluationRecord& r = records[i];
+        const double f = confirmation(r.index, space.to_theta(r.z));
+        confirmed.push_back({{"evaluation", r.index}, {"mean_goal_difference", -f}});
+        if (f < best_confirmed) {
+          best_confirmed = f;
+          written = static_cast<int>(i);
+          written_goal_difference = -f;
+        }
+      }
+      if (written) {
+        result.best = space.to_theta(records[static_cast<std::size_t>(*written)].z);
+        result.best_fitness = records[static_cast<std::size_t>(*written)].fitness;
+      } else {
+        result.best = start.theta;
+        result.best_fitness = 0.0;
       }
     }
   } catch (const StopRequested&) {
@@ -334,6 +382,16 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
                                {"picked_reevaluated_" + measure_key, kept_start ? nlohmann::json() : nlohmann::json(-picked_again)}};
     if (e.starts.enabled()) summary["reevaluation"]["kept_starting_theta"] = kept_start;
   }
+  if (confirm_pairs > 0) {
+    const int per_candidate = 2 * confirm_pairs * static_cast<int>(opponents.size());
+    summary["confirmation"] = {{"seeds", {confirm_seed, confirm_seed + static_cast<std::uint64_t>(confirm_pairs) - 1}},
+                               {"matches_per_candidate", per_candidate},
+                               {"minutes_per_match", e.minutes},
+                               {"starting_theta_mean_goal_difference", start_goal_difference},
+                               {"candidates", confirmed},
+                               {"written_evaluation", written ? records[static_cast<std::size_t>(*written)].index : -1},
+                               {"kept_starting_theta", !written.has_value()}};
+  }
   summary["learner_seed"] = e.seed;
   summary["start_team"] = e.team;
   summary["opponents"] = e.opponents;
@@ -361,15 +419,28 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
       << " evaluations, best mean " << measure << " " << exact_number_text(-result.best_fitness) << "\n";
   const std::string replayed_on = std::to_string(2 * validation_pairs * opponents.size()) +
                                   (e.starts.enabled() ? " matches' starts" : " matches each");
-  if (kept_start)
+  // With `confirm` the whole matches below decide what is written, not the re-evaluation.
+  if (kept_start && confirm_pairs == 0)
     out << "no leader beat the starting θ when the " << reevaluated.size() << " best were played again on " << replayed_on
         << " (seeds " << validation_seed << ".." << validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1
         << "): the starting θ is written\n";
-  if (picked && !kept_start)
+  if (picked && !kept_start && confirm_pairs == 0)
     out << "picked by re-evaluating the " << reevaluated.size() << " best on " << replayed_on << " (seeds " << validation_seed << ".."
         << validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1 << "): evaluation "
         << records[static_cast<std::size_t>(*picked)].index << ", mean " << measure << " there "
         << exact_number_text(-picked_again) << "\n";
+  if (confirm_pairs > 0) {
+    const std::string matches = std::to_string(2 * confirm_pairs * opponents.size()) + " whole matches (seeds " +
+                                std::to_string(confirm_seed) + ".." +
+                                std::to_string(confirm_seed + static_cast<std::uint64_t>(confirm_pairs) - 1) + ")";
+    if (written)
+      out << "confirmed in " << matches << ": evaluation " << records[static_cast<std::size_t>(*written)].index
+          << ", mean goal difference " << exact_number_text(written_goal_difference) << " against the starting θ's "
+          << exact_number_text(start_goal_difference) << "; it is written\n";
+    else
+      out << "no leader of " << confirmed.size() << " did better than the starting θ (mean goal difference "
+          << exact_number_text(start_goal_difference) << ") in " << matches << ": the starting θ is written\n";
+  }
   out << "results: " << dir << "/ (params.xml, summary.json, metrics.csv, checkpoint.csv"
       << plotted << ")\n";
   return out.str();

@@ -15,6 +15,8 @@ namespace coulomb {
 // (a run of 40 generations of fresh seeds uses a few hundred) and of evaluate's (100000 on).
 constexpr std::uint64_t kValidationSeedOffset = 500000;
 constexpr int kValidationFactor = 4;
+// Its `confirm` whole matches of the leaders start at training_seed + kConfirmationSeedOffset.
+constexpr std::uint64_t kConfirmationSeedOffset = 600000;
 
 struct TrainOptions {
   std::string experiment;
@@ -32,8 +34,9 @@ struct TrainOptions {
 // before it writes anything.
 // The experiment, checked.
 ExperimentConfig check_training_inputs(const TrainOptions& options);
-// How many match seeds from <matches seed> one training plays (CMA-ES's re-evaluation seeds
-// lie kValidationSeedOffset above them, and span no more): a sweep moves each training's seed
+// How many match seeds from <matches seed> one training plays (CMA-ES's re-evaluation and
+// confirmation seeds lie kValidationSeedOffset and kConfirmationSeedOffset above them, and span
+// no more): a sweep moves each training's seed
 // by this much, so no two of its trainings share a match.
 std::uint64_t training_seed_span(const ExperimentConfig& experiment, int budget);
 // `headline` (if given) gets the run's folder and figures for the run registry.

@@ -39,7 +39,8 @@ const std::vector<LearnerKind>& learner_kinds() {
   static const std::vector<LearnerKind> kinds = {
       {"cmaes",
        BudgetUnit::Generations,
-       {{"population", 8, 5, 200, true}, {"sigma", 0.5, 1e-6, 10.0}, {"fresh_seeds", 0, 0, 1, true}, {"reevaluate", 0, 0, 20, true}},
+       {{"population", 8, 5, 200, true}, {"sigma", 0.5, 1e-6, 10.0}, {"fresh_seeds", 0, 0, 1, true}, {"reevaluate", 0, 0, 20, true},
+        {"confirm", 0, 0, 50, true}},
        {}},
       {"error-correction",
        BudgetUnit::Matches,
@@ -190,6 +191,8 @@ ExperimentConfig experiment_from(const XmlFile& f, const std::string& path) {
     f.fail(*matches, "CMA-ES needs per_evaluation: the matches behind each fitness value");
   if (c.budget_unit == BudgetUnit::Matches && per_evaluation)
     f.fail(*matches, "per_evaluation is for CMA-ES; " + c.learner + " learns during every training match");
+  if (c.budget_unit == BudgetUnit::Generations && c.option("confirm") > 0.0 && !(c.option("reevaluate") > 0.0))
+    f.fail(*learner, "confirm plays the leaders of the re-evaluation in whole matches: it needs reevaluate");
   if (starts != nullptr && c.starts.horizon >= 30.0 * c.minutes)
     f.fail(*starts, "the horizon must be shorter than a half of the matches the starts are drawn from (<matches minutes>)");
   // Every start is a whole match state in memory, four times as many when leaders are replayed.

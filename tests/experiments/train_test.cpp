@@ -148,6 +148,65 @@ TEST_F(TrainTest, FreshSeedsEachGenerationAndTheLeadersPlayedAgainPickTheTeamWri
   EXPECT_TRUE(load_team_file(dir + "/params.xml").theta == load_team_file(whole + "/params.xml").theta);
 }
 
+TEST_F(TrainTest, TheLeadersAndTheStartingThetaPlayWholeMatchesAndOnlyABetterLeaderIsWritten) {
+  std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name="tiny-confirmed">
+  <learner name="cmaes" population="5" sigma="0.5" reevaluate="2" confirm="1" seed="3"/>
+  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
+  <opponent file=")" << kConfigs << R"(teams/chaser.xml"/>
+  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
+  <tune parameters="charge.Shoot.kick.OppGoal"/>
+  <tune parameters="psi.kick_ratio"/>
+  <matches per_evaluation="2" minutes="0.2" seed="1"/>
+  <budget name="short" generations="1"/>
+</coulomb-experiment>
+)";
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string out = run("whole");
+  const std::string whole = only_run_in(root_ / "whole");
+  const nlohmann::json s = nlohmann::json::parse(read(whole + "/summary.json"));
+  const nlohmann::json& c = s["confirmation"];
+  EXPECT_EQ(c["seeds"], nlohmann::json::array({600001, 600001}));
+  EXPECT_EQ(c["matches_per_candidate"], 2);
+  ASSERT_EQ(c["candidates"].size(), 2u);
+  // Written: the leader with the best whole-match goal difference if it beat the starting θ's
+  // on the same matches, else the starting θ.
+  const double start = c["starting_theta_mean_goal_difference"].get<double>();
+  int best = -1;
+  double best_gd = start;
+  for (int i = 0; i < 2; ++i)
+    if (c["candidates"][i]["mean_goal_difference"].get<double>() > best_gd) {
+      best = i;
+      best_gd = c["candidates"][i]["mean_goal_difference"].get<double>();
+    }
+  const TeamFile written = load_team_file(whole + "/params.xml");
+  if (best < 0) {
+    EXPECT_EQ(c["written_evaluation"], -1);
+    EXPECT_TRUE(c["kept_starting_theta"].get<bool>());
+    EXPECT_TRUE(written.theta == load_team_file(std::string(kConfigs) + "teams/baseline.xml").theta);
+    EXPECT_NE(out.find("did better than the starting θ"), std::string::npos) << out;
+  } else {
+    EXPECT_EQ(c["written_evaluation"], c["candidates"][best]["evaluation"]);
+    EXPECT_NE(out.find("confirmed in 2 whole matches (seeds 600001..600001)"), std::string::npos) << out;
+  }
+  const std::string record = read(whole + "/confirmation.csv");
+  EXPECT_EQ(record.rfind("evaluation,fitness\nstart,", 0), 0u) << record;  // the starting θ first
+  EXPECT_EQ(std::count(record.begin(), record.end(), '\n'), 4);
+
+  // Stopped inside the confirmation (10 training evaluations, 2 played again, the start), the
+  // resumed run plays only what is missing and writes what the uninterrupted one wrote.
+  const std::string stopped = run("parts", "", 13);
+  EXPECT_NE(stopped.find("stopped after 13 new evaluations"), std::string::npos) << stopped;
+  const std::string dir = only_run_in(root_ / "parts");
+  const std::string first = read(dir + "/confirmation.csv");
+  EXPECT_EQ(std::count(first.begin(), first.end(), '\n'), 2);
+  run("parts", dir);
+  EXPECT_EQ(read(dir + "/confirmation.csv"), record);
+  EXPECT_TRUE(load_team_file(dir + "/params.xml").theta == written.theta);
+}
+
 TEST(RunRecords, EveryNumberIsWrittenAtFullPrecision) {
   // Fitness is a mean over matches: thirds and sixths need every digit (the live metrics rows
   // once had six, the rows a resume rewrote all of them).
@@ -398,10 +457,12 @@ TEST(TrainingSeedSpan, NoTwoTrainingsOfASweepShareAMatchSeed) {
   e.learner = "cmaes";
   e.budget_unit = BudgetUnit::Generations;
   e.matches = 4;  // two seeds an evaluation
-  e.options = {{"fresh_seeds", 0.0}, {"reevaluate", 0.0}};
+  e.options = {{"fresh_seeds", 0.0}, {"reevaluate", 0.0}, {"confirm", 0.0}};
   EXPECT_EQ(training_seed_span(e, 6), 2u);  // the same two seeds every generation
   e.options["reevaluate"] = 2.0;
   EXPECT_EQ(training_seed_span(e, 6), 8u);  // the leaders replayed on four times as many
+  e.options["confirm"] = 10.0;
+  EXPECT_EQ(training_seed_span(e, 6), 10u);  // then ten pairs of whole matches
   e.options["fresh_seeds"] = 1.0;
   EXPECT_EQ(training_seed_span(e, 6), 14u);  // a block for the first population and each generation
   e.budget_unit = BudgetUnit::Matches;

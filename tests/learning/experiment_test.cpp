@@ -64,6 +64,10 @@ TEST(Experiment, BadFilesNameTheLine) {
               HasSubstr(":8: <budget> has unknown attribute 'generations'"));
   EXPECT_THAT(error_of("<learner name=\"cmaes\"/>\n" + kRest + "<matches minutes=\"1\" seed=\"1\"/>\n<budget name=\"short\" generations=\"3\"/>\n"),
               HasSubstr(":7: CMA-ES needs per_evaluation"));
+  // Confirming in whole matches means confirming the leaders that were played again.
+  EXPECT_THAT(error_of("<learner name=\"cmaes\" confirm=\"2\"/>\n" + kRest +
+                       "<matches per_evaluation=\"2\" minutes=\"1\" seed=\"1\"/>\n<budget name=\"short\" generations=\"3\"/>\n"),
+              HasSubstr(":2: confirm plays the leaders of the re-evaluation in whole matches: it needs reevaluate"));
   // A second <team>, <scene> or <matches> would silently win over the first.
   for (const char* twice : {"<team file=\"u.xml\"/>\n", "<scene file=\"u.xml\"/>\n", "<matches minutes=\"2\" seed=\"1\"/>\n"})
     EXPECT_THAT(error_of("<learner name=\"error-correction\"/>\n" + kRest + "<matches minutes=\"1\" seed=\"1\"/>\n" + twice),
