@@ -201,8 +201,9 @@ std::optional<Stamp> UdpDeviceInput::wait_for_cycle(double seconds) {
         const std::optional<DecodedDevice> d = decode_device(buffer_.data(), *n);
         if (d && d->kind == DeviceKind::CycleTick) return d->stamp;
       }
-      // A flood without a tick ends the wait on time, as silence does.
-      if (Clock::now() >= deadline) return std::nullopt;
+      // Held before the deadline is looked at: a datagram read as the wait ran out is the
+      // next cycle's all the same (dropping it cost served robots their encoder reading
+      // whenever the simulator was slower than the caller's wait).
       if (held_.size() < static_cast<std::size_t>(config_.max_datagrams_per_read)) {
         Held h;
         h.truncated = truncated;
@@ -212,6 +213,8 @@ std::optional<Stamp> UdpDeviceInput::wait_for_cycle(double seconds) {
       } else {
         ++held_dropped_;  // a flood between two ticks: reported with the cycle
       }
+      // A flood without a tick ends the wait on time, as silence does.
+      if (Clock::now() >= deadline) return std::nullopt;
       continue;
     }
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();

@@ -172,6 +172,34 @@ TEST(UdpDeviceInput, InLockstepACycleIsWhatCameBeforeItsTickAndRunsOnTheTicksClo
   EXPECT_FALSE(p.encoders.fresh);  // none came in that cycle
 }
 
+TEST(UdpDeviceInput, InLockstepADatagramReadAsTheWaitRunsOutIsKeptForItsCycle) {
+  // The robot waits for its tick in short slices; a frame already in the socket when a slice
+  // ends (a wait of 0 s: ended before it began) belongs to the cycle its tick starts next.
+  UdpDeviceInput input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 256, true});
+  input.open();
+  Device simulator;
+  const std::uint16_t port = input.local_port();
+  const Stamp now = Stamp::from_seconds(0.5);
+  EncoderFrame e;
+  e.wheel_speeds = {0.1, 0.2, 0.3};
+  simulator.send(encode_device(e, 0, now), port);
+  simulator.send(encode_device(ball_at(2.0), 0, now), port);
+  Robot::settle();
+  EXPECT_FALSE(input.wait_for_cycle(0.0).has_value());  // no tick yet: both frames are held
+  EXPECT_FALSE(input.wait_for_cycle(0.0).has_value());
+  simulator.send(encode_device(CycleTick{}, 0, now), port);
+  const std::optional<Stamp> tick = input.wait_for_cycle(1.0);
+  ASSERT_EQ(tick, std::optional<Stamp>(now));
+  RawPercepts p;
+  FaultReports faults;
+  input.read(*tick, p, faults);
+  EXPECT_TRUE(faults.empty());
+  EXPECT_TRUE(p.encoders.fresh);
+  EXPECT_EQ(p.encoders.speeds[2], 0.3);
+  ASSERT_EQ(p.vision.size(), 1u);
+  EXPECT_EQ(p.vision[0].distance, 2.0);
+}
+
 TEST(UdpDeviceInput, ARestartedInputListensWhereTheKernelFirstPutIt) {
   Robot robot;  // listen 127.0.0.1:0
   const std::uint16_t port = robot.input.local_port();
