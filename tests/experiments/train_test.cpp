@@ -51,6 +51,25 @@ class TrainTest : public ::testing::Test {
     for (const auto& entry : fs::directory_iterator(dir)) return entry.path().string();
     return "";
   }
+  // A one-generation CMA-ES against the chaser in 12-second matches: `learner` is the
+  // <learner> element's options beyond population, sigma and seed.
+  void write_short_cmaes(const std::string& name, const std::string& learner) const {
+    std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name=")" << name << R"(">
+  <learner name="cmaes" population="5" sigma="0.5" )" << learner << R"( seed="3"/>
+  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
+  <opponent file=")" << kConfigs << R"(teams/chaser.xml"/>
+  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
+  <tune parameters="charge.Shoot.kick.OppGoal"/>
+  <tune parameters="psi.kick_ratio"/>
+  <matches per_evaluation="2" minutes="0.2" seed="1"/>
+  <budget name="short" generations="1"/>
+</coulomb-experiment>
+)";
+  }
+  static std::string read(const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   fs::path root_;
   std::string experiment_;
 };
@@ -94,21 +113,7 @@ TEST_F(TrainTest, AResumedRunEndsWithTheSameThetaAsAnUninterruptedOne) {
 }
 
 TEST_F(TrainTest, FreshSeedsEachGenerationAndTheLeadersPlayedAgainPickTheTeamWritten) {
-  std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name="tiny-reevaluated">
-  <learner name="cmaes" population="5" sigma="0.5" fresh_seeds="1" reevaluate="2" seed="3"/>
-  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
-  <opponent file=")" << kConfigs << R"(teams/chaser.xml"/>
-  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
-  <tune parameters="charge.Shoot.kick.OppGoal"/>
-  <tune parameters="psi.kick_ratio"/>
-  <matches per_evaluation="2" minutes="0.2" seed="1"/>
-  <budget name="short" generations="1"/>
-</coulomb-experiment>
-)";
-  auto read = [](const std::string& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
+  write_short_cmaes("tiny-reevaluated", R"(fresh_seeds="1" reevaluate="2")");
   const std::string out = run("whole");
   EXPECT_NE(out.find("picked by re-evaluating the 2 best on 8 matches each (seeds 500001..500004)"), std::string::npos)
       << out;
@@ -149,21 +154,7 @@ TEST_F(TrainTest, FreshSeedsEachGenerationAndTheLeadersPlayedAgainPickTheTeamWri
 }
 
 TEST_F(TrainTest, TheLeadersAndTheStartingThetaPlayWholeMatchesAndOnlyABetterLeaderIsWritten) {
-  std::ofstream(experiment_) << R"(<coulomb-experiment format="1" name="tiny-confirmed">
-  <learner name="cmaes" population="5" sigma="0.5" reevaluate="2" confirm="1" seed="3"/>
-  <team file=")" << kConfigs << R"(teams/baseline.xml"/>
-  <opponent file=")" << kConfigs << R"(teams/chaser.xml"/>
-  <scene file=")" << kConfigs << R"(scenes/msl.xml"/>
-  <tune parameters="charge.Shoot.kick.OppGoal"/>
-  <tune parameters="psi.kick_ratio"/>
-  <matches per_evaluation="2" minutes="0.2" seed="1"/>
-  <budget name="short" generations="1"/>
-</coulomb-experiment>
-)";
-  auto read = [](const std::string& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
+  write_short_cmaes("tiny-confirmed", R"(reevaluate="2" confirm="1")");
   const std::string out = run("whole");
   const std::string whole = only_run_in(root_ / "whole");
   const nlohmann::json s = nlohmann::json::parse(read(whole + "/summary.json"));
