@@ -77,13 +77,22 @@ std::string bench_match(const BenchMatchOptions& o) {
   // the match's own controls and hand-set states replayed (the same motion and contacts),
   // and standing still, as mujoco-testspeed runs a model.
   double match_cpu = 1e300, replay_cpu = 1e300, still_cpu = 1e300, slowest_match = 0.0;
+  // Each match is timed back to back with its replay: the host's speed drifts by a third
+  // within minutes here, so a ratio within a pair is steadier than one of two minima taken
+  // minutes apart.
+  std::vector<double> paired;
   for (int r = 0; r < std::max(1, o.repeats); ++r) {
     const double m = time_match(base);
     match_cpu = std::min(match_cpu, m);
     slowest_match = std::max(slowest_match, m);
-    replay_cpu = std::min(replay_cpu, time_physics(base.scene, steps, &script));
+    const double replay = time_physics(base.scene, steps, &script);
+    replay_cpu = std::min(replay_cpu, replay);
+    paired.push_back(replay / m);
     still_cpu = std::min(still_cpu, time_physics(base.scene, steps, nullptr));
   }
+  std::sort(paired.begin(), paired.end());
+  const std::size_t half = paired.size() / 2;
+  const double paired_median = paired.size() % 2 == 1 ? paired[half] : 0.5 * (paired[half - 1] + paired[half]);
 
   char buf[1024];
   std::string out;
@@ -94,9 +103,11 @@ std::string bench_match(const BenchMatchOptions& o) {
                 "bare mj_step, replay %.0f simulated s in %6.2f CPU s: %6.1f  (the match's motion and contacts)\n"
                 "bare mj_step, still  %.0f simulated s in %6.2f CPU s: %6.1f  (robots and ball at rest)\n"
                 "ratio to the replayed bare physics %.3f (budget >= 0.85); to the still scene %.3f\n"
-                "fastest of %d timings each; the slowest match took %.2f CPU s (thread CPU time: the machine's other load left out)\n",
+                "fastest of %d timings each; the slowest match took %.2f CPU s (thread CPU time: the machine's other load left out)\n"
+                "paired (each match and its replay back to back): median ratio %.3f, from %.3f to %.3f over %zu pairs\n",
                 simulated, match_cpu, match_rate, simulated, replay_cpu, replay_rate, simulated, still_cpu, still_rate,
-                match_rate / replay_rate, match_rate / still_rate, std::max(1, o.repeats), slowest_match);
+                match_rate / replay_rate, match_rate / still_rate, std::max(1, o.repeats), slowest_match, paired_median,
+                paired.front(), paired.back(), paired.size());
   out += buf;
 
   // 3. Independent matches in parallel: matches per hour with `jobs` threads vs one.

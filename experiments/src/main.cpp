@@ -351,7 +351,7 @@ int run_command(int argc, char** argv) {
   bench_match_cmd->add_option("--minutes", bench.minutes, "Simulated minutes per match")->check(kFinitePositive);
   bench_match_cmd->add_option("--jobs", bench.jobs, "Independent matches in parallel")->check(CLI::Range(1, 64));
   bench_match_cmd->add_option("--seed", bench.seed, "Seed")->check(kSeed);
-  bench_match_cmd->add_option("--repeats", bench.repeats, "Timings of each kind; the fastest is reported")
+  bench_match_cmd->add_option("--repeats", bench.repeats, "Timings of each kind: the fastest of each, and the median ratio of each match to its replay timed beside it, are reported")
       ->check(CLI::Range(1, 100));
 
   try {
