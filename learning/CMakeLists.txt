@@ -18,11 +18,17 @@ target_link_libraries(coulomb_learning_cmaes PUBLIC coulomb_learning_experiment 
 # LibTorch: autograd through eq. 2.2 and the critic network, in a module opened on first use
 # (src/torch_module.h), so that only a process that learns with them pays LibTorch's start-up.
 find_package(Torch REQUIRED)
+# The module's build id: the boundary's header, so a module built against another layout of it
+# is refused (CMake re-reads the header when it changes).
+file(SHA256 ${CMAKE_CURRENT_SOURCE_DIR}/src/torch_module.h torch_module_abi)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/torch_module.h)
 add_library(coulomb_torch_module MODULE src/torch/field_loss_torch.cpp src/torch/critic_torch.cpp src/torch/module_entry.cpp)
 target_include_directories(coulomb_torch_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(coulomb_torch_module PRIVATE ${TORCH_LIBRARIES})
+target_compile_definitions(coulomb_torch_module PRIVATE COULOMB_TORCH_MODULE_ABI="${torch_module_abi}")
 set_target_properties(coulomb_torch_module PROPERTIES OUTPUT_NAME coulomb_torch CXX_VISIBILITY_PRESET hidden
-                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/coulomb)
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/coulomb
+                      INSTALL_RPATH_USE_LINK_PATH TRUE)  # a LibTorch outside the system's paths is still found
 install(TARGETS coulomb_torch_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/coulomb)
 # The front end every learner links: builds the module's inputs and opens it.
 add_library(coulomb_learning_torch STATIC src/field_autograd.cpp src/critic.cpp src/torch_module_loader.cpp)
@@ -30,7 +36,8 @@ target_include_directories(coulomb_learning_torch PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(coulomb_learning_torch PUBLIC coulomb_agent_params PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(coulomb_learning_torch PRIVATE
   COULOMB_TORCH_MODULE_BUILT="$<TARGET_FILE:coulomb_torch_module>"
-  COULOMB_TORCH_MODULE_INSTALLED="${CMAKE_INSTALL_LIBDIR}/coulomb/$<TARGET_FILE_NAME:coulomb_torch_module>")
+  COULOMB_TORCH_MODULE_INSTALLED="${CMAKE_INSTALL_LIBDIR}/coulomb/$<TARGET_FILE_NAME:coulomb_torch_module>"
+  PUBLIC COULOMB_TORCH_MODULE_ABI="${torch_module_abi}")
 add_dependencies(coulomb_learning_torch coulomb_torch_module)  # whoever links the front end gets the module built
 
 # The online learners of chapter 4, which learn inside simulated matches.

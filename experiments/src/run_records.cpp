@@ -9,6 +9,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "coulomb/core/atomic_write.h"
 #include "coulomb/core/errors.h"
 #include "coulomb/core/number_text.h"
 
@@ -119,6 +120,14 @@ std::map<int, double> read_reevaluations(const std::string& path) {
     }
   }
   return done;
+}
+
+void drop_torn_row(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.empty() || text.back() == '\n') return;
+  write_file_atomically(path, text.substr(0, text.rfind('\n') + 1));
 }
 
 }  // namespace coulomb

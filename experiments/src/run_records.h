@@ -32,6 +32,9 @@ std::string reevaluation_row(int evaluation, double fitness);
 // Evaluation index -> fitness of the rows a stopped run finished; a torn last line (no newline)
 // is not one. Throws ConfigError(path, line) for a row that is not a re-evaluation record.
 std::map<int, double> read_reevaluations(const std::string& path);
+// A run killed mid-row leaves a last line without its newline: cut it, atomically, before more
+// rows are appended (read_reevaluations already skips it).
+void drop_torn_row(const std::string& path);
 
 // A field of a hostile file as an error can show it: control bytes escaped, at most 40 chars.
 std::string printable(const std::string& text);

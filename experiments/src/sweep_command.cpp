@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "coulomb/bundle/manifest.h"
 #include "coulomb/core/atomic_write.h"
@@ -90,6 +91,21 @@ std::string setting_label(const std::vector<SweepAxis>& axes, const Setting& s) 
 // continued from any clone of it.
 std::string sweep_folder(const SweepOptions& o, const ExperimentConfig& e) {
   return o.out.empty() ? "results/sweep-" + e.name : o.out;
+}
+
+// The experiment as one setting of the grid trains it: its learner options set.
+ExperimentConfig with_setting(ExperimentConfig e, const std::vector<SweepAxis>& axes, const Setting& s) {
+  for (std::size_t i = 0; i < axes.size(); ++i) e.options[axes[i].option] = s[i];
+  return e;
+}
+
+// One stride for the whole grid, the largest span any setting trains: a setting's options
+// (fresh_seeds, reevaluate, confirm) change how many seeds a training plays.
+std::uint64_t sweep_stride(const ExperimentConfig& e, const std::vector<SweepAxis>& axes,
+                           const std::vector<Setting>& settings, int budget) {
+  std::uint64_t stride = 0;
+  for (const Setting& s : settings) stride = std::max(stride, training_seed_span(with_setting(e, axes, s), budget));
+  return stride;
 }
 
 std::string variant_text(const std::string& original, const ExperimentConfig& e, const std::vector<SweepAxis>& axes,
@@ -253,18 +269,40 @@ void check_sweep_inputs(const SweepOptions& o) {
   if (o.matches < 2 || o.matches % 2 != 0) throw std::invalid_argument("--matches must be even: each seed is played with sides swapped");
   const ExperimentConfig e = check_training_inputs({o.experiment, "", o.budget, "results", o.jobs, -1, {}});
   const std::vector<SweepAxis> axes = axes_of(o, e);
-  (void)grid(axes);
-  const std::uint64_t stride = training_seed_span(e, e.budgets.at(o.budget));
+  const std::vector<Setting> settings = grid(axes);
+  const std::uint64_t stride = sweep_stride(e, axes, settings, e.budgets.at(o.budget));
   const std::uint64_t last = e.training_seed + stride * static_cast<std::uint64_t>(o.training_seeds) - 1;
   if (last >= o.seed)
     throw std::invalid_argument("the training seeds reach " + std::to_string(last) + ": give evaluation seeds above them (--seed)");
   if (o.seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(o.matches / 2))
     throw std::invalid_argument("--seed: the evaluation seeds would pass 2^64 - 1");
+  // CMA-ES plays its leaders again, and in whole matches, on seeds of their own above the
+  // training seeds: the held-out seeds must miss those as well.
+  if (e.budget_unit == BudgetUnit::Generations) {
+    const std::uint64_t held_out_last = o.seed + static_cast<std::uint64_t>(o.matches / 2) - 1;
+    const std::uint64_t span = stride * static_cast<std::uint64_t>(o.training_seeds);
+    const auto used = [&](const char* option) {
+      return std::any_of(settings.begin(), settings.end(),
+                         [&](const Setting& st) { return with_setting(e, axes, st).option(option) > 0.0; });
+    };
+    // The re-evaluations of all trainings lie in one block from +500000, the confirmations in
+    // one from +600000: the two must not meet.
+    if (used("reevaluate") && used("confirm") && span > kConfirmationSeedOffset - kValidationSeedOffset)
+      throw std::invalid_argument("the trainings' re-evaluation seeds (" + std::to_string(span) + " from seed + " +
+                                  std::to_string(kValidationSeedOffset) + ") would reach their confirmation seeds: train fewer seeds");
+    for (const auto& [option, offset, what] : {std::tuple{"reevaluate", kValidationSeedOffset, "re-evaluation"},
+                                               std::tuple{"confirm", kConfirmationSeedOffset, "confirmation"}}) {
+      if (!used(option)) continue;
+      const std::uint64_t first = e.training_seed + offset, final = first + span - 1;
+      if (o.seed <= final && held_out_last >= first)
+        throw std::invalid_argument(std::string("the evaluation seeds from --seed overlap the trainings' ") + what + " seeds " +
+                                    std::to_string(first) + ".." + std::to_string(final) + ": give --seed outside them");
+    }
+  }
   // The last training's experiment, read as train will read it: its seeds must still be ones
   // an experiment file can hold, now rather than hours into the sweep.
   const std::string original = XmlFile::read(o.experiment);
   const std::string dir = sweep_folder(o, e);
-  const std::vector<Setting> settings = grid(axes);
   for (std::size_t si = 0; si < settings.size(); ++si) {
     const std::string seed_dir = dir + "/setting-" + std::to_string(si) + "/seed-" + std::to_string(o.training_seeds - 1);
     (void)parse_experiment(variant_text(original, e, axes, settings[si], o.training_seeds - 1, stride, seed_dir),
@@ -279,7 +317,7 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
   const std::vector<SweepAxis> axes = axes_of(o, e);
   const std::vector<Setting> settings = grid(axes);
   const int budget = e.budgets.at(o.budget);
-  const std::uint64_t stride = training_seed_span(e, budget);
+  const std::uint64_t stride = sweep_stride(e, axes, settings, budget);
   const std::string dir = sweep_folder(o, e);
 
   // A folder from an earlier sweep is continued only if it is this sweep.

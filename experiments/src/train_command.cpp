@@ -271,6 +271,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
       const std::string file = dir + "/reevaluation.csv";
       std::map<int, double> done = read_reevaluations(file);
       if (!fs::exists(file)) write_file_atomically(file, kReevaluationHeader);
+      drop_torn_row(file);
       double best_again = std::numeric_limits<double>::infinity();
       for (const std::size_t i : leading_candidates(records, reevaluate)) {
         const EvaluationRecord& r = records[i];
@@ -311,6 +312,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
       const std::string file = dir + "/confirmation.csv";
       std::map<int, double> done = read_reevaluations(file);
       if (!fs::exists(file)) write_file_atomically(file, kReevaluationHeader);
+      drop_torn_row(file);
       const auto confirmation = [&](int evaluation, const Theta& theta) {
         auto found = done.find(evaluation);
         if (found == done.end()) {
@@ -338,7 +340,9 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
         result.best_fitness = records[static_cast<std::size_t>(*written)].fitness;
       } else {
         result.best = start.theta;
-        result.best_fitness = 0.0;
+        // From starts the starting θ's advantage is 0 by definition; from whole matches it
+        // was never a training candidate, so it has no training figure.
+        result.best_fitness = e.starts.enabled() ? 0.0 : std::numeric_limits<double>::quiet_NaN();
       }
     }
   } catch (const StopRequested&) {
@@ -382,6 +386,11 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
                                {"picked_reevaluated_" + measure_key, kept_start ? nlohmann::json() : nlohmann::json(-picked_again)}};
     if (e.starts.enabled()) summary["reevaluation"]["kept_starting_theta"] = kept_start;
   }
+  if (reevaluate > 0) {
+    // What params.xml holds, whichever stage decided: an evaluation's θ, or -1 the starting θ.
+    const std::optional<int> final = confirm_pairs > 0 ? written : (picked && !kept_start ? picked : std::nullopt);
+    summary["written_evaluation"] = final ? records[static_cast<std::size_t>(*final)].index : -1;
+  }
   if (confirm_pairs > 0) {
     const int per_candidate = 2 * confirm_pairs * static_cast<int>(opponents.size());
     summary["confirmation"] = {{"seeds", {confirm_seed, confirm_seed + static_cast<std::uint64_t>(confirm_pairs) - 1}},
@@ -410,13 +419,16 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
                                                   "'metrics.csv' using 1:4 with points pt 7 ps 0.5, '' using 1:5 with lines lw 2");
 
   if (headline != nullptr)
-    *headline = {{"summary", std::to_string(result.evaluations) + " evaluations, best mean " + measure + " " +
-                                 exact_number_text(-result.best_fitness)},
+    *headline = {{"summary", std::to_string(result.evaluations) + " evaluations, " +
+                                 (std::isnan(result.best_fitness) ? std::string("the starting θ kept")
+                                                                  : "best mean " + measure + " " + exact_number_text(-result.best_fitness))},
                  {"folder", dir}, {"learner", e.learner}, {"evaluations", result.evaluations},
                  {"best_mean_" + measure_key, -result.best_fitness}, {"changed_parameters", tuned_params.size()}};
   std::ostringstream out;
-  out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations
-      << " evaluations, best mean " << measure << " " << exact_number_text(-result.best_fitness) << "\n";
+  out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations << " evaluations, "
+      << (std::isnan(result.best_fitness) ? "the starting θ kept (no training figure: it was not a candidate)"
+                                          : "best mean " + measure + " " + exact_number_text(-result.best_fitness))
+      << "\n";
   const std::string replayed_on = std::to_string(2 * validation_pairs * opponents.size()) +
                                   (e.starts.enabled() ? " matches' starts" : " matches each");
   // With `confirm` the whole matches below decide what is written, not the re-evaluation.

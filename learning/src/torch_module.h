@@ -3,8 +3,8 @@
 // shared module, libcoulomb_torch.so, opened on first use: LibTorch's start-up (about 0.5 s of
 // loading and static initialisation) is then paid only by a process that learns with it, not
 // by every `coulomb` command and test. What crosses the boundary is plain data and one
-// interface; both sides are built together from this header, and `kTorchModuleAbi` refuses a
-// module from another build.
+// interface; both sides are built together from this header, and `kTorchModuleAbi` (the
+// header's SHA-256, learning/CMakeLists.txt) refuses a module built against another layout.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -12,7 +12,7 @@
 
 namespace coulomb::torch_module {
 
-constexpr int kTorchModuleAbi = 1;
+constexpr const char* kTorchModuleAbi = COULOMB_TORCH_MODULE_ABI;
 
 // Eq. 2.2 over θ, flattened: one row per (example, object) term.
 struct FieldRows {
@@ -45,7 +45,7 @@ class CriticNet {
 };
 
 struct Api {
-  int abi{0};
+  const char* abi{nullptr};
   FieldGradient (*field_loss)(const FieldRows& rows){nullptr};
   std::unique_ptr<CriticNet> (*make_critic)(int inputs, int hidden, std::uint64_t seed){nullptr};
 };
@@ -54,8 +54,9 @@ struct Api {
 extern "C" const Api* coulomb_torch_module_api();
 constexpr const char* kEntryPoint = "coulomb_torch_module_api";
 
-// Opens the module once per process (thread-safe) and returns its API; std::runtime_error naming
-// every place it looked if none holds a module of this build.
+// Opens the module once per process (thread-safe) and returns its API. std::runtime_error
+// naming every place it looked if none holds a module, and at once if the first module found
+// does not open or is of another build: a broken installation is never covered up by another.
 const Api& api();
 
 // Where api() looks, in order: the installed <prefix>/<libdir>/coulomb/ beside

@@ -1,5 +1,6 @@
 #include <dlfcn.h>
 
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -21,15 +22,13 @@ const Api* open_module() {
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
       const char* why = dlerror();
-      tried += "; " + path + ": " + (why != nullptr ? why : "not loadable");
-      continue;
+      throw std::runtime_error("the LibTorch learners' module " + path + " does not open: " + (why != nullptr ? why : "?"));
     }
     const auto entry = reinterpret_cast<const Api* (*)()>(dlsym(handle, kEntryPoint));
     const Api* api = entry != nullptr ? entry() : nullptr;
-    if (api == nullptr || api->abi != kTorchModuleAbi || api->field_loss == nullptr || api->make_critic == nullptr) {
-      tried += "; " + path + ": not a LibTorch module of this build";
-      continue;
-    }
+    if (api == nullptr || api->abi == nullptr || std::strcmp(api->abi, kTorchModuleAbi) != 0 || api->field_loss == nullptr ||
+        api->make_critic == nullptr)
+      throw std::runtime_error("the LibTorch learners' module " + path + " is of another build than this program");
     return api;
   }
   throw std::runtime_error("the LibTorch learners' module is not where this program looks (" + tried.substr(2) + ")");

@@ -1,5 +1,6 @@
 #include "sweep_command.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -28,6 +29,23 @@ TEST(StudentT, MatchesTheTableAndApproachesTheNormal) {
   EXPECT_NEAR(student_t_95(40), 2.0211, 3e-4);
   EXPECT_NEAR(student_t_95(120), 1.9799, 3e-4);
   EXPECT_GT(student_t_95(31), student_t_95(60));
+}
+
+TEST(SweepInputs, HeldOutSeedsMissTheSeedsCmaesReplaysItsLeadersOn) {
+  // The shipped CMA-ES experiment replays its leaders from seed 1 + 500000 (`reevaluate`).
+  SweepOptions o;
+  o.experiment = std::string(COULOMB_SOURCE_DIR) + "/configs/experiments/cmaes-vs-baseline.xml";
+  o.training_seeds = 2;
+  o.budget = "reference";
+  o.seed = 500003;
+  try {
+    check_sweep_inputs(o);
+    ADD_FAILURE() << "held-out seeds on the re-evaluation's were taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("overlap the trainings' re-evaluation seeds 500001.."));
+  }
+  o.seed = 300000;
+  EXPECT_NO_THROW(check_sweep_inputs(o));
 }
 
 }  // namespace

@@ -180,8 +180,10 @@ TEST_F(TrainTest, TheLeadersAndTheStartingThetaPlayWholeMatchesAndOnlyABetterLea
     EXPECT_NE(out.find("did better than the starting θ"), std::string::npos) << out;
   } else {
     EXPECT_EQ(c["written_evaluation"], c["candidates"][best]["evaluation"]);
+    EXPECT_FALSE(written.theta == load_team_file(std::string(kConfigs) + "teams/baseline.xml").theta);
     EXPECT_NE(out.find("confirmed in 2 whole matches (seeds 600001..600001)"), std::string::npos) << out;
   }
+  EXPECT_EQ(s["written_evaluation"], c["written_evaluation"]);  // what params.xml holds, said once
   const std::string record = read(whole + "/confirmation.csv");
   EXPECT_EQ(record.rfind("evaluation,fitness\nstart,", 0), 0u) << record;  // the starting θ first
   EXPECT_EQ(std::count(record.begin(), record.end(), '\n'), 4);
@@ -193,6 +195,7 @@ TEST_F(TrainTest, TheLeadersAndTheStartingThetaPlayWholeMatchesAndOnlyABetterLea
   const std::string dir = only_run_in(root_ / "parts");
   const std::string first = read(dir + "/confirmation.csv");
   EXPECT_EQ(std::count(first.begin(), first.end(), '\n'), 2);
+  std::ofstream(dir + "/confirmation.csv", std::ios::app) << "3,-0.2";  // a row torn by a kill
   run("parts", dir);
   EXPECT_EQ(read(dir + "/confirmation.csv"), record);
   EXPECT_TRUE(load_team_file(dir + "/params.xml").theta == written.theta);

@@ -25,6 +25,7 @@ bool libtorch_is_mapped() {
 TEST(TorchModule, LibTorchIsLoadedOnlyWhenTheFirstLearnerNeedsIt) {
   // A fresh process (threadsafe death tests re-execute the binary): earlier tests in this one
   // may have opened the module already.
+  const std::string style = GTEST_FLAG_GET(death_test_style);
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(
       {
@@ -33,14 +34,15 @@ TEST(TorchModule, LibTorchIsLoadedOnlyWhenTheFirstLearnerNeedsIt) {
         std::_Exit(libtorch_is_mapped() && critic.value({1.0, 0.0, 0.0}) == 0.0 ? 0 : 2);
       },
       ::testing::ExitedWithCode(0), "");
+  GTEST_FLAG_SET(death_test_style, style);
 }
 
-TEST(TorchModule, IsFoundInTheBuildTreeAndIsOfThisBuild) {
+TEST(TorchModule, IsLookedForBesideTheInstalledProgramThenInTheBuildTree) {
   const std::vector<std::string> paths = torch_module::search_path();
-  ASSERT_EQ(paths.size(), 2u);  // installed beside bin/, then the build tree
+  ASSERT_EQ(paths.size(), 2u);
   EXPECT_NE(paths.front().find("/coulomb/libcoulomb_torch.so"), std::string::npos);
   EXPECT_TRUE(std::filesystem::is_regular_file(paths.back()));
-  EXPECT_EQ(torch_module::api().abi, torch_module::kTorchModuleAbi);
+  EXPECT_NE(torch_module::api().field_loss, nullptr);  // the build tree's module opens
 }
 
 }  // namespace

@@ -185,8 +185,8 @@ TEST(UdpDeviceInput, InLockstepADatagramReadAsTheWaitRunsOutIsKeptForItsCycle) {
   simulator.send(encode_device(e, 0, now), port);
   simulator.send(encode_device(ball_at(2.0), 0, now), port);
   Robot::settle();
-  EXPECT_FALSE(input.wait_for_cycle(0.0).has_value());  // no tick yet: both frames are held
-  EXPECT_FALSE(input.wait_for_cycle(0.0).has_value());
+  EXPECT_FALSE(input.wait_for_cycle(0.0).has_value());  // no tick yet: the frame it read is held
+  EXPECT_FALSE(input.wait_for_cycle(0.0).has_value());  // and the next
   simulator.send(encode_device(CycleTick{}, 0, now), port);
   const std::optional<Stamp> tick = input.wait_for_cycle(1.0);
   ASSERT_EQ(tick, std::optional<Stamp>(now));
