@@ -122,12 +122,23 @@ std::map<int, double> read_reevaluations(const std::string& path) {
   return done;
 }
 
-void drop_torn_row(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return;
+ReplayRecord::ReplayRecord(std::string path) : path_(std::move(path)), done_(read_reevaluations(path_)) {
+  std::ifstream in(path_, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.empty() || text.back() == '\n') return;
-  write_file_atomically(path, text.substr(0, text.rfind('\n') + 1));
+  // A run killed mid-row leaves a last line without its newline (read_reevaluations skipped
+  // it): cut it before rows are appended.
+  if (text.empty()) write_file_atomically(path_, kReevaluationHeader);
+  else if (text.back() != '\n') write_file_atomically(path_, text.substr(0, text.rfind('\n') + 1));
+}
+
+double ReplayRecord::fitness(int evaluation, const std::function<double()>& play) {
+  auto found = done_.find(evaluation);
+  if (found == done_.end()) {
+    const double f = play();
+    std::ofstream(path_, std::ios::app) << reevaluation_row(evaluation, f) << std::flush;
+    found = done_.emplace(evaluation, f).first;
+  }
+  return found->second;
 }
 
 }  // namespace coulomb

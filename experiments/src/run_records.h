@@ -5,6 +5,7 @@
 // and read here only. Live rows and rows rewritten on resume come from one writer, so a
 // repaired record is byte for byte what an uninterrupted run writes; every number at full
 // precision (exact_number_text) and read back strictly.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -32,9 +33,17 @@ std::string reevaluation_row(int evaluation, double fitness);
 // Evaluation index -> fitness of the rows a stopped run finished; a torn last line (no newline)
 // is not one. Throws ConfigError(path, line) for a row that is not a re-evaluation record.
 std::map<int, double> read_reevaluations(const std::string& path);
-// A run killed mid-row leaves a last line without its newline: cut it, atomically, before more
-// rows are appended (read_reevaluations already skips it).
-void drop_torn_row(const std::string& path);
+// One such file of a run: opened (created with its header, a torn last row cut), it gives an
+// evaluation's recorded fitness, or plays it and appends the row before giving it.
+class ReplayRecord {
+ public:
+  explicit ReplayRecord(std::string path);
+  double fitness(int evaluation, const std::function<double()>& play);
+
+ private:
+  std::string path_;
+  std::map<int, double> done_;
+};
 
 // A field of a hostile file as an error can show it: control bytes escaped, at most 40 chars.
 std::string printable(const std::string& text);

@@ -265,31 +265,23 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   double start_goal_difference = 0.0;  // the starting θ's in the confirmation matches
   try {
     result = run_cmaes(e, start.theta, generations, fitness, replay, observer);
+    const ThetaSearchSpace space(start.theta, e.include);
     if (reevaluate > 0) {
       // The leaders again, on seeds of their own; a resumed run takes the ones already played.
-      const ThetaSearchSpace space(start.theta, e.include);
-      const std::string file = dir + "/reevaluation.csv";
-      std::map<int, double> done = read_reevaluations(file);
-      if (!fs::exists(file)) write_file_atomically(file, kReevaluationHeader);
-      drop_torn_row(file);
+      ReplayRecord again(dir + "/reevaluation.csv");
       double best_again = std::numeric_limits<double>::infinity();
       for (const std::size_t i : leading_candidates(records, reevaluate)) {
         const EvaluationRecord& r = records[i];
-        auto found = done.find(r.index);
-        if (found == done.end()) {
-          const double f = evaluate(space.to_theta(r.z), validation_seed, validation_pairs);
-          std::ofstream(file, std::ios::app) << reevaluation_row(r.index, f) << std::flush;
-          found = done.emplace(r.index, f).first;
-        }
+        const double f = again.fitness(r.index, [&] { return evaluate(space.to_theta(r.z), validation_seed, validation_pairs); });
         leaders.push_back(i);
         reevaluated.push_back({{"evaluation", r.index},
                                {"generation", r.generation},
                                {"training_" + measure_key, -r.fitness},
-                               {"reevaluated_" + measure_key, -found->second}});
-        if (found->second < best_again) {
-          best_again = found->second;
+                               {"reevaluated_" + measure_key, -f}});
+        if (f < best_again) {
+          best_again = f;
           picked = static_cast<int>(i);
-          picked_again = found->second;
+          picked_again = f;
         }
       }
       // From starts the starting θ is a candidate too, with advantage 0 on any start: a leader
@@ -308,19 +300,9 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
       // leader, +0.025 a start, lost 0.4 goals a 5-minute match): the starting θ and every
       // leader play the same whole matches, and a leader is written only if it does better
       // there than the starting θ (it is no prize to beat an opponent the start beats too).
-      const ThetaSearchSpace space(start.theta, e.include);
-      const std::string file = dir + "/confirmation.csv";
-      std::map<int, double> done = read_reevaluations(file);
-      if (!fs::exists(file)) write_file_atomically(file, kReevaluationHeader);
-      drop_torn_row(file);
+      ReplayRecord record(dir + "/confirmation.csv");
       const auto confirmation = [&](int evaluation, const Theta& theta) {
-        auto found = done.find(evaluation);
-        if (found == done.end()) {
-          const double f = play_fitness(theta, confirm_seed, confirm_pairs);
-          std::ofstream(file, std::ios::app) << reevaluation_row(evaluation, f) << std::flush;
-          found = done.emplace(evaluation, f).first;
-        }
-        return found->second;
+        return record.fitness(evaluation, [&] { return play_fitness(theta, confirm_seed, confirm_pairs); });
       };
       const double start_fitness = confirmation(kStartingTheta, start.theta);
       start_goal_difference = -start_fitness;
