@@ -3,7 +3,8 @@
 find_package(mujoco REQUIRED)
 add_library(coulomb_env STATIC
   src/scene_config.cpp src/mjcf.cpp src/simulation.cpp src/robot_body.cpp src/sim_gate.cpp src/referee.cpp
-  src/play_frame.cpp src/replay_log.cpp src/match_stats.cpp src/match.cpp src/parallel_matches.cpp src/fault_ledger.cpp)
+  src/play_frame.cpp src/replay_log.cpp src/match_stats.cpp src/match.cpp src/parallel_matches.cpp src/fault_ledger.cpp
+  src/localization_drill.cpp)
 target_include_directories(coulomb_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(nlohmann_json 3 REQUIRED)
 # Boost.Random's ziggurat normal draws the camera noise (header-only).

@@ -16,14 +16,12 @@
 #include "coulomb/core/splitmix.h"
 #include "coulomb/env/mjcf.h"
 #include "coulomb/env/replay_log.h"
+#include "coulomb/env/scene_localization.h"
 #include "coulomb/protocol/names.h"
 #include "coulomb/transfer/intranet.h"
 
 namespace coulomb {
 namespace {
-
-// A held ball this far from the mouth is blocked by another body: the handler has lost it.
-constexpr double kBlockedBallGap = 0.12;
 
 // The fault types as --fault names them.
 constexpr std::array<std::pair<const char*, FaultType>, 6> kFaultNames{{{"camera-loss", FaultType::CameraLoss},
@@ -275,6 +273,8 @@ std::unique_ptr<AgentStack> Match::make_stack(int r) {
   AgentConfig agent = config_.agent;
   agent.drive = sim_.scene().robot.drive;  // the agent commands the robot the scene simulates
   agent.world.restart_seconds = sim_.scene().restart_seconds;  // the rules the referee plays by
+  agent.world.localization = scene_localization(sim_.scene(), agent.world.localization.method);
+  agent.world.localization.seed = splitmix64(config_.seed ^ (0x10ca1ULL + static_cast<std::uint64_t>(r)));
   agent.player_number = static_cast<std::uint8_t>(r % kPlayersPerTeam + 1);
   agent.role = r % kPlayersPerTeam == 0 ? Role::Goalie : Role::Player;
   agent.predict.cycle_period = sim_.scene().control_period();

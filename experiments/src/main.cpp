@@ -276,8 +276,9 @@ int run_command(int argc, char** argv) {
   coulomb::ThesisOptions thesis;
   thesis.scene = default_scene;
   thesis.baseline = coulomb::default_data_file("configs/teams/baseline.xml");
+  thesis.drills = coulomb::default_data_file("configs/teams/localization-drills.xml");
   CLI::App* thesis_cmd = app.add_subcommand("thesis", "Regenerate one of the thesis's result figures: CSV, gnuplot figure and README.md");
-  thesis_cmd->add_option("figure", thesis.figure, "fig6.1 (faults over 330 minutes), fig6.2 (decisions judged) or all")->required();
+  thesis_cmd->add_option("figure", thesis.figure, "fig3.3 (ARPL against absolute localization on three tasks), fig3.4 (world-model time per frame), fig6.1 (faults over 330 minutes), fig6.2 (decisions judged) or all")->required();
   thesis_cmd->add_option("--budget", thesis.budget, "short (a minute or two) or full (what results/thesis holds)")
       ->check(CLI::IsMember({"short", "full"}));
   thesis_cmd->add_option("--jobs", thesis.jobs, "Matches in parallel (processes)")->check(CLI::Range(1, 64));

@@ -1,4 +1,5 @@
 #include "thesis_command.h"
+#include "thesis_localization.h"
 
 #include <algorithm>
 #include <cmath>
@@ -391,9 +392,10 @@ std::string thesis_command(const ThesisOptions& o) {
   budget_of(o.budget);
   if (o.figure == "fig6.2") return fig6_2(o);
   if (o.figure == "fig6.1") return fig6_1(o);
-  if (o.figure == "all") return fig6_1(o) + fig6_2(o);
-  throw std::invalid_argument("coulomb thesis regenerates fig6.1, fig6.2 or all so far, not '" + o.figure +
-                              "' (fig. 3.3 and 3.4 are not built yet)");
+  if (o.figure == "fig3.3") return fig3_3(o);
+  if (o.figure == "all") return fig3_3(o) + fig3_4(o) + fig6_1(o) + fig6_2(o);
+  if (o.figure == "fig3.4") return fig3_4(o);
+  throw std::invalid_argument("coulomb thesis regenerates fig3.3, fig3.4, fig6.1, fig6.2 or all, not '" + o.figure + "'");
 }
 
 }  // namespace coulomb

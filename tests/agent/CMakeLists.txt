@@ -8,7 +8,7 @@ coulomb_test(agent_transfer_tests
   LIBS coulomb_agent_transfer)
 coulomb_test(agent_predict_tests SOURCES predict/predict_layer_test.cpp LIBS coulomb_agent_predict)
 coulomb_test(agent_world_tests SOURCES world/arpl_test.cpp world/fields_test.cpp world/ball_owner_test.cpp
-  world/world_model_layer_test.cpp
+  world/world_model_layer_test.cpp world/self_localizer_test.cpp world/absolute_world_test.cpp
   LIBS coulomb_agent_world coulomb_agent_params)
 coulomb_test(agent_decision_tests
   SOURCES decision/condition_test.cpp decision/tree_test.cpp decision/tree_reloader_test.cpp decision/psi_test.cpp

@@ -136,10 +136,17 @@ set_tests_properties(cli_audit_of_a_missing_team_writes_nothing PROPERTIES
 add_test(NAME cli_thesis_fig6_2_short_budget
   COMMAND sh -c "rm -rf thesis-short; ${coulomb_cli} thesis fig6.2 --budget short --jobs 2 --out thesis-short || exit 1; test $(wc -l < thesis-short/fig6.2/fig6.2.csv) -eq 2 && grep -q '^| baseline (`baseline/`) | 4 |' thesis-short/fig6.2/README.md && test -s thesis-short/fig6.2/baseline/index.html && echo written")
 set_tests_properties(cli_thesis_fig6_2_short_budget PROPERTIES PASS_REGULAR_EXPRESSION "fig6.2: thesis-short/fig6.2/.*written")
-add_test(NAME cli_thesis_figure_not_built_is_refused
-  COMMAND sh -c "${coulomb_cli} thesis fig3.3 --out never-thesis; echo exit=$?; test ! -e never-thesis && echo nothing-written")
-set_tests_properties(cli_thesis_figure_not_built_is_refused PROPERTIES
-  PASS_REGULAR_EXPRESSION "coulomb: error: coulomb thesis regenerates fig6.1, fig6.2 or all so far, not 'fig3.3'.*exit=2.*nothing-written")
+add_test(NAME cli_thesis_unknown_figure_is_refused
+  COMMAND sh -c "${coulomb_cli} thesis fig9.9 --out never-thesis; echo exit=$?; test ! -e never-thesis && echo nothing-written")
+set_tests_properties(cli_thesis_unknown_figure_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "coulomb: error: coulomb thesis regenerates fig3.3, fig3.4, fig6.1, fig6.2 or all, not 'fig9.9'.*exit=2.*nothing-written")
+# 4 world models x 3 tasks x 2 dropout rates x 3 seeds, and every cell in the summary.
+add_test(NAME cli_thesis_fig3_3_short_budget
+  COMMAND sh -c "rm -rf thesis-short33; ${coulomb_cli} thesis fig3.3 --budget short --jobs 2 --out thesis-short33 || exit 1; test $(wc -l < thesis-short33/fig3.3/drills.csv) -eq 73 && test $(wc -l < thesis-short33/fig3.3/summary.csv) -eq 25 && grep -q '^| go-to-position | 30 % |' thesis-short33/fig3.3/README.md && echo written")
+set_tests_properties(cli_thesis_fig3_3_short_budget PROPERTIES PASS_REGULAR_EXPRESSION "fig3.3: 72 drills .*written")
+add_test(NAME cli_thesis_fig3_4_short_budget
+  COMMAND sh -c "rm -rf thesis-short34; ${coulomb_cli} thesis fig3.4 --budget short --out thesis-short34 || exit 1; test $(wc -l < thesis-short34/fig3.4/fig3.4.csv) -eq 9 && grep -q '^particle-filter,0.30,' thesis-short34/fig3.4/fig3.4.csv && echo written")
+set_tests_properties(cli_thesis_fig3_4_short_budget PROPERTIES PASS_REGULAR_EXPRESSION "fig3.4: 9[0-9][0-9] frames per dropout rate.*written")
 add_test(NAME cli_thesis_fig6_1_short_budget
   COMMAND sh -c "rm -rf thesis-short61; ${coulomb_cli} thesis fig6.1 --budget short --jobs 2 --out thesis-short61 || exit 1; grep -q '^power-failure,1,1,1,0,0,' thesis-short61/fig6.1/table.csv && test $(wc -l < thesis-short61/fig6.1/per-minute.csv) -eq 3 && grep -q 'Crashes: 1 power failure' thesis-short61/fig6.1/README.md && echo written")
 set_tests_properties(cli_thesis_fig6_1_short_budget PROPERTIES PASS_REGULAR_EXPRESSION "fig6.1: 4[0-9] faults injected in 2 matches.*written")

@@ -63,6 +63,7 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
   const XMLElement* arpl = nullptr;
   const XMLElement* psi = nullptr;
   const XMLElement* bounds_element = nullptr;
+  const XMLElement* world_model = nullptr;
   for (const XMLElement* e = root.FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     auto once = [&](const XMLElement*& slot) {
@@ -73,6 +74,7 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
     else if (tag == "agent") once(agent);
     else if (tag == "arpl") once(arpl);
     else if (tag == "psi") once(psi);
+    else if (tag == "world-model") once(world_model);
     else if (tag == "bounds") {
       once(bounds_element);
       f.only_attrs(*e, {"charge", "agent_charge", "risk"});
@@ -117,6 +119,14 @@ TeamFile parse(const XmlFile& f, const std::string& base_dir) {
 
   team.theta = Theta(locals, strategies, bounds, tree_params);
   Theta& theta = team.theta;
+  if (world_model != nullptr) {
+    f.only_attrs(*world_model, {"localization"});
+    if (world_model->FirstChild() != nullptr) f.fail(*world_model, "<world-model> holds nothing but its attributes");
+    const std::string name = f.attr(*world_model, "localization");
+    const std::optional<Localization> method = from_string<Localization>(name);
+    if (!method) f.fail(*world_model, "localization '" + name + "' is none of arpl, two-flag, trilateration, particle-filter");
+    team.localization = *method;
+  }
   f.only_attrs(*agent, {"charge"});
   set_checked(f, *agent, theta, "agent_charge", f.number(*agent, "charge"));
   f.only_attrs(*arpl, {"tangent", "farthest", "learnable"});
@@ -201,6 +211,7 @@ std::string team_file_to_xml(const TeamFile& team, const std::string& tree_refer
       << "\" agent_charge=\"" << exact_number_text(b.agent_charge.lower) << " " << exact_number_text(b.agent_charge.upper)
       << "\" risk=\"" << exact_number_text(b.risk.lower) << " " << exact_number_text(b.risk.upper) << "\"/>\n";
   out << "  <agent charge=\"" << exact_number_text(t.agent_charge()) << "\"/>\n";
+  if (team.localization != Localization::Arpl) out << "  <world-model localization=\"" << to_string(team.localization) << "\"/>\n";
   const bool arpl_learnable = t.info(static_cast<std::size_t>(t.index_of("arpl.tangent"))).learnable;
   out << "  <arpl tangent=\"" << exact_number_text(t.arpl(ArplParam::Tangent)) << "\" farthest=\""
       << exact_number_text(t.arpl(ArplParam::Farthest)) << "\"" << (arpl_learnable ? " learnable=\"true\"" : "") << "/>\n";

@@ -83,6 +83,7 @@ constexpr std::array<const char*, kFuzzyClassCount> kFuzzyNames{
 constexpr std::array<const char*, kObjectSourceCount> kSourceNames{"None", "Vision", "Predicted", "Intranet", "Coach", "Tree"};
 constexpr std::array<const char*, kTrackSourceCount> kTrackNames{"None", "Measured", "Replaced", "Predicted"};
 constexpr std::array<const char*, kRoleCount> kRoleNames{"Player", "Goalie"};
+constexpr std::array<const char*, kLocalizationCount> kLocalizationNames{"arpl", "two-flag", "trilateration", "particle-filter"};
 constexpr std::array<const char*, kVectorTypeCount> kVectorNames{"move", "kick"};
 constexpr std::array<const char*, kAtomicDecisionCount> kAtomicNames{"Move", "MoveNKick", "MoveNHandleOn",
                                                                      "Stop", "Rotate",    "Kick"};
@@ -111,6 +112,7 @@ static_assert(every_value_named(kFuzzyNames), "kFuzzyNames: an enum value has no
 static_assert(every_value_named(kSourceNames), "kSourceNames: an enum value has no name");
 static_assert(every_value_named(kTrackNames), "kTrackNames: an enum value has no name");
 static_assert(every_value_named(kRoleNames), "kRoleNames: an enum value has no name");
+static_assert(every_value_named(kLocalizationNames), "kLocalizationNames: an enum value has no name");
 static_assert(every_value_named(kVectorNames), "kVectorNames: an enum value has no name");
 static_assert(every_value_named(kAtomicNames), "kAtomicNames: an enum value has no name");
 static_assert(every_value_named(kPsiNames), "kPsiNames: an enum value has no name");
@@ -143,6 +145,7 @@ const char* to_string(FuzzyDistance v) { return lookup(kFuzzyNames, v); }
 const char* to_string(ObjectSource v) { return lookup(kSourceNames, v); }
 const char* to_string(TrackSource v) { return lookup(kTrackNames, v); }
 const char* to_string(Role v) { return lookup(kRoleNames, v); }
+const char* to_string(Localization v) { return lookup(kLocalizationNames, v); }
 const char* to_string(VectorType v) { return lookup(kVectorNames, v); }
 const char* to_string(AtomicDecision v) { return lookup(kAtomicNames, v); }
 const char* to_string(PsiReason v) { return lookup(kPsiNames, v); }
@@ -159,6 +162,7 @@ template <> std::optional<SetPieceSide> from_string(std::string_view n) { return
 template <> std::optional<BallOwner> from_string(std::string_view n) { return reverse<BallOwner>(kOwnerNames, n); }
 template <> std::optional<FuzzyDistance> from_string(std::string_view n) { return reverse<FuzzyDistance>(kFuzzyNames, n); }
 template <> std::optional<Role> from_string(std::string_view n) { return reverse<Role>(kRoleNames, n); }
+template <> std::optional<Localization> from_string(std::string_view n) { return reverse<Localization>(kLocalizationNames, n); }
 template <> std::optional<VectorType> from_string(std::string_view n) { return reverse<VectorType>(kVectorNames, n); }
 template <> std::optional<AtomicDecision> from_string(std::string_view n) { return reverse<AtomicDecision>(kAtomicNames, n); }
 template <> std::optional<LayerId> from_string(std::string_view n) { return reverse<LayerId>(kLayerNames, n); }

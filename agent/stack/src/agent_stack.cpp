@@ -19,9 +19,16 @@ TransferConfig transfer_config(const AgentConfig& c, const TeamFile& team) {
   return t;
 }
 
-WorldModelConfig world_config(const AgentConfig& c) {
+WorldModelConfig world_config(const AgentConfig& c, const TeamFile& team) {
   WorldModelConfig w = c.world;
   w.player_number = c.player_number;
+  // The team chooses how its world is placed; a robot's own config may say otherwise.
+  w.localization.method = c.localization.value_or(team.localization);
+  // Each robot's particle filter draws from its own generator.
+  w.localization.seed = c.world.localization.seed * 1000003ULL + c.player_number;
+  w.absolute.ball_lifetime = c.predict.ball_lifetime;
+  w.absolute.robot_lifetime = c.predict.robot_lifetime;
+  w.absolute.ahead_seconds = c.predict.steps_ahead * c.predict.cycle_period;
   return w;
 }
 
@@ -36,7 +43,7 @@ AgentStack::AgentStack(const AgentConfig& config, TeamFile team, std::unique_ptr
       reloader_(team_.tree_path, config.tree_poll_cycles),
       transfer_(transfer_config(config, team_)),
       predict_(config.predict),
-      world_model_(world_config(config), ArplScale(team_.theta.arpl(ArplParam::Tangent), team_.theta.arpl(ArplParam::Farthest)),
+      world_model_(world_config(config, team_), ArplScale(team_.theta.arpl(ArplParam::Tangent), team_.theta.arpl(ArplParam::Farthest)),
                    config.role, 0, static_cast<int>(team_.theta.strategies().size())),
       decision_(reloader_.load_initial(team_.theta), team_.theta, low_level_for(config.drive, config.low_level)) {
   if (!gate_) throw std::invalid_argument("AgentStack needs a gate");

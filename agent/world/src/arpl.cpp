@@ -31,4 +31,15 @@ double ArplScale::lower_bound(FuzzyDistance c) const {
 
 double ArplScale::upper_bound(FuzzyDistance c) const { return upper_[static_cast<int>(c)]; }
 
+void set_arpl_object(ArplObject& o, const ArplScale& scale, Polar now, Polar ahead, bool visible, ObjectSource source) {
+  o.distance = now.distance;
+  o.angle = now.angle;
+  o.fuzzy = scale.to_fuzzy(now.distance);
+  o.visible = visible;
+  o.source = source;
+  o.ahead_distance = ahead.distance;
+  o.ahead_angle = ahead.angle;
+  o.ahead_fuzzy = scale.to_fuzzy(ahead.distance);
+}
+
 }  // namespace coulomb

@@ -11,9 +11,35 @@ namespace coulomb {
 
 WorldModelLayer::WorldModelLayer(const WorldModelConfig& config, ArplScale scale, Role role,
                                  std::uint8_t default_strategy, int strategy_count)
-    : config_(config), scale_(scale), role_(role), default_strategy_(default_strategy), strategy_count_(strategy_count) {
+    : config_(config),
+      scale_(scale),
+      role_(role),
+      default_strategy_(default_strategy),
+      strategy_count_(strategy_count),
+      localizer_(make_self_localizer(config.localization)),
+      absolute_(config.localization.map, config.absolute) {
   restart();
 }
+
+WorldModelLayer::WorldModelLayer(const WorldModelLayer& o)
+    : config_(o.config_),
+      scale_(o.scale_),
+      role_(o.role_),
+      default_strategy_(o.default_strategy_),
+      strategy_count_(o.strategy_count_),
+      coach_(o.coach_),
+      world_(o.world_),
+      carrying_(o.carrying_),
+      carry_(o.carry_),
+      carry_heading_(o.carry_heading_),
+      last_stamp_(o.last_stamp_),
+      restart_running_(o.restart_running_),
+      restart_in_play_(o.restart_in_play_),
+      fast_ball_cycles_(o.fast_ball_cycles_),
+      restart_since_(o.restart_since_),
+      localizer_(o.localizer_ ? o.localizer_->clone() : nullptr),
+      absolute_(o.absolute_),
+      pose_(o.pose_) {}
 
 namespace {
 
@@ -101,17 +127,13 @@ void WorldModelLayer::restart() {
   restart_running_ = false;
   carrying_ = false;
   last_stamp_ = Stamp{};
+  if (localizer_) localizer_->restart();
+  absolute_.restart();
+  pose_ = PoseEstimate{};
 }
 
 void WorldModelLayer::fill(ArplObject& o, Polar now, Polar ahead, bool visible, ObjectSource source) const {
-  o.distance = now.distance;
-  o.angle = now.angle;
-  o.fuzzy = scale_.to_fuzzy(now.distance);
-  o.visible = visible;
-  o.source = source;
-  o.ahead_distance = ahead.distance;
-  o.ahead_angle = ahead.angle;
-  o.ahead_fuzzy = scale_.to_fuzzy(ahead.distance);
+  set_arpl_object(o, scale_, now, ahead, visible, source);
 }
 
 const ArplWorld& WorldModelLayer::update(const Observation& obs, const Prediction& prediction) {
@@ -138,6 +160,8 @@ const ArplWorld& WorldModelLayer::update(const Observation& obs, const Predictio
   w.role = role_;
   w.coach_strategy = coach_.strategy;
   w.noise_factor = prediction.noise_factor;
+  const double dt = last_stamp_.micros != 0 ? std::clamp((obs.stamp - last_stamp_).seconds(), 0.0, 0.2) : 0.0;
+  last_stamp_ = obs.stamp;
   for (int slot = 0; slot < kSlotCount; ++slot) {
     const TrackedObject& t = prediction.objects[slot];
     ArplObject& o = w.objects[slot];
@@ -148,10 +172,15 @@ const ArplWorld& WorldModelLayer::update(const Observation& obs, const Predictio
     const bool seen = t.source == TrackSource::Measured || t.source == TrackSource::Replaced;
     fill(o, t.now, t.ahead, seen, seen ? ObjectSource::Vision : ObjectSource::Predicted);
   }
-  for (const MirrorPair& pair : kMirrorPairs) {
-    ArplObject& lost = w.objects[slot_of(pair.lost, 0)];
-    if (lost.known()) continue;
-    if (const std::optional<Polar> p = mirrored(w, pair.known)) fill(lost, *p, *p, false, ObjectSource::Predicted);
+  if (localizer_) {
+    pose_ = localizer_->update(obs, dt);
+    absolute_.express(pose_, obs, dt, scale_, w);
+  } else {
+    for (const MirrorPair& pair : kMirrorPairs) {
+      ArplObject& lost = w.objects[slot_of(pair.lost, 0)];
+      if (lost.known()) continue;
+      if (const std::optional<Polar> p = mirrored(w, pair.known)) fill(lost, *p, *p, false, ObjectSource::Predicted);
+    }
   }
   // The coach's fused ball stands in when this agent has no idea where the ball is.
   ArplObject& ball = w.objects[slot_of(ObjectKind::Ball, 0)];
@@ -165,8 +194,6 @@ const ArplWorld& WorldModelLayer::update(const Observation& obs, const Predictio
 
   w.owner = decide_ball_owner(w, news.teammate_owns_ball, coach_.world ? &*coach_.world : nullptr, config_.owner);
   w.player = config_.player_number;
-  const double dt = last_stamp_.micros != 0 ? std::clamp((obs.stamp - last_stamp_).seconds(), 0.0, 0.2) : 0.0;
-  last_stamp_ = obs.stamp;
   if (obs.status.ball_in_handler) {
     if (!carrying_) {
       carrying_ = true;

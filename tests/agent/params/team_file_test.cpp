@@ -61,6 +61,23 @@ TEST(TeamFile, WriteThenReadGivesTheSameTheta) {
   EXPECT_EQ(back.name, t.name);
 }
 
+TEST(TeamFile, TheWorldModelIsArplUnlessTheTeamNamesAnotherAndTheChoiceSurvivesTheRoundTrip) {
+  EXPECT_EQ(parse_team_file(kTeam, "team.xml", "/cfg").localization, Localization::Arpl);
+  const TeamFile t = parse_team_file(with(kTeam, "</coulomb-team>", "  <world-model localization=\"particle-filter\"/>\n</coulomb-team>"),
+                                     "team.xml", "/cfg");
+  EXPECT_EQ(t.localization, Localization::ParticleFilter);
+  EXPECT_EQ(parse_team_file(team_file_to_xml(t, "tree.xml"), "back.xml", "/cfg").localization, Localization::ParticleFilter);
+  EXPECT_EQ(team_file_to_xml(parse_team_file(kTeam, "team.xml", "/cfg"), "tree.xml").find("world-model"), std::string::npos);
+}
+
+TEST(TeamFile, AnUnknownWorldModelIsRefusedOnItsLine) {
+  const std::string text = with(kTeam, "</coulomb-team>", "  <world-model localization=\"gps\"/>\n</coulomb-team>");
+  EXPECT_NE(error_of(text).find("team.xml:11: localization 'gps' is none of arpl, two-flag, trilateration, particle-filter"),
+            std::string::npos)
+      << error_of(text);
+  EXPECT_NE(error_of(with(text, "gps", "arpl\"/><world-model localization=\"arpl")).find("given twice"), std::string::npos);
+}
+
 TEST(TeamFile, LearnedPsiChoicesAreReadAndWrittenStateByState) {
   const std::string text = with(kTeam, "</coulomb-team>",
                                 "  <psi-choice state=\"Mid.Shot.Closed.Free\" choice=\"kick\"/>\n"

@@ -103,5 +103,28 @@ TEST(WorldModelLayer, CarriedIsTheOdometryDistanceSinceTheBallEnteredTheHandler)
   EXPECT_EQ(rig.cycle(2.2).carried, 0.0);
 }
 
+TEST(WorldModelLayer, AnAbsoluteWorldModelPlacesAHiddenGoalThroughItsPoseAndACopyKeepsThatPose) {
+  WorldModelConfig config;
+  config.localization.method = Localization::TwoFlag;
+  WorldModelLayer layer(config, ArplScale(0.26, 20.0), Role::Player, 0, 2);
+  Observation obs;
+  obs.vision_fresh = true;
+  Prediction prediction;
+  // At (-3, 0) facing the opponent goal: the centre mark 3 m ahead and the own-right corner.
+  obs.objects[static_cast<std::size_t>(slot_of(ObjectKind::CenterMark, 0))] = ObservedObject::at(Vec2(3.0, 0.0));
+  obs.objects[static_cast<std::size_t>(slot_of(ObjectKind::Corner, 0))] = ObservedObject::at(Vec2(-6.0, -6.0));
+  obs.stamp = prediction.stamp = Stamp::from_seconds(1.0);
+  const ArplWorld& w = layer.update(obs, prediction);
+  ASSERT_NE(layer.pose(), nullptr);
+  ASSERT_TRUE(layer.pose()->valid);
+  const ArplObject& goal = w.object(ObjectKind::OppGoal);
+  ASSERT_TRUE(goal.known());  // never seen: the map and the pose place it
+  EXPECT_NEAR(goal.distance, 12.0, 1e-9);
+  EXPECT_NEAR(goal.angle, 0.0, 1e-9);
+  const WorldModelLayer copy(layer);
+  EXPECT_EQ(copy.pose()->pose.position, layer.pose()->pose.position);
+  EXPECT_EQ(WorldModelLayer(WorldModelConfig{}, ArplScale(0.26, 20.0), Role::Player, 0, 2).pose(), nullptr);  // ARPL has no pose
+}
+
 }  // namespace
 }  // namespace coulomb

@@ -11,6 +11,9 @@
 
 namespace coulomb {
 
+// A held ball this far from the mouth is blocked by another body: the handler has lost it.
+constexpr double kBlockedBallGap = 0.12;
+
 class RobotBody {
  public:
   RobotBody(const SceneConfig& scene, int index);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "coulomb/params/theta.h"
+#include "coulomb/protocol/localization.h"
 #include "coulomb/protocol/referee.h"
 
 namespace coulomb {
@@ -15,6 +16,9 @@ struct TeamFile {
   TeamColor color{TeamColor::Magenta};
   std::string tree_path;  // resolved against the team file's folder
   Theta theta{{}, {}};
+  // How its world model places the world (<world-model localization="...">; a robot's
+  // config may override it).
+  Localization localization{Localization::Arpl};
 };
 
 // Throws ConfigError (file:line) on any malformed, unknown, missing or out-of-bounds entry.

@@ -9,6 +9,7 @@
 #include "coulomb/protocol/arpl_world.h"
 #include "coulomb/protocol/datagrams.h"
 #include "coulomb/protocol/fault_report.h"
+#include "coulomb/protocol/localization.h"
 #include "coulomb/protocol/motion_command.h"
 #include "coulomb/protocol/object_kind.h"
 #include "coulomb/protocol/prediction.h"
@@ -30,6 +31,7 @@ const char* to_string(FuzzyDistance fuzzy);
 const char* to_string(ObjectSource source);
 const char* to_string(TrackSource source);
 const char* to_string(Role role);
+const char* to_string(Localization localization);
 const char* to_string(VectorType type);
 const char* to_string(AtomicDecision atomic);
 const char* to_string(PsiReason reason);

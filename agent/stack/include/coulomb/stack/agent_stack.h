@@ -26,6 +26,7 @@ struct AgentConfig {
   TransferConfig transfer;  // colour, player number, geometry and motors come from the team, here and `drive`
   PredictConfig predict;
   WorldModelConfig world;
+  std::optional<Localization> localization;  // unset: the team file's <world-model>
   LowLevelModel low_level;  // speeds and kicker limits come from `drive`
   SupervisorConfig supervisor;
   Role role{Role::Player};
@@ -78,6 +79,11 @@ class AgentStack {
   const Supervisor& supervisor() const { return supervisor_; }  // running() is thread-safe
   const EventLog& events() const { return events_; }
   const ArplScale& arpl() const { return world_model_.scale(); }
+  // The absolute world model's pose estimate; nullptr under ARPL, which has no pose.
+  const PoseEstimate* world_pose() const { return world_model_.pose(); }
+  // What the World Model layer was given last cycle: Transfer's observation, Predict's tracks.
+  const Observation& observation() const { return transfer_.observation(); }
+  const Prediction& prediction() const { return predict_.prediction(); }
   const TransferLayer& transfer() const { return transfer_; }
   const LowLevelModel& low_level() const { return decision_.model(); }
 

@@ -42,6 +42,7 @@ class TransferLayer {
   void report_to_team(const TeamReport& report, ActuatorCommand& out) const;
 
   const GameState& game() const { return referee_.state(); }
+  const Observation& observation() const { return observation_; }  // the last parse's
   void restore_game(const GameState& game) { referee_.restore(game); }
   const WheelSpeeds& last_wheel_targets() const { return wheel_targets_; }
   const OmniKinematics& kinematics() const { return kinematics_; }

@@ -28,6 +28,9 @@ class ArplScale {
   std::array<double, kFuzzyClassCount> upper_{};  // upper bound of each class
 };
 
+// Writes one object of the ARPL world: where it is now and n steps ahead, each with its class.
+void set_arpl_object(ArplObject& o, const ArplScale& scale, Polar now, Polar ahead, bool visible, ObjectSource source);
+
 // The comparisons the decision tree tests: `ball <= Near`.
 inline bool operator<(const ArplObject& o, FuzzyDistance c) { return o.fuzzy < c; }
 inline bool operator<=(const ArplObject& o, FuzzyDistance c) { return o.fuzzy <= c; }

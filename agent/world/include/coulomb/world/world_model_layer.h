@@ -2,11 +2,13 @@
 // The World Model layer (thesis §2.4, §5.4): builds the ARPL world from Transfer's
 // observation and Predict's tracks, remembers what the coach said, and generates the field
 // vectors once the Decision layer has chosen the charges.
+#include <memory>
 #include <optional>
 
 #include "coulomb/protocol/arpl_world.h"
 #include "coulomb/protocol/observation.h"
 #include "coulomb/protocol/prediction.h"
+#include "coulomb/world/absolute_world.h"
 #include "coulomb/world/arpl.h"
 #include "coulomb/world/ball_owner.h"
 #include "coulomb/world/fields.h"
@@ -24,6 +26,9 @@ struct WorldModelConfig {
   double in_play_ball_speed{2.0};  // m/s, for in_play_cycles in a row (a kick, not vision noise)
   int in_play_cycles{3};
   double restart_seconds{7.0};
+  // ARPL, or an absolute localizer whose pose places every object (fig. 3.3).
+  LocalizationConfig localization;
+  AbsoluteTrackModel absolute;
 };
 
 // What the world model remembers from the intranet; also what a checkpoint restores.
@@ -41,6 +46,9 @@ class WorldModelLayer {
   // `strategy_count`: how many strategies the team has; a coach naming another is ignored.
   WorldModelLayer(const WorldModelConfig& config, ArplScale scale, Role role, std::uint8_t default_strategy,
                   int strategy_count);
+  // A copy (a branched match, a restored layer) has its own localizer, in the same state.
+  WorldModelLayer(const WorldModelLayer& other);
+  WorldModelLayer& operator=(const WorldModelLayer&) = delete;
 
   const ArplWorld& update(const Observation& observation, const Prediction& prediction);
   // Sets (or clears) the tree-chosen virtual point before fields are generated.
@@ -52,6 +60,9 @@ class WorldModelLayer {
   const CoachMemory& coach() const { return coach_; }
   void restore(const CoachMemory& memory) { coach_ = memory; }
   void restart();
+  // The absolute localizer's pose this cycle; nullptr under ARPL, which has none.
+  const PoseEstimate* pose() const { return localizer_ ? &pose_ : nullptr; }
+  Localization localization() const { return config_.localization.method; }
 
  private:
   void fill(ArplObject& o, Polar now, Polar ahead, bool visible, ObjectSource source) const;
@@ -72,6 +83,9 @@ class WorldModelLayer {
   bool restart_in_play_{false};
   int fast_ball_cycles_{0};
   Stamp restart_since_{};
+  std::unique_ptr<SelfLocalizer> localizer_;
+  AbsoluteWorld absolute_;
+  PoseEstimate pose_;
 };
 
 }  // namespace coulomb

@@ -1,0 +1,32 @@
+#include <algorithm>
+
+#include "localizers.h"
+
+namespace coulomb {
+
+std::vector<LandmarkSighting> landmark_sightings(const Observation& obs, const FieldMap& map) {
+  std::vector<LandmarkSighting> out;
+  if (!obs.vision_fresh) return out;
+  for (int slot = 0; slot < kSlotCount; ++slot) {
+    const ObservedObject& o = obs.objects[static_cast<std::size_t>(slot)];
+    if (!o.seen) continue;
+    const ObjectKind kind = kind_of_slot(slot);
+    LandmarkSighting s;
+    s.kind = kind;
+    s.seen = o.point;
+    s.distance = o.point.norm();
+    if (const std::optional<Vec2> m = map.point(kind, index_in_kind(slot))) {
+      s.map = *m;
+    } else if (const std::optional<FieldMap::Line> l = map.line(kind)) {
+      s.line = *l;
+      s.is_line = true;
+    } else {
+      continue;
+    }
+    out.push_back(s);
+  }
+  std::sort(out.begin(), out.end(), [](const LandmarkSighting& a, const LandmarkSighting& b) { return a.distance < b.distance; });
+  return out;
+}
+
+}  // namespace coulomb

@@ -1,0 +1,27 @@
+#include "localizers.h"
+
+namespace coulomb {
+
+const PoseEstimate& TwoFlagLocalizer::update(const Observation& obs, double dt) {
+  if (obs.relocated) restart();
+  if (estimate_.valid) {
+    estimate_.pose = dead_reckon(estimate_.pose, obs.odometry, dt);
+    estimate_.since_fix += dt;
+  }
+  // The two nearest flags: vision's error grows with distance.
+  const LandmarkSighting* first = nullptr;
+  for (const LandmarkSighting& s : landmark_sightings(obs, config_.map)) {
+    if (s.is_line) continue;
+    if (first == nullptr) {
+      first = &s;
+      continue;
+    }
+    if (const std::optional<FieldPose> fix = pose_from_two_points(first->map, first->seen, s.map, s.seen)) {
+      estimate_ = {true, *fix, 0.0};
+      break;
+    }
+  }
+  return estimate_;
+}
+
+}  // namespace coulomb
