@@ -4,7 +4,9 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <stdexcept>
 
+#include "coulomb/core/number_text.h"
 #include "coulomb/core/splitmix.h"
 #include "coulomb/env/field_frame.h"
 #include "coulomb/env/robot_body.h"
@@ -64,8 +66,8 @@ Pose2 random_pose(std::mt19937_64& rng, double x_lo, double x_hi, double y_lo, d
           std::uniform_real_distribution<double>(yaw_lo, yaw_hi)(rng)};
 }
 
-// The ball's scripted path: a figure of eight round a random centre, 1.4 m/s on average and
-// 2.1 m/s at its fastest: a ball an MSL robot has to chase.
+// The ball's scripted path: a 1:2 Lissajous curve 7 m long and 4 m wide round a random centre,
+// 1.4 m/s on average and 2.1 m/s at its fastest: a ball an MSL robot has to chase.
 struct BallPath {
   Vec2 centre{0.0, 0.0};
   double phase{0.0};
@@ -121,7 +123,7 @@ DrillResult run_drill(const DrillConfig& config, std::vector<WorldModelInput>* r
   BallPath path;
   Vec2 target(0.0, 0.0);
   Pose2 start;
-  const Vec2 parked_ball(0.0, 40.0);
+  const Vec2 parked_ball(0.0, -40.0);  // beyond the other wall from the parked robots
   switch (config.task) {
     case DrillTask::FollowBall: {
       path.centre = {std::uniform_real_distribution<double>(-2.5, 2.5)(setup), std::uniform_real_distribution<double>(-1.5, 1.5)(setup)};
@@ -140,8 +142,15 @@ DrillResult run_drill(const DrillConfig& config, std::vector<WorldModelInput>* r
         target = {std::uniform_real_distribution<double>(-L + 2.0, L - 2.0)(setup),
                   std::uniform_real_distribution<double>(-W + 1.5, W - 1.5)(setup)};
       } while ((target - Vec2(start.x, start.y)).norm() < 3.0);
-      team.theta.set(static_cast<std::size_t>(team.theta.tree_param_index("drill.depth")), target.x() + L);
-      team.theta.set(static_cast<std::size_t>(team.theta.tree_param_index("drill.width")), target.y());
+      const int depth = team.theta.tree_param_index("drill.depth"), width = team.theta.tree_param_index("drill.width");
+      if (depth < 0 || width < 0)
+        throw std::invalid_argument(team.name + ": the drill team declares no tree parameters drill.depth and drill.width");
+      const Bounds d = team.theta.info(static_cast<std::size_t>(depth)).bounds, w = team.theta.info(static_cast<std::size_t>(width)).bounds;
+      if (target.x() + L < d.lower || target.x() + L > d.upper || target.y() < w.lower || target.y() > w.upper)
+        throw std::invalid_argument(team.name + ": drill.depth and drill.width bounds do not span the scene's field (" +
+                          fixed_text(scene.field.length, 1) + " m x " + fixed_text(scene.field.width, 1) + " m)");
+      team.theta.set(static_cast<std::size_t>(depth), target.x() + L);
+      team.theta.set(static_cast<std::size_t>(width), target.y());
       break;
     }
     case DrillTask::Count: break;
@@ -182,7 +191,9 @@ DrillResult run_drill(const DrillConfig& config, std::vector<WorldModelInput>* r
   std::int64_t ready = 0, followed = 0, follow_cycles = 0, posed = 0;
   double follow_distance = 0.0, pose_error = 0.0, heading_error = 0.0;
   const Vec2 goal(L, 0.0);
-  while (sim.time() < limit - 1e-9) {
+  // Counted in cycles: the simulation's clock sums a binary timestep and runs a hair short.
+  const auto cycles = static_cast<std::int64_t>(std::lround(limit / dt));
+  while (result.cycles < cycles) {
     const double t = sim.time();
     RawPercepts& p = input->next();
     p = kNoPercepts;
@@ -240,7 +251,8 @@ DrillResult run_drill(const DrillConfig& config, std::vector<WorldModelInput>* r
       }
     }
   }
-  result.seconds = sim.time();
+  result.seconds = static_cast<double>(result.cycles) * dt;
+  result.posed = result.cycles > 0 ? static_cast<double>(posed) / static_cast<double>(result.cycles) : 0.0;
   result.decision_ready = result.cycles > 0 ? static_cast<double>(ready) / static_cast<double>(result.cycles) : 0.0;
   if (config.localization != Localization::Arpl) {
     result.pose_error = posed > 0 ? pose_error / static_cast<double>(posed) : -1.0;
@@ -252,7 +264,7 @@ DrillResult run_drill(const DrillConfig& config, std::vector<WorldModelInput>* r
       result.error = follow_cycles > 0 ? follow_distance / static_cast<double>(follow_cycles) : 0.0;
       result.success = follow_cycles > 0 && static_cast<double>(followed) >= k.follow_share * static_cast<double>(follow_cycles);
       break;
-    case DrillTask::DribbleToGoal: result.error = (sim.ball_position() - goal).norm(); break;
+    case DrillTask::DribbleToGoal: result.error = result.success ? result.seconds : k.dribble_seconds; break;
     case DrillTask::GoToPosition:
       result.error = (Vec2(end.x, end.y) - target).norm();
       result.success = result.error <= k.position_radius;

@@ -48,6 +48,20 @@ json read_json(const std::string& path) {
   return json::parse(in);
 }
 
+// A reference learner's team: the sweep folder's params.xml (training seed 0's), else training
+// seed 0's own run folder (a learner whose team names a tree of its own there: the MDPs).
+std::string reference_team(const std::string& sweep) {
+  const std::string top = sweep + "/params.xml";
+  if (fs::exists(top)) return top;
+  const fs::path runs = fs::path(sweep) / "setting-0" / "seed-0" / "runs";
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(runs, ec))
+    if (fs::is_regular_file(e.path() / "params.xml")) found.push_back((e.path() / "params.xml").string());
+  std::sort(found.begin(), found.end());
+  return found.empty() ? top : found.front();
+}
+
 struct AuditedTeam {
   std::string label, file;
 };
@@ -59,8 +73,8 @@ std::string fig6_2(const ThesisOptions& o) {
   // The reference learners, where they exist; the short budget audits the baseline alone.
   std::string skipped;  // reference teams that do not play today's game, and why
   if (o.budget == "full")
-    for (const char* learner : {"cmaes", "soccer-mdp", "error-correction", "actor-critic"}) {
-      const std::string file = o.reference + "/" + learner + "-vs-baseline/params.xml";
+    for (const char* learner : {"cmaes", "soccer-mdp", "psi-mdp", "error-correction", "actor-critic"}) {
+      const std::string file = reference_team(o.reference + "/" + learner + "-vs-baseline");
       if (!fs::exists(file)) {
         skipped += "- " + std::string(learner) + ": no `" + file + "`\n";
         continue;

@@ -57,8 +57,16 @@ TEST(LocalizationDrill, TheDribblerCarriesTheBallToTheOpponentGoal) {
   const DrillResult r = run_drill(drill(DrillTask::DribbleToGoal, Localization::TwoFlag));
   EXPECT_TRUE(r.success);
   EXPECT_FALSE(r.ball_lost);
-  EXPECT_LE(r.error, 1.5);
-  EXPECT_LT(r.seconds, 25.0);  // it ends at the goal
+  EXPECT_EQ(r.error, r.seconds);  // the dribble's error is its time to the goal
+  EXPECT_LT(r.seconds, 15.0);     // it ends at the goal, before the limit
+}
+
+TEST(LocalizationDrill, ADrillLastsExactlyItsCycles) {
+  DrillConfig c = drill(DrillTask::FollowBall, Localization::Arpl);
+  c.criteria.follow_seconds = 1.0;
+  const DrillResult r = run_drill(c);
+  EXPECT_EQ(r.cycles, 30);
+  EXPECT_DOUBLE_EQ(r.seconds, 30 * c.scene.control_period());
 }
 
 TEST(LocalizationDrill, WithEveryLandmarkHiddenAnAbsoluteWorldNeverBecomesReady) {

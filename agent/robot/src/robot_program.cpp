@@ -35,6 +35,9 @@ AgentConfig agent_config(const RobotConfig& robot, const DriveSpec& drive) {
   c.supervisor.checkpoint_interval = robot.checkpoint_interval;
   c.tree_poll_cycles = 0;  // the robot runs the tree the bundle verified, never an edited one
   c.team_reports = true;  // what it sees, owns and does, to the coach and teammates robot.xml names
+  c.localization = robot.localization;  // unset: the team file's
+  c.world.localization.map.length = robot.field_length;
+  c.world.localization.map.width = robot.field_width;
   return c;
 }
 

@@ -50,10 +50,19 @@ RobotConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
         f.fail(*e, std::string("telemetry address: ") + err.what());
       }
       if (c.telemetry->port == 0) f.fail(*e, "telemetry address needs a port");
+    } else if (tag == "world-model") {
+      f.only_attrs(*e, {"localization", "field_length", "field_width"});
+      const std::string name = f.attr(*e, "localization");
+      c.localization = from_string<Localization>(name);
+      if (!c.localization) f.fail(*e, "localization '" + name + "' is none of arpl, two-flag, trilateration, particle-filter");
+      if (const auto l = f.optional_number(*e, "field_length")) c.field_length = *l;
+      if (const auto w = f.optional_number(*e, "field_width")) c.field_width = *w;
+      if (!(c.field_length >= 4.0 && c.field_length <= 40.0) || !(c.field_width >= 3.0 && c.field_width <= 30.0))
+        f.fail(*e, "field_length must be 4 .. 40 m and field_width 3 .. 30 m");
     } else if (tag == "input" || tag == "output") {
       (tag == "input" ? c.inputs : c.outputs).push_back(read_channel_spec(f, *e, registry));
     } else {
-      f.fail(*e, "unknown element <" + tag + "> (allowed: player, cycle, checkpoint, telemetry, input, output)");
+      f.fail(*e, "unknown element <" + tag + "> (allowed: player, cycle, checkpoint, telemetry, world-model, input, output)");
     }
   }
   if (c.inputs.empty() || c.outputs.empty()) f.fail(root, "a robot needs at least one <input> and one <output> channel");

@@ -49,7 +49,8 @@ void AbsoluteWorld::express(const PoseEstimate& pose, const Observation& obs, do
         const Vec2 predicted = t.position + dt * t.velocity;
         const Vec2 residual = z - predicted;
         t.position = predicted + alpha * residual;
-        t.velocity += (beta / dt) * residual;
+        // The residual built up since the last measurement, not over one cycle.
+        t.velocity += (beta / (t.age + dt)) * residual;
         if (t.velocity.norm() > kMaxSpeed) t.velocity *= kMaxSpeed / t.velocity.norm();
         t.age = 0.0;
       }

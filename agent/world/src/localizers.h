@@ -19,6 +19,14 @@ struct LandmarkSighting {
 // Every landmark of a fresh observation, nearest first.
 std::vector<LandmarkSighting> landmark_sightings(const Observation& obs, const FieldMap& map);
 
+// Between fixes odometry carries the pose; a robot that was moved (picked up) has none.
+inline void carry_between_fixes(PoseEstimate& estimate, const Observation& obs, double dt) {
+  if (obs.relocated) estimate = PoseEstimate{};
+  if (!estimate.valid) return;
+  estimate.pose = dead_reckon(estimate.pose, obs.odometry, dt);
+  estimate.since_fix += dt;
+}
+
 // Fig. 3.2: the two nearest point landmarks fix the pose; odometry carries it between fixes.
 class TwoFlagLocalizer : public SelfLocalizer {
  public:

@@ -7,11 +7,7 @@
 namespace coulomb {
 
 const PoseEstimate& TrilaterationLocalizer::update(const Observation& obs, double dt) {
-  if (obs.relocated) restart();
-  if (estimate_.valid) {
-    estimate_.pose = dead_reckon(estimate_.pose, obs.odometry, dt);
-    estimate_.since_fix += dt;
-  }
+  carry_between_fixes(estimate_, obs, dt);
   std::vector<LandmarkSighting> points;
   for (const LandmarkSighting& s : landmark_sightings(obs, config_.map))
     if (!s.is_line) points.push_back(s);

@@ -3,11 +3,7 @@
 namespace coulomb {
 
 const PoseEstimate& TwoFlagLocalizer::update(const Observation& obs, double dt) {
-  if (obs.relocated) restart();
-  if (estimate_.valid) {
-    estimate_.pose = dead_reckon(estimate_.pose, obs.odometry, dt);
-    estimate_.since_fix += dt;
-  }
+  carry_between_fixes(estimate_, obs, dt);
   // The two nearest flags: vision's error grows with distance.
   const LandmarkSighting* first = nullptr;
   for (const LandmarkSighting& s : landmark_sightings(obs, config_.map)) {

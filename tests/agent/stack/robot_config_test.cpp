@@ -52,6 +52,23 @@ TEST(RobotConfig, SwappingADeviceIsOneLine) {
   EXPECT_EQ(c.checkpoint_path, "");  // none given: checkpoints stay in memory
 }
 
+TEST(RobotConfig, TheWorldModelIsTheTeamsUnlessTheRobotNamesOne) {
+  const std::string player = "  <player number=\"2\"/>\n";
+  EXPECT_FALSE(parse_robot_config(robot_file(player + kChannels), "r.xml", registry()).localization.has_value());
+  const RobotConfig c = parse_robot_config(
+      robot_file(player + "  <world-model localization=\"trilateration\" field_length=\"22\" field_width=\"14\"/>\n" + kChannels), "r.xml",
+      registry());
+  EXPECT_EQ(c.localization, Localization::Trilateration);
+  EXPECT_EQ(c.field_length, 22.0);
+  EXPECT_EQ(c.field_width, 14.0);
+  try {
+    parse_robot_config(robot_file(player + "  <world-model localization=\"gps\"/>\n" + kChannels), "r.xml", registry());
+    ADD_FAILURE() << "an unknown world model was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.xml:4: localization 'gps' is none of"), std::string::npos) << e.what();
+  }
+}
+
 // The thesis's motor-driver swap (ch. 6): another board with another wire protocol is one
 // line of the robot file; the stack, its layers and every other channel are the same.
 TEST(RobotConfig, TheMotorDriverIsSwappedByOneLineOfTheRobotFile) {

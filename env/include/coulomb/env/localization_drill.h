@@ -21,14 +21,15 @@ const char* to_string(DrillTask task);  // "follow-ball", "dribble-to-goal", "go
 
 // The success criteria (results/thesis/fig3.3/README.md states them).
 struct DrillCriteria {
-  // Follow the ball: for `follow_seconds`, a ball on a scripted figure of eight (1.4 m/s on average); after
+  // Follow the ball: for `follow_seconds`, a ball on a scripted 1:2 Lissajous path (1.4 m/s on average); after
   // `follow_settle` s the robot's centre stays within `follow_radius` of the ball in at least
   // `follow_share` of the cycles. Error: the mean distance after the settling time.
   double follow_seconds{30.0}, follow_settle{10.0}, follow_radius{1.0}, follow_share{0.8};
   // Dribble to the goal: from the own half, ball in the handler, the ball within
   // `dribble_radius` of the opponent goal's centre within `dribble_seconds`, never lost.
-  // Error: the ball's distance to the goal centre when the drill ends.
-  double dribble_seconds{25.0}, dribble_radius{1.5};
+  // Error: the seconds it took (`dribble_seconds` for a failure): every robot that keeps the
+  // goal's direction gets there, a lost one gets there late.
+  double dribble_seconds{15.0}, dribble_radius{1.5};
   // Go to a position: a random field point at least 3 m from the start; the robot's centre
   // within `position_radius` of it after `position_seconds`. Error: that final distance.
   double position_seconds{20.0}, position_radius{0.3};
@@ -49,10 +50,11 @@ struct DrillConfig {
 
 struct DrillResult {
   bool success{false};
-  double error{0.0};           // m, as the task defines it
+  double error{0.0};           // m (follow, position) or s (dribble), as the task defines it
   double seconds{0.0};         // drill time played (a dribble ends at the goal)
   double decision_ready{0.0};  // share of cycles whose world knew what the task's tree reads
-  double pose_error{-1.0};     // mean m between the absolute pose and the truth (-1: ARPL, no pose)
+  double posed{0.0};           // share of cycles with a valid absolute pose (0 under ARPL)
+  double pose_error{-1.0};     // mean m between the absolute pose and the truth, over the posed cycles (-1: ARPL, no pose)
   double heading_error{-1.0};  // mean degrees, likewise
   bool ball_lost{false};       // dribble: the handler lost the ball
   std::int64_t cycles{0};

@@ -12,6 +12,7 @@
 #include "coulomb/gate/channel_spec.h"
 #include "coulomb/gate/gate.h"
 #include "coulomb/gate/udp_channels.h"
+#include "coulomb/protocol/localization.h"
 #include "coulomb/protocol/referee.h"
 
 namespace coulomb {
@@ -32,6 +33,10 @@ struct RobotConfig {
   // simulator that steps it. Required with a lockstep clock, refused without one.
   std::optional<UdpEndpoint> telemetry;
   std::vector<ChannelSpec> inputs, outputs;
+  // <world-model>: this robot's localization in place of the team file's, and the field it
+  // plays on (an absolute localizer's map; MSL's 18 m x 12 m unless given).
+  std::optional<Localization> localization;
+  double field_length{18.0}, field_width{12.0};
 };
 
 // ConfigError naming the file and line for anything wrong, a channel's options included:
