@@ -171,9 +171,9 @@ std::string fig6_2(const ThesisOptions& o) {
       "strategy block holds (about ten), which includes ones a coach would never consider in that state (e.g. Clear without "
       "the ball): a poor verdict says an alternative did better over the horizon, not that a sensible one did.\n"
       "- The short horizon values what follows quickly (possession, ball progress); a decision that pays off later is not seen.\n"
-      "- The reference learners' teams were trained before the game became MSL-realistic (results/reference/README.md); "
-      "where they load at all, their audits show where their θ changes the decisions' values on today's game, not how "
-      "well they learned.\n\n"
+      "- Each reference learner is represented by one team, its training seed 0's (results/reference/README.md), not by "
+      "all 8 of its seeds: a learner whose seed 0 kept the starting θ (the baseline's) audits exactly as the baseline "
+      "does. The audit shows where a learned θ changes the values of the decisions, not whether the learner wins more.\n\n"
       "## Commands\n\n```sh\n" + commands.str() + "```\n";
   write_file_atomically(dir + "/README.md", readme);
   if (!skipped.empty()) out << "not audited (see README.md):\n" << skipped;
