@@ -76,21 +76,11 @@ std::string file_sha256(const std::string& path) {
 // The seeds a training plays, as its summary.json will say them, and its learner's seed.
 std::string training_seeds(const coulomb::ExperimentConfig& e, const std::string& budget) {
   const auto b = e.budgets.find(budget);
-  const int count = b != e.budgets.end() ? b->second : 0;
-  const bool cmaes = e.budget_unit == coulomb::BudgetUnit::Generations;
-  const std::uint64_t pairs = static_cast<std::uint64_t>(e.matches / 2);
-  // CMA-ES: a block of seeds for the first population and, with fresh_seeds, each generation.
-  const std::uint64_t seeds = !cmaes ? static_cast<std::uint64_t>(count)
-                                     : (e.option("fresh_seeds") != 0.0 ? static_cast<std::uint64_t>(count) + 1 : 1) * pairs;
-  std::string text = std::to_string(e.training_seed) + ".." + std::to_string(e.training_seed + (seeds > 0 ? seeds - 1 : 0));
-  if (cmaes && e.option("reevaluate") > 0.0) {
-    const std::uint64_t first = e.training_seed + coulomb::kValidationSeedOffset;
-    text += ", re-evaluation " + std::to_string(first) + ".." + std::to_string(first + coulomb::kValidationFactor * pairs - 1);
-  }
-  if (cmaes && e.option("confirm") > 0.0) {
-    const std::uint64_t first = e.training_seed + coulomb::kConfirmationSeedOffset;
-    text += ", confirmation " + std::to_string(first) + ".." + std::to_string(first + static_cast<std::uint64_t>(e.option("confirm")) - 1);
-  }
+  const coulomb::TrainingSeeds s = coulomb::training_seed_blocks(e, b != e.budgets.end() ? b->second : 0);
+  auto range = [](const coulomb::SeedBlock& block) { return std::to_string(block.first) + ".." + std::to_string(block.last()); };
+  std::string text = range(s.training);
+  if (s.reevaluation.count > 0) text += ", re-evaluation " + range(s.reevaluation);
+  if (s.confirmation.count > 0) text += ", confirmation " + range(s.confirmation);
   return text + ", learner seed " + std::to_string(e.seed);
 }
 

@@ -99,13 +99,25 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
 
 }  // namespace
 
-std::uint64_t training_seed_span(const ExperimentConfig& e, int budget) {
-  if (e.budget_unit == BudgetUnit::Matches) return static_cast<std::uint64_t>(budget);
+TrainingSeeds training_seed_blocks(const ExperimentConfig& e, int budget) {
+  TrainingSeeds s;
+  s.training.first = e.training_seed;
+  if (e.budget_unit == BudgetUnit::Matches) {
+    s.training.count = static_cast<std::uint64_t>(budget);
+    return s;
+  }
   const std::uint64_t pairs = static_cast<std::uint64_t>(e.matches / 2);
+  // A block of seeds for the first population and, with fresh_seeds, one for each generation.
   const std::uint64_t blocks = e.option("fresh_seeds") != 0.0 ? static_cast<std::uint64_t>(budget) + 1 : 1;
-  const std::uint64_t validation = e.option("reevaluate") > 0.0 ? kValidationFactor : 0;
-  const auto confirmation = static_cast<std::uint64_t>(e.option("confirm"));
-  return std::max(std::max(blocks, validation) * pairs, confirmation);
+  s.training.count = blocks * pairs;
+  s.reevaluation = {e.training_seed + kValidationSeedOffset, e.option("reevaluate") > 0.0 ? kValidationFactor * pairs : 0};
+  s.confirmation = {e.training_seed + kConfirmationSeedOffset, static_cast<std::uint64_t>(e.option("confirm"))};
+  return s;
+}
+
+std::uint64_t training_seed_span(const ExperimentConfig& e, int budget) {
+  const TrainingSeeds s = training_seed_blocks(e, budget);
+  return std::max({s.training.count, s.reevaluation.count, s.confirmation.count});
 }
 
 namespace {
@@ -250,7 +262,8 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   CmaesResult result;
   bool stopped = false;
   const int reevaluate = static_cast<int>(e.option("reevaluate"));
-  const std::uint64_t validation_seed = e.training_seed + kValidationSeedOffset;
+  const TrainingSeeds seeds = training_seed_blocks(e, generations);
+  const std::uint64_t validation_seed = seeds.reevaluation.first;
   const int validation_pairs = kValidationFactor * pairs;
   nlohmann::json reevaluated = nlohmann::json::array();
   std::optional<int> picked;  // the record whose θ is written, when candidates were played again
@@ -258,7 +271,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   bool kept_start = false;    // no leader beat the starting θ when played again
   std::vector<std::size_t> leaders;  // the records played again, then in whole matches (`confirm`)
   const int confirm_pairs = static_cast<int>(e.option("confirm"));
-  const std::uint64_t confirm_seed = e.training_seed + kConfirmationSeedOffset;
+  const std::uint64_t confirm_seed = seeds.confirmation.first;
   nlohmann::json confirmed = nlohmann::json::array();
   std::optional<int> written;  // after confirmation: the record written; none: the starting θ
   double written_goal_difference = 0.0;
@@ -352,8 +365,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   summary["evaluations"] = result.evaluations;
   summary["matches_per_evaluation"] = e.matches * static_cast<int>(opponents.size());
   summary["minutes_per_match"] = e.minutes;
-  const std::uint64_t seed_blocks = fresh_seeds ? static_cast<std::uint64_t>(generations) + 1 : 1;
-  summary["training_seeds"] = {e.training_seed, e.training_seed + seed_blocks * static_cast<std::uint64_t>(pairs) - 1};
+  summary["training_seeds"] = {seeds.training.first, seeds.training.last()};
   summary["fresh_seeds_per_generation"] = fresh_seeds;
   if (e.starts.enabled())
     summary["starts"] = {{"per_origin_match", e.starts.count},
@@ -361,7 +373,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
                          {"reward", e.starts.reward == StartReward::Goals ? "goals" : "primary"},
                          {"origin_matches_per_evaluation", e.matches * static_cast<int>(opponents.size())}};
   if (reevaluate > 0) {
-    summary["reevaluation"] = {{"seeds", {validation_seed, validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1}},
+    summary["reevaluation"] = {{"seeds", {seeds.reevaluation.first, seeds.reevaluation.last()}},
                                {"matches_per_candidate", 2 * validation_pairs * static_cast<int>(opponents.size())},
                                {"candidates", reevaluated},
                                {"picked_evaluation", picked && !kept_start ? records[static_cast<std::size_t>(*picked)].index : -1},
@@ -375,7 +387,7 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   }
   if (confirm_pairs > 0) {
     const int per_candidate = 2 * confirm_pairs * static_cast<int>(opponents.size());
-    summary["confirmation"] = {{"seeds", {confirm_seed, confirm_seed + static_cast<std::uint64_t>(confirm_pairs) - 1}},
+    summary["confirmation"] = {{"seeds", {seeds.confirmation.first, seeds.confirmation.last()}},
                                {"matches_per_candidate", per_candidate},
                                {"minutes_per_match", e.minutes},
                                {"starting_theta_mean_goal_difference", start_goal_difference},
@@ -585,7 +597,8 @@ std::string train_online(const TrainOptions& o, const ExperimentConfig& e, int b
   summary["budget"] = {{"name", o.budget}, {"matches", budget}};
   summary["updates"] = updates;
   summary["minutes_per_match"] = e.minutes;
-  summary["training_seeds"] = {e.training_seed, e.training_seed + static_cast<std::uint64_t>(budget) - 1};
+  const SeedBlock played = training_seed_blocks(e, budget).training;
+  summary["training_seeds"] = {played.first, played.last()};
   summary["learner_seed"] = e.seed;
   summary["start_team"] = e.team;
   summary["tree"] = fs::relative(fs::absolute(tree_path), fs::absolute(dir)).string();

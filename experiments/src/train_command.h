@@ -34,10 +34,20 @@ struct TrainOptions {
 // before it writes anything.
 // The experiment, checked.
 ExperimentConfig check_training_inputs(const TrainOptions& options);
-// How many match seeds from <matches seed> one training plays (CMA-ES's re-evaluation and
-// confirmation seeds lie kValidationSeedOffset and kConfirmationSeedOffset above them, and span
-// no more): a sweep moves each training's seed
-// by this much, so no two of its trainings share a match.
+// `count` match seeds from `first` (none when count is 0).
+struct SeedBlock {
+  std::uint64_t first{0}, count{0};
+  std::uint64_t last() const { return count > 0 ? first + count - 1 : first; }
+};
+// The match seeds one training plays: its training matches from <matches seed>, and CMA-ES's
+// re-evaluation and confirmation matches kValidationSeedOffset and kConfirmationSeedOffset
+// above it. One place for the summary, the run registry's line and a sweep's stride.
+struct TrainingSeeds {
+  SeedBlock training, reevaluation, confirmation;
+};
+TrainingSeeds training_seed_blocks(const ExperimentConfig& experiment, int budget);
+// The longest of those blocks: a sweep moves each training's seed by this much, so no two of
+// its trainings share a match.
 std::uint64_t training_seed_span(const ExperimentConfig& experiment, int budget);
 // `headline` (if given) gets the run's folder and figures for the run registry.
 std::string train(const TrainOptions& options, nlohmann::json* headline = nullptr);

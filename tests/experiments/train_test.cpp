@@ -463,5 +463,24 @@ TEST(TrainingSeedSpan, NoTwoTrainingsOfASweepShareAMatchSeed) {
   EXPECT_EQ(training_seed_span(e, 100), 100u);  // an online learner: a seed a training match
 }
 
+TEST(TrainingSeedSpan, TheBlocksAreTheTrainingTheReevaluationAndTheConfirmationSeeds) {
+  ExperimentConfig e;
+  e.learner = "cmaes";
+  e.budget_unit = BudgetUnit::Generations;
+  e.matches = 4;
+  e.training_seed = 7;
+  e.options = {{"fresh_seeds", 1.0}, {"reevaluate", 2.0}, {"confirm", 3.0}};
+  const TrainingSeeds s = training_seed_blocks(e, 2);
+  EXPECT_EQ(s.training.first, 7u);
+  EXPECT_EQ(s.training.last(), 12u);  // three blocks of two seeds: the first population, two generations
+  EXPECT_EQ(s.reevaluation.first, 7u + kValidationSeedOffset);
+  EXPECT_EQ(s.reevaluation.count, 8u);
+  EXPECT_EQ(s.confirmation.first, 7u + kConfirmationSeedOffset);
+  EXPECT_EQ(s.confirmation.last(), 9u + kConfirmationSeedOffset);
+  e.options = {{"fresh_seeds", 0.0}, {"reevaluate", 0.0}, {"confirm", 0.0}};
+  EXPECT_EQ(training_seed_blocks(e, 2).reevaluation.count, 0u);  // none played
+  EXPECT_EQ(training_seed_blocks(e, 2).confirmation.count, 0u);
+}
+
 }  // namespace
 }  // namespace coulomb
