@@ -16,7 +16,7 @@ cd "$work"
 export COULOMB_REGISTRY=off
 "$coulomb" export "$configs/teams/baseline.xml" --out team > /dev/null
 "$scripts/serve_with_robots.sh" "$coulomb" "$robot" team team "$work/robots" --home "$configs/teams/baseline.xml" \
-  --away "$configs/teams/baseline.xml" --seed 4 --minutes 0.5 --log served.jsonl > served.txt 2> served.err &
+  --away "$configs/teams/baseline.xml" --seed 4 --minutes 1 --log served.jsonl > served.txt 2> served.err &
 served=$!
 # m3 is killed once it has written a checkpoint (after a second of match time) and the match is
 # well under way.
