@@ -122,6 +122,10 @@ std::uint64_t training_seed_span(const ExperimentConfig& e, int budget) {
 
 namespace {
 
+// A mean of exactly zero negated prints as "-0": the console says 0.
+double unsigned_zero(double v) { return v + 0.0; }
+
+
 // Training starts that cannot run here, refused before anything is written.
 void check_starts(const TrainOptions& o, const ExperimentConfig& e, const SceneConfig& scene) {
   if (!e.starts.enabled()) return;
@@ -415,13 +419,13 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
   if (headline != nullptr)
     *headline = {{"summary", std::to_string(result.evaluations) + " evaluations, " +
                                  (std::isnan(result.best_fitness) ? std::string("the starting θ kept")
-                                                                  : "best mean " + measure + " " + exact_number_text(-result.best_fitness))},
+                                                                  : "best mean " + measure + " " + exact_number_text(unsigned_zero(-result.best_fitness)))},
                  {"folder", dir}, {"learner", e.learner}, {"evaluations", result.evaluations},
                  {"best_mean_" + measure_key, -result.best_fitness}, {"changed_parameters", tuned_params.size()}};
   std::ostringstream out;
   out << "trained " << e.name << " (" << e.learner << ", budget " << o.budget << "): " << result.evaluations << " evaluations, "
       << (std::isnan(result.best_fitness) ? "the starting θ kept (no training figure: it was not a candidate)"
-                                          : "best mean " + measure + " " + exact_number_text(-result.best_fitness))
+                                          : "best mean " + measure + " " + exact_number_text(unsigned_zero(-result.best_fitness)))
       << "\n";
   const std::string replayed_on = std::to_string(2 * validation_pairs * opponents.size()) +
                                   (e.starts.enabled() ? " matches' starts" : " matches each");
@@ -434,18 +438,18 @@ std::string train_cmaes(const TrainOptions& o, const ExperimentConfig& e, int bu
     out << "picked by re-evaluating the " << reevaluated.size() << " best on " << replayed_on << " (seeds " << validation_seed << ".."
         << validation_seed + static_cast<std::uint64_t>(validation_pairs) - 1 << "): evaluation "
         << records[static_cast<std::size_t>(*picked)].index << ", mean " << measure << " there "
-        << exact_number_text(-picked_again) << "\n";
+        << exact_number_text(unsigned_zero(-picked_again)) << "\n";
   if (confirm_pairs > 0) {
     const std::string matches = std::to_string(2 * confirm_pairs * opponents.size()) + " whole matches (seeds " +
                                 std::to_string(confirm_seed) + ".." +
                                 std::to_string(confirm_seed + static_cast<std::uint64_t>(confirm_pairs) - 1) + ")";
     if (written)
       out << "confirmed in " << matches << ": evaluation " << records[static_cast<std::size_t>(*written)].index
-          << ", mean goal difference " << exact_number_text(written_goal_difference) << " against the starting θ's "
-          << exact_number_text(start_goal_difference) << "; it is written\n";
+          << ", mean goal difference " << exact_number_text(unsigned_zero(written_goal_difference)) << " against the starting θ's "
+          << exact_number_text(unsigned_zero(start_goal_difference)) << "; it is written\n";
     else
       out << "no leader of " << confirmed.size() << " did better than the starting θ (mean goal difference "
-          << exact_number_text(start_goal_difference) << ") in " << matches << ": the starting θ is written\n";
+          << exact_number_text(unsigned_zero(start_goal_difference)) << ") in " << matches << ": the starting θ is written\n";
   }
   out << "results: " << dir << "/ (params.xml, summary.json, metrics.csv, checkpoint.csv"
       << plotted << ")\n";
