@@ -199,11 +199,10 @@ DrillResult run_drill(const DrillConfig& config, std::vector<WorldModelInput>* r
     p = kNoPercepts;
     sense_vision(sim, scene, frame, robot, sensor_rng, p);
     occlusion.step();
-    RawPercepts seen = p;
-    seen.vision.clear();
+    std::size_t kept = 0;  // the hidden landmarks taken out in place
     for (const VisionObject& v : p.vision)
-      if (!occlusion.hidden(v.id)) seen.vision.push_back(v);
-    p.vision = seen.vision;
+      if (!occlusion.hidden(v.id)) p.vision[kept++] = v;
+    p.vision.truncate(kept);
     p.encoders.fresh = true;
     p.encoders.speeds = body.encoders(sim, sensor_rng);
     p.ball_in_handler = body.holding();

@@ -4,8 +4,8 @@
 
 namespace coulomb {
 
-std::vector<LandmarkSighting> landmark_sightings(const Observation& obs, const FieldMap& map) {
-  std::vector<LandmarkSighting> out;
+LandmarkSightings landmark_sightings(const Observation& obs, const FieldMap& map) {
+  LandmarkSightings out;
   if (!obs.vision_fresh) return out;
   for (int slot = 0; slot < kSlotCount; ++slot) {
     const ObservedObject& o = obs.objects[static_cast<std::size_t>(slot)];
@@ -27,6 +27,16 @@ std::vector<LandmarkSighting> landmark_sightings(const Observation& obs, const F
   }
   std::sort(out.begin(), out.end(), [](const LandmarkSighting& a, const LandmarkSighting& b) { return a.distance < b.distance; });
   return out;
+}
+
+std::optional<FieldPose> nearest_two_point_fix(const LandmarkSightings& nearest_first) {
+  const LandmarkSighting* first = nullptr;
+  for (const LandmarkSighting& s : nearest_first) {
+    if (s.is_line) continue;
+    if (first == nullptr) first = &s;
+    else if (const std::optional<FieldPose> fix = pose_from_two_points(first->map, first->seen, s.map, s.seen)) return fix;
+  }
+  return std::nullopt;
 }
 
 }  // namespace coulomb

@@ -3,6 +3,8 @@
 #include <random>
 #include <vector>
 
+#include "coulomb/core/bounded_vector.h"
+
 #include "coulomb/world/self_localizer.h"
 
 namespace coulomb {
@@ -16,8 +18,19 @@ struct LandmarkSighting {
   Vec2 seen{0.0, 0.0};             // agent frame
   double distance{0.0};
 };
+// Every slot a landmark can be seen in: goals, corners, the centre mark and the five lines.
+constexpr std::size_t kMaxLandmarkSightings =
+    slot_count(ObjectKind::OwnGoal) + slot_count(ObjectKind::OppGoal) + slot_count(ObjectKind::Corner) +
+    slot_count(ObjectKind::CenterMark) + slot_count(ObjectKind::OwnGoalLine) + slot_count(ObjectKind::OppGoalLine) +
+    slot_count(ObjectKind::LeftLine) + slot_count(ObjectKind::RightLine) + slot_count(ObjectKind::MidLine);
+// Fixed capacity: the localizers run in the cycle, which allocates nothing (DESIGN §7).
+using LandmarkSightings = BoundedVector<LandmarkSighting, kMaxLandmarkSightings>;
 // Every landmark of a fresh observation, nearest first.
-std::vector<LandmarkSighting> landmark_sightings(const Observation& obs, const FieldMap& map);
+LandmarkSightings landmark_sightings(const Observation& obs, const FieldMap& map);
+
+// The fig. 3.2 fix from the nearest point landmark and the next one far enough from it to give
+// a heading (vision's error grows with distance); nullopt with fewer than two.
+std::optional<FieldPose> nearest_two_point_fix(const LandmarkSightings& nearest_first);
 
 // Between fixes odometry carries the pose; a robot that was moved (picked up) has none.
 inline void carry_between_fixes(PoseEstimate& estimate, const Observation& obs, double dt) {
@@ -70,13 +83,16 @@ class ParticleFilterLocalizer : public SelfLocalizer {
   };
   void spread();
   void move(const Odometry& odometry, double dt);
-  double log_likelihood(const Particle& p, const std::vector<LandmarkSighting>& seen) const;
+  double log_likelihood(const Particle& p, const LandmarkSightings& seen) const;
   void resample();
   void estimate();
 
   LocalizationConfig config_;
   std::mt19937_64 rng_;
   std::vector<Particle> particles_;
+  // Scratch of the particles' size, kept so the cycle allocates nothing.
+  std::vector<Particle> resampled_;
+  std::vector<double> log_weights_;
   PoseEstimate estimate_;
   bool converged_{false};
 };

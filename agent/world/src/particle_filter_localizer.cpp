@@ -32,6 +32,8 @@ void ParticleFilterLocalizer::spread() {
   std::uniform_real_distribution<double> x(-L, L), y(-W, W), h(-kPi, kPi);
   const int n = std::max(config_.particles, 10);
   particles_.assign(static_cast<std::size_t>(n), Particle{});
+  resampled_.reserve(particles_.size());
+  log_weights_.resize(particles_.size());
   for (Particle& p : particles_) p = {x(rng_), y(rng_), h(rng_), 1.0 / n};
 }
 
@@ -52,7 +54,7 @@ void ParticleFilterLocalizer::move(const Odometry& odometry, double dt) {
   }
 }
 
-double ParticleFilterLocalizer::log_likelihood(const Particle& p, const std::vector<LandmarkSighting>& seen) const {
+double ParticleFilterLocalizer::log_likelihood(const Particle& p, const LandmarkSightings& seen) const {
   const LocalizationNoise& n = config_.noise;
   const FieldPose pose{Vec2(p.x, p.y), p.heading};
   const double sigma_angle = kSigmaInflation * deg_to_rad(std::max(n.angle_deg, 0.5));
@@ -70,8 +72,8 @@ double ParticleFilterLocalizer::log_likelihood(const Particle& p, const std::vec
 void ParticleFilterLocalizer::resample() {
   // Systematic resampling, then a little roughening so copies of one particle part again.
   const std::size_t n = particles_.size();
-  std::vector<Particle> next;
-  next.reserve(n);
+  std::vector<Particle>& next = resampled_;
+  next.clear();
   const double step = 1.0 / static_cast<double>(n);
   double u = std::uniform_real_distribution<double>(0.0, step)(rng_), cumulative = particles_[0].weight;
   std::size_t i = 0;
@@ -110,20 +112,19 @@ const PoseEstimate& ParticleFilterLocalizer::update(const Observation& obs, doub
   if (obs.relocated) restart();
   move(obs.odometry, dt);
   estimate_.since_fix += dt;
-  const std::vector<LandmarkSighting> seen = landmark_sightings(obs, config_.map);
+  const LandmarkSightings seen = landmark_sightings(obs, config_.map);
   if (seen.empty()) {
     estimate();
     return estimate_;
   }
-  std::vector<double> log_weights(particles_.size());
   double best = -1e300;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    log_weights[i] = log_likelihood(particles_[i], seen);
-    best = std::max(best, log_weights[i]);
+    log_weights_[i] = log_likelihood(particles_[i], seen);
+    best = std::max(best, log_weights_[i]);
   }
   double total = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    particles_[i].weight *= std::exp(log_weights[i] - best);
+    particles_[i].weight *= std::exp(log_weights_[i] - best);
     total += particles_[i].weight;
   }
   if (!(total > 0.0) || !std::isfinite(total)) {
@@ -140,14 +141,7 @@ const PoseEstimate& ParticleFilterLocalizer::update(const Observation& obs, doub
   // particles at the pose the two nearest point landmarks give.
   const double disagreement = -2.0 * best / static_cast<double>(2 * seen.size());
   if (disagreement > kResetDisagreement || !converged_) {
-    const LandmarkSighting* first = nullptr;
-    std::optional<FieldPose> fix;
-    for (const LandmarkSighting& s : seen) {
-      if (s.is_line) continue;
-      if (first == nullptr) first = &s;
-      else if ((fix = pose_from_two_points(first->map, first->seen, s.map, s.seen))) break;
-    }
-    if (fix) {
+    if (const std::optional<FieldPose> fix = nearest_two_point_fix(seen)) {
       std::normal_distribution<double> unit(0.0, 1.0);
       const auto count = static_cast<std::size_t>(kResetShare * static_cast<double>(particles_.size()));
       std::uniform_int_distribution<std::size_t> pick(0, particles_.size() - 1);

@@ -8,7 +8,7 @@ namespace coulomb {
 
 const PoseEstimate& TrilaterationLocalizer::update(const Observation& obs, double dt) {
   carry_between_fixes(estimate_, obs, dt);
-  std::vector<LandmarkSighting> points;
+  LandmarkSightings points;
   for (const LandmarkSighting& s : landmark_sightings(obs, config_.map))
     if (!s.is_line) points.push_back(s);
   if (points.size() < 3) return estimate_;
@@ -18,7 +18,7 @@ const PoseEstimate& TrilaterationLocalizer::update(const Observation& obs, doubl
     return 1.0 / (sigma * sigma);
   };
   // Linear start: each range circle minus the nearest one's is a line through the agent.
-  const LandmarkSighting& ref = points.front();
+  const LandmarkSighting& ref = points[0];
   Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
   Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
   for (std::size_t i = 1; i < points.size(); ++i) {

@@ -21,25 +21,7 @@ WorldModelLayer::WorldModelLayer(const WorldModelConfig& config, ArplScale scale
   restart();
 }
 
-WorldModelLayer::WorldModelLayer(const WorldModelLayer& o)
-    : config_(o.config_),
-      scale_(o.scale_),
-      role_(o.role_),
-      default_strategy_(o.default_strategy_),
-      strategy_count_(o.strategy_count_),
-      coach_(o.coach_),
-      world_(o.world_),
-      carrying_(o.carrying_),
-      carry_(o.carry_),
-      carry_heading_(o.carry_heading_),
-      last_stamp_(o.last_stamp_),
-      restart_running_(o.restart_running_),
-      restart_in_play_(o.restart_in_play_),
-      fast_ball_cycles_(o.fast_ball_cycles_),
-      restart_since_(o.restart_since_),
-      localizer_(o.localizer_ ? o.localizer_->clone() : nullptr),
-      absolute_(o.absolute_),
-      pose_(o.pose_) {}
+
 
 namespace {
 

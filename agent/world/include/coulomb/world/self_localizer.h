@@ -46,6 +46,23 @@ class SelfLocalizer {
 // nullptr for Localization::Arpl.
 std::unique_ptr<SelfLocalizer> make_self_localizer(const LocalizationConfig& config);
 
+// Owns a localizer and copies it by cloning, so whatever holds one copies as a value: a
+// copied World Model layer (a branched match) has its own localizer, in the same state.
+class LocalizerHandle {
+ public:
+  explicit LocalizerHandle(std::unique_ptr<SelfLocalizer> localizer = nullptr) : localizer_(std::move(localizer)) {}
+  LocalizerHandle(const LocalizerHandle& other) : localizer_(other.localizer_ ? other.localizer_->clone() : nullptr) {}
+  LocalizerHandle& operator=(const LocalizerHandle& other) {
+    localizer_ = other.localizer_ ? other.localizer_->clone() : nullptr;
+    return *this;
+  }
+  SelfLocalizer* operator->() const { return localizer_.get(); }
+  explicit operator bool() const { return localizer_ != nullptr; }
+
+ private:
+  std::unique_ptr<SelfLocalizer> localizer_;
+};
+
 // The pose moved by the odometry's body-frame twist over dt (midpoint heading).
 FieldPose dead_reckon(const FieldPose& pose, const Odometry& odometry, double dt);
 

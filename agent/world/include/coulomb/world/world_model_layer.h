@@ -46,9 +46,6 @@ class WorldModelLayer {
   // `strategy_count`: how many strategies the team has; a coach naming another is ignored.
   WorldModelLayer(const WorldModelConfig& config, ArplScale scale, Role role, std::uint8_t default_strategy,
                   int strategy_count);
-  // A copy (a branched match, a restored layer) has its own localizer, in the same state.
-  WorldModelLayer(const WorldModelLayer& other);
-  WorldModelLayer& operator=(const WorldModelLayer&) = delete;
 
   const ArplWorld& update(const Observation& observation, const Prediction& prediction);
   // Sets (or clears) the tree-chosen virtual point before fields are generated.
@@ -83,7 +80,7 @@ class WorldModelLayer {
   bool restart_in_play_{false};
   int fast_ball_cycles_{0};
   Stamp restart_since_{};
-  std::unique_ptr<SelfLocalizer> localizer_;
+  LocalizerHandle localizer_;  // a copy (a branched match) clones it
   AbsoluteWorld absolute_;
   PoseEstimate pose_;
 };
