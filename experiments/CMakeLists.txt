@@ -9,7 +9,7 @@ add_library(coulomb_experiments STATIC src/explain.cpp src/match_command.cpp src
   src/render_command.cpp src/mdp_command.cpp src/evaluate_command.cpp src/train_command.cpp src/start_fitness.cpp
   src/stats_command.cpp src/run_program.cpp src/run_lock.cpp src/data_path.cpp src/run_records.cpp src/check_command.cpp
   src/export_command.cpp src/run_registry.cpp src/report_command.cpp src/mpi_matches.cpp src/sweep_command.cpp
-  src/served_robots.cpp src/serve_command.cpp src/decision_audit.cpp src/audit_command.cpp src/worker_processes.cpp
+  src/served_robots.cpp src/served_stations.cpp src/refbox_server.cpp src/serve_command.cpp src/decision_audit.cpp src/audit_command.cpp src/worker_processes.cpp
   src/thesis_command.cpp src/thesis_localization.cpp src/fault_schedule.cpp)
 target_include_directories(coulomb_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The last place default_data_file looks: the checkout this binary was built from.

@@ -190,7 +190,8 @@ Match::Match(const Match& origin, const BranchOptions& options)
       possession_(origin.possession_),
       kicks_(origin.kicks_),
       shots_(origin.shots_) {
-  if (config_.remote) throw std::logic_error("a match with robots in other processes cannot be branched");
+  if (config_.remote || config_.stations)
+    throw std::logic_error("a match with robots or base stations in other processes cannot be branched");
   if (!origin.power_dir_.path.empty()) throw std::logic_error("a match with power failures cannot be branched (its stacks checkpoint to disk)");
   config_.log_path = options.log_path;
   for (int team = 0; team < 2; ++team) {
@@ -449,29 +450,29 @@ bool Match::step() {
   if (possessing >= 0 && referee_.playing()) possession_[static_cast<std::size_t>(team_of(possessing))] += sim_.scene().control_period();
   // Each base station hears the reports that have reached it and the referee's new commands,
   // then speaks to its players; both ways over the intranet's latency and loss.
-  while (!reports_.empty() && reports_.front().deliver_at <= t + 1e-9) {
-    station_in_[static_cast<std::size_t>(team_of(reports_.front().robot))]->deliver(reports_.front().datagram);
-    reports_.pop_front();
+  if (config_.stations) {
+    for (auto& r : station_reports_) r.clear();
+    while (!reports_.empty() && reports_.front().deliver_at <= t + 1e-9) {
+      station_reports_[static_cast<std::size_t>(team_of(reports_.front().robot))].push_back(reports_.front().datagram);
+      reports_.pop_front();
+    }
+    config_.stations->exchange(now, station_reports_, issued, station_cycles_);
+    for (int team = 0; team < 2; ++team) speak_to_players(team, station_cycles_[static_cast<std::size_t>(team)].sent, t);
+  } else {
+    while (!reports_.empty() && reports_.front().deliver_at <= t + 1e-9) {
+      station_in_[static_cast<std::size_t>(team_of(reports_.front().robot))]->deliver(reports_.front().datagram);
+      reports_.pop_front();
+    }
+    for (int team = 0; team < 2; ++team) {
+      BaseStation& station = *stations_[static_cast<std::size_t>(team)];
+      for (RefereeCommand c : issued) station.relay(c, now);
+      station.cycle(now);
+      std::vector<RawDatagram>& sent = station_out_[static_cast<std::size_t>(team)]->sent();
+      speak_to_players(team, sent, t);
+      sent.clear();
+    }
   }
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int team = 0; team < 2; ++team) {
-    BaseStation& station = *stations_[static_cast<std::size_t>(team)];
-    for (RefereeCommand c : issued) station.relay(c, now);
-    station.cycle(now);
-    std::vector<RawDatagram>& sent = station_out_[static_cast<std::size_t>(team)]->sent();
-    for (const RawDatagram& m : sent) {
-      // Target 0 addresses every player of the team; each copy is lost or not on its own.
-      const int target = datagram_player(m);
-      const int first = target <= 0 ? 0 : target - 1;
-      const int last = target <= 0 ? kPlayersPerTeam - 1 : first;
-      for (int p = first; p <= last && p < kPlayersPerTeam; ++p) {
-        const int robot = team * kPlayersPerTeam + p;
-        const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, robot, t);
-        if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, robot, m});
-      }
-    }
-    sent.clear();
-  }
 
   for (int r = 0; r < kRobots; ++r) {
     if (!config_.remote && robot_down(r)) continue;  // no power: no camera, no stack
@@ -526,6 +527,22 @@ bool Match::step() {
   record_frame(issued, calls);
   write_log_cycle();
   return true;
+}
+
+// The station's datagrams onto the intranet, each copy lost or not on its own; target 0
+// addresses every player of the team.
+void Match::speak_to_players(int team, const std::vector<RawDatagram>& sent, double t) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const RawDatagram& m : sent) {
+    const int target = datagram_player(m);
+    const int first = target <= 0 ? 0 : target - 1;
+    const int last = target <= 0 ? kPlayersPerTeam - 1 : first;
+    for (int p = first; p <= last && p < kPlayersPerTeam; ++p) {
+      const int robot = team * kPlayersPerTeam + p;
+      const bool lost = unit(intranet_rng_) < config_.scene.intranet_loss || fault_active(FaultType::IntranetLoss, robot, t);
+      if (!lost) intranet_.push_back({t + config_.scene.intranet_latency, robot, m});
+    }
+  }
 }
 
 void Match::take_remote_cycle(int r) {

@@ -1,5 +1,6 @@
 #include "serve_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <ostream>
@@ -8,6 +9,7 @@
 #include "coulomb/core/atomic_write.h"
 #include "coulomb/env/mjcf.h"
 #include "served_robots.h"
+#include "served_stations.h"
 
 namespace coulomb {
 namespace {
@@ -31,6 +33,13 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   net_config.period = config.scene.control_period();
   ServedRobots robots(net_config);
   config.remote = &robots;
+  ServedStationsConfig station_config;
+  station_config.address = o.address;
+  station_config.deadline = o.deadline;
+  station_config.keys = net_config.keys;
+  station_config.realtime = o.realtime;
+  ServedStations stations(station_config);
+  config.stations = &stations;
   Match game(config);  // refuses faults the robots cannot take, and opens the log, before any file is written
 
   if (!fs::exists(o.robots)) {
@@ -55,15 +64,24 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
                           robots.robot_file(r, config.scene.control_period(), key_files[team_of(r)],
                                             o.checkpoints ? name + ".checkpoint" : ""));
   }
-  out << "coulomb serve: robot files in " << o.robots << " (m1.xml .. c5.xml); waiting up to " << o.start_timeout
-      << " s for the robots" << std::endl;
+  const char* station_files[2] = {"magenta-station.xml", "cyan-station.xml"};
+  for (int team = 0; team < 2; ++team)
+    write_file_atomically((fs::path(o.robots) / station_files[team]).string(),
+                          stations.station_file(team, (team == 0 ? config.home : config.away).name,
+                                                config.scene.control_period(), key_files[team]));
+  out << "coulomb serve: robot files in " << o.robots << " (m1.xml .. c5.xml, magenta-station.xml, cyan-station.xml); waiting up to "
+      << o.start_timeout << " s for the robots and base stations" << std::endl;
+  const auto waited_from = std::chrono::steady_clock::now();
   const std::vector<int> missing = robots.wait_for_robots(o.start_timeout);
-  if (!missing.empty()) {
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count();
+  const std::vector<int> missing_stations = stations.wait_for_stations(std::max(0.0, o.start_timeout - waited));
+  if (!missing.empty() || !missing_stations.empty()) {
     std::string names;
     for (int r : missing) names += (names.empty() ? "" : ", ") + robot_name(team_of(r), r % kPlayersPerTeam);
-    throw std::runtime_error("robots not up after " + std::to_string(o.start_timeout) + " s: " + names);
+    for (int t : missing_stations) names += (names.empty() ? "" : ", ") + std::string(t == 0 ? "the Magenta" : "the Cyan") + " base station";
+    throw std::runtime_error("not up after " + std::to_string(o.start_timeout) + " s: " + names);
   }
-  out << "coulomb serve: all ten robots up; playing " << (o.realtime ? "in real time" : "in lockstep") << std::endl;
+  out << "coulomb serve: all ten robots and both base stations up; playing " << (o.realtime ? "in real time" : "in lockstep") << std::endl;
   const auto started = std::chrono::steady_clock::now();
   MatchResult result = game.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -71,11 +89,17 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
     out << "coulomb serve: " << result.cycles << " cycles in " << wall << " s of wall time (real time); " << robots.lost()
         << " robot-cycles without a new command, " << robots.overruns() << " cycles started late, " << robots.crowded() << " team reports without room, " << robots.refused()
         << " datagrams refused, " << robots.unsent() << " not sent" << std::endl;
+    out << "coulomb serve: base stations: " << stations.box_commands() << " referee commands sent, "
+        << stations.box().worldstates << " worldstates received (" << stations.box().refused << " refused), "
+        << stations.refused() << " datagrams refused" << std::endl;
     return result;
   }
   out << "coulomb serve: " << result.cycles << " cycles in " << wall << " s of wall time; " << robots.lost()
       << " robot-cycles lost (no trace by the deadline; " << robots.late() << " came later), " << robots.refused()
       << " datagrams refused, " << robots.unsent() << " not sent" << std::endl;
+  out << "coulomb serve: base stations: " << stations.lost() << " station-cycles lost, " << stations.box_commands()
+      << " referee commands sent, " << stations.box().worldstates << " worldstates received (" << stations.box().refused
+      << " refused), " << stations.refused() << " datagrams refused, " << stations.unsent() << " not sent" << std::endl;
   return result;
 }
 

@@ -2,7 +2,8 @@
 // `coulomb serve`: the MuJoCo match with its ten robots as coulomb-robot processes, stepped in
 // lockstep over loopback, or in real time on their own clocks (served_robots.h). It writes each robot's robot file and the two team
 // keys into a folder, waits for the robots, plays the match and writes the same replay log
-// `coulomb match` writes with the same seed. The base stations and the referee run inside it.
+// `coulomb match` writes with the same seed. The two base stations are coulomb-robot --coach
+// processes too (served_stations.h): serve is their referee box and carries their intranet.
 #include <iosfwd>
 #include <string>
 

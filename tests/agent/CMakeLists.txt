@@ -15,7 +15,7 @@ coulomb_test(agent_decision_tests
           decision/low_level_test.cpp decision/lob_test.cpp
   LIBS coulomb_agent_decision)
 coulomb_test(agent_coach_tests SOURCES coach/line_pose_test.cpp coach/coach_agent_test.cpp coach/coach_config_test.cpp
-  coach/base_station_test.cpp LIBS coulomb_agent_coach coulomb_agent_params)
+  coach/base_station_test.cpp coach/station_clock_test.cpp LIBS coulomb_agent_coach coulomb_agent_params)
 coulomb_test(agent_supervisor_tests SOURCES supervisor/supervisor_test.cpp supervisor/checkpoint_test.cpp
   LIBS coulomb_agent_supervisor)
 coulomb_test(agent_stack_tests SOURCES stack/agent_stack_test.cpp stack/snapshot_test.cpp stack/robot_driver_test.cpp stack/drive_spec_test.cpp

@@ -17,7 +17,7 @@ if ! "$scripts/serve_with_robots.sh" "$coulomb" "$robot" baseline baseline robot
 fi
 cat served.txt | head -3
 summary=$(grep "^coulomb serve: .* cycles in" served.txt)
-grep -q "^coulomb serve: all ten robots up; playing in real time" served.txt || { echo "not in real time"; exit 1; }
+grep -q "^coulomb serve: all ten robots and both base stations up; playing in real time" served.txt || { echo "not in real time"; exit 1; }
 grep -q "^coulomb serve: 301 cycles in" <<< "$summary" || { echo "not the match's 301 cycles: $summary"; exit 1; }
 wall=$(sed -E 's/.* cycles in ([0-9.]+) s of wall time.*/\1/' <<< "$summary")
 # Real time never runs ahead of the clock: 300 periods of 1/30 s after the first cycle.

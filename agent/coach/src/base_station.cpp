@@ -14,7 +14,7 @@ constexpr double kRelayRepeatSeconds = 1.0;
 BaseStation::BaseStation(CoachConfig config, const TeamFile& team, FieldSize field, std::unique_ptr<Gate> gate,
                          std::uint32_t session)
     : config_(std::move(config)),
-      color_(team.color),
+      color_(config_.color.value_or(team.color)),
       coach_(team.theta, CoachModel{field}),
       strategy_names_(team.theta.strategies()),
       gate_(std::move(gate)) {
@@ -28,6 +28,14 @@ BaseStation::BaseStation(CoachConfig config, const TeamFile& team, FieldSize fie
 }
 
 void BaseStation::open() { gate_->open(); }
+
+void BaseStation::keep_referee_link(Stamp now) {
+  if (refbox_) refbox_->hold(now);
+}
+
+bool BaseStation::await_referee(std::uint32_t messages, Stamp now, double seconds) {
+  return !refbox_ || refbox_->wait_for_messages(messages, now, seconds);
+}
 
 void BaseStation::continue_from(const BaseStation& other) {
   if (refbox_ || other.refbox_) throw std::logic_error("a base station linked to a referee box cannot be branched");

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "coulomb/core/xml_file.h"
+#include "coulomb/protocol/names.h"
 
 namespace coulomb {
 namespace {
@@ -23,7 +24,11 @@ CoachConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
     const std::string tag = e->Name();
     if (tag != "input" && tag != "output" && !seen.insert(tag).second) f.fail(*e, "<" + tag + "> given twice");
     if (tag == "team") {
-      f.only_attrs(*e, {"name", "address"});
+      f.only_attrs(*e, {"name", "address", "color"});
+      if (const auto color = f.optional_attr(*e, "color")) {
+        c.color = from_string<TeamColor>(*color);
+        if (!c.color) f.fail(*e, "unknown team color '" + *color + "' (Magenta or Cyan)");
+      }
       c.team_name = f.attr(*e, "name");
       if (c.team_name.empty() || c.team_name.size() > 64) f.fail(*e, "team name must be 1..64 characters");
       c.team_address = f.optional_attr(*e, "address").value_or("");
@@ -49,10 +54,24 @@ CoachConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
       f.only_attrs(*e, {"seconds"});
       c.relay_seconds = f.number(*e, "seconds");
       if (!(c.relay_seconds >= 0.0 && c.relay_seconds <= 10.0)) f.fail(*e, "relay seconds must be 0 .. 10");
+    } else if (tag == "simulator") {
+      f.only_attrs(*e, {"address", "listen", "clock"});
+      CoachConfig::Simulator sim;
+      try {
+        sim.address = parse_endpoint(f.attr(*e, "address"));
+        if (const auto listen = f.optional_attr(*e, "listen")) sim.listen = parse_endpoint(*listen);
+      } catch (const std::invalid_argument& err) {
+        f.fail(*e, std::string("simulator: ") + err.what());
+      }
+      if (sim.address.port == 0) f.fail(*e, "the simulator's address needs a port");
+      const std::string clock = f.optional_attr(*e, "clock").value_or("lockstep");
+      if (clock != "lockstep" && clock != "wall") f.fail(*e, "clock must be lockstep or wall, not '" + clock + "'");
+      sim.lockstep = clock == "lockstep";
+      c.simulator = sim;
     } else if (tag == "input" || tag == "output") {
       (tag == "input" ? c.inputs : c.outputs).push_back(read_channel_spec(f, *e, registry));
     } else {
-      f.fail(*e, "unknown element <" + tag + "> (allowed: team, cycle, refbox, relay, input, output)");
+      f.fail(*e, "unknown element <" + tag + "> (allowed: team, cycle, refbox, relay, simulator, input, output)");
     }
   }
   if (c.inputs.empty() || c.outputs.empty())

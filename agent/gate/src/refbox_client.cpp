@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <chrono>
+#include <iterator>
 #include <stdexcept>
 
 #include <arpa/inet.h>
@@ -61,6 +63,39 @@ void RefboxClient::try_connect(Stamp now) {
 }
 
 void RefboxClient::poll(Stamp now, std::vector<RefboxMessage>& out) {
+  out.insert(out.end(), std::make_move_iterator(held_.begin()), std::make_move_iterator(held_.end()));
+  held_.clear();
+  read(now, out);
+}
+
+void RefboxClient::hold(Stamp now) {
+  // Bounded as the box's flood is: what a poll() reads at most.
+  if (held_.size() < kMaxReadPerPoll / 16) read(now, held_);
+}
+
+bool RefboxClient::wait_for_messages(std::uint32_t count, Stamp now, double seconds) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    hold(now);
+    if (!connected()) return false;
+    if (framed_ >= count) return true;
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (left <= 0.0) return false;
+    pollfd p{fd_, POLLIN, 0};
+    ::poll(&p, 1, static_cast<int>(left * 1000.0) + 1);
+  }
+}
+
+std::uint16_t RefboxClient::local_port() const {
+  if (!connected()) return 0;
+  sockaddr_in local{};
+  socklen_t length = sizeof local;
+  if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &length) != 0) return 0;
+  return ntohs(local.sin_port);
+}
+
+void RefboxClient::read(Stamp now, std::vector<RefboxMessage>& out) {
   last_poll_ = now;
   try_connect(now);
   if (fd_ < 0) return;
@@ -71,6 +106,7 @@ void RefboxClient::poll(Stamp now, std::vector<RefboxMessage>& out) {
     socklen_t length = sizeof error;
     if (::getsockopt(fd_, SOL_SOCKET, SO_ERROR, &error, &length) != 0 || error != 0) return drop(now);
     established_ = true;
+    framed_ = 0;
     backoff_ = config_.retry_min;
     ++stats_.connects;
   }
@@ -91,6 +127,7 @@ void RefboxClient::poll(Stamp now, std::vector<RefboxMessage>& out) {
     break;
   }
   stats_.oversize += framer_.take_oversize();
+  framed_ += static_cast<std::uint32_t>(texts.size());
   for (const std::string& text : texts) {
     RefboxParseError error = RefboxParseError::None;
     if (std::optional<RefboxMessage> m = parse_refbox_message(text, error)) {

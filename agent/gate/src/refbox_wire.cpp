@@ -113,6 +113,60 @@ std::optional<RefereeCommand> to_referee_command(const RefboxMessage& m, TeamCol
   return std::nullopt;
 }
 
+std::optional<RefboxMessage> to_refbox_message(RefereeCommand c, const std::string& magenta_address,
+                                               const std::string& cyan_address) {
+  const auto message = [](RefboxCommand command, const std::string& team = "") {
+    RefboxMessage m;
+    m.command = command;
+    m.target_team = team;
+    return std::optional<RefboxMessage>(m);
+  };
+  const std::string& m = magenta_address;
+  const std::string& y = cyan_address;
+  switch (c) {
+    case RefereeCommand::Stop: return message(RefboxCommand::Stop);
+    case RefereeCommand::Start: return message(RefboxCommand::Start);
+    case RefereeCommand::Halt: return message(RefboxCommand::Park);
+    case RefereeCommand::FirstHalf: return message(RefboxCommand::FirstHalf);
+    case RefereeCommand::HalfTime: return message(RefboxCommand::HalfTime);
+    case RefereeCommand::SecondHalf: return message(RefboxCommand::SecondHalf);
+    case RefereeCommand::EndGame: return message(RefboxCommand::EndGame);
+    case RefereeCommand::Restart: return message(RefboxCommand::Reset);
+    case RefereeCommand::DroppedBall: return message(RefboxCommand::DropBall);
+    case RefereeCommand::GoalMagenta: return message(RefboxCommand::Goal, m);
+    case RefereeCommand::GoalCyan: return message(RefboxCommand::Goal, y);
+    case RefereeCommand::SubGoalMagenta: return message(RefboxCommand::SubGoal, m);
+    case RefereeCommand::SubGoalCyan: return message(RefboxCommand::SubGoal, y);
+    case RefereeCommand::KickOffMagenta: return message(RefboxCommand::KickOff, m);
+    case RefereeCommand::KickOffCyan: return message(RefboxCommand::KickOff, y);
+    case RefereeCommand::FreeKickMagenta: return message(RefboxCommand::FreeKick, m);
+    case RefereeCommand::FreeKickCyan: return message(RefboxCommand::FreeKick, y);
+    case RefereeCommand::GoalKickMagenta: return message(RefboxCommand::GoalKick, m);
+    case RefereeCommand::GoalKickCyan: return message(RefboxCommand::GoalKick, y);
+    case RefereeCommand::ThrowinMagenta: return message(RefboxCommand::ThrowIn, m);
+    case RefereeCommand::ThrowinCyan: return message(RefboxCommand::ThrowIn, y);
+    case RefereeCommand::CornerMagenta: return message(RefboxCommand::Corner, m);
+    case RefereeCommand::CornerCyan: return message(RefboxCommand::Corner, y);
+    case RefereeCommand::PenaltyMagenta: return message(RefboxCommand::Penalty, m);
+    case RefereeCommand::PenaltyCyan: return message(RefboxCommand::Penalty, y);
+    case RefereeCommand::Ready:
+    case RefereeCommand::Cancel:
+    case RefereeCommand::Dummy:
+    case RefereeCommand::Count: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+std::string encode_refbox_message(const RefboxMessage& m) {
+  nlohmann::json j;
+  j["command"] = refbox_command_name(m.command);
+  j["targetTeam"] = m.target_team;
+  if (m.robot_id) j["robotID"] = *m.robot_id;
+  std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  text.push_back('\0');
+  return text;
+}
+
 void RefboxFramer::feed(const char* data, std::size_t size, std::vector<std::string>& out) {
   for (std::size_t i = 0; i < size;) {
     const void* hit = std::memchr(data + i, '\0', size - i);

@@ -6,15 +6,100 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include "coulomb/bundle/manifest.h"
 #include "coulomb/coach/base_station.h"
+#include "coulomb/coach/station_clock.h"
 #include "coulomb/core/errors.h"
 #include "coulomb/params/team_file.h"
 #include "stop_signal.h"
 
 namespace coulomb {
+
+namespace {
+
+// The referee box's messages a tick counts are on their way over TCP; this long at most they
+// may take to come after it (then the cycle runs without them, and they count as late).
+constexpr double kRefereeWaitSeconds = 2.0;
+
+// A cycle at each of the simulator's ticks, with the tick's stamp (station_clock.h), until a
+// stop signal or `o.seconds` of wall time; the signal that stopped it, 0 for none.
+int step_station_in_lockstep(const CoachProgramOptions& o, const CoachConfig& config, BaseStation& station,
+                             std::ostream& out) {
+  StationClock clock({config.simulator->address, config.simulator->listen});
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  // Until the first tick the station's clock is the wall clock's, for the box link's back-off.
+  Stamp now = Stamp::from_seconds(0.0);
+  bool ticked = false;
+  std::uint16_t announced_link = 0;
+  double next_hello = 0.0;
+  std::uint64_t late_referee = 0;
+  int signal = 0;
+  while (signal == 0 && (o.seconds <= 0.0 || elapsed() < o.seconds)) {
+    if (!ticked) now = Stamp::from_seconds(elapsed());
+    station.keep_referee_link(now);
+    const std::uint16_t link = station.refbox() != nullptr ? station.refbox()->local_port() : 0;
+    // Said until the first tick, and again whenever the box link's port changed (a reconnect):
+    // serve tells its stations' links apart by that port.
+    if (!ticked ? elapsed() >= next_hello : link != announced_link) {
+      clock.hello(station.listening_port("udp-intranet").value_or(0), link);
+      announced_link = link;
+      next_hello = elapsed() + 0.1;
+    }
+    const auto tick = clock.wait_for_tick(0.05);
+    if (tick) {
+      ticked = true;
+      now = tick->stamp;
+      if (!station.await_referee(tick->box_messages, now, kRefereeWaitSeconds)) ++late_referee;
+      const std::uint64_t sent = station.stats().datagrams_sent;
+      station.cycle(now);
+      clock.done(now, static_cast<std::uint16_t>(station.stats().datagrams_sent - sent));
+    }
+    signal = wait_for_stop_signal(0.0);
+  }
+  out << "coulomb-robot: lockstep base station: " << clock.refused() << " clock datagrams refused, " << late_referee
+      << " ticks whose referee messages came late" << std::endl;
+  return signal;
+}
+
+// Cycles on a fixed grid of the wall clock; a late cycle is not made up (the next starts on
+// the grid). The signal that stopped it, 0 for none.
+// With a <simulator> (serve --realtime) it says where it listens once a second, and at once
+// when a port moved (its box link reconnected).
+int step_station_on_wall_clock(const CoachProgramOptions& o, const CoachConfig& config, BaseStation& station) {
+  std::optional<StationClock> simulator;
+  if (config.simulator) simulator.emplace(StationClock::Config{config.simulator->address, config.simulator->listen});
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  double next = 0.0, next_hello = 0.0;
+  std::uint16_t announced_link = 0;
+  int signal = 0;
+  while (signal == 0 && (o.seconds <= 0.0 || elapsed() < o.seconds)) {
+    station.cycle(Stamp::from_seconds(elapsed()));
+    if (simulator) {
+      const std::uint16_t link = station.refbox() != nullptr ? station.refbox()->local_port() : 0;
+      if (elapsed() >= next_hello || link != announced_link) {
+        simulator->hello(station.listening_port("udp-intranet").value_or(0), link);
+        announced_link = link;
+        next_hello = elapsed() + 1.0;
+      }
+    }
+    const double now = elapsed();
+    next += config.period;
+    if (next < now) next = now - std::fmod(now, config.period) + config.period;
+    double wait = next - now;
+    if (o.seconds > 0.0) wait = std::min(wait, o.seconds - now);
+    if (wait > 0.0) signal = wait_for_stop_signal(wait);
+  }
+  return signal;
+}
+
+}  // namespace
 
 int run_coach(const CoachProgramOptions& o, std::ostream& out, std::ostream& err) {
   namespace fs = std::filesystem;
@@ -49,20 +134,8 @@ int run_coach(const CoachProgramOptions& o, std::ostream& out, std::ostream& err
   int signal = 0;
   try {
     station->open();
-    // Cycles start on a fixed grid; a late cycle is not made up (the next starts on the grid).
-    using Clock = std::chrono::steady_clock;
-    const auto started = Clock::now();
-    const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
-    double next = 0.0;
-    while (signal == 0 && (o.seconds <= 0.0 || elapsed() < o.seconds)) {
-      station->cycle(Stamp::from_seconds(elapsed()));
-      const double now = elapsed();
-      next += config.period;
-      if (next < now) next = now - std::fmod(now, config.period) + config.period;
-      double wait = next - now;
-      if (o.seconds > 0.0) wait = std::min(wait, o.seconds - now);
-      if (wait > 0.0) signal = wait_for_stop_signal(wait);
-    }
+    signal = config.simulator && config.simulator->lockstep ? step_station_in_lockstep(o, config, *station, out)
+                             : step_station_on_wall_clock(o, config, *station);
   } catch (const std::exception& e) {  // a socket that cannot be bound
     err << "coulomb-robot: error: " << e.what() << "\n";
     return 1;

@@ -47,6 +47,29 @@ class CoachConfigTest : public ::testing::Test {
   std::string dir;
 };
 
+TEST_F(CoachConfigTest, AStationSteppedBySimulatorNamesItsClockAndItsPlayersColour) {
+  std::string text = shipped();
+  text.replace(text.find("<cycle"), 0, "<simulator address=\"127.0.0.1:6100\"/>\n  ");
+  text.replace(text.find("address=\"224.16.32.74\""), 0, "color=\"Cyan\" ");
+  const CoachConfig c = parse(text);
+  ASSERT_TRUE(c.simulator.has_value());
+  EXPECT_EQ(c.simulator->address.port, 6100);
+  EXPECT_EQ(c.simulator->listen.port, 0);  // the kernel's pick, said in the station's hello
+  EXPECT_TRUE(c.simulator->lockstep);
+  EXPECT_EQ(c.color, TeamColor::Cyan);
+  EXPECT_FALSE(parse(shipped()).simulator.has_value());
+  EXPECT_FALSE(parse(shipped()).color.has_value());  // the team file's
+  std::string bad = shipped();
+  bad.replace(bad.find("<cycle"), 0, "<simulator address=\"127.0.0.1\"/>\n  ");
+  EXPECT_NE(error_of(bad).find("coach.xml:11: simulator: "), std::string::npos) << error_of(bad);
+  bad = shipped();
+  bad.replace(bad.find("<cycle"), 0, "<simulator address=\"127.0.0.1:6100\" clock=\"fast\"/>\n  ");
+  EXPECT_NE(error_of(bad).find("coach.xml:11: clock must be lockstep or wall"), std::string::npos) << error_of(bad);
+  bad = shipped();
+  bad.replace(bad.find("address=\"224.16.32.74\""), 0, "color=\"Green\" ");
+  EXPECT_NE(error_of(bad).find("unknown team color 'Green'"), std::string::npos) << error_of(bad);
+}
+
 TEST_F(CoachConfigTest, TheShippedTemplateNamesTheTeamTheBoxAndTheIntranet) {
   const CoachConfig c = parse(shipped());
   EXPECT_EQ(c.team_name, "coulomb");

@@ -128,6 +128,31 @@ TEST(RefboxClient, ADroppedLinkIsJoinedAgainAfterTheBackOff) {
   EXPECT_EQ(got[0].command, RefboxCommand::Start);
 }
 
+TEST(RefboxClient, InLockstepItWaitsForTheMessagesTheBoxCountedAndHoldsThemForTheNextPoll) {
+  ScriptedBox box;
+  Link link(box.port());
+  link.connect(box);
+  EXPECT_NE(link.client.local_port(), 0);
+  EXPECT_EQ(link.client.framed(), 0u);
+  box.write(message("STOP") + message("KICKOFF", "224.16.32.74"));
+  ASSERT_TRUE(link.client.wait_for_messages(2, Stamp{}, 1.0));
+  EXPECT_EQ(link.client.framed(), 2u);
+  // A third the box never sent is waited for only as long as it was told.
+  EXPECT_FALSE(link.client.wait_for_messages(3, Stamp{}, 0.05));
+  box.write(message("START"));
+  link.client.hold(Stamp{});
+  ASSERT_TRUE(link.client.wait_for_messages(3, Stamp{}, 1.0));
+  std::vector<RefboxMessage> got;
+  link.client.poll(Stamp{}, got);  // what the waits held, in the order it came
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0].command, RefboxCommand::Stop);
+  EXPECT_EQ(got[1].command, RefboxCommand::KickOff);
+  EXPECT_EQ(got[2].command, RefboxCommand::Start);
+  got.clear();
+  link.client.poll(Stamp{}, got);
+  EXPECT_TRUE(got.empty());
+}
+
 TEST(RefboxClient, AnAddressThatIsNotADottedQuadIsRefused) {
   EXPECT_THROW(RefboxClient(RefboxClient::Config{{"refbox.local", 28098}, Stamp::from_seconds(0.5), Stamp::from_seconds(4.0)}),
                std::invalid_argument);

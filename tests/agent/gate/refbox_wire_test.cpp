@@ -50,6 +50,32 @@ TEST(RefboxWire, TeamCommandsNameTheirTeamByAddress) {
                                   kOurs).has_value());
 }
 
+TEST(RefboxWire, TheBoxsMessageForACommandIsReadAsThatCommandByBothTeams) {
+  const std::string magenta = "224.16.32.74", cyan = "224.16.32.75";
+  int carried = 0;
+  for (int i = 0; i < static_cast<int>(RefereeCommand::Count); ++i) {
+    const auto c = static_cast<RefereeCommand>(i);
+    const std::optional<RefboxMessage> m = to_refbox_message(c, magenta, cyan);
+    if (!m) {
+      EXPECT_TRUE(c == RefereeCommand::Ready || c == RefereeCommand::Cancel || c == RefereeCommand::Dummy) << i;
+      continue;
+    }
+    ++carried;
+    std::string text = encode_refbox_message(*m);
+    ASSERT_EQ(text.back(), '\0');
+    text.pop_back();
+    const RefboxMessage read = parsed(text);
+    EXPECT_EQ(to_referee_command(read, TeamColor::Magenta, magenta), c) << text;
+    EXPECT_EQ(to_referee_command(read, TeamColor::Cyan, cyan), c) << text;
+  }
+  EXPECT_EQ(carried, static_cast<int>(RefereeCommand::Count) - 3);
+  RefboxMessage kickoff;
+  kickoff.command = RefboxCommand::KickOff;
+  kickoff.target_team = magenta;
+  kickoff.robot_id = 2;
+  EXPECT_EQ(encode_refbox_message(kickoff), std::string(R"({"command":"KICKOFF","robotID":2,"targetTeam":"224.16.32.74"})") + '\0');
+}
+
 TEST(RefboxWire, AnythingElseIsRefusedWithItsReason) {
   EXPECT_EQ(refused("not json"), RefboxParseError::NotJson);
   EXPECT_EQ(refused("[1,2]"), RefboxParseError::NotJson);

@@ -16,6 +16,7 @@
 #include "coulomb/env/play_frame.h"
 #include "coulomb/env/referee.h"
 #include "coulomb/env/remote_robots.h"
+#include "coulomb/env/remote_stations.h"
 #include "coulomb/env/robot_body.h"
 #include "coulomb/env/sim_gate.h"
 #include "coulomb/stack/agent_stack.h"
@@ -52,6 +53,8 @@ struct MatchConfig {
   // Robots in other processes (coulomb serve) instead of the match's own stacks; no layer
   // exception or corrupt frame can be injected into them (std::invalid_argument).
   RemoteRobots* remote{nullptr};
+  // The two base stations in other processes instead of the match's own (coulomb serve).
+  RemoteStations* stations{nullptr};
 };
 
 struct TeamStats {
@@ -141,6 +144,7 @@ class Match {
   void sense(int robot, double t);
   void act(double dt);
   void take_remote_cycle(int robot);
+  void speak_to_players(int team, const std::vector<RawDatagram>& sent, double t);
   void switch_power(double t);
   std::unique_ptr<AgentStack> make_stack(int robot);
   void retire(int robot);
@@ -173,6 +177,8 @@ class Match {
   std::vector<std::unique_ptr<AgentStack>> stacks_;  // remote robots: their teams' trees and θ only
   std::array<const CycleTrace*, kRobots> traces_{};  // each robot's last cycle, as the log records it
   std::array<RemoteCycle, kRobots> remote_{};
+  std::array<std::vector<RawDatagram>, 2> station_reports_;  // remote stations: delivered this cycle
+  std::array<StationCycle, 2> station_cycles_;
   std::array<CycleTrace, kRobots> remote_traces_{};
   std::array<std::size_t, 2> remote_faults_{};
   std::array<std::array<std::size_t, kFaultKindCount>, 2> remote_faults_by_kind_{};

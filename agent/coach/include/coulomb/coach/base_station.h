@@ -49,6 +49,15 @@ class BaseStation {
   // sent to the players by the station's next cycle, exactly as one from the box.
   void relay(RefereeCommand command, Stamp now);
 
+  // Lockstep (coulomb serve): keeps the referee-box link up between ticks, holding what
+  // arrives for the next cycle; and waits, at most `seconds`, for the `messages` the box says
+  // it has written on the link (StationClock's tick). False when some did not come.
+  void keep_referee_link(Stamp now);
+  bool await_referee(std::uint32_t messages, Stamp now, double seconds);
+
+  // The port its input channel `channel` listens on once open (the kernel's pick for port 0).
+  std::optional<std::uint16_t> listening_port(const std::string& channel) const { return gate_->listening_port(channel); }
+
   const CoachAgent& coach() const { return coach_; }
   const BaseStationStats& stats() const { return stats_; }
   const RefboxClient* refbox() const { return refbox_.get(); }

@@ -11,6 +11,7 @@
 #include "coulomb/gate/channel_registry.h"
 #include "coulomb/gate/channel_spec.h"
 #include "coulomb/gate/udp_channels.h"
+#include "coulomb/protocol/referee.h"
 
 namespace coulomb {
 
@@ -23,10 +24,21 @@ struct CoachConfig {
   // The team's address as the box names it in a command's targetTeam (mslrb2015 uses the
   // team's multicast group, e.g. 224.16.32.74); a command for another address is the opponent's.
   std::string team_address;
+  // The colour its players take themselves for (their robot files'); unset: the team file's.
+  std::optional<TeamColor> color;
   std::optional<UdpEndpoint> refbox;  // none: no referee box (a rehearsal, a test)
   double refbox_retry_max{8.0};       // s: the reconnect back-off's ceiling
   double worldstate_period{0.1};      // s between worldstates to the box
   double relay_seconds{1.0};          // s the newest referee commands are sent again to the players
+  // A simulator that plays the station's world (coulomb serve, station_clock.h): with
+  // `lockstep` it steps the station, a cycle at each of its ticks; on the wall clock the
+  // station only tells it where it listens (a hello once a second, and when a port moved).
+  struct Simulator {
+    UdpEndpoint address;
+    UdpEndpoint listen{"127.0.0.1", 0};
+    bool lockstep{true};
+  };
+  std::optional<Simulator> simulator;
   std::vector<ChannelSpec> inputs, outputs;
 };
 

@@ -40,6 +40,18 @@ class RefboxClient {
   // Connects if it is time to, reads every waiting byte, and appends the messages they
   // complete to `out`; a refused message is counted in stats(), never returned.
   void poll(Stamp now, std::vector<RefboxMessage>& out);
+  // As poll(), but what arrives is held for the next poll() (a station waiting for its first
+  // lockstep tick keeps its link and loses no command).
+  void hold(Stamp now);
+  // Lockstep (coulomb serve): reads, holding what arrives for the next poll(), until `count`
+  // messages have been framed on this link since it was established, at most `seconds` of
+  // wall time; false when they did not all come (or the link dropped).
+  bool wait_for_messages(std::uint32_t count, Stamp now, double seconds);
+  // Messages framed on this link since it was established (refused ones too): what the box
+  // counts as sent on it.
+  std::uint32_t framed() const { return framed_; }
+  // The link's own TCP port (0: not connected): a lockstep box tells its stations apart by it.
+  std::uint16_t local_port() const;
   // One worldstate to the box; dropped (and counted) when not connected or when the socket
   // cannot take it whole right now (the next cycle sends a newer one).
   void send_worldstate(const RefboxWorldState& w);
@@ -48,6 +60,7 @@ class RefboxClient {
 
  private:
   void try_connect(Stamp now);
+  void read(Stamp now, std::vector<RefboxMessage>& out);
   void drop(Stamp now);
 
   Config config_;
@@ -58,6 +71,8 @@ class RefboxClient {
   Stamp backoff_{};
   std::string unsent_;  // the tail of a worldstate the socket took only part of
   RefboxFramer framer_;
+  std::vector<RefboxMessage> held_;
+  std::uint32_t framed_{0};
   RefboxClientStats stats_;
 };
 

@@ -76,6 +76,14 @@ std::optional<RefboxMessage> parse_refbox_message(const std::string& text, Refbo
 // END_PART ends one (half time), GAMEOVER and END_GAME end the game, PARK halts the robots.
 std::optional<RefereeCommand> to_referee_command(const RefboxMessage& m, TeamColor color, const std::string& own_address);
 
+// The box's side of to_referee_command: the message a box sends for the thesis's command,
+// team commands addressed to `magenta_address` or `cyan_address` (to_referee_command of it is
+// the command again, at either team's station). Ready, Cancel and Dummy have no box command.
+std::optional<RefboxMessage> to_refbox_message(RefereeCommand c, const std::string& magenta_address,
+                                               const std::string& cyan_address);
+// The message as the box writes it, terminator included: {"command":..,"targetTeam":..[,"robotID":..]}.
+std::string encode_refbox_message(const RefboxMessage& m);
+
 // Reassembles '\0'-terminated messages from TCP reads.
 class RefboxFramer {
  public:

@@ -1,0 +1,28 @@
+#pragma once
+// Base stations that run in other processes (coulomb serve, coulomb-robot --coach): each
+// cycle the match hands each team's station the reports its intranet delivered to it and the
+// referee's new commands, and takes back the coach datagrams the station sent its players,
+// which it carries over its seeded intranet as it does those of its own stations.
+#include <array>
+#include <vector>
+
+#include "coulomb/core/stamp.h"
+#include "coulomb/env/referee.h"
+#include "coulomb/protocol/raw_percepts.h"
+
+namespace coulomb {
+
+struct StationCycle {
+  bool answered{false};  // false: the station said nothing by the deadline (its datagrams are lost)
+  std::vector<RawDatagram> sent;  // the coach datagrams of its cycle, in the order it sent them
+};
+
+class RemoteStations {
+ public:
+  virtual ~RemoteStations() = default;
+  // Team t's (0 Magenta, 1 Cyan) station cycle `now` on `reports[t]` and `issued`.
+  virtual void exchange(Stamp now, const std::array<std::vector<RawDatagram>, 2>& reports, const RefereeCommands& issued,
+                        std::array<StationCycle, 2>& out) = 0;
+};
+
+}  // namespace coulomb

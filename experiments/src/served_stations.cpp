@@ -1,0 +1,215 @@
+#include "served_stations.h"
+
+#include <poll.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "coulomb/gate/udp_intranet.h"
+
+namespace coulomb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kMaxPerDrain = 64;  // datagrams read from one socket per call (a cycle's are a few)
+
+std::string endpoint_text(const std::string& address, std::uint16_t port) { return address + ":" + std::to_string(port); }
+
+}  // namespace
+
+ServedStations::ServedStations(ServedStationsConfig config)
+    : config_(std::move(config)), box_(UdpEndpoint{config_.address, 0}) {
+  sender_.emplace(UdpSocket::bound({config_.address, 0}));
+  for (int team = 0; team < 2; ++team) {
+    const auto t = static_cast<std::size_t>(team);
+    openers_[t].emplace(config_.keys[t]);
+    // As a player started again is newer than anything its station took before.
+    for (std::uint64_t& s : report_sequence_[t]) s = intranet_sequence_clock();
+    stations_[t].clock.emplace(UdpSocket::bound({config_.address, 0}));
+    stations_[t].datagrams.emplace(UdpSocket::bound({config_.address, 0}));
+  }
+}
+
+std::string ServedStations::station_file(int team, const std::string& team_name, double period,
+                                         const std::string& key_file) const {
+  const Station& s = stations_[static_cast<std::size_t>(team)];
+  char period_text[40];
+  std::snprintf(period_text, sizeof period_text, "%.17g", period);
+  // A team name is the team file's own text: only what an XML attribute can hold plainly.
+  std::string name;
+  for (char c : team_name) name += (c == '"' || c == '<' || c == '>' || c == '&' || static_cast<unsigned char>(c) < 0x20) ? '_' : c;
+  std::string x;
+  x += "<?xml version=\"1.0\"?>\n";
+  x += config_.realtime ? "<!-- Written by coulomb serve --realtime: this base station on its own clock, serve its referee box and intranet. -->\n"
+                        : "<!-- Written by coulomb serve: this base station stepped in lockstep, serve its referee box and intranet. -->\n";
+  x += "<coulomb-coach format=\"1\">\n";
+  x += "  <team name=\"" + name + "\" address=\"" + config_.team_addresses[static_cast<std::size_t>(team)] +
+       "\" color=\"" + (team == 0 ? "Magenta" : "Cyan") + "\"/>\n";
+  x += std::string("  <cycle period=\"") + period_text + "\"/>\n";
+  x += "  <refbox address=\"" + endpoint_text(config_.address, box_.port()) + "\" retry_max=\"0.5\"/>\n";
+  x += "  <simulator address=\"" + endpoint_text(config_.address, s.clock->local_port()) + "\" listen=\"" +
+       config_.address + ":0\" clock=\"" + (config_.realtime ? "wall" : "lockstep") + "\"/>\n";
+  x += "  <input channel=\"udp-intranet\" listen=\"" + config_.address + ":0\" key=\"" + key_file + "\"/>\n";
+  x += "  <output channel=\"udp-intranet\" peers=\"" + endpoint_text(config_.address, s.datagrams->local_port()) +
+       "\" key=\"" + key_file + "\"/>\n";
+  x += "</coulomb-coach>\n";
+  return x;
+}
+
+// A hello (the station's ports) or a done of cycle `now` on team t's clock socket; `done` set
+// by this cycle's. What is neither is refused.
+void ServedStations::take_clock(int team, bool& done, Stamp now) {
+  Station& s = stations_[static_cast<std::size_t>(team)];
+  bool truncated = false;
+  for (int budget = kMaxPerDrain; budget > 0; --budget) {
+    const auto n = s.clock->receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) break;
+    const auto m = truncated ? std::nullopt : decode_station_clock(buffer_.data(), *n);
+    if (!m || m->kind == StationClockKind::Tick) {
+      ++refused_;
+      continue;
+    }
+    s.spoke = true;
+    if (m->kind == StationClockKind::Hello) {
+      s.clock_port = m->clock_port;
+      s.intranet_port = m->intranet_port;
+      s.refbox_port = m->refbox_port;
+      s.heard = true;
+    } else if (m->stamp == now) {
+      done = true;
+      s.tick_expected = m->datagrams;
+    }  // a done of an earlier cycle, after its deadline: nothing to take from it
+  }
+}
+
+void ServedStations::drain_datagrams(int team, StationCycle& out) {
+  Station& s = stations_[static_cast<std::size_t>(team)];
+  bool truncated = false;
+  for (int budget = kMaxPerDrain; budget > 0; --budget) {
+    const auto n = s.datagrams->receive(buffer_.data(), buffer_.size(), truncated);
+    if (!n) break;
+    RawDatagram datagram;
+    int sender = -1;
+    if (truncated || openers_[static_cast<std::size_t>(team)]->open(buffer_.data(), *n, datagram, sender) != SealVerdict::Accepted ||
+        sender != 0 || intranet_sender(datagram) != 0) {
+      ++refused_;
+      continue;
+    }
+    out.sent.push_back(datagram);
+  }
+}
+
+void ServedStations::send(std::uint16_t port, const std::uint8_t* data, std::size_t size) {
+  if (port == 0) return;  // not heard from yet: it misses this, as a station switched off would
+  if (!sender_->send_waiting({config_.address, port}, data, size, config_.deadline)) ++unsent_;
+}
+
+std::vector<int> ServedStations::wait_for_stations(double seconds) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    box_.service();
+    std::vector<int> missing;
+    for (int team = 0; team < 2; ++team) {
+      bool done = false;
+      take_clock(team, done, Stamp{-1});
+      const Station& s = stations_[static_cast<std::size_t>(team)];
+      // Up: it said where it listens, from a link the box holds.
+      if (!s.heard || s.refbox_port == 0 || !box_.written_to(s.refbox_port)) missing.push_back(team);
+    }
+    if (missing.empty() || Clock::now() >= deadline) return missing;
+    std::array<pollfd, 2> fds{{{stations_[0].clock->native_handle(), POLLIN, 0}, {stations_[1].clock->native_handle(), POLLIN, 0}}};
+    ::poll(fds.data(), fds.size(), 20);  // the box's listener is looked at between the polls
+  }
+}
+
+void ServedStations::exchange(Stamp now, const std::array<std::vector<RawDatagram>, 2>& reports,
+                              const RefereeCommands& issued, std::array<StationCycle, 2>& out) {
+  box_.service();
+  // The players' reports, each under its sender's name as the players seal them; then the box's
+  // commands; then the ticks, so a station starts its cycle with all of them on their way.
+  for (int team = 0; team < 2; ++team) {
+    const auto t = static_cast<std::size_t>(team);
+    for (const RawDatagram& d : reports[t]) {
+      const int sender = intranet_sender(d);
+      if (sender < 1 || sender > 5) continue;  // the match carries only its players' reports
+      const std::size_t n = seal_datagram(config_.keys[t], sender, ++report_sequence_[t][static_cast<std::size_t>(sender)], d, sealed_);
+      send(stations_[t].intranet_port, sealed_.data(), n);
+    }
+  }
+  for (RefereeCommand c : issued)
+    if (const auto m = to_refbox_message(c, config_.team_addresses[0], config_.team_addresses[1])) {
+      box_.broadcast(*m, config_.deadline);
+      ++box_commands_;
+    }
+  for (StationCycle& c : out) {
+    c.answered = false;
+    c.sent.clear();
+  }
+  if (config_.realtime) {
+    // What each station sent since the cycle before; its hellos keep its ports current.
+    for (int team = 0; team < 2; ++team) {
+      bool done = false;
+      take_clock(team, done, now);
+      drain_datagrams(team, out[static_cast<std::size_t>(team)]);
+      out[static_cast<std::size_t>(team)].answered = true;
+    }
+    return;
+  }
+  std::array<bool, 2> done{};
+  for (int team = 0; team < 2; ++team) {
+    Station& s = stations_[static_cast<std::size_t>(team)];
+    s.spoke = false;
+    s.tick_expected = 0;
+    StationClockMessage tick;
+    tick.kind = StationClockKind::Tick;
+    tick.stamp = now;
+    tick.box_messages = box_.written_to(s.refbox_port).value_or(0);
+    const StationClockDatagram d = encode_station_clock(tick);
+    send(s.clock_port, d.bytes.data(), d.size);
+  }
+  const auto deadline = Clock::now() + std::chrono::duration<double>(config_.deadline);
+  for (;;) {
+    std::array<pollfd, 4> fds{};
+    nfds_t n = 0;
+    for (int team = 0; team < 2; ++team) {
+      const auto t = static_cast<std::size_t>(team);
+      const bool complete = done[t] && out[t].sent.size() >= stations_[t].tick_expected;
+      if (complete || stations_[t].absent) continue;
+      fds[n++] = {stations_[t].clock->native_handle(), POLLIN, 0};
+      fds[n++] = {stations_[t].datagrams->native_handle(), POLLIN, 0};
+    }
+    if (n == 0) break;
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (left > 0.0) ::poll(fds.data(), n, static_cast<int>(left * 1000.0) + 1);
+    // Both stations are read after every wake: what arrived counts, however late serve looks.
+    for (int team = 0; team < 2; ++team) {
+      const auto t = static_cast<std::size_t>(team);
+      bool d = done[t];
+      take_clock(team, d, now);
+      done[t] = d;
+      drain_datagrams(team, out[t]);
+    }
+    if (left <= 0.0) break;
+  }
+  for (int team = 0; team < 2; ++team) {
+    const auto t = static_cast<std::size_t>(team);
+    Station& s = stations_[t];
+    if (s.absent) {  // not waited for: what it said meanwhile
+      bool d = done[t];
+      take_clock(team, d, now);
+      done[t] = d;
+      drain_datagrams(team, out[t]);
+    }
+    out[t].answered = done[t] && out[t].sent.size() >= s.tick_expected;
+    if (!out[t].answered) {
+      ++lost_;
+      // Silent through the whole cycle: not waited for until it speaks (a done, a hello).
+      s.absent = !s.spoke;
+    } else {
+      s.absent = false;
+    }
+  }
+}
+
+}  // namespace coulomb
