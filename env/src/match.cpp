@@ -456,8 +456,8 @@ bool Match::step() {
       station_reports_[static_cast<std::size_t>(team_of(reports_.front().robot))].push_back(reports_.front().datagram);
       reports_.pop_front();
     }
-    config_.stations->exchange(now, station_reports_, issued, station_cycles_);
-    for (int team = 0; team < 2; ++team) speak_to_players(team, station_cycles_[static_cast<std::size_t>(team)].sent, t);
+    config_.stations->begin(now, station_reports_, issued);
+    if (!stations_beside_robots()) finish_stations(t);
   } else {
     while (!reports_.empty() && reports_.front().deliver_at <= t + 1e-9) {
       station_in_[static_cast<std::size_t>(team_of(reports_.front().robot))]->deliver(reports_.front().datagram);
@@ -499,6 +499,8 @@ bool Match::step() {
     config_.remote->exchange(now, percepts, remote_);
     for (int r = 0; r < kRobots; ++r) take_remote_cycle(r);
   }
+  // Before the robots' reports draw on the intranet generator, as the stations' own do.
+  if (config_.stations && stations_beside_robots()) finish_stations(t);
   for (int r = 0; r < kRobots; ++r) {
     if (outputs_[static_cast<std::size_t>(r)] == nullptr) continue;
     for (const RawDatagram& report : outputs_[static_cast<std::size_t>(r)]->take_intranet()) {
@@ -527,6 +529,13 @@ bool Match::step() {
   record_frame(issued, calls);
   write_log_cycle();
   return true;
+}
+
+bool Match::stations_beside_robots() const { return config_.scene.intranet_latency > 1e-9; }
+
+void Match::finish_stations(double t) {
+  config_.stations->finish(station_cycles_);
+  for (int team = 0; team < 2; ++team) speak_to_players(team, station_cycles_[static_cast<std::size_t>(team)].sent, t);
 }
 
 // The station's datagrams onto the intranet, each copy lost or not on its own; target 0

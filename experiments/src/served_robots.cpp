@@ -103,11 +103,12 @@ bool ServedRobots::take_hello(int r, const DecodedTrace& hello) {
 }
 
 // A robot not heard from yet has no port to send to: what it misses, it misses as a robot
-// switched off does. Should the kernel have no room for a datagram, serve waits for room
-// rather than drop it: a robot's missing tick costs it the cycle.
+// switched off does. Queued, and handed to the kernel with the rest of the cycle's
+// (send_percepts); should it have no room, serve waits for room rather than drop a datagram:
+// a robot's missing tick costs it the cycle.
 void ServedRobots::send(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {
   if (to.port == 0) return;
-  if (!sender_->send_waiting(to, data, size, config_.deadline)) ++unsent_;
+  batch_.add(to, data, size);
 }
 
 void ServedRobots::send_percepts(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts, bool tick) {
@@ -140,6 +141,7 @@ void ServedRobots::send_percepts(Stamp now, const std::array<const RawPercepts*,
     d = encode_device(CycleTick{}, robot.tick_sequence++, now);
     send(robot.devices, d.bytes.data(), d.size);
   }
+  unsent_ += batch_.flush(*sender_, config_.deadline);
 }
 
 void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,

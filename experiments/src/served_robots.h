@@ -84,6 +84,7 @@ class ServedRobots : public RemoteRobots {
   std::array<Robot, kRobots> robots_;
   std::array<std::optional<IntranetOpener>, 2> openers_;  // each team's senders' replay windows
   std::optional<UdpSocket> sender_;  // serve's datagrams to the robots
+  UdpSendBatch batch_;               // a cycle's, sent together
   std::array<std::uint64_t, 2> coach_sequence_{};
   SealedDatagram sealed_{};
   std::array<std::uint8_t, 512> buffer_{};

@@ -100,9 +100,10 @@ void ServedStations::drain_datagrams(int team, StationCycle& out) {
   }
 }
 
+// Queued, and handed to the kernel with the rest of the cycle's at the end of begin().
 void ServedStations::send(std::uint16_t port, const std::uint8_t* data, std::size_t size) {
   if (port == 0) return;  // not heard from yet: it misses this, as a station switched off would
-  if (!sender_->send_waiting({config_.address, port}, data, size, config_.deadline)) ++unsent_;
+  batch_.add({config_.address, port}, data, size);
 }
 
 std::vector<int> ServedStations::wait_for_stations(double seconds) {
@@ -123,8 +124,9 @@ std::vector<int> ServedStations::wait_for_stations(double seconds) {
   }
 }
 
-void ServedStations::exchange(Stamp now, const std::array<std::vector<RawDatagram>, 2>& reports,
-                              const RefereeCommands& issued, std::array<StationCycle, 2>& out) {
+void ServedStations::begin(Stamp now, const std::array<std::vector<RawDatagram>, 2>& reports,
+                           const RefereeCommands& issued) {
+  cycle_ = now;
   box_.service();
   // The players' reports, each under its sender's name as the players seal them; then the box's
   // commands; then the ticks, so a station starts its cycle with all of them on their way.
@@ -142,6 +144,27 @@ void ServedStations::exchange(Stamp now, const std::array<std::vector<RawDatagra
       box_.broadcast(*m, config_.deadline);
       ++box_commands_;
     }
+  if (config_.realtime) {  // no tick: the stations keep their own clocks
+    unsent_ += batch_.flush(*sender_, config_.deadline);
+    return;
+  }
+  for (int team = 0; team < 2; ++team) {
+    Station& s = stations_[static_cast<std::size_t>(team)];
+    s.spoke = false;
+    s.tick_expected = 0;
+    StationClockMessage tick;
+    tick.kind = StationClockKind::Tick;
+    tick.stamp = now;
+    tick.box_messages = box_.written_to(s.refbox_port).value_or(0);
+    const StationClockDatagram d = encode_station_clock(tick);
+    send(s.clock_port, d.bytes.data(), d.size);
+  }
+  // The reports ahead of the ticks, in one call: a station's tick comes after its reports.
+  unsent_ += batch_.flush(*sender_, config_.deadline);
+}
+
+void ServedStations::finish(std::array<StationCycle, 2>& out) {
+  const Stamp now = cycle_;
   for (StationCycle& c : out) {
     c.answered = false;
     c.sent.clear();
@@ -157,17 +180,6 @@ void ServedStations::exchange(Stamp now, const std::array<std::vector<RawDatagra
     return;
   }
   std::array<bool, 2> done{};
-  for (int team = 0; team < 2; ++team) {
-    Station& s = stations_[static_cast<std::size_t>(team)];
-    s.spoke = false;
-    s.tick_expected = 0;
-    StationClockMessage tick;
-    tick.kind = StationClockKind::Tick;
-    tick.stamp = now;
-    tick.box_messages = box_.written_to(s.refbox_port).value_or(0);
-    const StationClockDatagram d = encode_station_clock(tick);
-    send(s.clock_port, d.bytes.data(), d.size);
-  }
   const auto deadline = Clock::now() + std::chrono::duration<double>(config_.deadline);
   for (;;) {
     std::array<pollfd, 4> fds{};

@@ -43,8 +43,8 @@ class ServedStations : public RemoteStations {
   // `seconds`; the teams not up (0 Magenta, 1 Cyan).
   std::vector<int> wait_for_stations(double seconds);
 
-  void exchange(Stamp now, const std::array<std::vector<RawDatagram>, 2>& reports, const RefereeCommands& issued,
-                std::array<StationCycle, 2>& out) override;
+  void begin(Stamp now, const std::array<std::vector<RawDatagram>, 2>& reports, const RefereeCommands& issued) override;
+  void finish(std::array<StationCycle, 2>& out) override;
 
   std::uint64_t lost() const { return lost_; }        // station-cycles without a done by the deadline
   std::uint64_t refused() const { return refused_; }  // datagrams that were not what they should be
@@ -70,10 +70,12 @@ class ServedStations : public RemoteStations {
   std::array<Station, 2> stations_;
   std::array<std::optional<IntranetOpener>, 2> openers_;
   std::optional<UdpSocket> sender_;
+  UdpSendBatch batch_;  // a cycle's datagrams, sent together
   // Per team and sender (1..5): the sequence serve seals the players' reports with.
   std::array<std::array<std::uint64_t, 6>, 2> report_sequence_{};
   SealedDatagram sealed_{};
   std::array<std::uint8_t, 512> buffer_{};
+  Stamp cycle_{};  // the cycle begun last
   std::uint64_t lost_{0}, refused_{0}, unsent_{0}, box_commands_{0};
 };
 

@@ -7,7 +7,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <sys/uio.h>
+
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cerrno>
 #include <cstring>
@@ -67,15 +70,20 @@ UdpSocket UdpSocket::bound(const UdpEndpoint& local) {
   UdpSocket s(fd);
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
     throw socket_error("cannot bind udp " + local.address + ":" + std::to_string(local.port));
+  sockaddr_in bound{};
+  socklen_t n = sizeof bound;
+  if (::getsockname(fd, reinterpret_cast<sockaddr*>(&bound), &n) != 0) throw socket_error("getsockname");
+  s.port_ = ntohs(bound.sin_port);
   return s;
 }
 
-UdpSocket::UdpSocket(UdpSocket&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+UdpSocket::UdpSocket(UdpSocket&& other) noexcept : fd_(other.fd_), port_(other.port_) { other.fd_ = -1; }
 
 UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
   if (this != &other) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = other.fd_;
+    port_ = other.port_;
     other.fd_ = -1;
   }
   return *this;
@@ -85,12 +93,6 @@ UdpSocket::~UdpSocket() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-std::uint16_t UdpSocket::local_port() const {
-  sockaddr_in a{};
-  socklen_t n = sizeof a;
-  if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &n) != 0) throw socket_error("getsockname");
-  return ntohs(a.sin_port);
-}
 
 void UdpSocket::allow_broadcast() {
   const int on = 1;
@@ -129,6 +131,58 @@ bool UdpSocket::send_waiting(const UdpEndpoint& to, const std::uint8_t* data, st
     pollfd p{fd_, POLLOUT, 0};
     ::poll(&p, 1, static_cast<int>(std::min(left, 1.0) * 1000.0) + 1);
   }
+}
+
+void UdpSendBatch::add(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {
+  if (size > kMaxDatagramBytes) throw std::invalid_argument("a datagram of " + std::to_string(size) + " bytes is too long to batch");
+  const sockaddr_in a = to_sockaddr(to);
+  targets_.push_back({a.sin_addr.s_addr, a.sin_port, bytes_.size(), size});
+  bytes_.insert(bytes_.end(), data, data + size);
+}
+
+std::size_t UdpSendBatch::flush(UdpSocket& socket, double seconds) {
+  // At most this many a call: the kernel's own limit is UIO_MAXIOV (1024).
+  constexpr std::size_t kChunk = 64;
+  std::array<mmsghdr, kChunk> messages{};
+  std::array<iovec, kChunk> pieces{};
+  std::array<sockaddr_in, kChunk> addresses{};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  std::size_t sent = 0;
+  while (sent < targets_.size()) {
+    const std::size_t n = std::min(kChunk, targets_.size() - sent);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Target& t = targets_[sent + i];
+      addresses[i] = sockaddr_in{};
+      addresses[i].sin_family = AF_INET;
+      addresses[i].sin_port = t.port;
+      addresses[i].sin_addr.s_addr = t.address;
+      pieces[i] = {bytes_.data() + t.offset, t.size};
+      messages[i] = mmsghdr{};
+      messages[i].msg_hdr.msg_name = &addresses[i];
+      messages[i].msg_hdr.msg_namelen = sizeof addresses[i];
+      messages[i].msg_hdr.msg_iov = &pieces[i];
+      messages[i].msg_hdr.msg_iovlen = 1;
+    }
+    const int done = ::sendmmsg(socket.native_handle(), messages.data(), static_cast<unsigned>(n), 0);
+    if (done > 0) {
+      sent += static_cast<std::size_t>(done);
+      continue;
+    }
+    if (errno == ECONNREFUSED || errno == EINTR) continue;  // an earlier datagram's ICMP; a signal
+    if (errno != EAGAIN && errno != EWOULDBLOCK) {
+      targets_.clear();
+      bytes_.clear();
+      throw socket_error("udp send");
+    }
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0.0) break;
+    pollfd p{socket.native_handle(), POLLOUT, 0};
+    ::poll(&p, 1, static_cast<int>(std::min(left, 1.0) * 1000.0) + 1);
+  }
+  const std::size_t unsent = targets_.size() - sent;
+  targets_.clear();
+  bytes_.clear();
+  return unsent;
 }
 
 void UdpSocket::send_to(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 namespace coulomb {
 namespace {
@@ -252,6 +253,36 @@ TEST(UdpActuatorOutput, SendsEachCommandInSequenceToTheMotorDriver) {
     EXPECT_TRUE(got.handler_on);
     EXPECT_EQ(got.kick, expected == 1);
   }
+}
+
+TEST(UdpSendBatch, HandsEveryQueuedDatagramToTheKernelInOrderAndEmpties) {
+  UdpSocket a = UdpSocket::bound({"127.0.0.1", 0}), b = UdpSocket::bound({"127.0.0.1", 0});
+  UdpSocket sender = UdpSocket::bound({"127.0.0.1", 0});
+  UdpSendBatch batch;
+  // More than one sendmmsg call takes (64), to two receivers, of growing sizes.
+  for (std::uint8_t i = 0; i < 150; ++i) {
+    std::vector<std::uint8_t> d(1u + i, i);
+    batch.add({"127.0.0.1", (i % 3 == 0 ? b : a).local_port()}, d.data(), d.size());
+  }
+  EXPECT_EQ(batch.size(), 150u);
+  EXPECT_EQ(batch.flush(sender, 1.0), 0u);
+  EXPECT_EQ(batch.size(), 0u);
+  std::array<std::uint8_t, 256> buffer{};
+  bool truncated = false;
+  for (std::uint8_t i = 0; i < 150; ++i) {
+    UdpSocket& to = i % 3 == 0 ? b : a;
+    ASSERT_TRUE(to.wait_readable(1.0)) << int(i);
+    const auto n = to.receive(buffer.data(), buffer.size(), truncated);
+    ASSERT_TRUE(n.has_value());
+    EXPECT_EQ(*n, 1u + i);
+    EXPECT_EQ(buffer[0], i);
+  }
+  EXPECT_EQ(batch.flush(sender, 1.0), 0u);  // nothing queued: nothing sent
+  EXPECT_FALSE(a.receive(buffer.data(), buffer.size(), truncated).has_value());
+  const std::vector<std::uint8_t> huge(UdpSendBatch::kMaxDatagramBytes + 1, 0);
+  EXPECT_THROW(batch.add({"127.0.0.1", a.local_port()}, huge.data(), huge.size()), std::invalid_argument);
+  EXPECT_THROW(batch.add({"localhost", a.local_port()}, huge.data(), 1), std::invalid_argument);
+  EXPECT_EQ(batch.size(), 0u);
 }
 
 TEST(UdpEndpoint, ParsesDottedQuadsAndPortsOnly) {

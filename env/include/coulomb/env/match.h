@@ -145,6 +145,10 @@ class Match {
   void act(double dt);
   void take_remote_cycle(int robot);
   void speak_to_players(int team, const std::vector<RawDatagram>& sent, double t);
+  // Remote stations: what they sent in a cycle reaches no robot in that cycle (the intranet's
+  // latency), so their cycle runs while the robots' does.
+  bool stations_beside_robots() const;
+  void finish_stations(double t);
   void switch_power(double t);
   std::unique_ptr<AgentStack> make_stack(int robot);
   void retire(int robot);

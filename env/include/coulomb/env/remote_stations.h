@@ -2,7 +2,9 @@
 // Base stations that run in other processes (coulomb serve, coulomb-robot --coach): each
 // cycle the match hands each team's station the reports its intranet delivered to it and the
 // referee's new commands, and takes back the coach datagrams the station sent its players,
-// which it carries over its seeded intranet as it does those of its own stations.
+// which it carries over its seeded intranet as it does those of its own stations. The two
+// halves are apart so the stations' cycles can run beside the robots': a datagram sent in a
+// cycle reaches no robot before the next one unless the intranet has no latency.
 #include <array>
 #include <vector>
 
@@ -20,9 +22,10 @@ struct StationCycle {
 class RemoteStations {
  public:
   virtual ~RemoteStations() = default;
-  // Team t's (0 Magenta, 1 Cyan) station cycle `now` on `reports[t]` and `issued`.
-  virtual void exchange(Stamp now, const std::array<std::vector<RawDatagram>, 2>& reports, const RefereeCommands& issued,
-                        std::array<StationCycle, 2>& out) = 0;
+  // Starts team t's (0 Magenta, 1 Cyan) station cycle `now` on `reports[t]` and `issued`.
+  virtual void begin(Stamp now, const std::array<std::vector<RawDatagram>, 2>& reports, const RefereeCommands& issued) = 0;
+  // What each station answered in the cycle begun last.
+  virtual void finish(std::array<StationCycle, 2>& out) = 0;
 };
 
 }  // namespace coulomb

@@ -33,7 +33,7 @@ class UdpSocket {
   UdpSocket& operator=(const UdpSocket&) = delete;
   ~UdpSocket();
 
-  std::uint16_t local_port() const;
+  std::uint16_t local_port() const { return port_; }  // read once at bind: a cycle asks for it
   int native_handle() const { return fd_; }  // for poll() over several sockets
   // Lets it send to a broadcast address (SO_BROADCAST); throws std::runtime_error if refused.
   void allow_broadcast();
@@ -53,6 +53,31 @@ class UdpSocket {
  private:
   explicit UdpSocket(int fd) : fd_(fd) {}
   int fd_{-1};
+  std::uint16_t port_{0};
+};
+
+// Datagrams queued, then handed to the kernel together (sendmmsg): a simulator that sends a
+// cycle's many datagrams at once (coulomb serve) pays a few system calls, not one a datagram.
+// Sent in the order added. The queue's memory is kept from one cycle to the next.
+class UdpSendBatch {
+ public:
+  static constexpr std::size_t kMaxDatagramBytes = 2048;
+  // Throws std::invalid_argument for a bad address or a datagram over kMaxDatagramBytes.
+  void add(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
+  // Sends every queued datagram through `socket`, waiting up to `seconds` for room (as
+  // UdpSocket::send_waiting), and empties the queue; how many could not be sent in time.
+  // Throws std::runtime_error when the network refuses a datagram outright.
+  std::size_t flush(UdpSocket& socket, double seconds);
+  std::size_t size() const { return targets_.size(); }
+
+ private:
+  struct Target {
+    std::uint32_t address{0};  // network order
+    std::uint16_t port{0};     // network order
+    std::size_t offset{0}, size{0};
+  };
+  std::vector<std::uint8_t> bytes_;
+  std::vector<Target> targets_;
 };
 
 // A socket bound to `configured` in place of `socket` (closed first); a port the kernel picked
