@@ -159,16 +159,15 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
   }
   for (Robot& robot : robots_) robot.spoke = false;
   const auto deadline = Clock::now() + std::chrono::duration<double>(config_.deadline);
-  std::array<pollfd, 2 * kRobots> fds{};
-  std::array<int, 2 * kRobots> robot_of{};
+  // Only the telemetry sockets wake serve: a robot sends its trace (or a hello) last, after
+  // its command and reports, so one wake-up a robot reads all three.
+  std::array<pollfd, kRobots> fds{};
+  std::array<int, kRobots> robot_of{};
   for (;;) {
     nfds_t n = 0;
     for (int r = 0; r < kRobots; ++r) {
       if (out[static_cast<std::size_t>(r)].answered || robots_[static_cast<std::size_t>(r)].absent) continue;
-      const Robot& robot = robots_[static_cast<std::size_t>(r)];
-      fds[n] = {robot.motors->native_handle(), POLLIN, 0};
-      robot_of[n++] = r;
-      fds[n] = {robot.telemetry->native_handle(), POLLIN, 0};
+      fds[n] = {robots_[static_cast<std::size_t>(r)].telemetry->native_handle(), POLLIN, 0};
       robot_of[n++] = r;
     }
     if (n == 0) break;
@@ -182,9 +181,8 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
     }
     if (::poll(fds.data(), n, static_cast<int>(left * 1000.0) + 1) <= 0) continue;
     // Only the robots that sent something are read: ten robots answer one by one.
-    for (nfds_t i = 0; i < n; i += 2)
-      if ((fds[i].revents | fds[i + 1].revents) != 0)
-        drain_robot(robot_of[i], now, out[static_cast<std::size_t>(robot_of[i])]);
+    for (nfds_t i = 0; i < n; ++i)
+      if (fds[i].revents != 0) drain_robot(robot_of[i], now, out[static_cast<std::size_t>(robot_of[i])]);
   }
   for (int r = 0; r < kRobots; ++r) {
     RemoteCycle& c = out[static_cast<std::size_t>(r)];
@@ -201,17 +199,11 @@ void ServedRobots::exchange(Stamp now, const std::array<const RawPercepts*, kRob
   }
 }
 
-// The next motor command waiting in the robot's socket, within `budget` more reads; what is
-// not one is refused.
-std::optional<DecodedDevice> ServedRobots::next_command(Robot& robot, int& budget) {
-  bool truncated = false;
-  while (budget-- > 0) {
-    const auto n = robot.motors->receive(buffer_.data(), buffer_.size(), truncated);
-    if (!n) return std::nullopt;
-    auto d = truncated ? std::nullopt : decode_device(buffer_.data(), *n);
-    if (d && d->kind == DeviceKind::Actuators) return d;
-    ++refused_;
-  }
+// The motor command that datagram i of the last read is; what is not one is refused.
+std::optional<DecodedDevice> ServedRobots::command_in(std::size_t i) {
+  auto d = rx_.truncated(i) ? std::nullopt : decode_device(rx_.data(i), rx_.length(i));
+  if (d && d->kind == DeviceKind::Actuators) return d;
+  ++refused_;
   return std::nullopt;
 }
 
@@ -240,16 +232,16 @@ void ServedRobots::exchange_in_real_time(Stamp now, const std::array<const RawPe
     c.answered = false;
     c.commanded = false;
     c.command = ActuatorCommand{};
-    int budget = kMaxPerDrain;
-    while (const auto d = next_command(robot, budget)) {
-      c.command = std::get<ActuatorCommand>(d->payload);  // the latest wins
-      c.commanded = true;
-    }
-    bool truncated = false, fresh_trace = false;
-    for (budget = kMaxPerDrain; budget > 0; --budget) {
-      const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated);
-      if (!n) break;
-      auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
+    rx_.receive(*robot.motors, kMaxPerDrain);
+    for (std::size_t i = 0; i < rx_.size(); ++i)
+      if (const auto d = command_in(i)) {
+        c.command = std::get<ActuatorCommand>(d->payload);  // the latest wins
+        c.commanded = true;
+      }
+    bool fresh_trace = false;
+    rx_.receive(*robot.telemetry, kMaxPerDrain);
+    for (std::size_t i = 0; i < rx_.size(); ++i) {
+      auto d = rx_.truncated(i) ? std::nullopt : decode_trace(rx_.data(i), rx_.length(i));
       if (!d || d->player != r % kPlayersPerTeam + 1 || (d->kind == TraceKind::Hello && !take_hello(r, *d))) {
         ++refused_;
         continue;
@@ -293,22 +285,20 @@ void ServedRobots::discard_backlog(int r) {
 // an earlier deadline) is dropped.
 void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
   Robot& robot = robots_[static_cast<std::size_t>(r)];
-  bool truncated = false;
   // Motors first: a robot sends its command inside its cycle and its trace after it. At most
   // kMaxPerDrain of each a call: a flood is read over the cycle's polls, never without end.
-  int budget = kMaxPerDrain;
-  while (const auto d = next_command(robot, budget)) {
-    if (d->stamp != now) continue;
+  rx_.receive(*robot.motors, kMaxPerDrain);
+  for (std::size_t i = 0; i < rx_.size(); ++i) {
+    const auto d = command_in(i);
+    if (!d || d->stamp != now) continue;
     const auto intranet = out.command.intranet;
     out.command = std::get<ActuatorCommand>(d->payload);
     out.command.intranet = intranet;
     out.commanded = true;
   }
-  budget = kMaxPerDrain;
-  while (budget-- > 0) {
-    const auto n = robot.telemetry->receive(buffer_.data(), buffer_.size(), truncated);
-    if (!n) break;
-    auto d = truncated ? std::nullopt : decode_trace(buffer_.data(), *n);
+  rx_.receive(*robot.telemetry, kMaxPerDrain);
+  for (std::size_t i = 0; i < rx_.size(); ++i) {
+    auto d = rx_.truncated(i) ? std::nullopt : decode_trace(rx_.data(i), rx_.length(i));
     if (!d || d->player != r % kPlayersPerTeam + 1) {
       ++refused_;
       continue;
@@ -329,15 +319,12 @@ void ServedRobots::drain_robot(int r, Stamp now, RemoteCycle& out) {
 }
 
 void ServedRobots::drain_reports(int r, RemoteCycle& out) {
-  UdpSocket& socket = *robots_[static_cast<std::size_t>(r)].reports;
   IntranetOpener& opener = *openers_[static_cast<std::size_t>(team_of(r))];
-  bool truncated = false;
-  for (int budget = kMaxPerDrain; budget > 0; --budget) {
-    const auto n = socket.receive(buffer_.data(), buffer_.size(), truncated);
-    if (!n) break;
+  rx_.receive(*robots_[static_cast<std::size_t>(r)].reports, kMaxPerDrain);
+  for (std::size_t i = 0; i < rx_.size(); ++i) {
     RawDatagram datagram;
     int sender = -1;
-    if (truncated || opener.open(buffer_.data(), *n, datagram, sender) != SealVerdict::Accepted ||
+    if (rx_.truncated(i) || opener.open(rx_.data(i), rx_.length(i), datagram, sender) != SealVerdict::Accepted ||
         intranet_sender(datagram) != sender || sender != r % kPlayersPerTeam + 1) {
       ++refused_;
       continue;

@@ -71,7 +71,7 @@ class ServedRobots : public RemoteRobots {
     CycleTrace last_trace;  // real time: the trace of its latest cycle, kept until a newer one comes
   };
   void drain_robot(int r, Stamp now, RemoteCycle& out);
-  std::optional<DecodedDevice> next_command(Robot& robot, int& budget);
+  std::optional<DecodedDevice> command_in(std::size_t i);
   void discard_backlog(int r);
   void exchange_in_real_time(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts,
                              std::array<RemoteCycle, kRobots>& out);
@@ -85,6 +85,7 @@ class ServedRobots : public RemoteRobots {
   std::array<std::optional<IntranetOpener>, 2> openers_;  // each team's senders' replay windows
   std::optional<UdpSocket> sender_;  // serve's datagrams to the robots
   UdpSendBatch batch_;               // a cycle's, sent together
+  UdpReceiveBatch rx_;               // what one socket held, read at once
   std::array<std::uint64_t, 2> coach_sequence_{};
   SealedDatagram sealed_{};
   std::array<std::uint8_t, 512> buffer_{};

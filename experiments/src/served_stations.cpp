@@ -61,11 +61,9 @@ std::string ServedStations::station_file(int team, const std::string& team_name,
 // by this cycle's. What is neither is refused.
 void ServedStations::take_clock(int team, bool& done, Stamp now) {
   Station& s = stations_[static_cast<std::size_t>(team)];
-  bool truncated = false;
-  for (int budget = kMaxPerDrain; budget > 0; --budget) {
-    const auto n = s.clock->receive(buffer_.data(), buffer_.size(), truncated);
-    if (!n) break;
-    const auto m = truncated ? std::nullopt : decode_station_clock(buffer_.data(), *n);
+  rx_.receive(*s.clock, kMaxPerDrain);
+  for (std::size_t i = 0; i < rx_.size(); ++i) {
+    const auto m = rx_.truncated(i) ? std::nullopt : decode_station_clock(rx_.data(i), rx_.length(i));
     if (!m || m->kind == StationClockKind::Tick) {
       ++refused_;
       continue;
@@ -84,14 +82,12 @@ void ServedStations::take_clock(int team, bool& done, Stamp now) {
 }
 
 void ServedStations::drain_datagrams(int team, StationCycle& out) {
-  Station& s = stations_[static_cast<std::size_t>(team)];
-  bool truncated = false;
-  for (int budget = kMaxPerDrain; budget > 0; --budget) {
-    const auto n = s.datagrams->receive(buffer_.data(), buffer_.size(), truncated);
-    if (!n) break;
+  rx_.receive(*stations_[static_cast<std::size_t>(team)].datagrams, kMaxPerDrain);
+  for (std::size_t i = 0; i < rx_.size(); ++i) {
     RawDatagram datagram;
     int sender = -1;
-    if (truncated || openers_[static_cast<std::size_t>(team)]->open(buffer_.data(), *n, datagram, sender) != SealVerdict::Accepted ||
+    if (rx_.truncated(i) ||
+        openers_[static_cast<std::size_t>(team)]->open(rx_.data(i), rx_.length(i), datagram, sender) != SealVerdict::Accepted ||
         sender != 0 || intranet_sender(datagram) != 0) {
       ++refused_;
       continue;

@@ -74,7 +74,7 @@ class ServedStations : public RemoteStations {
   // Per team and sender (1..5): the sequence serve seals the players' reports with.
   std::array<std::array<std::uint64_t, 6>, 2> report_sequence_{};
   SealedDatagram sealed_{};
-  std::array<std::uint8_t, 512> buffer_{};
+  UdpReceiveBatch rx_;  // what one socket held, read at once
   Stamp cycle_{};  // the cycle begun last
   std::uint64_t lost_{0}, refused_{0}, unsent_{0}, box_commands_{0};
 };

@@ -111,6 +111,36 @@ std::optional<std::size_t> UdpSocket::receive(std::uint8_t* buffer, std::size_t 
   return truncated ? capacity : static_cast<std::size_t>(n);
 }
 
+UdpReceiveBatch::UdpReceiveBatch() : bytes_(kMaxDatagrams * kMaxDatagramBytes) {}
+
+std::size_t UdpReceiveBatch::receive(UdpSocket& socket, std::size_t max) {
+  count_ = 0;
+  max = std::min(max, kMaxDatagrams);
+  if (max == 0) return 0;
+  std::array<mmsghdr, kMaxDatagrams> messages{};
+  std::array<iovec, kMaxDatagrams> pieces{};
+  for (std::size_t i = 0; i < max; ++i) {
+    pieces[i] = {bytes_.data() + i * kMaxDatagramBytes, kMaxDatagramBytes};
+    messages[i].msg_hdr.msg_iov = &pieces[i];
+    messages[i].msg_hdr.msg_iovlen = 1;
+  }
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const int n = ::recvmmsg(socket.native_handle(), messages.data(), static_cast<unsigned>(max), MSG_DONTWAIT, nullptr);
+    if (n >= 0) {
+      count_ = static_cast<std::size_t>(n);
+      for (std::size_t i = 0; i < count_; ++i) {
+        truncated_[i] = (messages[i].msg_hdr.msg_flags & MSG_TRUNC) != 0;
+        lengths_[i] = std::min<std::size_t>(messages[i].msg_len, kMaxDatagramBytes);
+      }
+      return count_;
+    }
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return 0;
+    // An earlier send's ICMP, or a signal: reported once, the next read is the datagrams'.
+    if (errno != ECONNREFUSED && errno != EINTR) throw socket_error("udp receive");
+  }
+  return 0;
+}
+
 bool UdpSocket::wait_readable(double seconds) {
   pollfd p{fd_, POLLIN, 0};
   const int ms = seconds <= 0.0 ? 0 : static_cast<int>(std::min(seconds, 3600.0) * 1000.0) + 1;

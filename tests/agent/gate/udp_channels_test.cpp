@@ -285,6 +285,34 @@ TEST(UdpSendBatch, HandsEveryQueuedDatagramToTheKernelInOrderAndEmpties) {
   EXPECT_EQ(batch.size(), 0u);
 }
 
+TEST(UdpReceiveBatch, ReadsWhatWaitsInOneCallAndSaysWhatWasTooLong) {
+  UdpSocket to = UdpSocket::bound({"127.0.0.1", 0}), from = UdpSocket::bound({"127.0.0.1", 0});
+  UdpReceiveBatch rx;
+  EXPECT_EQ(rx.receive(to), 0u);  // none waits: no wait
+  for (std::uint8_t i = 0; i < 70; ++i) {
+    const std::vector<std::uint8_t> d(10u + i, i);
+    from.send_to({"127.0.0.1", to.local_port()}, d.data(), d.size());
+  }
+  const std::vector<std::uint8_t> huge(UdpReceiveBatch::kMaxDatagramBytes + 100, 7);
+  from.send_to({"127.0.0.1", to.local_port()}, huge.data(), huge.size());
+  ASSERT_TRUE(to.wait_readable(1.0));
+  usleep(20000);  // loopback queues within sendto; the pause only guards a loaded machine
+  ASSERT_EQ(rx.receive(to), UdpReceiveBatch::kMaxDatagrams);  // at most a batch
+  for (std::size_t i = 0; i < rx.size(); ++i) {
+    EXPECT_EQ(rx.length(i), 10u + i);
+    EXPECT_EQ(rx.data(i)[0], i);
+    EXPECT_FALSE(rx.truncated(i));
+  }
+  ASSERT_EQ(rx.receive(to, 3), 3u);  // the rest, a few at a time
+  EXPECT_EQ(rx.data(0)[0], 64);
+  ASSERT_EQ(rx.receive(to), 4u);
+  EXPECT_EQ(rx.data(2)[0], 69);
+  EXPECT_TRUE(rx.truncated(3));
+  EXPECT_EQ(rx.length(3), UdpReceiveBatch::kMaxDatagramBytes);
+  EXPECT_EQ(rx.receive(to), 0u);
+  EXPECT_EQ(rx.size(), 0u);
+}
+
 TEST(UdpEndpoint, ParsesDottedQuadsAndPortsOnly) {
   const UdpEndpoint e = parse_endpoint("192.168.1.20:28098");
   EXPECT_EQ(e.address, "192.168.1.20");

@@ -3,6 +3,7 @@
 // one port of the robot, the motor and kicker driver listens on another. On a robot these
 // are the gate's channels; a simulator can play the devices of a simulated body.
 // IPv4 addresses only, as dotted quads: a robot's LAN has no name service to trust.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -78,6 +79,31 @@ class UdpSendBatch {
   };
   std::vector<std::uint8_t> bytes_;
   std::vector<Target> targets_;
+};
+
+// The datagrams waiting in a socket, read in one call (recvmmsg): a simulator that hears many
+// datagrams a cycle (coulomb serve) pays a system call a socket, not one a datagram. The
+// buffers are the batch's own, kept from one call to the next.
+class UdpReceiveBatch {
+ public:
+  static constexpr std::size_t kMaxDatagrams = 64;
+  static constexpr std::size_t kMaxDatagramBytes = 2048;
+  UdpReceiveBatch();
+  // Up to `max` (at most kMaxDatagrams) of the datagrams waiting in `socket`; how many (0:
+  // none waited). What an earlier read held is gone. Throws std::runtime_error when the
+  // socket has failed.
+  std::size_t receive(UdpSocket& socket, std::size_t max = kMaxDatagrams);
+  std::size_t size() const { return count_; }
+  const std::uint8_t* data(std::size_t i) const { return bytes_.data() + i * kMaxDatagramBytes; }
+  std::size_t length(std::size_t i) const { return lengths_[i]; }  // at most kMaxDatagramBytes
+  // Longer than kMaxDatagramBytes: what data() holds is its start only.
+  bool truncated(std::size_t i) const { return truncated_[i]; }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+  std::array<std::size_t, kMaxDatagrams> lengths_{};
+  std::array<bool, kMaxDatagrams> truncated_{};
+  std::size_t count_{0};
 };
 
 // A socket bound to `configured` in place of `socket` (closed first); a port the kernel picked
