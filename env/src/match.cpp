@@ -423,6 +423,7 @@ void Match::act(double dt) {
 bool Match::step() {
   if (referee_.ended()) return false;
   cycle_lost_ = 0;
+  cycle_stations_lost_ = 0;
   const double t = sim_.time();
   cycle_time_ = t;
   const Stamp now = Stamp::from_seconds(t);
@@ -535,7 +536,14 @@ bool Match::stations_beside_robots() const { return config_.scene.intranet_laten
 
 void Match::finish_stations(double t) {
   config_.stations->finish(station_cycles_);
-  for (int team = 0; team < 2; ++team) speak_to_players(team, station_cycles_[static_cast<std::size_t>(team)].sent, t);
+  for (int team = 0; team < 2; ++team) {
+    const StationCycle& c = station_cycles_[static_cast<std::size_t>(team)];
+    if (!c.answered) {  // its datagrams of the cycle are lost with it (RemoteStations drops them)
+      ++lost_station_cycles_[static_cast<std::size_t>(team)];
+      cycle_stations_lost_ = static_cast<std::uint8_t>(cycle_stations_lost_ | (1u << team));
+    }
+    speak_to_players(team, c.sent, t);
+  }
 }
 
 // The station's datagrams onto the intranet, each copy lost or not on its own; target 0
@@ -600,6 +608,7 @@ MatchResult Match::result() const {
     s.shots = shots_[static_cast<std::size_t>(team)];
     s.set_pieces = referee_.stats().set_pieces[static_cast<std::size_t>(team)];
     for (int p = 0; p < kPlayersPerTeam; ++p) s.lost_commands += lost_commands_[static_cast<std::size_t>(team * kPlayersPerTeam + p)];
+    s.lost_station_cycles = lost_station_cycles_[static_cast<std::size_t>(team)];
     if (config_.remote) {  // what the robots' traces said; their restarts stay in their own logs
       s.faults = remote_faults_[static_cast<std::size_t>(team)];
       s.faults_by_kind = remote_faults_by_kind_[static_cast<std::size_t>(team)];
@@ -655,6 +664,7 @@ void Match::record_frame(const RefereeCommands& issued, const RefereeCalls& call
   for (RefereeCommand c : issued) f.issued.push_back(c);
   for (const RefereeCall& c : calls) f.calls.push_back(c);
   f.lost = cycle_lost_;
+  f.stations_lost = cycle_stations_lost_;
   f.holder = holder_;
   f.touch = cycle_touch_;
   f.kicker = cycle_kicker_;

@@ -156,6 +156,15 @@ void append_frame_json(const PlayFrame& f, std::string& out) {
       }
     out += ']';
   }
+  if (f.stations_lost != 0) {
+    out += ",\"stations_lost\":[";
+    for (int t = 0, n = 0; t < 2; ++t)
+      if ((f.stations_lost >> t) & 1u) {
+        if (n++ > 0) out += ',';
+        append_int(out, t);
+      }
+    out += ']';
+  }
 }
 
 void append_robot_json(const RobotFrame& r, std::string& out) {
@@ -217,6 +226,15 @@ PlayFrame parse_frame_json(const nlohmann::json& r) {
     if (!r.at("lost").is_array()) throw std::invalid_argument("lost must be an array");
     for (const nlohmann::json& robot : r.at("lost"))
       f.lost = static_cast<std::uint16_t>(f.lost | (1u << robot_index(robot, false)));
+  }
+  if (r.contains("stations_lost")) {
+    if (!r.at("stations_lost").is_array() || r.at("stations_lost").size() > 2)
+      throw std::invalid_argument("stations_lost must be an array of teams 0 and 1");
+    for (const nlohmann::json& team : r.at("stations_lost")) {
+      if (!team.is_number_integer() || team.get<long long>() < 0 || team.get<long long>() > 1)
+        throw std::invalid_argument("stations_lost holds team indices 0 and 1");
+      f.stations_lost = static_cast<std::uint8_t>(f.stations_lost | (1u << team.get<int>()));
+    }
   }
   const nlohmann::json& robots = r.at("robots");
   if (!robots.is_array() || robots.size() != static_cast<std::size_t>(kFrameRobots))

@@ -181,12 +181,12 @@ int run_command(int argc, char** argv) {
   serve_cmd->add_flag("--quiet", serving.match.quiet, "Print only the score line");
   serve_cmd->add_option("--fault", serving.match.faults,
                         "Inject a fault the simulator plays: camera-loss|motor-fault|intranet-loss:ROBOT:FROM-TO");
-  serve_cmd->add_option("--robots", serving.robots, "Folder for the robot files (m1.xml .. c5.xml) and team keys")
+  serve_cmd->add_option("--robots", serving.robots, "Folder for the robot files (m1.xml .. c5.xml), the base-station files and the team keys")
       ->required();
   serve_cmd->add_option("--address", serving.address, "IPv4 address of every socket (loopback by default)");
   serve_cmd->add_option("--deadline", serving.deadline, "Seconds a cycle waits for a robot before its command is lost")
       ->check(kFinitePositive);
-  serve_cmd->add_option("--start-timeout", serving.start_timeout, "Seconds to wait for all ten robots to come up")
+  serve_cmd->add_option("--start-timeout", serving.start_timeout, "Seconds to wait for all ten robots and both base stations to come up")
       ->check(kFinitePositive);
   bool no_checkpoints = false;
   serve_cmd->add_flag("--no-checkpoints", no_checkpoints, "The robots keep their checkpoints in memory, not in files");

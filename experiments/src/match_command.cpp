@@ -75,6 +75,8 @@ std::string format_result(const MatchResult& r) {
   }
   if (h.lost_commands + a.lost_commands > 0)  // robots in other processes only (coulomb serve)
     row("commands lost", static_cast<double>(h.lost_commands), static_cast<double>(a.lost_commands), "%.0f");
+  if (h.lost_station_cycles + a.lost_station_cycles > 0)  // base stations in other processes only
+    row("base-station cycles lost", static_cast<double>(h.lost_station_cycles), static_cast<double>(a.lost_station_cycles), "%.0f");
   std::snprintf(buf, sizeof buf, "dropped balls: %d\n\n", r.dropped_balls);
   out << buf;
   out << format_statistics(r.play, {h.name, a.name});

@@ -97,7 +97,8 @@ MatchResult serve_match(const ServeOptions& o, std::ostream& out) {
   out << "coulomb serve: " << result.cycles << " cycles in " << wall << " s of wall time; " << robots.lost()
       << " robot-cycles lost (no trace by the deadline; " << robots.late() << " came later), " << robots.refused()
       << " datagrams refused, " << robots.unsent() << " not sent" << std::endl;
-  out << "coulomb serve: base stations: " << stations.lost() << " station-cycles lost, " << stations.box_commands()
+  out << "coulomb serve: base stations: " << stations.lost() << " station-cycles lost (" << stations.late()
+      << " of their datagrams dropped with them), " << stations.box_commands()
       << " referee commands sent, " << stations.box().worldstates << " worldstates received (" << stations.box().refused
       << " refused), " << stations.refused() << " datagrams refused, " << stations.unsent() << " not sent" << std::endl;
   return result;

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -13,6 +14,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr int kMaxPerDrain = 64;  // datagrams read from one socket per call (a cycle's are a few)
+// A station's coach datagrams in one cycle, at most (it sends about ten): more is a flood, refused.
+constexpr std::size_t kMaxStationDatagrams = 64;
 
 std::string endpoint_text(const std::string& address, std::uint16_t port) { return address + ":" + std::to_string(port); }
 
@@ -34,11 +37,18 @@ ServedStations::ServedStations(ServedStationsConfig config)
 std::string ServedStations::station_file(int team, const std::string& team_name, double period,
                                          const std::string& key_file) const {
   const Station& s = stations_[static_cast<std::size_t>(team)];
-  char period_text[40];
+  char period_text[40], wait_text[40];
   std::snprintf(period_text, sizeof period_text, "%.17g", period);
-  // A team name is the team file's own text: only what an XML attribute can hold plainly.
+  // Well inside serve's deadline: a box message late by that much costs the cycle anyway.
+  std::snprintf(wait_text, sizeof wait_text, "%.17g", std::clamp(config_.deadline / 2.0, 0.001, 60.0));
+  // A team name is the team file's own text: printable ASCII that an XML attribute holds
+  // plainly, 1..64 characters as a base-station file takes it (the worldstate's teamName only).
   std::string name;
-  for (char c : team_name) name += (c == '"' || c == '<' || c == '>' || c == '&' || static_cast<unsigned char>(c) < 0x20) ? '_' : c;
+  for (char c : team_name.substr(0, 64)) {
+    const bool plain = c >= 0x20 && c < 0x7f && c != '"' && c != '<' && c != '>' && c != '&';
+    name += plain ? c : '_';
+  }
+  if (name.empty()) name = team == 0 ? "magenta" : "cyan";
   std::string x;
   x += "<?xml version=\"1.0\"?>\n";
   x += config_.realtime ? "<!-- Written by coulomb serve --realtime: this base station on its own clock, serve its referee box and intranet. -->\n"
@@ -49,7 +59,8 @@ std::string ServedStations::station_file(int team, const std::string& team_name,
   x += std::string("  <cycle period=\"") + period_text + "\"/>\n";
   x += "  <refbox address=\"" + endpoint_text(config_.address, box_.port()) + "\" retry_max=\"0.5\"/>\n";
   x += "  <simulator address=\"" + endpoint_text(config_.address, s.clock->local_port()) + "\" listen=\"" +
-       config_.address + ":0\" clock=\"" + (config_.realtime ? "wall" : "lockstep") + "\"/>\n";
+       config_.address + ":0\" clock=\"" + (config_.realtime ? "wall" : "lockstep") + "\" referee_wait=\"" +
+       wait_text + "\"/>\n";
   x += "  <input channel=\"udp-intranet\" listen=\"" + config_.address + ":0\" key=\"" + key_file + "\"/>\n";
   x += "  <output channel=\"udp-intranet\" peers=\"" + endpoint_text(config_.address, s.datagrams->local_port()) +
        "\" key=\"" + key_file + "\"/>\n";
@@ -92,8 +103,20 @@ void ServedStations::drain_datagrams(int team, StationCycle& out) {
       ++refused_;
       continue;
     }
+    if (out.sent.size() >= kMaxStationDatagrams) {
+      ++refused_;
+      continue;
+    }
     out.sent.push_back(datagram);
   }
+}
+
+// What a station whose last cycle was lost sent after its deadline: not this cycle's.
+void ServedStations::discard_late(int team) {
+  Station& s = stations_[static_cast<std::size_t>(team)];
+  if (!s.behind) return;
+  s.behind = false;
+  for (int k = 0; k < 16 && rx_.receive(*s.datagrams, kMaxPerDrain) > 0; ++k) late_ += rx_.size();
 }
 
 // Queued, and handed to the kernel with the rest of the cycle's at the end of begin().
@@ -124,8 +147,9 @@ void ServedStations::begin(Stamp now, const std::array<std::vector<RawDatagram>,
                            const RefereeCommands& issued) {
   cycle_ = now;
   box_.service();
-  // The players' reports, each under its sender's name as the players seal them; then the box's
-  // commands; then the ticks, so a station starts its cycle with all of them on their way.
+  // The box's commands (TCP) and the players' reports, each under its sender's name as the
+  // players seal them, then the ticks: the reports and ticks leave in one call, reports first,
+  // and a tick counts the box messages its station is to wait for.
   for (int team = 0; team < 2; ++team) {
     const auto t = static_cast<std::size_t>(team);
     for (const RawDatagram& d : reports[t]) {
@@ -145,6 +169,7 @@ void ServedStations::begin(Stamp now, const std::array<std::vector<RawDatagram>,
     return;
   }
   for (int team = 0; team < 2; ++team) {
+    discard_late(team);
     Station& s = stations_[static_cast<std::size_t>(team)];
     s.spoke = false;
     s.tick_expected = 0;
@@ -212,6 +237,11 @@ void ServedStations::finish(std::array<StationCycle, 2>& out) {
     out[t].answered = done[t] && out[t].sent.size() >= s.tick_expected;
     if (!out[t].answered) {
       ++lost_;
+      // A lost cycle's datagrams are lost with it, and what comes of it later is discarded
+      // before the next tick: a station's datagrams never count for another cycle.
+      late_ += out[t].sent.size();
+      out[t].sent.clear();
+      s.behind = true;
       // Silent through the whole cycle: not waited for until it speaks (a done, a hello).
       s.absent = !s.spoke;
     } else {

@@ -49,6 +49,7 @@ class ServedStations : public RemoteStations {
   std::uint64_t lost() const { return lost_; }        // station-cycles without a done by the deadline
   std::uint64_t refused() const { return refused_; }  // datagrams that were not what they should be
   std::uint64_t unsent() const { return unsent_; }    // datagrams the kernel had no room for within the deadline
+  std::uint64_t late() const { return late_; }        // coach datagrams of a lost cycle, dropped
   std::uint64_t box_commands() const { return box_commands_; }
   const RefboxServerStats& box() const { return box_.stats(); }
 
@@ -60,9 +61,11 @@ class ServedStations : public RemoteStations {
     bool absent{false};  // lost a cycle without a word: not waited for until it speaks again
     bool spoke{false};
     std::uint32_t tick_expected{0};  // datagrams its done of this cycle counts (lockstep)
+    bool behind{false};  // its last cycle was lost: what it sent since is discarded before the next tick
   };
   void take_clock(int team, bool& done, Stamp now);
   void drain_datagrams(int team, StationCycle& out);
+  void discard_late(int team);
   void send(std::uint16_t port, const std::uint8_t* data, std::size_t size);
 
   ServedStationsConfig config_;
@@ -76,7 +79,7 @@ class ServedStations : public RemoteStations {
   SealedDatagram sealed_{};
   UdpReceiveBatch rx_;  // what one socket held, read at once
   Stamp cycle_{};  // the cycle begun last
-  std::uint64_t lost_{0}, refused_{0}, unsent_{0}, box_commands_{0};
+  std::uint64_t lost_{0}, refused_{0}, unsent_{0}, late_{0}, box_commands_{0};
 };
 
 }  // namespace coulomb

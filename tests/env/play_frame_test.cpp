@@ -61,6 +61,22 @@ TEST(PlayFrame, WhatTheLogWritesReadsBackToTheSameFrame) {
   EXPECT_EQ(back.issued.size(), 2u);
 }
 
+TEST(PlayFrame, AServedMatchsLostCommandsAndStationCyclesReadBack) {
+  PlayFrame f = sample();
+  EXPECT_EQ(to_json(f).find("lost"), std::string::npos);  // an in-process match's frame has neither
+  f.lost = static_cast<std::uint16_t>((1u << 2) | (1u << 9));
+  f.stations_lost = 2;  // Cyan's
+  const std::string text = to_json(f);
+  EXPECT_NE(text.find("\"lost\":[2,9]"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"stations_lost\":[1]"), std::string::npos) << text;
+  const PlayFrame back = parse_frame_json(nlohmann::json::parse(text));
+  EXPECT_EQ(back.lost, f.lost);
+  EXPECT_EQ(back.stations_lost, 2);
+  std::string bad = text;
+  bad.replace(bad.find("\"stations_lost\":[1]"), 19, "\"stations_lost\":[2]");
+  EXPECT_THROW(parse_frame_json(nlohmann::json::parse(bad)), std::invalid_argument);
+}
+
 TEST(PlayFrame, QuantisedValuesAreExactlyWhatTheirDecimalsReadBackAs) {
   for (double v : {0.1, 1.0005, -2.3456789, 1e-7, 123.4565})
     EXPECT_EQ(quantize(v, 1000.0), std::strtod(std::to_string(quantize(v, 1000.0)).c_str(), nullptr));

@@ -2,7 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE REQUIRED IMPORTED_TARGET sqlite3)  # the registry test reads the file as SQLite
 coulomb_test(experiments_tests SOURCES explain_test.cpp replay_html_test.cpp train_test.cpp export_test.cpp run_registry_test.cpp sweep_test.cpp
-  decision_audit_test.cpp worker_processes_test.cpp fault_schedule_test.cpp refbox_server_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
+  decision_audit_test.cpp worker_processes_test.cpp fault_schedule_test.cpp refbox_server_test.cpp served_stations_test.cpp LIBS coulomb_experiments nlohmann_json::nlohmann_json
   PkgConfig::SQLITE)
 
 # The command line itself: exit codes and the one-line error for bad input.

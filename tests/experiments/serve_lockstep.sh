@@ -40,7 +40,7 @@ for station in magenta cyan; do
     grep -q "0 clock datagrams refused, 0 ticks whose referee messages came late" "$out" ||
     { echo "the $station base station did not step every cycle in lockstep"; cat "$out"; exit 1; }
 done
-grep -Eq "base stations: 0 station-cycles lost, [1-9][0-9]* referee commands sent, [1-9][0-9]* worldstates received \(0 refused\)" chaser-5-served.txt ||
+grep -Eq "base stations: 0 station-cycles lost \(0 of their datagrams dropped with them\), [1-9][0-9]* referee commands sent, [1-9][0-9]* worldstates received \(0 refused\)" chaser-5-served.txt ||
   { echo "serve's referee box did not hear the stations"; cat chaser-5-served.txt; exit 1; }
 # Camera losses long enough for the supervisor to restart the Gate, in a robot of each team
 # (a match's own faults came and went with every change to the game).

@@ -32,4 +32,12 @@ for f in robots/m1.out robots/c5.out; do
   cycles=$(sed -nE 's/.*stopped by SIGTERM after ([0-9]+) cycles,.*/\1/p' "$f")
   [ -n "$cycles" ] && [ "$cycles" -ge 250 ] || { echo "$f did not cycle on its own clock"; cat "$f"; exit 1; }
 done
+# The base stations on their own clocks too: each relayed the box's commands to its players,
+# and serve, their box, heard their worldstates.
+grep -Eq "^coulomb serve: base stations: [1-9][0-9]* referee commands sent, [1-9][0-9]* worldstates received \(0 refused\), 0 datagrams refused" served.txt ||
+  { echo "serve's referee box did not hear the stations"; cat served.txt; exit 1; }
+for f in robots/magenta-station.out robots/cyan-station.out; do
+  grep -Eq "stopped by SIGTERM after [0-9]{3,} cycles: [1-9][0-9]* reports taken, 0 refused, [1-9][0-9]* referee commands relayed" "$f" ||
+    { echo "$f did not relay on its own clock"; cat "$f"; exit 1; }
+done
 echo "real time: $summary"

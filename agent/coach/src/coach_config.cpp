@@ -55,7 +55,7 @@ CoachConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
       c.relay_seconds = f.number(*e, "seconds");
       if (!(c.relay_seconds >= 0.0 && c.relay_seconds <= 10.0)) f.fail(*e, "relay seconds must be 0 .. 10");
     } else if (tag == "simulator") {
-      f.only_attrs(*e, {"address", "listen", "clock"});
+      f.only_attrs(*e, {"address", "listen", "clock", "referee_wait"});
       CoachConfig::Simulator sim;
       try {
         sim.address = parse_endpoint(f.attr(*e, "address"));
@@ -67,6 +67,8 @@ CoachConfig parse(const XmlFile& f, const ChannelRegistry& registry) {
       const std::string clock = f.optional_attr(*e, "clock").value_or("lockstep");
       if (clock != "lockstep" && clock != "wall") f.fail(*e, "clock must be lockstep or wall, not '" + clock + "'");
       sim.lockstep = clock == "lockstep";
+      if (const auto w = f.optional_number(*e, "referee_wait")) sim.referee_wait = *w;
+      if (!(sim.referee_wait >= 0.001 && sim.referee_wait <= 60.0)) f.fail(*e, "referee_wait must be 0.001 .. 60 s");
       c.simulator = sim;
     } else if (tag == "input" || tag == "output") {
       (tag == "input" ? c.inputs : c.outputs).push_back(read_channel_spec(f, *e, registry));

@@ -103,7 +103,10 @@ std::optional<StationClockMessage> StationClock::wait_for_tick(double seconds) {
   const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
   for (;;) {
     bool truncated = false;
-    while (const auto n = socket_.receive(buffer_.data(), buffer_.size(), truncated)) {
+    // A bounded number a pass: a flood on the clock port ends the wait on time, as silence does.
+    for (int budget = 64; budget > 0; --budget) {
+      const auto n = socket_.receive(buffer_.data(), buffer_.size(), truncated);
+      if (!n) break;
       const auto m = truncated ? std::nullopt : decode_station_clock(buffer_.data(), *n);
       if (m && m->kind == StationClockKind::Tick) return m;
       ++refused_;

@@ -20,6 +20,7 @@ namespace {
 
 constexpr std::size_t kReadChunk = 4096;
 constexpr std::size_t kMaxReadPerPoll = 1u << 20;  // a flood is drained over several cycles
+constexpr std::size_t kMaxHeld = 4096;             // commands held between two cycles
 
 }  // namespace
 
@@ -68,10 +69,7 @@ void RefboxClient::poll(Stamp now, std::vector<RefboxMessage>& out) {
   read(now, out);
 }
 
-void RefboxClient::hold(Stamp now) {
-  // Bounded as the box's flood is: what a poll() reads at most.
-  if (held_.size() < kMaxReadPerPoll / 16) read(now, held_);
-}
+void RefboxClient::hold(Stamp now) { read(now, held_); }
 
 bool RefboxClient::wait_for_messages(std::uint32_t count, Stamp now, double seconds) {
   using Clock = std::chrono::steady_clock;
@@ -132,7 +130,10 @@ void RefboxClient::read(Stamp now, std::vector<RefboxMessage>& out) {
     RefboxParseError error = RefboxParseError::None;
     if (std::optional<RefboxMessage> m = parse_refbox_message(text, error)) {
       ++stats_.messages;
-      out.push_back(std::move(*m));
+      // Held for the next cycle at most kMaxHeld: a box that floods a station waiting for its
+      // tick loses the excess (counted), and the station still frames what comes.
+      if (&out == &held_ && held_.size() >= kMaxHeld) ++stats_.held_dropped;
+      else out.push_back(std::move(*m));
     } else if (error == RefboxParseError::NotJson) {
       ++stats_.not_json;
     } else if (error == RefboxParseError::UnknownCommand) {

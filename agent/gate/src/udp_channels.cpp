@@ -170,30 +170,59 @@ void UdpSendBatch::add(const UdpEndpoint& to, const std::uint8_t* data, std::siz
   bytes_.insert(bytes_.end(), data, data + size);
 }
 
-std::size_t UdpSendBatch::flush(UdpSocket& socket, double seconds) {
+void UdpSendBatch::reserve(std::size_t datagrams, std::size_t bytes) {
+  targets_.reserve(datagrams);
+  bytes_.reserve(bytes);
+}
+
+int UdpSendBatch::send_some(UdpSocket& socket, std::size_t from, std::size_t n) {
   // At most this many a call: the kernel's own limit is UIO_MAXIOV (1024).
   constexpr std::size_t kChunk = 64;
   std::array<mmsghdr, kChunk> messages{};
   std::array<iovec, kChunk> pieces{};
   std::array<sockaddr_in, kChunk> addresses{};
+  n = std::min(n, kChunk);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Target& t = targets_[from + i];
+    addresses[i].sin_family = AF_INET;
+    addresses[i].sin_port = t.port;
+    addresses[i].sin_addr.s_addr = t.address;
+    pieces[i] = {bytes_.data() + t.offset, t.size};
+    messages[i].msg_hdr.msg_name = &addresses[i];
+    messages[i].msg_hdr.msg_namelen = sizeof addresses[i];
+    messages[i].msg_hdr.msg_iov = &pieces[i];
+    messages[i].msg_hdr.msg_iovlen = 1;
+  }
+  return ::sendmmsg(socket.native_handle(), messages.data(), static_cast<unsigned>(n), 0);
+}
+
+std::size_t UdpSendBatch::flush_now(UdpSocket& socket) {
+  std::size_t sent = 0, dropped = 0;
+  int refused_in_a_row = 0;
+  while (sent < targets_.size()) {
+    const int done = send_some(socket, sent, targets_.size() - sent);
+    if (done > 0) {
+      sent += static_cast<std::size_t>(done);
+      refused_in_a_row = 0;
+      continue;
+    }
+    if (errno == EINTR) continue;
+    // An earlier datagram's ICMP is reported once, on this call: the datagram itself goes again.
+    if (errno == ECONNREFUSED && ++refused_in_a_row < 2) continue;
+    ++dropped;  // no room now, or refused: this one is lost, the others still go
+    ++sent;
+    refused_in_a_row = 0;
+  }
+  targets_.clear();
+  bytes_.clear();
+  return dropped;
+}
+
+std::size_t UdpSendBatch::flush(UdpSocket& socket, double seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   std::size_t sent = 0;
   while (sent < targets_.size()) {
-    const std::size_t n = std::min(kChunk, targets_.size() - sent);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Target& t = targets_[sent + i];
-      addresses[i] = sockaddr_in{};
-      addresses[i].sin_family = AF_INET;
-      addresses[i].sin_port = t.port;
-      addresses[i].sin_addr.s_addr = t.address;
-      pieces[i] = {bytes_.data() + t.offset, t.size};
-      messages[i] = mmsghdr{};
-      messages[i].msg_hdr.msg_name = &addresses[i];
-      messages[i].msg_hdr.msg_namelen = sizeof addresses[i];
-      messages[i].msg_hdr.msg_iov = &pieces[i];
-      messages[i].msg_hdr.msg_iovlen = 1;
-    }
-    const int done = ::sendmmsg(socket.native_handle(), messages.data(), static_cast<unsigned>(n), 0);
+    const int done = send_some(socket, sent, targets_.size() - sent);
     if (done > 0) {
       sent += static_cast<std::size_t>(done);
       continue;

@@ -55,29 +55,36 @@ std::uint16_t UdpIntranetInput::local_port() const {
 
 void UdpIntranetInput::read(Stamp now, RawPercepts& into, FaultReports& faults) {
   if (!socket_) open();
-  for (int i = 0; i < config_.max_datagrams_per_read; ++i) {
-    bool truncated = false;
-    const std::optional<std::size_t> n = socket_->receive(buffer_.data(), buffer_.size(), truncated);
-    if (!n) break;
-    RawDatagram datagram;
-    int sender = -1;
-    const SealVerdict v = truncated ? SealVerdict::Malformed : opener_.open(buffer_.data(), *n, datagram, sender);
-    if (v != SealVerdict::Accepted) {
-      const bool stale = v == SealVerdict::Replayed || v == SealVerdict::TooOld;
-      faults.push_back(intranet_fault(now, stale ? FaultKind::OutOfSequence : FaultKind::CorruptDatagram, static_cast<double>(*n)));
-      continue;
-    }
-    // A teammate holds the team key too; it still may not speak for another player.
-    if (intranet_sender(datagram) != sender) {
-      faults.push_back(intranet_fault(now, FaultKind::CorruptDatagram, static_cast<double>(sender)));
-      continue;
-    }
-    RawDatagram* older = std::find_if(into.datagrams.begin(), into.datagrams.end(),
-                                      [&](const RawDatagram& d) { return same_news(d, datagram); });
-    if (older != into.datagrams.end()) *older = datagram;
-    else if (!into.datagrams.push_back(datagram))
-      faults.push_back(intranet_fault(now, FaultKind::Overflow, static_cast<double>(into.datagrams.size())));
+  for (int taken = 0; taken < config_.max_datagrams_per_read;) {
+    const std::size_t read =
+        rx_.receive(*socket_, static_cast<std::size_t>(config_.max_datagrams_per_read - taken));
+    if (read == 0) break;
+    taken += static_cast<int>(read);
+    for (std::size_t i = 0; i < read; ++i) take(now, i, into, faults);
   }
+}
+
+// Datagram i of the last read: opened, checked, and kept unless a newer one of its kind is.
+void UdpIntranetInput::take(Stamp now, std::size_t i, RawPercepts& into, FaultReports& faults) {
+  const std::size_t n = rx_.length(i);
+  RawDatagram datagram;
+  int sender = -1;
+  const SealVerdict v = rx_.truncated(i) ? SealVerdict::Malformed : opener_.open(rx_.data(i), n, datagram, sender);
+  if (v != SealVerdict::Accepted) {
+    const bool stale = v == SealVerdict::Replayed || v == SealVerdict::TooOld;
+    faults.push_back(intranet_fault(now, stale ? FaultKind::OutOfSequence : FaultKind::CorruptDatagram, static_cast<double>(n)));
+    return;
+  }
+  // A teammate holds the team key too; it still may not speak for another player.
+  if (intranet_sender(datagram) != sender) {
+    faults.push_back(intranet_fault(now, FaultKind::CorruptDatagram, static_cast<double>(sender)));
+    return;
+  }
+  RawDatagram* older = std::find_if(into.datagrams.begin(), into.datagrams.end(),
+                                    [&](const RawDatagram& d) { return same_news(d, datagram); });
+  if (older != into.datagrams.end()) *older = datagram;
+  else if (!into.datagrams.push_back(datagram))
+    faults.push_back(intranet_fault(now, FaultKind::Overflow, static_cast<double>(into.datagrams.size())));
 }
 
 UdpIntranetOutput::UdpIntranetOutput(Config config) : config_(std::move(config)) {
@@ -92,6 +99,7 @@ UdpIntranetOutput::UdpIntranetOutput(Config config) : config_(std::move(config))
         throw std::invalid_argument("udp-intranet: peer " + p.address + ":" + std::to_string(p.port) + " named twice");
   }
   if (!config_.sequence_clock) config_.sequence_clock = intranet_sequence_clock;
+  batch_.reserve(kMaxTeamDatagrams * config_.peers.size(), kMaxTeamDatagrams * config_.peers.size() * kMaxSealedBytes);
 }
 
 void UdpIntranetOutput::open() {
@@ -108,14 +116,9 @@ void UdpIntranetOutput::write(const ActuatorCommand& command) {
     const int sender = intranet_sender(d);
     if (sender < 0) throw std::invalid_argument("udp-intranet: a datagram names no sender");
     const std::size_t size = seal_datagram(config_.key, sender, ++sequence_, d, sealed_);
-    for (const UdpEndpoint& peer : config_.peers) {
-      try {
-        socket_->send_to(peer, sealed_.data(), size);
-      } catch (const std::runtime_error&) {
-        ++send_failures_;
-      }
-    }
+    for (const UdpEndpoint& peer : config_.peers) batch_.add(peer, sealed_.data(), size);
   }
+  send_failures_ += batch_.flush_now(*socket_);
 }
 
 }  // namespace coulomb

@@ -20,12 +20,10 @@ namespace coulomb {
 
 namespace {
 
-// The referee box's messages a tick counts are on their way over TCP; this long at most they
-// may take to come after it (then the cycle runs without them, and they count as late).
-constexpr double kRefereeWaitSeconds = 2.0;
-
 // A cycle at each of the simulator's ticks, with the tick's stamp (station_clock.h), until a
-// stop signal or `o.seconds` of wall time; the signal that stopped it, 0 for none.
+// stop signal or `o.seconds` of wall time; the signal that stopped it, 0 for none. The box
+// messages a tick counts are on their way over TCP: the cycle waits for them at most
+// `referee_wait` (then runs without them, and the tick counts as late).
 int step_station_in_lockstep(const CoachProgramOptions& o, const CoachConfig& config, BaseStation& station,
                              std::ostream& out) {
   StationClock clock({config.simulator->address, config.simulator->listen});
@@ -52,12 +50,14 @@ int step_station_in_lockstep(const CoachProgramOptions& o, const CoachConfig& co
     }
     const auto tick = clock.wait_for_tick(0.05);
     if (tick) {
-      ticked = true;
       now = tick->stamp;
-      if (!station.await_referee(tick->box_messages, now, kRefereeWaitSeconds)) ++late_referee;
+      // Stamps start again at the match's 0: a reconnect timed on the wall clock is due now.
+      if (!ticked) station.restart_referee_clock();
+      if (!station.await_referee(tick->box_messages, now, config.simulator->referee_wait)) ++late_referee;
       const std::uint64_t sent = station.stats().datagrams_sent;
       station.cycle(now);
       clock.done(now, static_cast<std::uint16_t>(station.stats().datagrams_sent - sent));
+      ticked = true;
     }
     signal = wait_for_stop_signal(0.0);
   }

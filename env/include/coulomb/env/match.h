@@ -72,6 +72,7 @@ struct TeamStats {
   std::size_t restarts{0};
   std::size_t escalations{0};
   std::size_t lost_commands{0};  // remote robots: cycles with no answer by the deadline
+  std::size_t lost_station_cycles{0};  // a remote base station: cycles with no answer by the deadline
   std::size_t power_failures{0};       // stacks destroyed by a power cut
   std::size_t checkpoint_restores{0};  // stacks that resumed from their checkpoint on disk at power-on
 };
@@ -189,6 +190,8 @@ class Match {
   std::array<std::array<std::size_t, kChannelCount>, 2> remote_faults_by_channel_{};
   std::array<std::size_t, kRobots> lost_commands_{};
   std::uint16_t cycle_lost_{0};  // bit r: robot r's command lost this cycle
+  std::uint8_t cycle_stations_lost_{0};  // bit t: team t's remote station lost this cycle
+  std::array<std::size_t, 2> lost_station_cycles_{};
   // What the stacks a power cut destroyed counted (faults, restarts, ...), per team.
   std::array<TeamStats, 2> retired_{};
   CycleTrace dead_trace_;  // what a robot without power did this cycle: nothing

@@ -61,6 +61,9 @@ struct PlayFrame {
   // Bit r: robot r's command for this cycle was lost (a robot in another process that did not
   // answer by the deadline, coulomb serve); logged as "lost" only when there is one.
   std::uint16_t lost{0};
+  // Bit t: team t's base station did not answer this cycle by the deadline (a station in
+  // another process, coulomb serve): what it sent is lost; logged as "stations_lost".
+  std::uint8_t stations_lost{0};
   std::array<RobotFrame, kFrameRobots> robots{};
 };
 

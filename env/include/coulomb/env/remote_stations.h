@@ -15,8 +15,8 @@
 namespace coulomb {
 
 struct StationCycle {
-  bool answered{false};  // false: the station said nothing by the deadline (its datagrams are lost)
-  std::vector<RawDatagram> sent;  // the coach datagrams of its cycle, in the order it sent them
+  bool answered{false};  // false: no done by the deadline; `sent` is then empty (its datagrams are lost)
+  std::vector<RawDatagram> sent;  // the coach datagrams of its cycle, in the order it sent them (bounded)
 };
 
 class RemoteStations {

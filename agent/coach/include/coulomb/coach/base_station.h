@@ -54,6 +54,10 @@ class BaseStation {
   // it has written on the link (StationClock's tick). False when some did not come.
   void keep_referee_link(Stamp now);
   bool await_referee(std::uint32_t messages, Stamp now, double seconds);
+  // The caller's clock started again (a lockstep station's first tick, after wall-clock stamps).
+  void restart_referee_clock() {
+    if (refbox_) refbox_->restart_clock();
+  }
 
   // The port its input channel `channel` listens on once open (the kernel's pick for port 0).
   std::optional<std::uint16_t> listening_port(const std::string& channel) const { return gate_->listening_port(channel); }

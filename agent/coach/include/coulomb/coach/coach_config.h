@@ -37,6 +37,8 @@ struct CoachConfig {
     UdpEndpoint address;
     UdpEndpoint listen{"127.0.0.1", 0};
     bool lockstep{true};
+    // s a lockstep cycle waits for the box messages its tick counts (serve writes half its deadline).
+    double referee_wait{2.0};
   };
   std::optional<Simulator> simulator;
   std::vector<ChannelSpec> inputs, outputs;

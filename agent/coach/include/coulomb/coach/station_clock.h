@@ -4,7 +4,8 @@
 // kStationClockWireVersion, little-endian, documented in configs/README.md ("Station clock
 // datagrams"):
 //   [0..3] "CLSC"  [4..5] version  [6] kind  [7] 0  [8..15] stamp (µs)
-//   hello (station -> serve, until its first tick; on the wall clock once a second): its clock port u16, intranet port u16, its
+//   hello (station -> serve, until its first tick and whenever its box link's port changed; on
+//         the wall clock once a second): its clock port u16, intranet port u16, its
 //         referee-box link's own TCP port u16 (0: no link yet)
 //   tick  (serve -> station): referee-box messages serve has written on the station's link u32
 //   done  (station -> serve, after the cycle): coach datagrams sent in the cycle u16

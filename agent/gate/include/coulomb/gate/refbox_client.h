@@ -23,6 +23,7 @@ struct RefboxClientStats {
   int oversize{0};
   int worldstates_sent{0};
   int worldstates_dropped{0};  // not connected, or the socket's buffer full
+  int held_dropped{0};  // messages beyond what hold() keeps for the next poll (a flood)
 };
 
 class RefboxClient {
@@ -52,6 +53,9 @@ class RefboxClient {
   std::uint32_t framed() const { return framed_; }
   // The link's own TCP port (0: not connected): a lockstep box tells its stations apart by it.
   std::uint16_t local_port() const;
+  // The caller's clock started again from an earlier stamp: a reconnect due later on the old
+  // clock is due now.
+  void restart_clock() { next_attempt_ = Stamp{}; }
   // One worldstate to the box; dropped (and counted) when not connected or when the socket
   // cannot take it whole right now (the next cycle sends a newer one).
   void send_worldstate(const RefboxWorldState& w);

@@ -69,6 +69,12 @@ class UdpSendBatch {
   // UdpSocket::send_waiting), and empties the queue; how many could not be sent in time.
   // Throws std::runtime_error when the network refuses a datagram outright.
   std::size_t flush(UdpSocket& socket, double seconds);
+  // As a robot's cycle sends: what the kernel takes now, never waiting, never throwing; a
+  // datagram it has no room for or refuses is dropped, and the rest are still tried. Empties
+  // the queue; how many were dropped.
+  std::size_t flush_now(UdpSocket& socket);
+  // Room for `datagrams` of `bytes` in all, so that a cycle's sends allocate nothing.
+  void reserve(std::size_t datagrams, std::size_t bytes);
   std::size_t size() const { return targets_.size(); }
 
  private:
@@ -77,6 +83,8 @@ class UdpSendBatch {
     std::uint16_t port{0};     // network order
     std::size_t offset{0}, size{0};
   };
+  // Sends targets_[from, from + n) in one sendmmsg; the count sent, or -1 with errno.
+  int send_some(UdpSocket& socket, std::size_t from, std::size_t n);
   std::vector<std::uint8_t> bytes_;
   std::vector<Target> targets_;
 };

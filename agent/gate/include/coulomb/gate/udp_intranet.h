@@ -46,10 +46,11 @@ class UdpIntranetInput : public InputChannel {
   int count(SealVerdict v) const { return opener_.count(v); }
 
  private:
+  void take(Stamp now, std::size_t i, RawPercepts& into, FaultReports& faults);
   Config config_;
   std::optional<UdpSocket> socket_;
   IntranetOpener opener_;
-  std::array<std::uint8_t, kMaxSealedBytes + 1> buffer_{};
+  UdpReceiveBatch rx_;  // a cycle's datagrams in one read
 };
 
 class UdpIntranetOutput : public OutputChannel {
@@ -80,6 +81,7 @@ class UdpIntranetOutput : public OutputChannel {
   std::uint64_t sequence_{0};
   std::uint64_t send_failures_{0};
   SealedDatagram sealed_{};
+  UdpSendBatch batch_;  // a cycle's datagrams to every peer, in one system call
 };
 
 }  // namespace coulomb
