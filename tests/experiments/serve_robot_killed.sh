@@ -3,8 +3,8 @@
 # from its checkpoint; the match finishes, and the log counts that robot's lost commands (and
 # no other's): the cycle that waited the deadline, and those while it was down, which serve
 # no longer waits for until it speaks again. Cyan's base station is killed and started again
-# as well: serve loses its cycle at the deadline, then takes the new station's ports and
-# referee-box link from its hello, and the new station plays on. $1 coulomb, $2 coulomb-robot, $3 configs, $4 the scripts folder.
+# as well: serve loses at most its one cycle at the deadline, then takes the new station's
+# ports and referee-box link from its hello, and the new station plays on. $1 coulomb, $2 coulomb-robot, $3 configs, $4 the scripts folder.
 set -euo pipefail
 coulomb=$1 robot=$2 configs=$3 scripts=$4 work=$(mktemp -d)
 restarted="" station=""
@@ -46,9 +46,13 @@ lost_m3=$(grep -c '"lost":\[2\]' served.jsonl || true)
 lost_any=$(grep -c '"lost"' served.jsonl || true)
 [ "$lost_m3" -ge 1 ] && [ "$lost_m3" -eq "$lost_any" ] || { echo "lost: m3 $lost_m3, any $lost_any"; exit 1; }
 grep -Eq "^commands lost +$lost_m3 +0$" served.txt || { echo "the summary does not count m3's $lost_m3 lost commands"; cat served.txt; exit 1; }
-grep -Eq "base stations: 1 station-cycles lost" served.txt || { echo "not the Cyan station's one lost cycle"; cat served.txt; exit 1; }
+# At most one station cycle is lost: none when the killed station had answered its last tick
+# and its successor's hello came before the next one (serve reads it while m3's deadline runs).
+station_lost=$(sed -n 's/.*base stations: \([0-9]*\) station-cycles lost.*/\1/p' served.txt)
+[ "${station_lost:-9}" -le 1 ] && [ "$(grep -c '"stations_lost":\[1\]' served.jsonl || true)" -eq "$station_lost" ] ||
+  { echo "not at most the Cyan station's one lost cycle, marked in the log"; cat served.txt; exit 1; }
 played=$(sed -n 's/.*base station stopped by SIGTERM after \([0-9]*\) cycles.*/\1/p' cyan-again.out)
 [ "${played:-0}" -gt 100 ] && grep -q " [1-9][0-9]* referee commands relayed" cyan-again.out ||
   { echo "the restarted Cyan station did not play on"; cat cyan-again.out; exit 1; }
-echo "Cyan's base station killed and started again: $played cycles after its restart"
+echo "Cyan's base station killed and started again: $station_lost station cycles lost, $played cycles after its restart"
 echo "m3 killed and resumed: $lost_m3 commands lost, $steps cycles after its restart; $(grep '^coulomb serve: [0-9]* cycles' served.txt)"
