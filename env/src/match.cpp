@@ -118,9 +118,10 @@ Match::Match(MatchConfig config)
       stats_(StatsRules::from(sim_.scene())) {
   config_.home.color = TeamColor::Magenta;
   config_.away.color = TeamColor::Cyan;
-  for (int team = 0; team < 2; ++team) {
-    // Each team's base station as the robots run it (coulomb-robot --coach), its intranet the
-    // match's: the referee's commands reach the players only through its relay, as in MSL.
+  // Each team's base station as the robots run it (coulomb-robot --coach), its intranet the
+  // match's: the referee's commands reach the players only through its relay, as in MSL.
+  // Stations in other processes (config_.stations) stand in for these.
+  for (int team = 0; team < 2 && !config_.stations; ++team) {
     const TeamFile& file = team == 0 ? config_.home : config_.away;
     CoachConfig station;
     station.team_name = file.name;

@@ -35,7 +35,7 @@ RefboxServer::RefboxServer(const UdpEndpoint& listen) {
   if (::bind(listener_, reinterpret_cast<const sockaddr*>(&at), sizeof at) != 0 || ::listen(listener_, 8) != 0) {
     const std::string why = std::strerror(errno);
     ::close(listener_);
-    throw std::runtime_error("referee box: cannot listen on " + listen.address + ":" + std::to_string(listen.port) + ": " + why);
+    throw std::runtime_error("referee box: cannot listen on " + endpoint_text(listen) + ": " + why);
   }
   sockaddr_in bound{};
   socklen_t length = sizeof bound;

@@ -20,8 +20,6 @@ using Clock = std::chrono::steady_clock;
 // Datagrams of one kind read from one robot's socket per call (a cycle's are 1 to 4).
 constexpr int kMaxPerDrain = 64;
 
-std::string endpoint_text(const UdpEndpoint& e) { return e.address + ":" + std::to_string(e.port); }
-
 
 }  // namespace
 

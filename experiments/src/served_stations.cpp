@@ -17,8 +17,6 @@ constexpr int kMaxPerDrain = 64;  // datagrams read from one socket per call (a 
 // A station's coach datagrams in one cycle, at most (it sends about ten): more is a flood, refused.
 constexpr std::size_t kMaxStationDatagrams = 64;
 
-std::string endpoint_text(const std::string& address, std::uint16_t port) { return address + ":" + std::to_string(port); }
-
 }  // namespace
 
 ServedStations::ServedStations(ServedStationsConfig config)
@@ -57,12 +55,12 @@ std::string ServedStations::station_file(int team, const std::string& team_name,
   x += "  <team name=\"" + name + "\" address=\"" + config_.team_addresses[static_cast<std::size_t>(team)] +
        "\" color=\"" + (team == 0 ? "Magenta" : "Cyan") + "\"/>\n";
   x += std::string("  <cycle period=\"") + period_text + "\"/>\n";
-  x += "  <refbox address=\"" + endpoint_text(config_.address, box_.port()) + "\" retry_max=\"0.5\"/>\n";
-  x += "  <simulator address=\"" + endpoint_text(config_.address, s.clock->local_port()) + "\" listen=\"" +
+  x += "  <refbox address=\"" + endpoint_text({config_.address, box_.port()}) + "\" retry_max=\"0.5\"/>\n";
+  x += "  <simulator address=\"" + endpoint_text({config_.address, s.clock->local_port()}) + "\" listen=\"" +
        config_.address + ":0\" clock=\"" + (config_.realtime ? "wall" : "lockstep") + "\" referee_wait=\"" +
        wait_text + "\"/>\n";
   x += "  <input channel=\"udp-intranet\" listen=\"" + config_.address + ":0\" key=\"" + key_file + "\"/>\n";
-  x += "  <output channel=\"udp-intranet\" peers=\"" + endpoint_text(config_.address, s.datagrams->local_port()) +
+  x += "  <output channel=\"udp-intranet\" peers=\"" + endpoint_text({config_.address, s.datagrams->local_port()}) +
        "\" key=\"" + key_file + "\"/>\n";
   x += "</coulomb-coach>\n";
   return x;
@@ -218,9 +216,7 @@ void ServedStations::finish(std::array<StationCycle, 2>& out) {
     // Both stations are read after every wake: what arrived counts, however late serve looks.
     for (int team = 0; team < 2; ++team) {
       const auto t = static_cast<std::size_t>(team);
-      bool d = done[t];
-      take_clock(team, d, now);
-      done[t] = d;
+      take_clock(team, done[t], now);
       drain_datagrams(team, out[t]);
     }
     if (left <= 0.0) break;
@@ -229,9 +225,7 @@ void ServedStations::finish(std::array<StationCycle, 2>& out) {
     const auto t = static_cast<std::size_t>(team);
     Station& s = stations_[t];
     if (s.absent) {  // not waited for: what it said meanwhile
-      bool d = done[t];
-      take_clock(team, d, now);
-      done[t] = d;
+      take_clock(team, done[t], now);
       drain_datagrams(team, out[t]);
     }
     out[t].answered = done[t] && out[t].sent.size() >= s.tick_expected;

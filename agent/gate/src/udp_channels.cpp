@@ -45,6 +45,8 @@ FaultReport device_fault(Stamp now, Channel channel, FaultKind kind, double valu
 
 }  // namespace
 
+std::string endpoint_text(const UdpEndpoint& e) { return e.address + ":" + std::to_string(e.port); }
+
 UdpEndpoint parse_endpoint(const std::string& text) {
   const auto colon = text.rfind(':');
   const auto bad = [&] { return std::invalid_argument("not an address:port: '" + text + "'"); };
@@ -69,7 +71,7 @@ UdpSocket UdpSocket::bound(const UdpEndpoint& local) {
   if (fd < 0) throw socket_error("udp socket");
   UdpSocket s(fd);
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
-    throw socket_error("cannot bind udp " + local.address + ":" + std::to_string(local.port));
+    throw socket_error("cannot bind udp " + endpoint_text(local));
   sockaddr_in bound{};
   socklen_t n = sizeof bound;
   if (::getsockname(fd, reinterpret_cast<sockaddr*>(&bound), &n) != 0) throw socket_error("getsockname");
@@ -147,20 +149,6 @@ bool UdpSocket::wait_readable(double seconds) {
   const int n = ::poll(&p, 1, ms);
   if (n < 0 && errno != EINTR) throw socket_error("udp poll");
   return n > 0;
-}
-
-bool UdpSocket::send_waiting(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size, double seconds) {
-  const sockaddr_in a = to_sockaddr(to);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  for (;;) {
-    if (::sendto(fd_, data, size, 0, reinterpret_cast<const sockaddr*>(&a), sizeof a) >= 0) return true;
-    if (errno == ECONNREFUSED || errno == EINTR) continue;  // an earlier datagram's ICMP; a signal
-    if (errno != EAGAIN && errno != EWOULDBLOCK) throw socket_error("udp send");
-    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
-    if (left <= 0.0) return false;
-    pollfd p{fd_, POLLOUT, 0};
-    ::poll(&p, 1, static_cast<int>(std::min(left, 1.0) * 1000.0) + 1);
-  }
 }
 
 void UdpSendBatch::add(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size) {

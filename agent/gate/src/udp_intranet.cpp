@@ -96,7 +96,7 @@ UdpIntranetOutput::UdpIntranetOutput(Config config) : config_(std::move(config))
     // A peer named twice would take every datagram twice, the second each time a replay.
     for (std::size_t j = 0; j < i; ++j)
       if (config_.peers[j].address == p.address && config_.peers[j].port == p.port)
-        throw std::invalid_argument("udp-intranet: peer " + p.address + ":" + std::to_string(p.port) + " named twice");
+        throw std::invalid_argument("udp-intranet: peer " + endpoint_text(p) + " named twice");
   }
   if (!config_.sequence_clock) config_.sequence_clock = intranet_sequence_clock;
   batch_.reserve(kMaxTeamDatagrams * config_.peers.size(), kMaxTeamDatagrams * config_.peers.size() * kMaxSealedBytes);

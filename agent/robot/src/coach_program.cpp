@@ -20,6 +20,27 @@ namespace coulomb {
 
 namespace {
 
+// Tells the simulator where the station listens: every `period` s while asked to, and at once
+// whenever its box link's port changed (a reconnect): serve tells its stations' links apart by
+// that port.
+class Announcer {
+ public:
+  Announcer(StationClock& clock, double period) : clock_(clock), period_(period) {}
+  void update(const BaseStation& station, double now, bool periodic) {
+    const std::uint16_t link = station.refbox() != nullptr ? station.refbox()->local_port() : 0;
+    if (!(periodic && now >= next_) && link == announced_link_) return;
+    clock_.hello(station.listening_port("udp-intranet").value_or(0), link);
+    announced_link_ = link;
+    next_ = now + period_;
+  }
+
+ private:
+  StationClock& clock_;
+  double period_;
+  double next_{0.0};
+  std::uint16_t announced_link_{0};
+};
+
 // A cycle at each of the simulator's ticks, with the tick's stamp (station_clock.h), until a
 // stop signal or `o.seconds` of wall time; the signal that stopped it, 0 for none. The box
 // messages a tick counts are on their way over TCP: the cycle waits for them at most
@@ -33,21 +54,13 @@ int step_station_in_lockstep(const CoachProgramOptions& o, const CoachConfig& co
   // Until the first tick the station's clock is the wall clock's, for the box link's back-off.
   Stamp now = Stamp::from_seconds(0.0);
   bool ticked = false;
-  std::uint16_t announced_link = 0;
-  double next_hello = 0.0;
+  Announcer announcer(clock, 0.1);  // ten times a second until the first tick
   std::uint64_t late_referee = 0;
   int signal = 0;
   while (signal == 0 && (o.seconds <= 0.0 || elapsed() < o.seconds)) {
     if (!ticked) now = Stamp::from_seconds(elapsed());
     station.keep_referee_link(now);
-    const std::uint16_t link = station.refbox() != nullptr ? station.refbox()->local_port() : 0;
-    // Said until the first tick, and again whenever the box link's port changed (a reconnect):
-    // serve tells its stations' links apart by that port.
-    if (!ticked ? elapsed() >= next_hello : link != announced_link) {
-      clock.hello(station.listening_port("udp-intranet").value_or(0), link);
-      announced_link = link;
-      next_hello = elapsed() + 0.1;
-    }
+    announcer.update(station, elapsed(), !ticked);
     const auto tick = clock.wait_for_tick(0.05);
     if (tick) {
       now = tick->stamp;
@@ -72,23 +85,19 @@ int step_station_in_lockstep(const CoachProgramOptions& o, const CoachConfig& co
 // when a port moved (its box link reconnected).
 int step_station_on_wall_clock(const CoachProgramOptions& o, const CoachConfig& config, BaseStation& station) {
   std::optional<StationClock> simulator;
-  if (config.simulator) simulator.emplace(StationClock::Config{config.simulator->address, config.simulator->listen});
+  std::optional<Announcer> announcer;
+  if (config.simulator) {
+    simulator.emplace(StationClock::Config{config.simulator->address, config.simulator->listen});
+    announcer.emplace(*simulator, 1.0);
+  }
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
-  double next = 0.0, next_hello = 0.0;
-  std::uint16_t announced_link = 0;
+  double next = 0.0;
   int signal = 0;
   while (signal == 0 && (o.seconds <= 0.0 || elapsed() < o.seconds)) {
     station.cycle(Stamp::from_seconds(elapsed()));
-    if (simulator) {
-      const std::uint16_t link = station.refbox() != nullptr ? station.refbox()->local_port() : 0;
-      if (elapsed() >= next_hello || link != announced_link) {
-        simulator->hello(station.listening_port("udp-intranet").value_or(0), link);
-        announced_link = link;
-        next_hello = elapsed() + 1.0;
-      }
-    }
+    if (announcer) announcer->update(station, elapsed(), true);
     const double now = elapsed();
     next += config.period;
     if (next < now) next = now - std::fmod(now, config.period) + config.period;
@@ -129,7 +138,7 @@ int run_coach(const CoachProgramOptions& o, std::ostream& out, std::ostream& err
   }
 
   out << "coulomb-robot: base station of team '" << team.name << "', " << 1.0 / config.period << " Hz"
-      << (config.refbox ? ", referee box " + config.refbox->address + ":" + std::to_string(config.refbox->port) : ", no referee box")
+      << (config.refbox ? ", referee box " + endpoint_text(*config.refbox) : ", no referee box")
       << std::endl;
   int signal = 0;
   try {

@@ -22,6 +22,8 @@ struct UdpEndpoint {
 // "127.0.0.1:5000" -> endpoint; throws std::invalid_argument naming the text when it is not
 // a dotted quad and a port in 0..65535.
 UdpEndpoint parse_endpoint(const std::string& text);
+// "127.0.0.1:5000": the text parse_endpoint reads back.
+std::string endpoint_text(const UdpEndpoint& endpoint);
 
 // A non-blocking UDP socket, closed with its owner.
 class UdpSocket {
@@ -47,9 +49,6 @@ class UdpSocket {
   // the kernel has no room for now is dropped, as the network would: a robot's cycle never
   // waits for its socket.
   void send_to(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
-  // As send_to, but waits up to `seconds` for room rather than drop the datagram (a simulator
-  // that must deliver every datagram, coulomb serve); false when there was none in time.
-  bool send_waiting(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size, double seconds);
 
  private:
   explicit UdpSocket(int fd) : fd_(fd) {}
@@ -65,8 +64,9 @@ class UdpSendBatch {
   static constexpr std::size_t kMaxDatagramBytes = 2048;
   // Throws std::invalid_argument for a bad address or a datagram over kMaxDatagramBytes.
   void add(const UdpEndpoint& to, const std::uint8_t* data, std::size_t size);
-  // Sends every queued datagram through `socket`, waiting up to `seconds` for room (as
-  // UdpSocket::send_waiting), and empties the queue; how many could not be sent in time.
+  // Sends every queued datagram through `socket`, waiting up to `seconds` for room rather than
+  // drop one (a simulator that must deliver every datagram, coulomb serve), and empties the
+  // queue; how many could not be sent in time.
   // Throws std::runtime_error when the network refuses a datagram outright.
   std::size_t flush(UdpSocket& socket, double seconds);
   // As a robot's cycle sends: what the kernel takes now, never waiting, never throwing; a
