@@ -20,8 +20,10 @@
 #include "coulomb/learning/experiment.h"
 #include "coulomb/params/team_file.h"
 #include "evaluate_command.h"
+#include "mpi_matches.h"
 #include "run_program.h"
 #include "train_command.h"
+#include "worker_processes.h"
 
 namespace coulomb {
 namespace fs = std::filesystem;
@@ -347,30 +349,60 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
   std::vector<std::vector<SeedResult>> results(settings.size(), std::vector<SeedResult>(static_cast<std::size_t>(o.training_seeds)));
   std::vector<std::vector<std::string>> run_dirs(settings.size(), std::vector<std::string>(static_cast<std::size_t>(o.training_seeds)));
   int trained = 0, evaluated = 0;
+  auto seed_dir_of = [&](std::size_t si, int k) { return dir + "/setting-" + std::to_string(si) + "/seed-" + std::to_string(k); };
+  // The run folder a training of that seed began ("" when none has).
+  auto recorded_run = [&](std::size_t si, int k) {
+    const std::string run_file = seed_dir_of(si, k) + "/run-folder.txt";
+    std::string run_dir = fs::exists(run_file) ? read_text(run_file) : "";
+    if (!run_dir.empty() && run_dir.back() == '\n') run_dir.pop_back();
+    return run_dir;
+  };
+  auto finished = [](const std::string& run_dir) { return !run_dir.empty() && fs::exists(run_dir + "/summary.json"); };
+  // Setting si's training seed k: its experiment written (or checked), and its run folder once
+  // trained (finished: its summary.json; interrupted: resumed; not begun: trained now).
+  auto trained_run = [&](std::size_t si, int k, int jobs) {
+    const std::string seed_dir = seed_dir_of(si, k);
+    fs::create_directories(seed_dir);
+    const std::string variant = seed_dir + "/experiment.xml";
+    const std::string text = variant_text(original, e, axes, settings[si], k, stride, seed_dir);
+    if (!fs::exists(variant)) write_file_atomically(variant, text);
+    else if (read_text(variant) != text) throw std::invalid_argument(variant + ": changed since the sweep wrote it");
+    const std::string run_file = seed_dir + "/run-folder.txt";
+    std::string run_dir = recorded_run(si, k);
+    if (finished(run_dir)) return run_dir;
+    TrainOptions t{variant, run_dir, o.budget, seed_dir + "/runs", jobs, -1, {}};
+    t.on_folder = [&](const std::string& folder) { write_file_atomically(run_file, folder + "\n"); };
+    std::fprintf(stderr, "coulomb: sweep: training setting %zu (%s), seed %d of %d\n", si, setting_label(axes, settings[si]).c_str(),
+                 k + 1, o.training_seeds);
+    nlohmann::json trained_headline;
+    train(t, &trained_headline);
+    run_dir = trained_headline.value("folder", std::string());
+    if (run_dir.empty()) throw std::runtime_error("sweep: a training did not name its folder");
+    ++trained;
+    return run_dir;
+  };
+  // An online learner learns inside one match at a time, so --jobs would leave cores idle in
+  // its training: the sweep trains that many seeds at once instead, each in a process of its
+  // own, before any evaluation (CMA-ES spreads its own evaluations over --jobs). Not under
+  // mpirun: a rank does not fork.
+  if (kind_of(e).unit == BudgetUnit::Matches && o.jobs > 1 && !running_on_mpi_ranks()) {
+    std::vector<std::pair<std::size_t, int>> pending;
+    for (std::size_t si = 0; si < settings.size(); ++si)
+      for (int k = 0; k < o.training_seeds; ++k)
+        if (!finished(recorded_run(si, k))) pending.emplace_back(si, k);
+    if (pending.size() > 1) {
+      run_in_worker_processes(static_cast<int>(pending.size()), o.jobs, dir + "/.trainings",
+                              [&](int i) {
+                                const auto& [si, k] = pending[static_cast<std::size_t>(i)];
+                                return trained_run(si, k, 1);
+                              });
+      trained += static_cast<int>(pending.size());
+    }
+  }
   for (std::size_t si = 0; si < settings.size(); ++si)
     for (int k = 0; k < o.training_seeds; ++k) {
-      const std::string seed_dir = dir + "/setting-" + std::to_string(si) + "/seed-" + std::to_string(k);
-      fs::create_directories(seed_dir);
-      const std::string variant = seed_dir + "/experiment.xml";
-      const std::string text = variant_text(original, e, axes, settings[si], k, stride, seed_dir);
-      if (!fs::exists(variant)) write_file_atomically(variant, text);
-      else if (read_text(variant) != text) throw std::invalid_argument(variant + ": changed since the sweep wrote it");
-
-      // The training: finished (its summary.json), interrupted (resumed) or not begun.
-      const std::string run_file = seed_dir + "/run-folder.txt";
-      std::string run_dir = fs::exists(run_file) ? read_text(run_file) : "";
-      if (!run_dir.empty() && run_dir.back() == '\n') run_dir.pop_back();
-      if (run_dir.empty() || !fs::exists(run_dir + "/summary.json")) {
-        TrainOptions t{variant, run_dir, o.budget, seed_dir + "/runs", o.jobs, -1, {}};
-        t.on_folder = [&](const std::string& folder) { write_file_atomically(run_file, folder + "\n"); };
-        std::fprintf(stderr, "coulomb: sweep: training setting %zu (%s), seed %d of %d\n", si,
-                     setting_label(axes, settings[si]).c_str(), k + 1, o.training_seeds);
-        nlohmann::json trained_headline;
-        train(t, &trained_headline);
-        run_dir = trained_headline.value("folder", std::string());
-        if (run_dir.empty()) throw std::runtime_error("sweep: a training did not name its folder");
-        ++trained;
-      }
+      const std::string seed_dir = seed_dir_of(si, k);
+      const std::string run_dir = trained_run(si, k, o.jobs);
       run_dirs[si][static_cast<std::size_t>(k)] = run_dir;
 
       // The learned team against every opponent, on the same held-out seeds.

@@ -56,4 +56,21 @@ grep -q "coulomb: error: --set: cmaes has no option 'nosuch'" bad.err || { cat b
 if "$coulomb" sweep tiny.xml --set learner.sigma=0.3 --out sw 2> other.err; then echo "another sweep took the folder"; exit 1; fi
 grep -q 'holds another sweep' other.err || { cat other.err; exit 1; }
 test ! -e never || { echo "a refused sweep wrote its folder"; exit 1; }
+# An online learner learns in one match at a time: with --jobs 2 the sweep trains its seeds
+# side by side, each in a process of its own, and learns what it learns with one job.
+sed -e 's/minutes="5"/minutes="1"/' -e 's/matches="20"/matches="2"/' -e "s#\.\./#$configs/#g" \
+    "$configs/experiments/psi-mdp-vs-baseline.xml" > psi.xml
+online=(psi.xml --training-seeds 3 --matches 2 --minutes 0.2 --seed 900000)
+"$coulomb" sweep "${online[@]}" --out one > one.txt 2> /dev/null
+"$coulomb" sweep "${online[@]}" --jobs 2 --out two > two.txt 2> /dev/null
+grep -q 'trained 3 and evaluated 3 this time' two.txt || { cat two.txt; echo "not three trainings side by side"; exit 1; }
+for k in 0 1 2; do
+  for f in params.xml metrics.csv; do
+    cmp "$(cat one/setting-0/seed-$k/run-folder.txt)/$f" "$(cat two/setting-0/seed-$k/run-folder.txt)/$f" ||
+      { echo "seed $k trained beside another wrote another $f"; exit 1; }
+  done
+done
+cat two/setting-0/seed-*/runs/*/policy.csv | grep -q -e ',kick,' -e ',move,' || { echo "no seed learned a choice: nothing compared"; exit 1; }
+cmp one/sweep.csv two/sweep.csv || { echo "the side-by-side trainings give another table"; exit 1; }
+test ! -e two/.trainings || { echo "the trainings' work folder was left behind"; exit 1; }
 echo "sweep OK"
