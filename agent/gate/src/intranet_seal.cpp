@@ -74,17 +74,39 @@ std::string IntranetKey::file_text() const {
   return text + "\n";
 }
 
+IntranetMac::IntranetMac(const IntranetKey& key) {
+  static_assert(sizeof(crypto_auth_hmacsha512256_state) == sizeof keyed_ && alignof(crypto_auth_hmacsha512256_state) <= 8);
+  init_sodium();
+  crypto_auth_hmacsha512256_init(reinterpret_cast<crypto_auth_hmacsha512256_state*>(keyed_.data()), key.bytes.data(), key.bytes.size());
+}
+
+IntranetMac::~IntranetMac() { sodium_memzero(keyed_.data(), keyed_.size()); }
+
+void IntranetMac::sign(const std::uint8_t* data, std::size_t size, std::uint8_t* mac) const {
+  crypto_auth_hmacsha512256_state state;
+  std::memcpy(&state, keyed_.data(), sizeof state);
+  crypto_auth_hmacsha512256_update(&state, data, size);
+  crypto_auth_hmacsha512256_final(&state, mac);  // which wipes the state
+}
+
+bool IntranetMac::verifies(const std::uint8_t* data, std::size_t size, const std::uint8_t* mac) const {
+  std::array<std::uint8_t, kIntranetMacBytes> expected;
+  sign(data, size, expected.data());
+  const bool same = crypto_verify_32(expected.data(), mac) == 0;
+  sodium_memzero(expected.data(), expected.size());
+  return same;
+}
+
 std::vector<std::uint8_t> seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram) {
   SealedDatagram sealed;
-  const std::size_t size = seal_datagram(key, sender, sequence, datagram, sealed);
+  const std::size_t size = seal_datagram(IntranetMac(key), sender, sequence, datagram, sealed);
   return {sealed.begin(), sealed.begin() + static_cast<std::ptrdiff_t>(size)};
 }
 
-std::size_t seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram,
+std::size_t seal_datagram(const IntranetMac& mac, int sender, std::uint64_t sequence, const RawDatagram& datagram,
                           SealedDatagram& out) {
   if (sender < 0 || sender >= kIntranetSenders) throw std::invalid_argument("intranet sender out of range");
   if (datagram.size > kMaxDatagramBytes) throw std::invalid_argument("intranet datagram longer than its bound");
-  init_sodium();
   std::memcpy(out.data(), kMagic.data(), kMagic.size());
   out[4] = static_cast<std::uint8_t>(kIntranetSealVersion & 0xff);
   out[5] = static_cast<std::uint8_t>(kIntranetSealVersion >> 8);
@@ -95,11 +117,11 @@ std::size_t seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequ
   out[17] = static_cast<std::uint8_t>(datagram.size >> 8);
   std::memcpy(out.data() + kIntranetHeaderBytes, datagram.bytes.data(), datagram.size);
   const std::size_t signed_bytes = kIntranetHeaderBytes + datagram.size;
-  crypto_auth(out.data() + signed_bytes, out.data(), signed_bytes, key.bytes.data());
+  mac.sign(out.data(), signed_bytes, out.data() + signed_bytes);
   return signed_bytes + kIntranetMacBytes;
 }
 
-IntranetOpener::IntranetOpener(const IntranetKey& key) : key_(key) { init_sodium(); }
+IntranetOpener::IntranetOpener(const IntranetKey& key) : mac_(key) {}
 
 SealVerdict IntranetOpener::open(const std::uint8_t* data, std::size_t size, RawDatagram& datagram, int& sender) {
   auto verdict = [&](SealVerdict v) {
@@ -114,7 +136,7 @@ SealVerdict IntranetOpener::open(const std::uint8_t* data, std::size_t size, Raw
       size != kIntranetHeaderBytes + length + kIntranetMacBytes)
     return verdict(SealVerdict::Malformed);
   const std::size_t signed_bytes = kIntranetHeaderBytes + length;
-  if (crypto_auth_verify(data + signed_bytes, data, signed_bytes, key_.bytes.data()) != 0) return verdict(SealVerdict::Forged);
+  if (!mac_.verifies(data, signed_bytes, data + signed_bytes)) return verdict(SealVerdict::Forged);
   Window& w = windows_[data[6]];
   const std::uint64_t sequence = read_u64(data + 8);
   if (!w.any || sequence > w.highest) {

@@ -87,7 +87,7 @@ void UdpIntranetInput::take(Stamp now, std::size_t i, RawPercepts& into, FaultRe
     faults.push_back(intranet_fault(now, FaultKind::Overflow, static_cast<double>(into.datagrams.size())));
 }
 
-UdpIntranetOutput::UdpIntranetOutput(Config config) : config_(std::move(config)) {
+UdpIntranetOutput::UdpIntranetOutput(Config config) : config_(std::move(config)), mac_(config_.key) {
   if (config_.peers.empty() || config_.peers.size() > kMaxPeers)
     throw std::invalid_argument("udp-intranet: 1 to " + std::to_string(kMaxPeers) + " peers");
   for (std::size_t i = 0; i < config_.peers.size(); ++i) {
@@ -115,7 +115,7 @@ void UdpIntranetOutput::write(const ActuatorCommand& command) {
   for (const RawDatagram& d : command.intranet) {
     const int sender = intranet_sender(d);
     if (sender < 0) throw std::invalid_argument("udp-intranet: a datagram names no sender");
-    const std::size_t size = seal_datagram(config_.key, sender, ++sequence_, d, sealed_);
+    const std::size_t size = seal_datagram(mac_, sender, ++sequence_, d, sealed_);
     for (const UdpEndpoint& peer : config_.peers) batch_.add(peer, sealed_.data(), size);
   }
   send_failures_ += batch_.flush_now(*socket_);

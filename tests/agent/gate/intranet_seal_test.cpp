@@ -4,11 +4,13 @@
 
 #include "test_keys.h"
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include <sodium.h>
 #include <sys/stat.h>
 
 #include "coulomb/core/errors.h"
@@ -40,6 +42,36 @@ TEST(IntranetSeal, ATeamDatagramArrivesWithItsSenderAndBytes) {
   ASSERT_EQ(opener.open(sealed.data(), sealed.size(), d, sender), SealVerdict::Accepted);
   EXPECT_EQ(sender, 3);
   EXPECT_EQ(std::string(d.bytes.begin(), d.bytes.begin() + d.size), "world report");
+}
+
+// The key's blocks are hashed once, and every seal is still exactly crypto_auth's
+// HMAC-SHA-512/256: the wire is the documented one, for peers that seal without coulomb.
+TEST(IntranetMac, SignsAsCryptoAuthDoesAtEveryLength) {
+  const IntranetKey key = key_of(7);
+  const IntranetMac mac(key);
+  std::vector<std::uint8_t> message(300);
+  for (std::size_t i = 0; i < message.size(); ++i) message[i] = static_cast<std::uint8_t>(i * 37 + 11);
+  for (const std::size_t length : {0, 1, 18, 111, 112, 127, 128, 129, 255, 300}) {
+    std::array<std::uint8_t, kIntranetMacBytes> ours{}, theirs{};
+    mac.sign(message.data(), length, ours.data());
+    crypto_auth(theirs.data(), message.data(), length, key.bytes.data());
+    EXPECT_EQ(ours, theirs) << length << " bytes";
+    EXPECT_TRUE(mac.verifies(message.data(), length, theirs.data()));
+    theirs[length % kIntranetMacBytes] ^= 1;
+    EXPECT_FALSE(mac.verifies(message.data(), length, theirs.data())) << length << " bytes";
+  }
+  // Signing leaves the keyed state as it was: the same message signs the same twice.
+  std::array<std::uint8_t, kIntranetMacBytes> first{}, second{};
+  mac.sign(message.data(), 40, first.data());
+  mac.sign(message.data(), 40, second.data());
+  EXPECT_EQ(first, second);
+}
+
+TEST(IntranetSeal, TheSealIsCryptoAuthOfHeaderAndDatagram) {
+  const IntranetKey key = key_of(7);
+  const auto sealed = seal_datagram(key, 2, 99, datagram_of("ball owning"));
+  const std::size_t signed_bytes = sealed.size() - kIntranetMacBytes;
+  EXPECT_EQ(crypto_auth_verify(sealed.data() + signed_bytes, sealed.data(), signed_bytes, key.bytes.data()), 0);
 }
 
 TEST(IntranetSeal, ForgedDatagramsAreRefusedEveryOne) {

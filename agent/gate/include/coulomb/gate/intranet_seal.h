@@ -40,9 +40,25 @@ struct IntranetKey {
   std::string file_text() const;
 };
 
+// HMAC-SHA-512/256 (what crypto_auth computes) under one key, with the key's two padded
+// blocks hashed once here rather than for every datagram: that was two of the five SHA-512
+// blocks a short datagram's seal cost, and serve seals and opens about 150 a cycle.
+class IntranetMac {
+ public:
+  explicit IntranetMac(const IntranetKey& key);
+  ~IntranetMac();  // the keyed state is as secret as the key
+  IntranetMac(const IntranetMac&) = default;
+  IntranetMac& operator=(const IntranetMac&) = default;
+  void sign(const std::uint8_t* data, std::size_t size, std::uint8_t* mac) const;  // kIntranetMacBytes
+  bool verifies(const std::uint8_t* data, std::size_t size, const std::uint8_t* mac) const;  // in constant time
+
+ private:
+  alignas(8) std::array<unsigned char, 416> keyed_{};  // crypto_auth_hmacsha512256_state
+};
+
 // The sealed bytes of one datagram; throws std::invalid_argument for a sender out of range.
 using SealedDatagram = std::array<std::uint8_t, kMaxSealedBytes>;
-std::size_t seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram,
+std::size_t seal_datagram(const IntranetMac& mac, int sender, std::uint64_t sequence, const RawDatagram& datagram,
                           SealedDatagram& out);  // no allocation: the robot's cycle calls it
 std::vector<std::uint8_t> seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram);
 
@@ -62,7 +78,7 @@ class IntranetOpener {
     std::uint64_t highest{0};
     std::uint64_t seen{0};  // bit k: highest - k was taken
   };
-  IntranetKey key_;
+  IntranetMac mac_;
   std::array<Window, kIntranetSenders> windows_{};
   std::array<int, kSealVerdictCount> counts_{};
 };

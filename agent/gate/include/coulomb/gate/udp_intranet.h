@@ -77,6 +77,7 @@ class UdpIntranetOutput : public OutputChannel {
 
  private:
   Config config_;
+  IntranetMac mac_;  // the key's, ready for every datagram
   std::optional<UdpSocket> socket_;
   std::uint64_t sequence_{0};
   std::uint64_t send_failures_{0};
