@@ -31,25 +31,10 @@ TabularSpace psi_space() {
   return space;
 }
 
-std::vector<Condition> compile_tests(const std::string& (*test)(int), int count) {
-  std::vector<Condition> out;
-  for (int v = 0; v < count; ++v) out.push_back(Condition::compile(test(v)));
-  return out;
-}
-
-int first_true(const std::vector<Condition>& tests, const ArplWorld& world) {
-  for (std::size_t i = 0; i < tests.size(); ++i)
-    if (tests[i].evaluate(world)) return static_cast<int>(i);
-  return static_cast<int>(tests.size()) - 1;  // the tests cover every world
-}
-
 class PsiMdpLearner final : public TabularOnlineLearner {
  public:
   PsiMdpLearner(const ExperimentConfig& e, const TeamFile& start)
-      : TabularOnlineLearner(e, psi_space()),
-        start_(start),
-        owner_tests_(compile_tests(&SoccerAbstraction::owner_test, kSoccerOwners)),
-        zone_tests_(compile_tests(&SoccerAbstraction::zone_test, kSoccerZones)) {}
+      : TabularOnlineLearner(e, psi_space()), start_(start) {}
 
   void begin_match(Match& match, int team) override {
     begin(match, team);
@@ -98,7 +83,7 @@ class PsiMdpLearner final : public TabularOnlineLearner {
  private:
   int state_of(const CycleTrace& trace) const {
     if (trace.psi.choice_state >= 0) return trace.psi.choice_state;
-    return kPsiChoiceStates + first_true(owner_tests_, trace.world) * kSoccerZones + first_true(zone_tests_, trace.world);
+    return kPsiChoiceStates + SoccerAbstraction::owner_of(trace.world) * kSoccerZones + SoccerAbstraction::zone_of(trace.world);
   }
 
   // The robot's θ holds the learner's behaviour: per ψ state, ε-greedy over Move and Kick, the
@@ -153,7 +138,6 @@ class PsiMdpLearner final : public TabularOnlineLearner {
   }
 
   TeamFile start_;
-  std::vector<Condition> owner_tests_, zone_tests_;
   std::array<double, kPlayersPerTeam> step_started_{};
   std::array<bool, kPlayersPerTeam> ruled_{}, kicked_{};
 };

@@ -36,22 +36,42 @@ const std::vector<std::string> kSectorTests = {"ball.abs_angle < 30", "ball.abs_
 const std::vector<std::string> kWithBall = {"Shoot", "Pass", "Dribble", "GotoGoal"};
 const std::vector<std::string> kWithoutBall = {"GotoBall", "Intercept", "Support", "MarkOpponent"};
 
-std::vector<Condition> compile_all(const std::vector<std::string>& tests) {
-  std::vector<Condition> out;
-  for (const std::string& t : tests) out.push_back(Condition::compile(t));
-  return out;
-}
+// A component's value: the first of its tests that holds (compiled once, on first use).
+class ComponentTests {
+ public:
+  explicit ComponentTests(const std::vector<std::string>& tests) {
+    for (const std::string& t : tests) tests_.push_back(Condition::compile(t));
+  }
+  int value(const ArplWorld& world) const {
+    for (std::size_t i = 0; i < tests_.size(); ++i)
+      if (tests_[i].evaluate(world)) return static_cast<int>(i);
+    return static_cast<int>(tests_.size()) - 1;  // unreachable: the tests cover every world
+  }
 
-int first_true(const std::vector<Condition>& tests, const ArplWorld& world) {
-  for (std::size_t i = 0; i < tests.size(); ++i)
-    if (tests[i].evaluate(world)) return static_cast<int>(i);
-  return static_cast<int>(tests.size()) - 1;  // unreachable: the tests cover every world
-}
+ private:
+  std::vector<Condition> tests_;
+};
 
 }  // namespace
 
-SoccerAbstraction::SoccerAbstraction(const Theta& theta)
-    : owner_(compile_all(kOwnerTests)), zone_(compile_all(kZoneTests)), ball_(compile_all(kBallTests)), sector_(compile_all(kSectorTests)) {
+int SoccerAbstraction::owner_of(const ArplWorld& w) {
+  static const ComponentTests tests(kOwnerTests);
+  return tests.value(w);
+}
+int SoccerAbstraction::zone_of(const ArplWorld& w) {
+  static const ComponentTests tests(kZoneTests);
+  return tests.value(w);
+}
+int SoccerAbstraction::ball_of(const ArplWorld& w) {
+  static const ComponentTests tests(kBallTests);
+  return tests.value(w);
+}
+int SoccerAbstraction::sector_of(const ArplWorld& w) {
+  static const ComponentTests tests(kSectorTests);
+  return tests.value(w);
+}
+
+SoccerAbstraction::SoccerAbstraction(const Theta& theta) {
   for (const auto* group : {&kWithBall, &kWithoutBall})
     for (const std::string& name : *group) {
       const int local = theta.local_index(name);
@@ -67,8 +87,7 @@ SoccerAbstraction::SoccerAbstraction(const Theta& theta)
 }
 
 int SoccerAbstraction::state(const ArplWorld& w) const {
-  return ((first_true(owner_, w) * kSoccerZones + first_true(zone_, w)) * kSoccerBalls + first_true(ball_, w)) * kSoccerSectors +
-         first_true(sector_, w);
+  return ((owner_of(w) * kSoccerZones + zone_of(w)) * kSoccerBalls + ball_of(w)) * kSoccerSectors + sector_of(w);
 }
 
 SoccerComponents SoccerAbstraction::components(int s) {

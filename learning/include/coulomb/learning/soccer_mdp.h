@@ -40,6 +40,11 @@ class SoccerAbstraction {
   static const std::string& zone_test(int v);
   static const std::string& ball_test(int v);
   static const std::string& sector_test(int v);
+  // Each component of a world: the index of its test that holds.
+  static int owner_of(const ArplWorld& world);
+  static int zone_of(const ArplWorld& world);
+  static int ball_of(const ArplWorld& world);
+  static int sector_of(const ArplWorld& world);
 
   const std::vector<std::string>& action_names() const { return names_; }
   int action_local(int action) const { return locals_[static_cast<std::size_t>(action)]; }
@@ -49,7 +54,6 @@ class SoccerAbstraction {
   std::uint32_t strategies() const { return strategies_; }
 
  private:
-  std::vector<Condition> owner_, zone_, ball_, sector_;
   std::vector<std::string> names_;
   std::vector<int> locals_;
   std::uint32_t strategies_{0};
