@@ -1,6 +1,6 @@
 // The team intranet's seal, per datagram: HMAC-SHA-512/256 with the key's blocks hashed once
 // (IntranetMac, what the channels and serve use) against libsodium's one-shot crypto_auth,
-// which hashes them again for every datagram. A served cycle seals and opens about 150.
+// which hashes them again for every datagram.
 #include <benchmark/benchmark.h>
 #include <sodium.h>
 

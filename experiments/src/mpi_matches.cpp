@@ -388,6 +388,7 @@ std::vector<MatchOutcome> MpiSession::play_on_ranks(const std::vector<MatchSpec>
 #endif  // COULOMB_HAS_MPI
 
 bool running_on_mpi_ranks() { return g_session != nullptr && g_session->active(); }
+bool mpi_initialised() { return g_session != nullptr && g_session->initialised(); }
 
 std::vector<MatchOutcome> play_matches_anywhere(const std::vector<MatchSpec>& specs, const SceneConfig& scene,
                                                 double minutes, int jobs) {

@@ -38,6 +38,7 @@ class MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
 
   bool active() const { return size_ > 1; }
+  bool initialised() const { return initialised_; }
   bool coordinator() const { return rank_ == 0; }
   int rank() const { return rank_; }
   int size() const { return size_; }
@@ -65,6 +66,8 @@ std::vector<MatchOutcome> play_matches_anywhere(const std::vector<MatchSpec>& sp
 
 // True under mpirun (or srun) with more than one rank.
 bool running_on_mpi_ranks();
+// True once MPI is initialised, even with a single rank: such a process must not fork.
+bool mpi_initialised();
 
 // True in a build with MPI (COULOMB_MPI).
 bool built_with_mpi();

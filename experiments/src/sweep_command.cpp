@@ -358,15 +358,21 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
     return run_dir;
   };
   auto finished = [](const std::string& run_dir) { return !run_dir.empty() && fs::exists(run_dir + "/summary.json"); };
-  // Setting si's training seed k: its experiment written (or checked), and its run folder once
-  // trained (finished: its summary.json; interrupted: resumed; not begun: trained now).
-  auto trained_run = [&](std::size_t si, int k, int jobs) {
+  // Setting si's training seed k's experiment file, written or checked.
+  auto prepared_variant = [&](std::size_t si, int k) {
     const std::string seed_dir = seed_dir_of(si, k);
     fs::create_directories(seed_dir);
     const std::string variant = seed_dir + "/experiment.xml";
     const std::string text = variant_text(original, e, axes, settings[si], k, stride, seed_dir);
     if (!fs::exists(variant)) write_file_atomically(variant, text);
     else if (read_text(variant) != text) throw std::invalid_argument(variant + ": changed since the sweep wrote it");
+    return variant;
+  };
+  // Its run folder once trained (finished: its summary.json; interrupted: resumed; not begun:
+  // trained now).
+  auto trained_run = [&](std::size_t si, int k, int jobs) {
+    const std::string seed_dir = seed_dir_of(si, k);
+    const std::string variant = prepared_variant(si, k);
     const std::string run_file = seed_dir + "/run-folder.txt";
     std::string run_dir = recorded_run(si, k);
     if (finished(run_dir)) return run_dir;
@@ -384,18 +390,32 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
   // An online learner learns inside one match at a time, so --jobs would leave cores idle in
   // its training: the sweep trains that many seeds at once instead, each in a process of its
   // own, before any evaluation (CMA-ES spreads its own evaluations over --jobs). Not under
-  // mpirun: a rank does not fork.
-  if (kind_of(e).unit == BudgetUnit::Matches && o.jobs > 1 && !running_on_mpi_ranks()) {
+  // mpirun, even with one rank: a process that initialised MPI does not fork.
+  if (kind_of(e).unit == BudgetUnit::Matches && o.jobs > 1 && !mpi_initialised()) {
     std::vector<std::pair<std::size_t, int>> pending;
     for (std::size_t si = 0; si < settings.size(); ++si)
       for (int k = 0; k < o.training_seeds; ++k)
-        if (!finished(recorded_run(si, k))) pending.emplace_back(si, k);
+        if (!finished(recorded_run(si, k))) {
+          prepared_variant(si, k);  // a changed experiment file is refused here, before any training
+          pending.emplace_back(si, k);
+        }
     if (pending.size() > 1) {
-      run_in_worker_processes(static_cast<int>(pending.size()), o.jobs, dir + "/.trainings",
-                              [&](int i) {
-                                const auto& [si, k] = pending[static_cast<std::size_t>(i)];
-                                return trained_run(si, k, 1);
-                              });
+      const int processes = std::min(o.jobs, static_cast<int>(pending.size()));
+      std::fprintf(stderr, "coulomb: sweep: training %zu seeds in %d processes\n", pending.size(), processes);
+      try {
+        run_in_worker_processes(static_cast<int>(pending.size()), processes, dir + "/.trainings", [&](int i) {
+          const auto& [si, k] = pending[static_cast<std::size_t>(i)];
+          try {
+            return trained_run(si, k, 1);
+          } catch (const std::exception& ex) {
+            throw std::runtime_error("setting " + std::to_string(si) + ", seed " + std::to_string(k + 1) + ": " + ex.what());
+          }
+        });
+      } catch (const std::runtime_error&) {
+        // The worker said which training failed and why; the others' are kept, and a sweep
+        // run again resumes them.
+        throw std::runtime_error("sweep: a training failed (its worker's line above)");
+      }
       trained += static_cast<int>(pending.size());
     }
   }

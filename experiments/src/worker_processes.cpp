@@ -63,6 +63,9 @@ std::vector<std::string> run_in_worker_processes(int count, int jobs, const std:
       } catch (const std::exception& e) {
         std::fprintf(stderr, "coulomb: worker: %s\n", e.what());
         status = 2;
+      } catch (...) {  // nothing may unwind into the parent's copy of the program
+        std::fprintf(stderr, "coulomb: worker: an unknown exception\n");
+        status = 2;
       }
       std::fflush(nullptr);
       _exit(status);

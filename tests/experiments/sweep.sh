@@ -62,8 +62,9 @@ sed -e 's/minutes="5"/minutes="1"/' -e 's/matches="20"/matches="2"/' -e "s#\.\./
     "$configs/experiments/psi-mdp-vs-baseline.xml" > psi.xml
 online=(psi.xml --training-seeds 3 --matches 2 --minutes 0.2 --seed 900000)
 "$coulomb" sweep "${online[@]}" --out one > one.txt 2> /dev/null
-"$coulomb" sweep "${online[@]}" --jobs 2 --out two > two.txt 2> /dev/null
-grep -q 'trained 3 and evaluated 3 this time' two.txt || { cat two.txt; echo "not three trainings side by side"; exit 1; }
+"$coulomb" sweep "${online[@]}" --jobs 2 --out two > two.txt 2> two.err
+grep -q 'coulomb: sweep: training 3 seeds in 2 processes' two.err || { cat two.err; echo "the seeds were not trained side by side"; exit 1; }
+grep -q 'trained 3 and evaluated 3 this time' two.txt || { cat two.txt; echo "not three trainings"; exit 1; }
 for k in 0 1 2; do
   for f in params.xml metrics.csv; do
     cmp "$(cat one/setting-0/seed-$k/run-folder.txt)/$f" "$(cat two/setting-0/seed-$k/run-folder.txt)/$f" ||
@@ -73,4 +74,12 @@ done
 cat two/setting-0/seed-*/runs/*/policy.csv | grep -q -e ',kick,' -e ',move,' || { echo "no seed learned a choice: nothing compared"; exit 1; }
 cmp one/sweep.csv two/sweep.csv || { echo "the side-by-side trainings give another table"; exit 1; }
 test ! -e two/.trainings || { echo "the trainings' work folder was left behind"; exit 1; }
+# A training to redo whose experiment file was edited is refused before any worker starts.
+rm "$(cat two/setting-0/seed-1/run-folder.txt)/summary.json"
+echo '<!-- edited -->' >> two/setting-0/seed-1/experiment.xml
+status=0
+"$coulomb" sweep "${online[@]}" --jobs 2 --out two > /dev/null 2> edited.err || status=$?
+[ "$status" -eq 2 ] || { cat edited.err; echo "an edited experiment gave exit $status, not 2"; exit 1; }
+grep -q 'seed-1/experiment.xml: changed since the sweep wrote it' edited.err || { cat edited.err; exit 1; }
+if grep -q 'training .* seeds in' edited.err; then echo "workers started for an edited experiment"; exit 1; fi
 echo "sweep OK"

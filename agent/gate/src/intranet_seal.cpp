@@ -77,7 +77,10 @@ std::string IntranetKey::file_text() const {
 IntranetMac::IntranetMac(const IntranetKey& key) {
   static_assert(sizeof(crypto_auth_hmacsha512256_state) == sizeof keyed_ && alignof(crypto_auth_hmacsha512256_state) <= 8);
   init_sodium();
-  crypto_auth_hmacsha512256_init(reinterpret_cast<crypto_auth_hmacsha512256_state*>(keyed_.data()), key.bytes.data(), key.bytes.size());
+  crypto_auth_hmacsha512256_state state;
+  crypto_auth_hmacsha512256_init(&state, key.bytes.data(), key.bytes.size());
+  std::memcpy(keyed_.data(), &state, sizeof state);
+  sodium_memzero(&state, sizeof state);
 }
 
 IntranetMac::~IntranetMac() { sodium_memzero(keyed_.data(), keyed_.size()); }

@@ -41,8 +41,9 @@ struct IntranetKey {
 };
 
 // HMAC-SHA-512/256 (what crypto_auth computes) under one key, with the key's two padded
-// blocks hashed once here rather than for every datagram: that was two of the five SHA-512
-// blocks a short datagram's seal cost, and serve seals and opens about 150 a cycle.
+// blocks hashed once here rather than for every datagram: that was two of the four SHA-512
+// blocks a seal of up to 93 bytes cost (five above). In a served match every report and
+// coach datagram is sealed and opened twice, serve opening and sealing it again between.
 class IntranetMac {
  public:
   explicit IntranetMac(const IntranetKey& key);
