@@ -411,10 +411,10 @@ std::string sweep(const SweepOptions& o, nlohmann::json* headline) {
             throw std::runtime_error("setting " + std::to_string(si) + ", seed " + std::to_string(k + 1) + ": " + ex.what());
           }
         });
-      } catch (const std::runtime_error&) {
-        // The worker said which training failed and why; the others' are kept, and a sweep
-        // run again resumes them.
-        throw std::runtime_error("sweep: a training failed (its worker's line above)");
+      } catch (const std::runtime_error& ex) {
+        // A failed worker said which training failed and why, on its own line; the others'
+        // trainings are kept, and the sweep run again resumes them.
+        throw std::runtime_error(std::string("sweep: side-by-side trainings: ") + ex.what());
       }
       trained += static_cast<int>(pending.size());
     }
