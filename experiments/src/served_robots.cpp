@@ -27,7 +27,6 @@ ServedRobots::ServedRobots(ServedRobotsConfig config) : config_(std::move(config
   sender_.emplace(UdpSocket::bound({config_.address, 0}));
   for (int team = 0; team < 2; ++team) {
     openers_[static_cast<std::size_t>(team)].emplace(config_.keys[static_cast<std::size_t>(team)]);
-    macs_[static_cast<std::size_t>(team)].emplace(config_.keys[static_cast<std::size_t>(team)]);
     // As a base station started again is newer than anything its players took before.
     coach_sequence_[static_cast<std::size_t>(team)] = intranet_sequence_clock();
   }
@@ -116,7 +115,7 @@ void ServedRobots::send_percepts(Stamp now, const std::array<const RawPercepts*,
   for (int r = 0; r < kRobots; ++r) {
     const int team = team_of(r);
     for (const RawDatagram& d : percepts[static_cast<std::size_t>(r)]->datagrams) {
-      const std::size_t n = seal_datagram(*macs_[static_cast<std::size_t>(team)], 0,
+      const std::size_t n = seal_datagram(openers_[static_cast<std::size_t>(team)]->mac(), 0,
                                           ++coach_sequence_[static_cast<std::size_t>(team)], d, sealed_);
       send(robots_[static_cast<std::size_t>(r)].intranet, sealed_.data(), n);
     }

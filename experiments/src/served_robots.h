@@ -83,7 +83,6 @@ class ServedRobots : public RemoteRobots {
   ServedRobotsConfig config_;
   std::array<Robot, kRobots> robots_;
   std::array<std::optional<IntranetOpener>, 2> openers_;  // each team's senders' replay windows
-  std::array<std::optional<IntranetMac>, 2> macs_;        // each team's key, for the coach's seals
   std::optional<UdpSocket> sender_;  // serve's datagrams to the robots
   UdpSendBatch batch_;               // a cycle's, sent together
   UdpReceiveBatch rx_;               // what one socket held, read at once

@@ -25,7 +25,6 @@ ServedStations::ServedStations(ServedStationsConfig config)
   for (int team = 0; team < 2; ++team) {
     const auto t = static_cast<std::size_t>(team);
     openers_[t].emplace(config_.keys[t]);
-    macs_[t].emplace(config_.keys[t]);
     // As a player started again is newer than anything its station took before.
     for (std::uint64_t& s : report_sequence_[t]) s = intranet_sequence_clock();
     stations_[t].clock.emplace(UdpSocket::bound({config_.address, 0}));
@@ -154,7 +153,7 @@ void ServedStations::begin(Stamp now, const std::array<std::vector<RawDatagram>,
     for (const RawDatagram& d : reports[t]) {
       const int sender = intranet_sender(d);
       if (sender < 1 || sender > 5) continue;  // the match carries only its players' reports
-      const std::size_t n = seal_datagram(*macs_[t], sender, ++report_sequence_[t][static_cast<std::size_t>(sender)], d, sealed_);
+      const std::size_t n = seal_datagram(openers_[t]->mac(), sender, ++report_sequence_[t][static_cast<std::size_t>(sender)], d, sealed_);
       send(stations_[t].intranet_port, sealed_.data(), n);
     }
   }

@@ -72,7 +72,6 @@ class ServedStations : public RemoteStations {
   RefboxServer box_;
   std::array<Station, 2> stations_;
   std::array<std::optional<IntranetOpener>, 2> openers_;
-  std::array<std::optional<IntranetMac>, 2> macs_;  // each team's key, for the players' seals
   std::optional<UdpSocket> sender_;
   UdpSendBatch batch_;  // a cycle's datagrams, sent together
   // Per team and sender (1..5): the sequence serve seals the players' reports with.

@@ -72,6 +72,7 @@ class IntranetOpener {
   // The datagram and its sender when the verdict is Accepted; untouched otherwise.
   SealVerdict open(const std::uint8_t* data, std::size_t size, RawDatagram& datagram, int& sender);
   int count(SealVerdict v) const { return counts_[static_cast<std::size_t>(v)]; }
+  const IntranetMac& mac() const { return mac_; }  // the team key's, to seal with as well
 
  private:
   struct Window {
