@@ -112,32 +112,39 @@ void ServedRobots::send(const UdpEndpoint& to, const std::uint8_t* data, std::si
 void ServedRobots::send_percepts(Stamp now, const std::array<const RawPercepts*, kRobots>& percepts, bool tick) {
   // The intranet first, every robot's, then the devices: the intranet datagrams have the most
   // time to land in their sockets before a robot's tick starts its cycle.
+  // A robot's are packed, as a station's own output packs them.
   for (int r = 0; r < kRobots; ++r) {
-    const int team = team_of(r);
-    for (const RawDatagram& d : percepts[static_cast<std::size_t>(r)]->datagrams) {
-      const std::size_t n = seal_datagram(openers_[static_cast<std::size_t>(team)]->mac(), 0,
-                                          ++coach_sequence_[static_cast<std::size_t>(team)], d, sealed_);
-      send(robots_[static_cast<std::size_t>(r)].intranet, sealed_.data(), n);
-    }
+    const auto team = static_cast<std::size_t>(team_of(r));
+    const UdpEndpoint& to = robots_[static_cast<std::size_t>(r)].intranet;
+    auto queue = [&](const std::uint8_t* data, std::size_t size) { send(to, data, size); };
+    packet_.clear();
+    for (const RawDatagram& d : percepts[static_cast<std::size_t>(r)]->datagrams)
+      packet_.add(openers_[team]->mac(), 0, ++coach_sequence_[team], d, queue);
+    if (!packet_.empty()) queue(packet_.data(), packet_.size());
   }
+  // A robot's device datagrams of the cycle in one packet, the tick last.
   for (int r = 0; r < kRobots; ++r) {
     const RawPercepts& p = *percepts[static_cast<std::size_t>(r)];
     Robot& robot = robots_[static_cast<std::size_t>(r)];
+    auto pack = [&](const DeviceDatagram& d) {
+      if (devices_.append(d.bytes.data(), d.size)) return;
+      send(robot.devices, devices_.data(), devices_.size());
+      devices_.clear();
+      devices_.append(d.bytes.data(), d.size);
+    };
+    devices_.clear();
     EncoderFrame encoders;
     encoders.wheel_speeds = p.encoders.speeds;
     encoders.ball_in_handler = p.ball_in_handler;
     encoders.kicker_ready = p.kicker == KickerStatus::Ready;
-    DeviceDatagram d = encode_device(encoders, robot.encoder_sequence++, now);
-    send(robot.devices, d.bytes.data(), d.size);
+    pack(encode_device(encoders, robot.encoder_sequence++, now));
     if (p.vision_fresh) {
       VisionFrame frame;
       frame.objects = p.vision;
-      d = encode_device(frame, robot.vision_sequence++, now);
-      send(robot.devices, d.bytes.data(), d.size);
+      pack(encode_device(frame, robot.vision_sequence++, now));
     }
-    if (!tick) continue;
-    d = encode_device(CycleTick{}, robot.tick_sequence++, now);
-    send(robot.devices, d.bytes.data(), d.size);
+    if (tick) pack(encode_device(CycleTick{}, robot.tick_sequence++, now));
+    send(robot.devices, devices_.data(), devices_.size());
   }
   unsent_ += batch_.flush(*sender_, config_.deadline);
 }
@@ -320,16 +327,19 @@ void ServedRobots::drain_reports(int r, RemoteCycle& out) {
   IntranetOpener& opener = *openers_[static_cast<std::size_t>(team_of(r))];
   rx_.receive(*robots_[static_cast<std::size_t>(r)].reports, kMaxPerDrain);
   for (std::size_t i = 0; i < rx_.size(); ++i) {
-    RawDatagram datagram;
-    int sender = -1;
-    if (rx_.truncated(i) || opener.open(rx_.data(i), rx_.length(i), datagram, sender) != SealVerdict::Accepted ||
-        intranet_sender(datagram) != sender || sender != r % kPlayersPerTeam + 1) {
+    if (rx_.truncated(i)) {
       ++refused_;
       continue;
     }
-    // In real time two of a robot's cycles can fall in one of the match's: what does not fit is
-    // not relayed, as a team radio drops what it has no slot for.
-    if (!out.command.intranet.push_back(datagram)) ++(config_.realtime ? crowded_ : refused_);
+    opener.open_packet(rx_.data(i), rx_.length(i), [&](SealVerdict v, const RawDatagram& datagram, int sender) {
+      if (v != SealVerdict::Accepted || intranet_sender(datagram) != sender || sender != r % kPlayersPerTeam + 1) {
+        ++refused_;
+        return;
+      }
+      // In real time two of a robot's cycles can fall in one of the match's: what does not fit
+      // is not relayed, as a team radio drops what it has no slot for.
+      if (!out.command.intranet.push_back(datagram)) ++(config_.realtime ? crowded_ : refused_);
+    });
   }
 }
 

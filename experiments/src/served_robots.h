@@ -87,7 +87,8 @@ class ServedRobots : public RemoteRobots {
   UdpSendBatch batch_;               // a cycle's, sent together
   UdpReceiveBatch rx_;               // what one socket held, read at once
   std::array<std::uint64_t, 2> coach_sequence_{};
-  SealedDatagram sealed_{};
+  SealedPacket packet_;
+  PacketBuffer devices_;  // a robot's device datagrams of one cycle
   std::array<std::uint8_t, 512> buffer_{};
   std::uint64_t refused_{0}, lost_{0}, unsent_{0}, late_{0}, overruns_{0}, crowded_{0};
   std::optional<std::chrono::steady_clock::time_point> next_cycle_;  // real time: when the next cycle is due

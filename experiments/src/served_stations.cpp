@@ -93,19 +93,19 @@ void ServedStations::take_clock(int team, bool& done, Stamp now) {
 void ServedStations::drain_datagrams(int team, StationCycle& out) {
   rx_.receive(*stations_[static_cast<std::size_t>(team)].datagrams, kMaxPerDrain);
   for (std::size_t i = 0; i < rx_.size(); ++i) {
-    RawDatagram datagram;
-    int sender = -1;
-    if (rx_.truncated(i) ||
-        openers_[static_cast<std::size_t>(team)]->open(rx_.data(i), rx_.length(i), datagram, sender) != SealVerdict::Accepted ||
-        sender != 0 || intranet_sender(datagram) != 0) {
+    if (rx_.truncated(i)) {
       ++refused_;
       continue;
     }
-    if (out.sent.size() >= kMaxStationDatagrams) {
-      ++refused_;
-      continue;
-    }
-    out.sent.push_back(datagram);
+    openers_[static_cast<std::size_t>(team)]->open_packet(
+        rx_.data(i), rx_.length(i), [&](SealVerdict v, const RawDatagram& datagram, int sender) {
+          if (v != SealVerdict::Accepted || sender != 0 || intranet_sender(datagram) != 0 ||
+              out.sent.size() >= kMaxStationDatagrams) {
+            ++refused_;
+            return;
+          }
+          out.sent.push_back(datagram);
+        });
   }
 }
 
@@ -150,12 +150,14 @@ void ServedStations::begin(Stamp now, const std::array<std::vector<RawDatagram>,
   // and a tick counts the box messages its station is to wait for.
   for (int team = 0; team < 2; ++team) {
     const auto t = static_cast<std::size_t>(team);
+    auto queue = [&](const std::uint8_t* data, std::size_t size) { send(stations_[t].intranet_port, data, size); };
+    packet_.clear();
     for (const RawDatagram& d : reports[t]) {
       const int sender = intranet_sender(d);
       if (sender < 1 || sender > 5) continue;  // the match carries only its players' reports
-      const std::size_t n = seal_datagram(openers_[t]->mac(), sender, ++report_sequence_[t][static_cast<std::size_t>(sender)], d, sealed_);
-      send(stations_[t].intranet_port, sealed_.data(), n);
+      packet_.add(openers_[t]->mac(), sender, ++report_sequence_[t][static_cast<std::size_t>(sender)], d, queue);
     }
+    if (!packet_.empty()) queue(packet_.data(), packet_.size());
   }
   for (RefereeCommand c : issued)
     if (const auto m = to_refbox_message(c, config_.team_addresses[0], config_.team_addresses[1])) {

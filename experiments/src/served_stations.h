@@ -76,7 +76,7 @@ class ServedStations : public RemoteStations {
   UdpSendBatch batch_;  // a cycle's datagrams, sent together
   // Per team and sender (1..5): the sequence serve seals the players' reports with.
   std::array<std::array<std::uint64_t, 6>, 2> report_sequence_{};
-  SealedDatagram sealed_{};
+  SealedPacket packet_;
   UdpReceiveBatch rx_;  // what one socket held, read at once
   Stamp cycle_{};  // the cycle begun last
   std::uint64_t lost_{0}, refused_{0}, unsent_{0}, late_{0}, box_commands_{0};

@@ -106,11 +106,14 @@ std::vector<std::uint8_t> seal_datagram(const IntranetKey& key, int sender, std:
   return {sealed.begin(), sealed.begin() + static_cast<std::ptrdiff_t>(size)};
 }
 
-std::size_t seal_datagram(const IntranetMac& mac, int sender, std::uint64_t sequence, const RawDatagram& datagram,
-                          SealedDatagram& out) {
+namespace {
+
+// Seals into out, which has room for kIntranetHeaderBytes + datagram.size + kIntranetMacBytes.
+std::size_t seal_into(const IntranetMac& mac, int sender, std::uint64_t sequence, const RawDatagram& datagram,
+                      std::uint8_t* out) {
   if (sender < 0 || sender >= kIntranetSenders) throw std::invalid_argument("intranet sender out of range");
   if (datagram.size > kMaxDatagramBytes) throw std::invalid_argument("intranet datagram longer than its bound");
-  std::memcpy(out.data(), kMagic.data(), kMagic.size());
+  std::memcpy(out, kMagic.data(), kMagic.size());
   out[4] = static_cast<std::uint8_t>(kIntranetSealVersion & 0xff);
   out[5] = static_cast<std::uint8_t>(kIntranetSealVersion >> 8);
   out[6] = static_cast<std::uint8_t>(sender);
@@ -118,10 +121,24 @@ std::size_t seal_datagram(const IntranetMac& mac, int sender, std::uint64_t sequ
   for (int i = 0; i < 8; ++i) out[8 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(sequence >> (8 * i));
   out[16] = static_cast<std::uint8_t>(datagram.size & 0xff);
   out[17] = static_cast<std::uint8_t>(datagram.size >> 8);
-  std::memcpy(out.data() + kIntranetHeaderBytes, datagram.bytes.data(), datagram.size);
+  std::memcpy(out + kIntranetHeaderBytes, datagram.bytes.data(), datagram.size);
   const std::size_t signed_bytes = kIntranetHeaderBytes + datagram.size;
-  mac.sign(out.data(), signed_bytes, out.data() + signed_bytes);
+  mac.sign(out, signed_bytes, out + signed_bytes);
   return signed_bytes + kIntranetMacBytes;
+}
+
+}  // namespace
+
+std::size_t seal_datagram(const IntranetMac& mac, int sender, std::uint64_t sequence, const RawDatagram& datagram,
+                          SealedDatagram& out) {
+  return seal_into(mac, sender, sequence, datagram, out.data());
+}
+
+bool SealedPacket::add(const IntranetMac& mac, int sender, std::uint64_t sequence, const RawDatagram& datagram) {
+  if (datagram.size > kMaxDatagramBytes) throw std::invalid_argument("intranet datagram longer than its bound");
+  if (kIntranetHeaderBytes + datagram.size + kIntranetMacBytes > packet_.room()) return false;
+  packet_.grow(seal_into(mac, sender, sequence, datagram, packet_.end()));
+  return true;
 }
 
 IntranetOpener::IntranetOpener(const IntranetKey& key) : mac_(key) {}

@@ -274,11 +274,17 @@ void UdpDeviceInput::read(Stamp now, RawPercepts& into, FaultReports& faults) {
   if (!socket_) open();
   if (config_.lockstep) {
     // The cycle is the tick's: what came before it, and nothing after (the next cycle's).
-    for (const Held& h : held_) take_or_refuse(now, h.datagram.bytes.data(), h.datagram.size, h.truncated, into, faults);
+    for (const Held& h : held_) {
+      if (h.truncated) faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(h.datagram.size)));
+      else take(now, h.datagram.bytes.data(), h.datagram.size, into, faults);
+    }
     if (held_dropped_ > 0)
       faults.push_back(device_fault(now, Channel::Vision, FaultKind::Overflow, static_cast<double>(held_dropped_)));
+    if (after_tick_ > 0)
+      faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(after_tick_)));
     held_.clear();
     held_dropped_ = 0;
+    after_tick_ = 0;
     return;
   }
   for (int i = 0; i < config_.max_datagrams_per_read; ++i) {
@@ -294,42 +300,63 @@ std::optional<Stamp> UdpDeviceInput::wait_for_cycle(double seconds) {
   if (!socket_) open();
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  // Waited for first, read after: a robot is done with its cycle before the next arrives, so
+  // a read first would mostly find nothing (a system call a cycle for nothing).
   for (;;) {
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (!socket_->wait_readable(std::max(left, 0.0))) return std::nullopt;
     bool truncated = false;
     const std::optional<std::size_t> n = socket_->receive(buffer_.data(), buffer_.size(), truncated);
     if (n) {
-      if (!truncated) {
-        const std::optional<DecodedDevice> d = decode_device(buffer_.data(), *n);
-        if (d && d->kind == DeviceKind::CycleTick) return d->stamp;
-      }
       // Held before the deadline is looked at: a datagram read as the wait ran out is the
       // next cycle's all the same (dropping it cost served robots their encoder reading
       // whenever the simulator was slower than the caller's wait).
-      if (held_.size() < static_cast<std::size_t>(config_.max_datagrams_per_read)) {
-        Held h;
-        h.truncated = truncated;
-        h.datagram.size = static_cast<std::uint16_t>(std::min(*n, h.datagram.bytes.size()));
-        std::copy_n(buffer_.begin(), h.datagram.size, h.datagram.bytes.begin());
-        held_.push_back(h);
+      if (truncated) {
+        hold(buffer_.data(), *n, true);
       } else {
-        ++held_dropped_;  // a flood between two ticks: reported with the cycle
+        auto records = device_records(buffer_.data(), *n);
+        const std::uint8_t* record = nullptr;
+        std::size_t size = 0;
+        while (records.next(record, size)) {
+          const std::optional<DecodedDevice> d = decode_device(record, size);
+          if (!d || d->kind != DeviceKind::CycleTick) {
+            hold(record, size, false);
+            continue;
+          }
+          while (records.next(record, size)) ++after_tick_;
+          return d->stamp;
+        }
       }
       // A flood without a tick ends the wait on time, as silence does.
       if (Clock::now() >= deadline) return std::nullopt;
-      continue;
     }
-    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
-    if (left <= 0.0 || !socket_->wait_readable(left)) return std::nullopt;
   }
 }
 
+void UdpDeviceInput::hold(const std::uint8_t* data, std::size_t size, bool truncated) {
+  if (held_.size() >= static_cast<std::size_t>(config_.max_datagrams_per_read)) {
+    ++held_dropped_;  // a flood between two ticks: reported with the cycle
+    return;
+  }
+  Held h;
+  // Longer than any datagram: a defect, whatever its first bytes say.
+  h.truncated = truncated || size > h.datagram.bytes.size();
+  h.datagram.size = static_cast<std::uint16_t>(std::min(size, h.datagram.bytes.size()));
+  std::copy_n(data, h.datagram.size, h.datagram.bytes.begin());
+  held_.push_back(h);
+}
+
+// A packet's datagrams, each taken or refused on its own.
 void UdpDeviceInput::take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated,
                                     RawPercepts& into, FaultReports& faults) {
   if (truncated) {
     faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(size)));
     return;
   }
-  take(now, data, size, into, faults);
+  auto records = device_records(data, size);
+  const std::uint8_t* record = nullptr;
+  std::size_t n = 0;
+  while (records.next(record, n)) take(now, record, n, into, faults);
 }
 
 void UdpDeviceInput::take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into,

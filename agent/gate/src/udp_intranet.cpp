@@ -56,20 +56,33 @@ std::uint16_t UdpIntranetInput::local_port() const {
 void UdpIntranetInput::read(Stamp now, RawPercepts& into, FaultReports& faults) {
   if (!socket_) open();
   for (int taken = 0; taken < config_.max_datagrams_per_read;) {
-    const std::size_t read =
-        rx_.receive(*socket_, static_cast<std::size_t>(config_.max_datagrams_per_read - taken));
-    if (read == 0) break;
+    const std::size_t asked =
+        std::min(static_cast<std::size_t>(config_.max_datagrams_per_read - taken), UdpReceiveBatch::kMaxDatagrams);
+    const std::size_t read = rx_.receive(*socket_, asked);
     taken += static_cast<int>(read);
     for (std::size_t i = 0; i < read; ++i) take(now, i, into, faults);
+    if (read < asked) break;  // the socket was emptied: asking again would find nothing
   }
 }
 
-// Datagram i of the last read: opened, checked, and kept unless a newer one of its kind is.
+// Packet i of the last read: each of its records opened, checked, and kept unless a newer one
+// of its kind is.
 void UdpIntranetInput::take(Stamp now, std::size_t i, RawPercepts& into, FaultReports& faults) {
-  const std::size_t n = rx_.length(i);
+  if (rx_.truncated(i)) {
+    faults.push_back(intranet_fault(now, FaultKind::CorruptDatagram, static_cast<double>(rx_.length(i))));
+    return;
+  }
+  auto records = sealed_records(rx_.data(i), rx_.length(i));
+  const std::uint8_t* record = nullptr;
+  std::size_t n = 0;
+  while (records.next(record, n)) take_record(now, record, n, into, faults);
+}
+
+void UdpIntranetInput::take_record(Stamp now, const std::uint8_t* record, std::size_t n, RawPercepts& into,
+                                   FaultReports& faults) {
   RawDatagram datagram;
   int sender = -1;
-  const SealVerdict v = rx_.truncated(i) ? SealVerdict::Malformed : opener_.open(rx_.data(i), n, datagram, sender);
+  const SealVerdict v = opener_.open(record, n, datagram, sender);
   if (v != SealVerdict::Accepted) {
     const bool stale = v == SealVerdict::Replayed || v == SealVerdict::TooOld;
     faults.push_back(intranet_fault(now, stale ? FaultKind::OutOfSequence : FaultKind::CorruptDatagram, static_cast<double>(n)));
@@ -112,12 +125,18 @@ void UdpIntranetOutput::open() {
 void UdpIntranetOutput::write(const ActuatorCommand& command) {
   if (command.intranet.empty()) return;
   if (!socket_) open();
+  // The cycle's datagrams packed (one packet a cycle as a player writes them), each packet to
+  // every peer.
+  auto queue = [&](const std::uint8_t* data, std::size_t size) {
+    for (const UdpEndpoint& peer : config_.peers) batch_.add(peer, data, size);
+  };
+  packet_.clear();
   for (const RawDatagram& d : command.intranet) {
     const int sender = intranet_sender(d);
     if (sender < 0) throw std::invalid_argument("udp-intranet: a datagram names no sender");
-    const std::size_t size = seal_datagram(mac_, sender, ++sequence_, d, sealed_);
-    for (const UdpEndpoint& peer : config_.peers) batch_.add(peer, sealed_.data(), size);
+    packet_.add(mac_, sender, ++sequence_, d, queue);
   }
+  if (!packet_.empty()) queue(packet_.data(), packet_.size());
   send_failures_ += batch_.flush_now(*socket_);
 }
 

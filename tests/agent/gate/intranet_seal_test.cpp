@@ -4,11 +4,13 @@
 
 #include "test_keys.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <sodium.h>
 #include <sys/stat.h>
@@ -120,6 +122,79 @@ TEST(IntranetSeal, AReplayIsRefusedAndReorderingWithinTheWindowIsNot) {
   EXPECT_EQ(r.take(seal_datagram(key_of(7), 0, 10, d)), SealVerdict::Accepted);
   EXPECT_EQ(r.opener.count(SealVerdict::Replayed), 2);
   EXPECT_EQ(r.opener.count(SealVerdict::TooOld), 1);
+}
+
+// The records a packet splits into, each opened: the verdicts in order.
+std::vector<SealVerdict> open_packet(IntranetOpener& opener, const std::uint8_t* data, std::size_t size) {
+  std::vector<SealVerdict> verdicts;
+  opener.open_packet(data, size, [&](SealVerdict v, const RawDatagram&, int) { verdicts.push_back(v); });
+  return verdicts;
+}
+
+TEST(IntranetPacket, RecordsPackedInOrderOpenEachAsIfSentAlone) {
+  const IntranetMac mac(key_of(7));
+  SealedPacket packet;
+  ASSERT_TRUE(packet.add(mac, 3, 1, datagram_of("world")));
+  ASSERT_TRUE(packet.add(mac, 3, 2, datagram_of("owning")));
+  ASSERT_TRUE(packet.add(mac, 0, 9, datagram_of("")));
+  // Byte for byte the three seals one after another.
+  std::vector<std::uint8_t> alone;
+  for (const auto& part : {seal_datagram(key_of(7), 3, 1, datagram_of("world")), seal_datagram(key_of(7), 3, 2, datagram_of("owning")),
+                           seal_datagram(key_of(7), 0, 9, datagram_of(""))})
+    alone.insert(alone.end(), part.begin(), part.end());
+  ASSERT_EQ(packet.size(), alone.size());
+  EXPECT_TRUE(std::equal(alone.begin(), alone.end(), packet.data()));
+  IntranetOpener opener(key_of(7));
+  EXPECT_EQ(open_packet(opener, packet.data(), packet.size()),
+            (std::vector<SealVerdict>{SealVerdict::Accepted, SealVerdict::Accepted, SealVerdict::Accepted}));
+  // The whole packet again: every record a replay.
+  EXPECT_EQ(open_packet(opener, packet.data(), packet.size()),
+            (std::vector<SealVerdict>{SealVerdict::Replayed, SealVerdict::Replayed, SealVerdict::Replayed}));
+}
+
+TEST(IntranetPacket, APacketHoldsWhatFitsAndRefusesTheRecordThatWouldNot) {
+  const IntranetMac mac(key_of(7));
+  RawDatagram full;
+  full.size = kMaxDatagramBytes;
+  SealedPacket packet;
+  std::size_t held = 0;
+  while (packet.add(mac, 1, held + 1, full)) ++held;
+  EXPECT_EQ(held, kMaxIntranetPacketBytes / kMaxSealedBytes);
+  EXPECT_EQ(packet.size(), held * kMaxSealedBytes);
+  EXPECT_LE(packet.size(), kMaxIntranetPacketBytes);
+  // The overloaded add sends the full packet and starts the next with the datagram.
+  std::vector<std::size_t> sent;
+  packet.add(mac, 1, held + 1, full, [&](const std::uint8_t*, std::size_t size) { sent.push_back(size); });
+  EXPECT_EQ(sent, std::vector<std::size_t>{held * kMaxSealedBytes});
+  EXPECT_EQ(packet.size(), kMaxSealedBytes);
+}
+
+TEST(IntranetPacket, AGoodRecordIsTakenAndWhatFollowsItBrokenIsOneRefusal) {
+  const auto good = seal_datagram(key_of(7), 2, 5, datagram_of("decision"));
+  const auto next = seal_datagram(key_of(7), 2, 6, datagram_of("report"));
+  // Cut anywhere inside the second record: the first still opens, the rest is one Malformed.
+  for (std::size_t cut = 1; cut < next.size(); ++cut) {
+    std::vector<std::uint8_t> packet(good);
+    packet.insert(packet.end(), next.begin(), next.begin() + static_cast<std::ptrdiff_t>(cut));
+    IntranetOpener opener(key_of(7));
+    EXPECT_EQ(open_packet(opener, packet.data(), packet.size()),
+              (std::vector<SealVerdict>{SealVerdict::Accepted, SealVerdict::Malformed}))
+        << cut;
+  }
+  // A record whose length field lies: delimited by it, refused, and nothing is read twice.
+  std::vector<std::uint8_t> liar(good);
+  liar[16] = 200;
+  liar.insert(liar.end(), next.begin(), next.end());
+  IntranetOpener opener(key_of(7));
+  const auto verdicts = open_packet(opener, liar.data(), liar.size());
+  EXPECT_EQ(verdicts.front(), SealVerdict::Malformed);
+  EXPECT_EQ(opener.count(SealVerdict::Accepted) + opener.count(SealVerdict::Malformed), static_cast<int>(verdicts.size()));
+  // Over the packet bound: one refusal, whatever it holds.
+  std::vector<std::uint8_t> huge;
+  while (huge.size() <= kMaxIntranetPacketBytes) huge.insert(huge.end(), good.begin(), good.end());
+  IntranetOpener fresh(key_of(7));
+  EXPECT_EQ(open_packet(fresh, huge.data(), huge.size()), std::vector<SealVerdict>{SealVerdict::Malformed});
+  EXPECT_TRUE(open_packet(fresh, huge.data(), 0).empty());
 }
 
 class KeyFile : public ::testing::Test {

@@ -118,6 +118,56 @@ TEST(UdpDeviceInput, GarbageTruncatedOversizedAndWrongVersionDatagramsAreCorrupt
   EXPECT_FALSE(robot.percepts.encoders.fresh);
 }
 
+// Datagrams packed back to back in one UDP packet.
+std::vector<std::uint8_t> packet_of(std::initializer_list<DeviceDatagram> datagrams) {
+  std::vector<std::uint8_t> packet;
+  for (const DeviceDatagram& d : datagrams) packet.insert(packet.end(), d.bytes.begin(), d.bytes.begin() + d.size);
+  return packet;
+}
+
+TEST(UdpDeviceInput, APacketsDatagramsAreEachTakenAndABrokenTailIsOneFault) {
+  Robot robot;
+  Device board;
+  EncoderFrame e;
+  e.wheel_speeds = {0.5, 0.0, -0.5};
+  std::vector<std::uint8_t> packet = packet_of({encode_device(ball_at(4.0), 1, Stamp{}), encode_device(e, 1, Stamp{})});
+  const DeviceDatagram tail = encode_device(ball_at(5.0), 2, Stamp{});
+  packet.insert(packet.end(), tail.bytes.begin(), tail.bytes.begin() + tail.size - 1);  // cut short
+  board.send_bytes(packet.data(), packet.size(), robot.input.local_port());
+  robot.settle();
+  robot.read(Stamp{});
+  ASSERT_TRUE(robot.percepts.vision_fresh);
+  EXPECT_EQ(robot.percepts.vision[0].distance, 4.0);
+  EXPECT_TRUE(robot.percepts.encoders.fresh);
+  EXPECT_EQ(robot.percepts.encoders.speeds[2], -0.5);
+  EXPECT_EQ(robot.faults_of(FaultKind::CorruptDatagram), 1);
+  EXPECT_EQ(robot.faults.size(), 1u);
+}
+
+TEST(UdpDeviceInput, InLockstepAPacketIsACycleUpToItsTickAndWhatFollowsTheTickIsRefused) {
+  UdpDeviceInput input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 256, true});
+  input.open();
+  Device simulator;
+  const Stamp now = Stamp::from_seconds(2.0);
+  EncoderFrame e;
+  e.wheel_speeds = {0.1, 0.2, 0.3};
+  const auto packet = packet_of({encode_device(e, 0, now), encode_device(ball_at(2.5), 0, now), encode_device(CycleTick{}, 0, now),
+                                 encode_device(ball_at(9.0), 1, now)});
+  simulator.send_bytes(packet.data(), packet.size(), input.local_port());
+  const std::optional<Stamp> tick = input.wait_for_cycle(1.0);
+  ASSERT_TRUE(tick.has_value());
+  EXPECT_EQ(*tick, now);
+  RawPercepts p;
+  FaultReports faults;
+  input.read(*tick, p, faults);
+  ASSERT_EQ(p.vision.size(), 1u);
+  EXPECT_EQ(p.vision[0].distance, 2.5);
+  EXPECT_EQ(p.encoders.speeds[1], 0.2);
+  ASSERT_EQ(faults.size(), 1u);  // the frame packed after the tick
+  EXPECT_EQ(faults[0].kind, FaultKind::CorruptDatagram);
+  EXPECT_FALSE(input.wait_for_cycle(0.01).has_value());  // and it was not kept for a cycle
+}
+
 TEST(UdpDeviceInput, AFloodIsDrainedABoundedNumberPerCycle) {
   UdpDeviceInput input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 8});
   input.open();

@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include <iterator>
+#include <utility>
 #include <vector>
 
 #include "coulomb/protocol/datagrams.h"
@@ -139,18 +141,57 @@ TEST(UdpIntranet, DatagramsOvertakenOnTheWayWithinTheWindowAreStillTaken) {
   mate.send({team_datagram(AgentType::Player, kWorld, 3, 1), team_datagram(AgentType::Player, kOwning, 3, 1),
              team_datagram(AgentType::Player, kDecision, 3, 1)});  // sequences one apart, whatever the clock
   Listener::settle();
-  std::array<std::array<std::uint8_t, kMaxSealedBytes>, 3> sealed{};
-  std::array<std::size_t, 3> sizes{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    bool truncated = false;
-    sizes[i] = relay.receive(sealed[i].data(), sealed[i].size(), truncated).value();
-  }
-  for (std::size_t i : {2u, 0u, 1u}) relay.send_to(robot.endpoint(), sealed[i].data(), sizes[i]);  // reordered
+  // One packet of three records, sent on as three packets out of order.
+  std::array<std::uint8_t, kMaxIntranetPacketBytes> packet{};
+  bool truncated = false;
+  const std::size_t size = relay.receive(packet.data(), packet.size(), truncated).value();
+  std::vector<std::pair<const std::uint8_t*, std::size_t>> sealed;
+  auto records = sealed_records(packet.data(), size);
+  const std::uint8_t* record = nullptr;
+  std::size_t n = 0;
+  while (records.next(record, n)) sealed.emplace_back(record, n);
+  ASSERT_EQ(sealed.size(), 3u);
+  for (std::size_t i : {2u, 0u, 1u}) relay.send_to(robot.endpoint(), sealed[i].first, sealed[i].second);
   Listener::settle();
   robot.read();
   EXPECT_EQ(robot.input.count(SealVerdict::Accepted), 3);
   EXPECT_EQ(robot.percepts.datagrams.size(), 3u);
   EXPECT_TRUE(robot.faults.empty());
+}
+
+TEST(UdpIntranet, ACyclesDatagramsLeaveAsOnePacketToEachPeer) {
+  UdpSocket coach = UdpSocket::bound({"127.0.0.1", 0}), mate = UdpSocket::bound({"127.0.0.1", 0});
+  Sender player3(key_of(7), {{"127.0.0.1", coach.local_port()}, {"127.0.0.1", mate.local_port()}}, 100);
+  const auto kDecision = static_cast<std::uint8_t>(PlayerDataType::DecisionVector);
+  player3.send({team_datagram(AgentType::Player, kWorld, 3, 1), team_datagram(AgentType::Player, kOwning, 3, 1),
+                team_datagram(AgentType::Player, kDecision, 3, 1)});
+  Listener::settle();
+  for (UdpSocket* peer : {&coach, &mate}) {
+    std::array<std::uint8_t, kMaxIntranetPacketBytes> packet{};
+    bool truncated = false;
+    const std::size_t size = peer->receive(packet.data(), packet.size(), truncated).value();
+    IntranetOpener opener(key_of(7));
+    int accepted = 0;
+    opener.open_packet(packet.data(), size, [&](SealVerdict v, const RawDatagram&, int sender) {
+      accepted += v == SealVerdict::Accepted && sender == 3 ? 1 : 0;
+    });
+    EXPECT_EQ(accepted, 3);
+    EXPECT_FALSE(peer->receive(packet.data(), packet.size(), truncated).has_value());  // and nothing more
+  }
+}
+
+TEST(UdpIntranet, AGoodRecordIsTakenAndTheBrokenRestOfItsPacketIsOneFault) {
+  Listener robot(key_of(7));
+  std::vector<std::uint8_t> packet = seal_datagram(key_of(7), 2, 40, team_datagram(AgentType::Player, kWorld, 2, 5));
+  const std::uint8_t garbage[] = {'C', 'L', 'I', 'N', 2, 0, 2, 0, 41};
+  packet.insert(packet.end(), std::begin(garbage), std::end(garbage));
+  UdpSocket attacker = UdpSocket::bound({"127.0.0.1", 0});
+  attacker.send_to(robot.endpoint(), packet.data(), packet.size());
+  Listener::settle();
+  robot.read();
+  EXPECT_EQ(robot.percepts.datagrams.size(), 1u);
+  EXPECT_EQ(robot.faults_of(FaultKind::CorruptDatagram), 1);
+  EXPECT_EQ(robot.input.count(SealVerdict::Malformed), 1);
 }
 
 TEST(UdpIntranet, APeerTheNetworkCannotReachCostsItsDatagramNeverTheCycle) {

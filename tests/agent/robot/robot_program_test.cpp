@@ -207,27 +207,32 @@ TEST_F(CoulombRobot, ReportsToItsTeamOverTheIntranetSealedWithTheTeamKey) {
           "\" key=\"team.key\"/>\n");
   IntranetOpener opener(IntranetKey::load(key));
   std::array<int, 8> by_type{};
-  std::array<std::uint8_t, kMaxSealedBytes + 1> buffer{};
-  int opened = 0, refused = 0, undecoded = 0, misnamed = 0;
+  std::array<std::uint8_t, kMaxIntranetPacketBytes + 1> buffer{};
+  int opened = 0, refused = 0, undecoded = 0, misnamed = 0, packets = 0;
   // Read as the robot sends: a socket left to fill for the whole run could drop some.
   auto drain = [&] {
     bool truncated = false;
     while (const auto n = base_station.receive(buffer.data(), buffer.size(), truncated)) {
-      RawDatagram d;
-      int sender = -1;
-      if (truncated || opener.open(buffer.data(), *n, d, sender) != SealVerdict::Accepted) {
+      ++packets;
+      if (truncated) {
         ++refused;
         continue;
       }
-      const auto decoded = decode_datagram(d);
-      if (!decoded || !std::holds_alternative<PlayerDatagram>(decoded->value)) {
-        ++undecoded;
-        continue;
-      }
-      const auto& player = std::get<PlayerDatagram>(decoded->value);
-      if (sender != 3 || player.player_number != 3) ++misnamed;
-      ++opened;
-      ++by_type[player.payload.index()];
+      opener.open_packet(buffer.data(), *n, [&](SealVerdict v, const RawDatagram& d, int sender) {
+        if (v != SealVerdict::Accepted) {
+          ++refused;
+          return;
+        }
+        const auto decoded = decode_datagram(d);
+        if (!decoded || !std::holds_alternative<PlayerDatagram>(decoded->value)) {
+          ++undecoded;
+          return;
+        }
+        const auto& player = std::get<PlayerDatagram>(decoded->value);
+        if (sender != 3 || player.player_number != 3) ++misnamed;
+        ++opened;
+        ++by_type[player.payload.index()];
+      });
     }
   };
   const Process p = start({COULOMB_ROBOT_PROGRAM, "--bundle", bundle, "--config", robot, "--seconds", "1.5"}, root, "reports");
@@ -242,6 +247,7 @@ TEST_F(CoulombRobot, ReportsToItsTeamOverTheIntranetSealedWithTheTeamKey) {
   EXPECT_GE(by_type[3], 1);                 // ReportData
   EXPECT_LE(by_type[3], 2);
   EXPECT_EQ(opened, by_type[0] * 3 + by_type[3]);
+  EXPECT_EQ(packets, by_type[0]);  // a cycle's reports in one packet
 }
 
 // A port free now (the socket that found it is closed again) for a process's config file.

@@ -5,7 +5,9 @@
 //   [0..3] "CLDV"  [4..5] version  [6] kind  [7] 0  [8..11] sequence  [12..19] stamp (µs)
 //   [20..21] payload length  [22..] payload, little-endian (i16, u16, u8, f64)
 // Every number is finite, every enum known and every length exact; decode_device refuses
-// anything else whole, so a defect is never half-used.
+// anything else whole, so a defect is never half-used. A UDP packet holds one datagram or
+// several back to back (packed_records.h), each delimited by its payload length: a board
+// sends one at a time, a lockstep simulator a robot's cycle at once.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -14,6 +16,7 @@
 
 #include "coulomb/core/bounded_vector.h"
 #include "coulomb/core/stamp.h"
+#include "coulomb/gate/packed_records.h"
 #include "coulomb/protocol/motion_command.h"
 #include "coulomb/protocol/raw_percepts.h"
 
@@ -29,6 +32,12 @@ constexpr double kMaxWireDistance = 100.0;   // m
 constexpr double kMaxWireAngle = 360.0;      // degrees
 // Stamps are µs of the sender's clock, 0 .. about 31 years: differences never overflow.
 constexpr std::int64_t kMaxWireStamp = 1'000'000'000'000'000;
+
+constexpr RecordLayout kDeviceRecordLayout{kDeviceHeaderBytes, 20, 0};
+static_assert(kMaxDeviceDatagramBytes <= kMaxPacketBytes);
+inline PackedRecords device_records(const std::uint8_t* data, std::size_t size) {
+  return PackedRecords(kDeviceRecordLayout, data, size);
+}
 
 // CycleTick: a lockstep simulator's "this cycle's sensor datagrams have all been sent"
 // (coulomb serve); a robot on its own clock never gets one.

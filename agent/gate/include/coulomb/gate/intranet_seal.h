@@ -1,10 +1,13 @@
 #pragma once
 // The team intranet on the wire: every datagram (the Transfer layer's intranet bytes,
 // intranet.h) travels sealed with the team's key, so a robot takes datagrams from its own team
-// only, and each at most once. Format version 1, little-endian:
+// only, and each at most once. Format version 2, little-endian; a sealed record is
 //   [0..3] "CLIN"  [4..5] version (u16)  [6] sender (u8: 0 the coach, 1..5 the players)
 //   [7] 0 (reserved)  [8..15] sequence (u64, per sender, increasing)  [16..17] length n (u16)
 //   [18..18+n) the datagram  [18+n..50+n) HMAC-SHA-512/256 (libsodium crypto_auth) of all before
+// and a UDP datagram (a packet) holds one or more records back to back, at most
+// kMaxIntranetPacketBytes: a cycle's reports leave a robot as one packet, not four, which a
+// team's radio link and the kernel both pay per packet (version 1 had one record a packet).
 // A receiver keeps, per sender, the highest sequence taken and which of the 64 before it it
 // took (the sliding window of IPsec and DTLS): a datagram seen before, or older than the
 // window, is refused even when its seal is good. Only a datagram whose seal verifies moves
@@ -15,15 +18,19 @@
 #include <string>
 #include <vector>
 
+#include "coulomb/gate/packed_records.h"
 #include "coulomb/protocol/raw_percepts.h"
 
 namespace coulomb {
 
-constexpr std::uint16_t kIntranetSealVersion = 1;
+constexpr std::uint16_t kIntranetSealVersion = 2;
 constexpr std::size_t kIntranetKeyBytes = 32;
 constexpr std::size_t kIntranetMacBytes = 32;
 constexpr std::size_t kIntranetHeaderBytes = 18;
 constexpr std::size_t kMaxSealedBytes = kIntranetHeaderBytes + kMaxDatagramBytes + kIntranetMacBytes;
+constexpr std::size_t kMaxIntranetPacketBytes = kMaxPacketBytes;
+static_assert(kMaxSealedBytes <= kMaxIntranetPacketBytes);
+constexpr RecordLayout kSealedRecordLayout{kIntranetHeaderBytes, 16, kIntranetMacBytes};
 constexpr int kIntranetSenders = 6;  // the coach and five players
 constexpr int kReplayWindow = 64;
 
@@ -63,6 +70,36 @@ std::size_t seal_datagram(const IntranetMac& mac, int sender, std::uint64_t sequ
                           SealedDatagram& out);  // no allocation: the robot's cycle calls it
 std::vector<std::uint8_t> seal_datagram(const IntranetKey& key, int sender, std::uint64_t sequence, const RawDatagram& datagram);
 
+// Sealed records packed into one packet, in the order added.
+class SealedPacket {
+ public:
+  // Seals the datagram onto the packet; false, with nothing written, when it does not fit:
+  // send this packet, clear it, and add the datagram again (an empty packet holds any one).
+  // Throws std::invalid_argument for a sender out of range.
+  bool add(const IntranetMac& mac, int sender, std::uint64_t sequence, const RawDatagram& datagram);
+  // As add, a full packet first handed to send(data, size) and another started.
+  template <class Send>
+  void add(const IntranetMac& mac, int sender, std::uint64_t sequence, const RawDatagram& datagram, Send&& send) {
+    if (add(mac, sender, sequence, datagram)) return;
+    send(data(), size());
+    clear();
+    add(mac, sender, sequence, datagram);
+  }
+  void clear() { packet_.clear(); }
+  bool empty() const { return packet_.empty(); }
+  const std::uint8_t* data() const { return packet_.data(); }
+  std::size_t size() const { return packet_.size(); }
+
+ private:
+  PacketBuffer packet_;
+};
+
+// A packet's sealed records, in order (packed_records.h): what cannot be delimited is the last,
+// and opens as Malformed.
+inline PackedRecords sealed_records(const std::uint8_t* data, std::size_t size) {
+  return PackedRecords(kSealedRecordLayout, data, size);
+}
+
 enum class SealVerdict : std::uint8_t { Accepted, Malformed, Forged, Replayed, TooOld, Count };
 constexpr int kSealVerdictCount = static_cast<int>(SealVerdict::Count);
 
@@ -73,6 +110,20 @@ class IntranetOpener {
   SealVerdict open(const std::uint8_t* data, std::size_t size, RawDatagram& datagram, int& sender);
   int count(SealVerdict v) const { return counts_[static_cast<std::size_t>(v)]; }
   const IntranetMac& mac() const { return mac_; }  // the team key's, to seal with as well
+  // Every record of a packet opened in turn: take(verdict, datagram, sender) for each, the
+  // datagram and sender meaningful when the verdict is Accepted.
+  template <class Take>
+  void open_packet(const std::uint8_t* data, std::size_t size, Take&& take) {
+    auto records = sealed_records(data, size);
+    const std::uint8_t* record = nullptr;
+    std::size_t n = 0;
+    while (records.next(record, n)) {
+      RawDatagram datagram;
+      int sender = -1;
+      const SealVerdict v = open(record, n, datagram, sender);
+      take(v, datagram, sender);
+    }
+  }
 
  private:
   struct Window {

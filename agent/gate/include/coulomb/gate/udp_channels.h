@@ -128,7 +128,9 @@ UdpSocket rebind(const UdpEndpoint& configured, std::optional<UdpSocket>& socket
 // devices only.
 // With `lockstep` a simulator steps the robot (coulomb serve): the channel is the robot's
 // clock, a cycle starting at each CycleTick with the tick's stamp; the datagrams before the
-// tick are that cycle's.
+// tick are that cycle's. A packet may hold several datagrams (device_wire.h): a simulator
+// sends a robot's cycle, its encoders, vision and tick, as one; a tick ends its packet, and
+// what is packed after it is refused.
 class UdpDeviceInput : public InputChannel {
  public:
   struct Config {
@@ -151,6 +153,7 @@ class UdpDeviceInput : public InputChannel {
  private:
   void take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated, RawPercepts& into,
                       FaultReports& faults);
+  void hold(const std::uint8_t* data, std::size_t size, bool truncated);
   void take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into, FaultReports& faults);
   Config config_;
   std::optional<UdpSocket> socket_;
@@ -159,13 +162,14 @@ class UdpDeviceInput : public InputChannel {
     std::optional<std::int64_t> fastest;  // smallest (cycle time - stamp) seen, µs
   };
   Stream vision_, encoders_;
-  std::array<std::uint8_t, kMaxDeviceDatagramBytes + 1> buffer_{};
+  std::array<std::uint8_t, kMaxPacketBytes + 1> buffer_{};
   struct Held {
     DeviceDatagram datagram;
     bool truncated{false};
   };
   std::vector<Held> held_;  // lockstep: what came before the tick, at most max_datagrams_per_read
   std::size_t held_dropped_{0};
+  std::size_t after_tick_{0};  // lockstep: records packed after their packet's tick, refused
 };
 
 // Actuator commands to the motor and kicker driver at `motors`, numbered in sequence.

@@ -1,7 +1,8 @@
 #pragma once
 // The team intranet over UDP, sealed with the team key (intranet_seal.h). The output sends
 // every datagram the player's Transfer layer wrote for its team (ActuatorCommand::intranet)
-// to each peer; the input opens what arrives at its port and hands the Transfer layer only
+// to each peer, a cycle's packed in one packet (more only when they fill it); the input opens
+// every record of what arrives at its port and hands the Transfer layer only
 // datagrams whose seal verifies and that it did not take before. Refused datagrams are
 // FaultReports on the Intranet channel: malformed, forged or not from the sender the seal
 // names -> CorruptDatagram; replayed or too old -> OutOfSequence. IPv4 dotted quads only.
@@ -47,6 +48,7 @@ class UdpIntranetInput : public InputChannel {
 
  private:
   void take(Stamp now, std::size_t i, RawPercepts& into, FaultReports& faults);
+  void take_record(Stamp now, const std::uint8_t* record, std::size_t size, RawPercepts& into, FaultReports& faults);
   Config config_;
   std::optional<UdpSocket> socket_;
   IntranetOpener opener_;
@@ -81,8 +83,8 @@ class UdpIntranetOutput : public OutputChannel {
   std::optional<UdpSocket> socket_;
   std::uint64_t sequence_{0};
   std::uint64_t send_failures_{0};
-  SealedDatagram sealed_{};
-  UdpSendBatch batch_;  // a cycle's datagrams to every peer, in one system call
+  SealedPacket packet_;
+  UdpSendBatch batch_;  // a cycle's packets to every peer, in one system call
 };
 
 }  // namespace coulomb
