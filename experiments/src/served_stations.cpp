@@ -114,7 +114,13 @@ void ServedStations::discard_late(int team) {
   Station& s = stations_[static_cast<std::size_t>(team)];
   if (!s.behind) return;
   s.behind = false;
-  for (int k = 0; k < 16 && rx_.receive(*s.datagrams, kMaxPerDrain) > 0; ++k) late_ += rx_.size();
+  for (int k = 0; k < 16 && rx_.receive(*s.datagrams, kMaxPerDrain) > 0; ++k)
+    for (std::size_t i = 0; i < rx_.size(); ++i) {  // records, as the cycle counts them
+      auto records = sealed_records(rx_.data(i), rx_.length(i));
+      const std::uint8_t* record = nullptr;
+      std::size_t n = 0;
+      while (records.next(record, n)) ++late_;
+    }
 }
 
 // Queued, and handed to the kernel with the rest of the cycle's at the end of begin().

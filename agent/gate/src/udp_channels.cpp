@@ -263,6 +263,7 @@ void UdpDeviceInput::open() {
   encoders_ = Stream{};
   held_.clear();
   held_dropped_ = 0;
+  after_tick_ = 0;
 }
 
 std::uint16_t UdpDeviceInput::local_port() const {
@@ -287,11 +288,12 @@ void UdpDeviceInput::read(Stamp now, RawPercepts& into, FaultReports& faults) {
     after_tick_ = 0;
     return;
   }
-  for (int i = 0; i < config_.max_datagrams_per_read; ++i) {
+  // The budget counts datagrams, not packets: a packet may hold dozens.
+  for (int left = config_.max_datagrams_per_read; left > 0;) {
     bool truncated = false;
     const std::optional<std::size_t> n = socket_->receive(buffer_.data(), buffer_.size(), truncated);
     if (!n) break;
-    take_or_refuse(now, buffer_.data(), *n, truncated, into, faults);
+    take_or_refuse(now, buffer_.data(), *n, truncated, left, into, faults);
   }
 }
 
@@ -346,17 +348,26 @@ void UdpDeviceInput::hold(const std::uint8_t* data, std::size_t size, bool trunc
   held_.push_back(h);
 }
 
-// A packet's datagrams, each taken or refused on its own.
-void UdpDeviceInput::take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated,
+// A packet's datagrams, each taken or refused on its own while the cycle's budget lasts (a
+// datagram, or an empty or cut packet, costs one); what is over budget is one Overflow.
+void UdpDeviceInput::take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated, int& left,
                                     RawPercepts& into, FaultReports& faults) {
-  if (truncated) {
+  if (truncated || size == 0) {
+    --left;
     faults.push_back(device_fault(now, Channel::Vision, FaultKind::CorruptDatagram, static_cast<double>(size)));
     return;
   }
   auto records = device_records(data, size);
   const std::uint8_t* record = nullptr;
   std::size_t n = 0;
-  while (records.next(record, n)) take(now, record, n, into, faults);
+  while (records.next(record, n)) {
+    if (left <= 0) {
+      faults.push_back(device_fault(now, Channel::Vision, FaultKind::Overflow, static_cast<double>(n)));
+      return;
+    }
+    --left;
+    take(now, record, n, into, faults);
+  }
 }
 
 void UdpDeviceInput::take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into,

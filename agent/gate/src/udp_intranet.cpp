@@ -53,29 +53,43 @@ std::uint16_t UdpIntranetInput::local_port() const {
   return socket_->local_port();
 }
 
+// The budget counts records, not packets: a packet of forgeries costs a seal check each.
 void UdpIntranetInput::read(Stamp now, RawPercepts& into, FaultReports& faults) {
   if (!socket_) open();
-  for (int taken = 0; taken < config_.max_datagrams_per_read;) {
-    const std::size_t asked =
-        std::min(static_cast<std::size_t>(config_.max_datagrams_per_read - taken), UdpReceiveBatch::kMaxDatagrams);
+  int left = config_.max_datagrams_per_read;
+  while (left > 0) {
+    const std::size_t asked = std::min(static_cast<std::size_t>(left), UdpReceiveBatch::kMaxDatagrams);
     const std::size_t read = rx_.receive(*socket_, asked);
-    taken += static_cast<int>(read);
-    for (std::size_t i = 0; i < read; ++i) take(now, i, into, faults);
+    for (std::size_t i = 0; i < read; ++i) take(now, i, left, into, faults);
     if (read < asked) break;  // the socket was emptied: asking again would find nothing
   }
 }
 
 // Packet i of the last read: each of its records opened, checked, and kept unless a newer one
-// of its kind is.
-void UdpIntranetInput::take(Stamp now, std::size_t i, RawPercepts& into, FaultReports& faults) {
-  if (rx_.truncated(i)) {
-    faults.push_back(intranet_fault(now, FaultKind::CorruptDatagram, static_cast<double>(rx_.length(i))));
+// of its kind is, while the cycle's budget lasts (a record, or an empty or cut packet, costs
+// one); what of it is over budget is one Overflow.
+void UdpIntranetInput::take(Stamp now, std::size_t i, int& left, RawPercepts& into, FaultReports& faults) {
+  const double size = static_cast<double>(rx_.length(i));
+  if (left <= 0) {
+    faults.push_back(intranet_fault(now, FaultKind::Overflow, size));
+    return;
+  }
+  if (rx_.truncated(i) || rx_.length(i) == 0) {
+    --left;
+    faults.push_back(intranet_fault(now, FaultKind::CorruptDatagram, size));
     return;
   }
   auto records = sealed_records(rx_.data(i), rx_.length(i));
   const std::uint8_t* record = nullptr;
   std::size_t n = 0;
-  while (records.next(record, n)) take_record(now, record, n, into, faults);
+  while (records.next(record, n)) {
+    if (left <= 0) {
+      faults.push_back(intranet_fault(now, FaultKind::Overflow, static_cast<double>(n)));
+      return;
+    }
+    --left;
+    take_record(now, record, n, into, faults);
+  }
 }
 
 void UdpIntranetInput::take_record(Stamp now, const std::uint8_t* record, std::size_t n, RawPercepts& into,

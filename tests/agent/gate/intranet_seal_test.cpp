@@ -181,14 +181,18 @@ TEST(IntranetPacket, AGoodRecordIsTakenAndWhatFollowsItBrokenIsOneRefusal) {
               (std::vector<SealVerdict>{SealVerdict::Accepted, SealVerdict::Malformed}))
         << cut;
   }
-  // A record whose length field lies: delimited by it, refused, and nothing is read twice.
+  // A record whose length field lies short: the packet is split out of step, and every piece
+  // is refused (the first fails its seal, what follows is no record), none taken.
   std::vector<std::uint8_t> liar(good);
-  liar[16] = 200;
+  liar[16] = 2;
+  liar[17] = 0;
   liar.insert(liar.end(), next.begin(), next.end());
   IntranetOpener opener(key_of(7));
   const auto verdicts = open_packet(opener, liar.data(), liar.size());
-  EXPECT_EQ(verdicts.front(), SealVerdict::Malformed);
-  EXPECT_EQ(opener.count(SealVerdict::Accepted) + opener.count(SealVerdict::Malformed), static_cast<int>(verdicts.size()));
+  ASSERT_GE(verdicts.size(), 2u);
+  EXPECT_EQ(verdicts.front(), SealVerdict::Forged);  // 52 bytes as the header says, the MAC not this one
+  for (std::size_t k = 1; k < verdicts.size(); ++k) EXPECT_EQ(verdicts[k], SealVerdict::Malformed) << k;
+  EXPECT_EQ(opener.count(SealVerdict::Accepted), 0);
   // Over the packet bound: one refusal, whatever it holds.
   std::vector<std::uint8_t> huge;
   while (huge.size() <= kMaxIntranetPacketBytes) huge.insert(huge.end(), good.begin(), good.end());

@@ -144,6 +144,23 @@ TEST(UdpDeviceInput, APacketsDatagramsAreEachTakenAndABrokenTailIsOneFault) {
   EXPECT_EQ(robot.faults.size(), 1u);
 }
 
+TEST(UdpDeviceInput, TheReadBudgetCountsDatagramsNotPackets) {
+  UdpDeviceInput input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 2});
+  input.open();
+  Device camera;
+  const auto packet = packet_of({encode_device(ball_at(1.0), 1, Stamp{}), encode_device(ball_at(2.0), 2, Stamp{}),
+                                 encode_device(ball_at(3.0), 3, Stamp{}), encode_device(ball_at(4.0), 4, Stamp{})});
+  camera.send_bytes(packet.data(), packet.size(), input.local_port());
+  Robot::settle();
+  RawPercepts p;
+  FaultReports faults;
+  input.read(Stamp{}, p, faults);
+  ASSERT_TRUE(p.vision_fresh);
+  EXPECT_EQ(p.vision[0].distance, 2.0);  // the second of the packet: the budget was two
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].kind, FaultKind::Overflow);
+}
+
 TEST(UdpDeviceInput, InLockstepAPacketIsACycleUpToItsTickAndWhatFollowsTheTickIsRefused) {
   UdpDeviceInput input(UdpDeviceInput::Config{{"127.0.0.1", 0}, Stamp::from_seconds(0.1), 256, true});
   input.open();

@@ -194,6 +194,25 @@ TEST(UdpIntranet, AGoodRecordIsTakenAndTheBrokenRestOfItsPacketIsOneFault) {
   EXPECT_EQ(robot.input.count(SealVerdict::Malformed), 1);
 }
 
+TEST(UdpIntranet, TheReadBudgetCountsRecordsNotPackets) {
+  UdpIntranetInput input(UdpIntranetInput::Config{{"127.0.0.1", 0}, key_of(7), 2});
+  input.open();
+  SealedPacket packet;
+  const IntranetMac mac(key_of(7));
+  for (std::uint8_t player = 1; player <= 5; ++player)  // five players' news: none replaces another
+    ASSERT_TRUE(packet.add(mac, player, 100 + player, team_datagram(AgentType::Player, kWorld, player, 1)));
+  UdpSocket attacker = UdpSocket::bound({"127.0.0.1", 0});
+  attacker.send_to({"127.0.0.1", input.local_port()}, packet.data(), packet.size());
+  Listener::settle();
+  RawPercepts percepts;
+  FaultReports faults;
+  input.read(Stamp::from_seconds(1.0), percepts, faults);
+  EXPECT_EQ(percepts.datagrams.size(), 2u);
+  EXPECT_EQ(input.count(SealVerdict::Accepted), 2);  // the other three never opened
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].kind, FaultKind::Overflow);
+}
+
 TEST(UdpIntranet, APeerTheNetworkCannotReachCostsItsDatagramNeverTheCycle) {
   Listener robot(key_of(7));
   // 192.0.2.0/24 is reserved for documentation: no route to it here, or a send into the void.

@@ -34,6 +34,7 @@ constexpr double kMaxWireAngle = 360.0;      // degrees
 constexpr std::int64_t kMaxWireStamp = 1'000'000'000'000'000;
 
 constexpr RecordLayout kDeviceRecordLayout{kDeviceHeaderBytes, 20, 0};
+static_assert(kDeviceRecordLayout.valid());
 static_assert(kMaxDeviceDatagramBytes <= kMaxPacketBytes);
 inline PackedRecords device_records(const std::uint8_t* data, std::size_t size) {
   return PackedRecords(kDeviceRecordLayout, data, size);

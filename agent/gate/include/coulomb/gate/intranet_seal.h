@@ -31,6 +31,7 @@ constexpr std::size_t kMaxSealedBytes = kIntranetHeaderBytes + kMaxDatagramBytes
 constexpr std::size_t kMaxIntranetPacketBytes = kMaxPacketBytes;
 static_assert(kMaxSealedBytes <= kMaxIntranetPacketBytes);
 constexpr RecordLayout kSealedRecordLayout{kIntranetHeaderBytes, 16, kIntranetMacBytes};
+static_assert(kSealedRecordLayout.valid());
 constexpr int kIntranetSenders = 6;  // the coach and five players
 constexpr int kReplayWindow = 64;
 

@@ -19,6 +19,7 @@ struct RecordLayout {
   std::size_t header_bytes;
   std::size_t length_offset;  // of the u16, inside the header
   std::size_t trailer_bytes;  // after the payload (a seal's MAC)
+  constexpr bool valid() const { return header_bytes > 0 && length_offset + 2 <= header_bytes; }
 };
 
 // A packet's records, in order. What cannot be delimited (a header cut short, a length past
@@ -27,6 +28,7 @@ struct RecordLayout {
 // it. Every record is at least a header long, so a packet yields a bounded number.
 class PackedRecords {
  public:
+  // The layout is a constant of its format (kSealedRecordLayout, kDeviceRecordLayout), checked there.
   PackedRecords(const RecordLayout& layout, const std::uint8_t* data, std::size_t size)
       : layout_(layout), data_(data), left_(size) {}
   // The next record; false after the last.
@@ -34,7 +36,7 @@ class PackedRecords {
     if (left_ == 0) return false;
     record = data_;
     size = left_;
-    if (left_ <= kMaxPacketBytes && left_ >= layout_.header_bytes && layout_.header_bytes > 0) {
+    if (left_ <= kMaxPacketBytes && left_ >= layout_.header_bytes) {
       const std::size_t length =
           static_cast<std::size_t>(data_[layout_.length_offset] | (data_[layout_.length_offset + 1] << 8));
       const std::size_t whole = layout_.header_bytes + length + layout_.trailer_bytes;

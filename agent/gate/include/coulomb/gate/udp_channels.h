@@ -151,8 +151,8 @@ class UdpDeviceInput : public InputChannel {
   }
 
  private:
-  void take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated, RawPercepts& into,
-                      FaultReports& faults);
+  void take_or_refuse(Stamp now, const std::uint8_t* data, std::size_t size, bool truncated, int& left,
+                      RawPercepts& into, FaultReports& faults);
   void hold(const std::uint8_t* data, std::size_t size, bool truncated);
   void take(Stamp now, const std::uint8_t* data, std::size_t size, RawPercepts& into, FaultReports& faults);
   Config config_;

@@ -31,7 +31,7 @@ class UdpIntranetInput : public InputChannel {
   struct Config {
     UdpEndpoint listen;
     IntranetKey key;
-    int max_datagrams_per_read{128};  // a flood is drained over several cycles
+    int max_datagrams_per_read{128};  // records a cycle: a flood is drained over several cycles
   };
   explicit UdpIntranetInput(Config config);
   std::string name() const override { return "udp-intranet"; }
@@ -47,7 +47,7 @@ class UdpIntranetInput : public InputChannel {
   int count(SealVerdict v) const { return opener_.count(v); }
 
  private:
-  void take(Stamp now, std::size_t i, RawPercepts& into, FaultReports& faults);
+  void take(Stamp now, std::size_t i, int& left, RawPercepts& into, FaultReports& faults);
   void take_record(Stamp now, const std::uint8_t* record, std::size_t size, RawPercepts& into, FaultReports& faults);
   Config config_;
   std::optional<UdpSocket> socket_;
@@ -71,11 +71,11 @@ class UdpIntranetOutput : public OutputChannel {
   explicit UdpIntranetOutput(Config config);
   std::string name() const override { return "udp-intranet"; }
   void open() override;
-  // A peer the network cannot reach now (a dropped link) costs that datagram, counted, and
+  // A peer the network cannot reach now (a dropped link) costs that packet, counted, and
   // never the cycle: the motors' channel writes after this one. Throws std::invalid_argument
   // only for a datagram that names no sender (the stack's own bug).
   void write(const ActuatorCommand& command) override;
-  std::uint64_t send_failures() const { return send_failures_; }
+  std::uint64_t send_failures() const { return send_failures_; }  // packets, each a cycle's datagrams to one peer
 
  private:
   Config config_;
