@@ -320,7 +320,9 @@ std::optional<Stamp> UdpDeviceInput::wait_for_cycle(double seconds) {
         const std::uint8_t* record = nullptr;
         std::size_t size = 0;
         while (records.next(record, size)) {
-          const std::optional<DecodedDevice> d = decode_device(record, size);
+          // Only what says it is a tick is decoded now: the rest is decoded once, by read().
+          const bool says_tick = size > 6 && record[6] == static_cast<std::uint8_t>(DeviceKind::CycleTick);
+          const std::optional<DecodedDevice> d = says_tick ? decode_device(record, size) : std::nullopt;
           if (!d || d->kind != DeviceKind::CycleTick) {
             hold(record, size, false);
             continue;
